@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.21)
+
+# The version is written once, in include/coart/version.hpp.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/coart/version.hpp" _coart_version_lines
+     REGEX "^#define COART_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_line IN LISTS _coart_version_lines)
+  string(REGEX MATCH "COART_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" _ "${_line}")
+  set(_coart_${CMAKE_MATCH_1} "${CMAKE_MATCH_2}")
+endforeach()
+project(coart VERSION ${_coart_MAJOR}.${_coart_MINOR}.${_coart_PATCH}
+        DESCRIPTION "Compact speech co-articulation models: learn from motion capture, synthesize speech animation"
+        LANGUAGES CXX)
+
+option(COART_BUILD_TESTS "Build coart's tests" ${PROJECT_IS_TOP_LEVEL})
+option(COART_BUILD_EXAMPLES "Build coart's examples and the coart tool" ${PROJECT_IS_TOP_LEVEL})
+option(COART_BUILD_BENCHMARKS "Build coart's Google Benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(COART_INSTALL "Generate coart's install rules" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(GNUInstallDirs)
+
+add_library(coart INTERFACE)
+add_library(coart::coart ALIAS coart)
+target_include_directories(coart INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(coart INTERFACE cxx_std_20)
+target_link_libraries(coart INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+endif()
+
+# Flags for coart's own targets only (never on the interface). CI adds -Werror from the command line.
+add_library(coart_dev_flags INTERFACE)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(coart_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                   -Wno-sign-conversion)
+endif()
+
+if(COART_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS coart EXPORT coartTargets)
+  install(EXPORT coartTargets NAMESPACE coart:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/coart)
+  # The package config: find coart's dependencies, then its exported target.
+  file(WRITE "${PROJECT_BINARY_DIR}/coartConfig.cmake" [=[
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(Boost 1.74)
+find_dependency(nlohmann_json 3.10)
+include("${CMAKE_CURRENT_LIST_DIR}/coartTargets.cmake")
+]=])
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/coartConfigVersion.cmake"
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES "${PROJECT_BINARY_DIR}/coartConfig.cmake" "${PROJECT_BINARY_DIR}/coartConfigVersion.cmake"
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/coart)
+endif()
+
+if(COART_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(COART_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(COART_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

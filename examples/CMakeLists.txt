@@ -1,0 +1,22 @@
+find_package(CLI11 2.1 REQUIRED)
+
+# Small programs, one per concept; each is also a test (ctest runs it; it exits non-zero when its
+# result is wrong). Docs pull their snippets from these files.
+foreach(example polynomial_fit nnls_weights key_shapes phones)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE coart::coart coart_dev_flags)
+  if(COART_BUILD_TESTS)
+    add_test(NAME example/${example} COMMAND example_${example})
+    set_tests_properties(example/${example} PROPERTIES LABELS example)
+  endif()
+endforeach()
+
+# The coart tool.
+add_executable(coart_tool coart/main.cpp)
+set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
+target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 coart_dev_flags)
+if(COART_BUILD_TESTS)
+  add_test(NAME tool/version COMMAND coart_tool --version)
+  set_tests_properties(tool/version PROPERTIES PASS_REGULAR_EXPRESSION "^coart ${PROJECT_VERSION}\n$"
+                       LABELS tool)
+endif()

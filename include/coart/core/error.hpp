@@ -1,0 +1,124 @@
+#pragma once
+/// \file error.hpp
+/// coart::Error and its subclasses: what coart throws for bad input.
+///
+/// Every message starts with `coart:` and, when the problem is in a file, names the file and the
+/// place (line, or byte offset for binary files), what was expected and what was found:
+///
+///     coart: take1.TextGrid:12: expected 'xmax =', found 'xmin ='
+///     coart: take1.c3d: byte 512: point count 4294967295 exceeds the file size
+///
+/// Broken preconditions (programmer errors) are not exceptions: see COART_ASSERT below.
+/// Normal outcomes (an unseen n-gram, no path) are returned values, never exceptions.
+
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+
+/// COART_ASSERT(cond): checks a precondition. On when COART_ENABLE_ASSERTS is defined or NDEBUG is
+/// not; define COART_ASSERT yourself before including coart to route it elsewhere.
+#ifndef COART_ASSERT
+#if defined(COART_ENABLE_ASSERTS) || !defined(NDEBUG)
+#define COART_ASSERT(cond) \
+  ((cond) ? static_cast<void>(0) : ::coart::detail::assert_fail(#cond, __FILE__, __LINE__))
+#else
+#define COART_ASSERT(cond) static_cast<void>(0)
+#endif
+#endif
+
+namespace coart {
+
+namespace detail {
+[[noreturn]] inline void assert_fail(const char* cond, const char* file, int line) {
+  std::fprintf(stderr, "coart: assertion failed: %s (%s:%d)\n", cond, file, line);
+  std::abort();
+}
+}  // namespace detail
+
+/// Where in an input a problem is: a file, and a 1-based line or a byte offset (or neither).
+struct Location {
+  std::string file;
+  std::size_t line = 0;                             ///< 1-based; 0 = not a text position
+  std::size_t byte = static_cast<std::size_t>(-1);  ///< byte offset; -1 = none
+
+  static Location at_line(std::string file, std::size_t line) { return {std::move(file), line}; }
+  static Location at_byte(std::string file, std::size_t byte) { return {std::move(file), 0, byte}; }
+  bool has_byte() const { return byte != static_cast<std::size_t>(-1); }
+
+  /// "file:12: ", "file: byte 40: ", "file: " or "".
+  std::string prefix() const {
+    if (file.empty() && line == 0 && !has_byte()) return {};
+    std::string s = file.empty() ? std::string("<input>") : file;
+    if (line > 0) {
+      s += ':';
+      s += std::to_string(line);
+    }
+    s += ": ";
+    if (has_byte()) {
+      s += "byte ";
+      s += std::to_string(byte);
+      s += ": ";
+    }
+    return s;
+  }
+};
+
+/// The base of everything coart throws. what() starts with "coart: ".
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error("coart: " + message) {}
+};
+
+/// Input that is not what coart expected: a file, a label, a number. Knows where.
+class InputError : public Error {
+ public:
+  InputError(Location where, const std::string& message)
+      : Error(where.prefix() + message), where_(std::move(where)) {}
+  const Location& where() const noexcept { return where_; }
+
+ private:
+  Location where_;
+};
+
+/// A file that does not follow its format.
+class ParseError : public InputError {
+  using InputError::InputError;
+};
+
+/// A file that cannot be opened, read or written.
+class IoError : public InputError {
+  using InputError::InputError;
+};
+
+/// A label that the phone set does not know (and the policy says: error).
+class UnknownLabelError : public InputError {
+ public:
+  UnknownLabelError(Location where, std::string label)
+      : InputError(std::move(where), "unknown phone label '" + label + "'"),
+        label_(std::move(label)) {}
+  const std::string& label() const noexcept { return label_; }
+
+ private:
+  std::string label_;
+};
+
+/// Sizes that do not agree: channels, key shapes, vertex counts.
+class DimensionError : public Error {
+  using Error::Error;
+};
+
+/// Numbers that cannot be used: NaN or infinity where finite values are required.
+class NumericError : public Error {
+  using Error::Error;
+};
+
+/// An option out of its range (a degree of 9, an order of 5, a negative lambda).
+class OptionError : public Error {
+  using Error::Error;
+};
+
+}  // namespace coart

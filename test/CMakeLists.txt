@@ -1,0 +1,62 @@
+find_package(doctest 2.4 REQUIRED)
+
+# --- Unit tests: one doctest file per header (test/<path>.cpp mirrors include/coart/<path>.hpp),
+# linked into one runner; ctest runs each file's cases as its own test.
+file(GLOB_RECURSE COART_UNIT_TESTS CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+     "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp")
+list(FILTER COART_UNIT_TESTS EXCLUDE REGEX "^(consumer|fuzz|data)/|_not_a_|/fuzz_")
+add_executable(coart_tests main.cpp ${COART_UNIT_TESTS})
+target_link_libraries(coart_tests PRIVATE coart::coart doctest::doctest coart_dev_flags)
+target_compile_definitions(coart_tests PRIVATE COART_ENABLE_ASSERTS
+                           COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+foreach(test_file IN LISTS COART_UNIT_TESTS)
+  string(REGEX REPLACE "\\.cpp$" "" test_name "${test_file}")
+  add_test(NAME unit/${test_name} COMMAND coart_tests --source-file=*${test_file} --no-intro
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(unit/${test_name} PROPERTIES LABELS unit)
+endforeach()
+
+# --- Each public header compiles on its own (generated translation units; the build is the check).
+file(GLOB_RECURSE COART_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/include"
+     "${PROJECT_SOURCE_DIR}/include/coart/*.hpp")
+list(FILTER COART_PUBLIC_HEADERS EXCLUDE REGEX "/detail/")
+set(COART_HEADER_TUS)
+foreach(header IN LISTS COART_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER "${header}" tu)
+  set(tu_path "${CMAKE_CURRENT_BINARY_DIR}/headers/${tu}.cpp")
+  file(CONFIGURE OUTPUT "${tu_path}" CONTENT "#include <${header}>\n#include <${header}>  // include guard\n")
+  list(APPEND COART_HEADER_TUS "${tu_path}")
+endforeach()
+add_library(coart_header_check OBJECT ${COART_HEADER_TUS})
+target_link_libraries(coart_header_check PRIVATE coart::coart coart_dev_flags)
+target_compile_options(coart_header_check PRIVATE -O0)
+
+# --- Compile-fail: misuse stops with coart's message.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME compile_fail/not_a_key_shape
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                 -I${_eigen_inc} -I${Boost_INCLUDE_DIRS}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/core/concepts_not_a_key_shape.cpp)
+set_tests_properties(compile_fail/not_a_key_shape PROPERTIES
+                     PASS_REGULAR_EXPRESSION "coart: NOT_A_KEY_SHAPE" LABELS unit)
+
+# --- Consumer builds: add_subdirectory, FetchContent from a local path, install + find_package.
+set(_consumer_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
+                   -DCOART_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+set(_consumer_bin "${CMAKE_CURRENT_BINARY_DIR}/consumer")
+foreach(kind add_subdirectory fetchcontent)
+  add_test(NAME consumer/${kind}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/${kind}
+                   -DBINARY=${_consumer_bin}/${kind} "-DARGS=${_consumer_args}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/build_and_run.cmake)
+  set_tests_properties(consumer/${kind} PROPERTIES LABELS consumer)
+endforeach()
+add_test(NAME consumer/install
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_consumer_bin}/prefix)
+add_test(NAME consumer/find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/find_package
+                 -DBINARY=${_consumer_bin}/find_package
+                 "-DARGS=${_consumer_args};-DCMAKE_PREFIX_PATH=${_consumer_bin}/prefix"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/build_and_run.cmake)
+set_tests_properties(consumer/install PROPERTIES FIXTURES_SETUP coart_installed LABELS consumer)
+set_tests_properties(consumer/find_package PROPERTIES FIXTURES_REQUIRED coart_installed LABELS consumer)

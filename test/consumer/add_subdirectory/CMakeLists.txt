@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(consumer_add_subdirectory LANGUAGES CXX)
+add_subdirectory(${COART_SOURCE_DIR} coart)
+add_executable(consumer ../main.cpp)
+target_link_libraries(consumer PRIVATE coart::coart)

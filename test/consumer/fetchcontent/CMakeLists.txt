@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.21)
+project(consumer_fetchcontent LANGUAGES CXX)
+include(FetchContent)
+FetchContent_Declare(coart SOURCE_DIR ${COART_SOURCE_DIR})
+FetchContent_MakeAvailable(coart)
+add_executable(consumer ../main.cpp)
+target_link_libraries(consumer PRIVATE coart::coart)
