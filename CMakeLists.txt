@@ -43,6 +43,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(coart_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                    -Wno-sign-conversion)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 false positive on "literal" + std::string at -O3 (GCC bug 105651).
+  target_compile_options(coart_dev_flags INTERFACE -Wno-restrict)
+endif()
 
 if(COART_INSTALL)
   include(CMakePackageConfigHelpers)
