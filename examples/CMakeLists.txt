@@ -1,4 +1,5 @@
 find_package(CLI11 2.1 REQUIRED)
+find_package(tinyobjloader REQUIRED)
 
 # Small programs, one per concept; each is also a test (ctest runs it; it exits non-zero when its
 # result is wrong). Docs pull their snippets from these files.
@@ -12,9 +13,9 @@ foreach(example polynomial_fit nnls_weights key_shapes phones)
 endforeach()
 
 # The coart tool.
-add_executable(coart_tool coart/main.cpp)
+add_executable(coart_tool coart/main.cpp coart/inspect.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
-target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 coart_dev_flags)
+target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(COART_BUILD_TESTS)
   add_test(NAME tool/version COMMAND coart_tool --version)
   set_tests_properties(tool/version PROPERTIES PASS_REGULAR_EXPRESSION "^coart ${PROJECT_VERSION}\n$"

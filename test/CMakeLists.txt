@@ -1,12 +1,13 @@
 find_package(doctest 2.4 REQUIRED)
+find_package(tinyobjloader REQUIRED)
 
 # --- Unit tests: one doctest file per header (test/<path>.cpp mirrors include/coart/<path>.hpp),
 # linked into one runner; ctest runs each file's cases as its own test.
 file(GLOB_RECURSE COART_UNIT_TESTS CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
      "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp")
-list(FILTER COART_UNIT_TESTS EXCLUDE REGEX "^(consumer|fuzz|data)/|_not_a_|/fuzz_")
+list(FILTER COART_UNIT_TESTS EXCLUDE REGEX "^(consumer|fuzz|data)/|_not_a_")
 add_executable(coart_tests main.cpp ${COART_UNIT_TESTS})
-target_link_libraries(coart_tests PRIVATE coart::coart doctest::doctest coart_dev_flags)
+target_link_libraries(coart_tests PRIVATE coart::coart doctest::doctest tinyobjloader::tinyobjloader coart_dev_flags)
 target_compile_definitions(coart_tests PRIVATE COART_ENABLE_ASSERTS
                            COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(test_file IN LISTS COART_UNIT_TESTS)

@@ -1,27 +1,29 @@
-// The coart command-line tool.
-#include <coart/coart.hpp>
+// The coart command-line tool: `coart <command> ...`; `coart --help` lists the commands.
+#include "commands.hpp"
 
-#include <CLI/CLI.hpp>
+#include <coart/core/error.hpp>
+#include <coart/version.hpp>
 
 #include <cstdio>
 #include <exception>
+#include <vector>
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "coart: learn compact speech co-articulation models from motion capture, and "
-      "synthesize speech animation from timed phones and key shapes"};
+  CLI::App app{"coart: learn compact speech co-articulation models from motion capture, and "
+               "synthesize speech animation from timed phones and key shapes"};
   app.set_version_flag("--version", std::string("coart ") + coart::version_string);
   app.require_subcommand(0, 1);
+  std::vector<coart::tool::Action> actions{coart::tool::add_inspect(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
-    if (app.get_subcommands().empty()) {
-      std::printf("%s", app.help().c_str());
-      return 0;
-    }
+    for (auto& action : actions)
+      if (int rc = action(); rc >= 0) return rc;
+    std::printf("%s", app.help().c_str());
+    return 0;
   } catch (const coart::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
@@ -29,5 +31,4 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "coart: %s\n", e.what());
     return 1;
   }
-  return 0;
 }

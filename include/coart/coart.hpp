@@ -9,5 +9,12 @@
 #include <coart/core/nnls.hpp>
 #include <coart/core/polynomial.hpp>
 
+#include <coart/phone/alignment.hpp>
 #include <coart/phone/phone_set.hpp>
 #include <coart/phone/viseme_map.hpp>
+
+#include <coart/prep/motion_track.hpp>
+
+#include <coart/io/read.hpp>
+#include <coart/io/write.hpp>
+// coart/io/obj_blendshapes.hpp is not included here: it needs tinyobjloader linked.

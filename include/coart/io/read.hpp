@@ -1,0 +1,84 @@
+#pragma once
+/// \file read.hpp
+/// read_motion(path) and read_alignment(path): pick the reader by extension, then by content.
+///
+/// | kind      | format                               | extensions            |
+/// |-----------|--------------------------------------|-----------------------|
+/// | motion    | BEAT JSON                            | .json                 |
+/// | motion    | blendshape CSV, Live Link Face CSV   | .csv                  |
+/// | motion    | TRC markers                          | .trc                  |
+/// | motion    | C3D markers                          | .c3d                  |
+/// | motion    | MOCHA EST (ASCII, binary), .ema      | .ema .est             |
+/// | alignment | Praat TextGrid (long, short; UTF-16) | .TextGrid             |
+/// | alignment | label files: seconds, HTK, ESPS      | .lab .txt .phn .rec   |
+/// | alignment | Festival segments                    | .seg .segs            |
+
+#include <coart/io/beat_json.hpp>
+#include <coart/io/blendshape_csv.hpp>
+#include <coart/io/c3d.hpp>
+#include <coart/io/est.hpp>
+#include <coart/io/label_file.hpp>
+#include <coart/io/textgrid.hpp>
+#include <coart/io/trc.hpp>
+
+#include <string>
+
+namespace coart {
+
+enum class FileKind { motion, alignment, unknown };
+
+/// What a file holds, judged by its extension and first bytes.
+inline FileKind file_kind(const std::string& path) {
+  const auto ext = detail::extension_of(path);
+  for (const char* e : {"json", "csv", "trc", "c3d", "ema", "est"})
+    if (detail::equals_ci(ext, e)) return FileKind::motion;
+  for (const char* e : {"textgrid", "lab", "txt", "phn", "rec", "seg", "segs"})
+    if (detail::equals_ci(ext, e)) return FileKind::alignment;
+  return FileKind::unknown;
+}
+
+inline MotionTrack read_motion(const std::string& path) {
+  const auto ext = detail::extension_of(path);
+  if (detail::equals_ci(ext, "json")) return read_beat_json(path);
+  if (detail::equals_ci(ext, "csv")) return read_blendshape_csv(path);
+  if (detail::equals_ci(ext, "trc")) return read_trc(path);
+  if (detail::equals_ci(ext, "c3d")) return read_c3d(path);
+  if (detail::equals_ci(ext, "ema") || detail::equals_ci(ext, "est")) return read_est(path);
+  // sniff
+  const std::string data = detail::read_file(path);
+  if (data.size() >= 512 && static_cast<unsigned char>(data[1]) == 0x50) return parse_c3d(data, path);
+  if (data.rfind("EST_File", 0) == 0) return parse_est(data, path);
+  if (data.rfind("PathFileType", 0) == 0) return parse_trc(data, path);
+  if (!data.empty() && data.find_first_not_of(" \t\r\n") != std::string::npos && data[data.find_first_not_of(" \t\r\n")] == '{')
+    return parse_beat_json(data, path);
+  throw ParseError(Location{path}, "unknown motion format (expected .json, .csv, .trc, .c3d, .ema or .est)");
+}
+
+inline PhoneSequence read_alignment(const std::string& path, const AlignmentOptions& options = {}) {
+  const auto ext = detail::extension_of(path);
+  std::string data = detail::read_file(path);
+  const std::string head = detail::to_utf8(data.substr(0, 256 & ~std::size_t(1)), path);
+  if (detail::equals_ci(ext, "textgrid") || head.find("ooTextFile") != std::string::npos) {
+    TextGridOptions o;
+    o.alignment = options;
+    return parse_textgrid(std::move(data), path, o);
+  }
+  if (detail::equals_ci(ext, "seg") || detail::equals_ci(ext, "segs")) return parse_festival_segments(data, path, options);
+  // a label file whose first field is not a number is Festival segment output
+  detail::LineCursor lines(data);
+  std::string_view line;
+  while (lines.next(line)) {
+    const auto f = detail::split_ws(line);
+    if (f.empty() || f[0] == "#") continue;
+    double v;
+    if (f.size() == 3 && !detail::try_parse_double(f[0], v) && detail::try_parse_double(f[1], v) &&
+        detail::try_parse_double(f[2], v) && data.find("\n#") == std::string::npos)
+      return parse_festival_segments(data, path, options);
+    break;
+  }
+  LabelFileOptions o;
+  o.alignment = options;
+  return parse_label_file(data, path, o);
+}
+
+}  // namespace coart

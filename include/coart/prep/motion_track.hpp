@@ -1,0 +1,154 @@
+#pragma once
+/// \file motion_track.hpp
+/// MotionTrack: a take of facial motion as frames x channels with timestamps and channel names.
+///
+/// Channels are blendshape weights (`jawOpen`), marker coordinates (`<marker>.x`, `.y`, `.z`) or
+/// EMA coil coordinates (`ul.x`, `ul.y`). Missing values (a TRC empty cell, an invalid C3D point)
+/// are NaN. Times are seconds, strictly increasing.
+///
+///     values: #frames by #channels;  times: #frames;  channels: #channels names
+///
+/// select_channels("jaw*,mouth*,cheekPuff*") picks channels by comma-separated glob patterns
+/// (`*`, `?`; case-insensitive), in track order.
+
+#include <coart/core/error.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace coart {
+
+struct MotionTrack {
+  std::vector<double> times;          ///< seconds, strictly increasing
+  Eigen::MatrixXd values;             ///< #frames by #channels; NaN = missing
+  std::vector<std::string> channels;  ///< one name per column
+  double rate = 0;                    ///< nominal frames per second
+  std::string source;                 ///< the file it came from
+  std::string format;                 ///< "BEAT JSON", "MOCHA EST (binary, little-endian)", ...
+
+  Eigen::Index frames() const { return values.rows(); }
+  Eigen::Index channel_count() const { return values.cols(); }
+  double duration() const { return times.empty() ? 0 : times.back() - times.front(); }
+
+  /// The column of a channel by exact name, or -1.
+  Eigen::Index channel_index(std::string_view name) const {
+    for (std::size_t i = 0; i < channels.size(); ++i)
+      if (channels[i] == name) return static_cast<Eigen::Index>(i);
+    return -1;
+  }
+
+  /// Count of NaN values.
+  Eigen::Index missing_count() const { return values.array().isNaN().count(); }
+
+  /// Throws DimensionError / ParseError when sizes disagree or times do not increase.
+  void validate() const {
+    if (static_cast<Eigen::Index>(times.size()) != values.rows())
+      throw DimensionError(source + ": " + std::to_string(times.size()) + " times for " +
+                           std::to_string(values.rows()) + " frames");
+    if (static_cast<Eigen::Index>(channels.size()) != values.cols())
+      throw DimensionError(source + ": " + std::to_string(channels.size()) + " channel names for " +
+                           std::to_string(values.cols()) + " channels");
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      if (!std::isfinite(times[i]))
+        throw ParseError(Location{source}, "frame " + std::to_string(i) + " has a non-finite time");
+      if (i > 0 && !(times[i] > times[i - 1]))
+        throw ParseError(Location{source}, "frame " + std::to_string(i) + " time " + std::to_string(times[i]) +
+                                               " s does not come after " + std::to_string(times[i - 1]) + " s");
+    }
+  }
+
+  /// The frame rate of timestamps, for files that do not state one: the mean interval, unless
+  /// dropped frames make it disagree with the median by more than 1% (then the median).
+  static double estimate_rate(const std::vector<double>& t) {
+    if (t.size() < 2) return 0;
+    std::vector<double> d(t.size() - 1);
+    for (std::size_t i = 1; i < t.size(); ++i) d[i - 1] = t[i] - t[i - 1];
+    std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+    const double med = d[d.size() / 2];
+    const double mean = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    const double step = std::abs(mean - med) <= 0.01 * std::abs(med) ? mean : med;
+    if (!(step > 0)) return 0;
+    const double r = 1.0 / step;
+    const double rounded = std::round(r * 1000.0) / 1000.0;  // 59.99999 -> 60
+    return std::abs(rounded - r) < 1e-6 * r ? rounded : r;
+  }
+};
+
+namespace detail {
+inline bool glob_match_ci(std::string_view pat, std::string_view s) {
+  std::size_t p = 0, i = 0, star = std::string_view::npos, mark = 0;
+  auto eq = [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+  };
+  while (i < s.size()) {
+    if (p < pat.size() && (pat[p] == '?' || (pat[p] != '*' && eq(pat[p], s[i])))) {
+      ++p, ++i;
+    } else if (p < pat.size() && pat[p] == '*') {
+      star = p++;
+      mark = i;
+    } else if (star != std::string_view::npos) {
+      p = star + 1;
+      i = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pat.size() && pat[p] == '*') ++p;
+  return p == pat.size();
+}
+}  // namespace detail
+
+/// Indices of the channels matching comma-separated glob patterns, in track order. Throws
+/// OptionError naming a pattern that matches nothing.
+inline std::vector<Eigen::Index> match_channels(const std::vector<std::string>& channels,
+                                                std::string_view patterns) {
+  std::vector<std::string> pats;
+  std::size_t b = 0;
+  while (b <= patterns.size()) {
+    auto e = patterns.find(',', b);
+    if (e == std::string_view::npos) e = patterns.size();
+    std::string_view p = patterns.substr(b, e - b);
+    while (!p.empty() && std::isspace(static_cast<unsigned char>(p.front()))) p.remove_prefix(1);
+    while (!p.empty() && std::isspace(static_cast<unsigned char>(p.back()))) p.remove_suffix(1);
+    if (!p.empty()) pats.emplace_back(p);
+    b = e + 1;
+  }
+  std::vector<Eigen::Index> out;
+  std::vector<bool> used(pats.size(), false);
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    bool hit = false;
+    for (std::size_t k = 0; k < pats.size(); ++k)
+      if (detail::glob_match_ci(pats[k], channels[c])) hit = used[k] = true;
+    if (hit) out.push_back(static_cast<Eigen::Index>(c));
+  }
+  for (std::size_t k = 0; k < pats.size(); ++k)
+    if (!used[k]) throw OptionError("channel pattern '" + pats[k] + "' matches no channel");
+  return out;
+}
+
+/// A track with only the given columns.
+inline MotionTrack select_channels(const MotionTrack& track, const std::vector<Eigen::Index>& columns) {
+  MotionTrack out;
+  out.times = track.times;
+  out.rate = track.rate;
+  out.source = track.source;
+  out.format = track.format;
+  out.values.resize(track.frames(), static_cast<Eigen::Index>(columns.size()));
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    out.values.col(static_cast<Eigen::Index>(k)) = track.values.col(columns[k]);
+    out.channels.push_back(track.channels[static_cast<std::size_t>(columns[k])]);
+  }
+  return out;
+}
+
+inline MotionTrack select_channels(const MotionTrack& track, std::string_view patterns) {
+  return select_channels(track, match_channels(track.channels, patterns));
+}
+
+}  // namespace coart

@@ -1,0 +1,44 @@
+#include <coart/io/obj_blendshapes.hpp>
+#include <coart/io/write.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace {
+std::string temp_file(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "coart_obj_test";
+  std::filesystem::create_directories(dir);
+  const auto p = (dir / name).string();
+  coart::write_file_atomically(p, text);
+  return p;
+}
+const char* quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+}  // namespace
+
+TEST_CASE("OBJ blendshape sets: neutral plus named shapes, ARKit names") {
+  const auto neutral = temp_file("neutral.obj", quad);
+  const auto open = temp_file("jawOpen.obj", "v 0 -1 0\nv 1 -1 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto smile = temp_file("mouthSmile_L.obj", "v 0 0 0\nv 1.2 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto set = coart::read_obj_blendshapes(neutral, {open, smile});
+  CHECK(set.neutral.positions.rows() == 4);
+  CHECK(set.neutral.triangles.rows() == 2);  // the quad, fanned
+  REQUIRE(set.shapes.size() == 2);
+  CHECK(set.shapes[0].name == "jawOpen");
+  CHECK(set.shapes[1].name == "mouthSmileLeft");
+  CHECK(set.shapes[0].positions(0, 1) == -1.0f);
+  CHECK(coart::arkit_shape_name("cheekPuff_R") == "cheekPuffRight");
+  CHECK(coart::arkit_shape_name("jawOpen") == "jawOpen");
+}
+
+TEST_CASE("OBJ: a shape of another topology, and files that are not meshes") {
+  const auto neutral = temp_file("n2.obj", quad);
+  const auto tri = temp_file("tri.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
+  CHECK_THROWS_WITH_AS(coart::read_obj_blendshapes(neutral, {tri}), doctest::Contains("3 vertices and 1 triangles"), coart::DimensionError);
+  const auto empty = temp_file("empty.obj", "# nothing\n");
+  CHECK_THROWS_WITH_AS(coart::read_obj_mesh(empty), doctest::Contains("OBJ has no vertices"), coart::ParseError);
+  CHECK_THROWS_AS(coart::read_obj_mesh("/nonexistent/x.obj"), coart::ParseError);
+  const auto bad_face = temp_file("badface.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
+  CHECK_THROWS_AS(coart::read_obj_mesh(bad_face), coart::Error);
+}
