@@ -20,4 +20,10 @@ if(COART_BUILD_TESTS)
   add_test(NAME tool/version COMMAND coart_tool --version)
   set_tests_properties(tool/version PROPERTIES PASS_REGULAR_EXPRESSION "^coart ${PROJECT_VERSION}\n$"
                        LABELS tool)
+  add_test(NAME tool/inspect_real_data
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -P ${PROJECT_SOURCE_DIR}/test/tool/check_inspect.cmake)
+  add_test(NAME tool/inspect_bad_file COMMAND coart_tool inspect ${PROJECT_SOURCE_DIR}/test/tool/check_inspect.cmake)
+  set_tests_properties(tool/inspect_bad_file PROPERTIES WILL_FAIL TRUE LABELS tool)
+  set_tests_properties(tool/inspect_real_data PROPERTIES LABELS tool)
 endif()

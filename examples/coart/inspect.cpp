@@ -34,63 +34,75 @@ nlohmann::json inspect_alignment(const std::string& path) {
   const PhoneSequence seq = read_alignment(path, options);
   std::set<std::string> distinct;
   for (const auto& p : seq.phones) distinct.insert(std::string(PhoneSet::arpabet().name(p.id)));
-  return {{"file", path},
-          {"kind", "alignment"},
-          {"format", seq.format},
-          {"dialect", seq.dialect == LabelDialect::mocha ? "mocha" : "arpabet"},
-          {"phones", seq.size()},
-          {"start", seq.start()},
-          {"end", seq.end()},
-          {"duration", seq.end() - seq.start()},
-          {"first", seq.empty() ? nlohmann::json(nullptr)
-                                : nlohmann::json{{"phone", PhoneSet::arpabet().name(seq.phones[0].id)},
-                                                 {"label", seq.phones[0].label},
-                                                 {"start", seq.phones[0].start},
-                                                 {"end", seq.phones[0].end}}},
-          {"distinct_phones", distinct.size()},
-          {"unknown_labels", seq.unknown_labels}};
+  return {
+      {"file", path},
+      {"kind", "alignment"},
+      {"format", seq.format},
+      {"dialect", seq.dialect == LabelDialect::mocha ? "mocha" : "arpabet"},
+      {"phones", seq.size()},
+      {"start", seq.start()},
+      {"end", seq.end()},
+      {"duration", seq.end() - seq.start()},
+      {"first", seq.empty() ? nlohmann::json(nullptr)
+                            : nlohmann::json{{"phone", PhoneSet::arpabet().name(seq.phones[0].id)},
+                                             {"label", seq.phones[0].label},
+                                             {"start", seq.phones[0].start},
+                                             {"end", seq.phones[0].end}}},
+      {"distinct_phones", distinct.size()},
+      {"unknown_labels", seq.unknown_labels}};
 }
 
 nlohmann::json inspect_mesh(const std::string& path) {
   const ObjMesh m = read_obj_mesh(path);
-  return {{"file", path}, {"kind", "mesh"}, {"format", "OBJ"}, {"vertices", m.positions.rows()},
+  return {{"file", path},
+          {"kind", "mesh"},
+          {"format", "OBJ"},
+          {"vertices", m.positions.rows()},
           {"triangles", m.triangles.rows()}};
 }
 
 void print_text(const nlohmann::json& j) {
   std::printf("%s\n", j["file"].get<std::string>().c_str());
-  std::printf("  kind      %s (%s)\n", j["kind"].get<std::string>().c_str(), j["format"].get<std::string>().c_str());
+  std::printf("  kind      %s (%s)\n", j["kind"].get<std::string>().c_str(),
+              j["format"].get<std::string>().c_str());
   if (j["kind"] == "motion") {
-    std::printf("  frames    %lld at %.6g fps, %.3f s\n", j["frames"].get<long long>(), j["rate"].get<double>(),
-                j["duration"].get<double>());
+    std::printf("  frames    %lld at %.6g fps, %.3f s\n", j["frames"].get<long long>(),
+                j["rate"].get<double>(), j["duration"].get<double>());
     std::string names;
     for (const auto& c : j["channels"]) names += (names.empty() ? "" : " ") + c.get<std::string>();
     if (names.size() > 200) names = names.substr(0, 200) + " ...";
     std::printf("  channels  %lld: %s\n", j["channel_count"].get<long long>(), names.c_str());
-    if (j["missing_values"].get<long long>() > 0) std::printf("  missing   %lld values\n", j["missing_values"].get<long long>());
+    if (j["missing_values"].get<long long>() > 0)
+      std::printf("  missing   %lld values\n", j["missing_values"].get<long long>());
   } else if (j["kind"] == "alignment") {
-    std::printf("  phones    %zu (%zu distinct, %s labels), %.3f-%.3f s\n", j["phones"].get<std::size_t>(),
-                j["distinct_phones"].get<std::size_t>(), j["dialect"].get<std::string>().c_str(), j["start"].get<double>(),
+    std::printf("  phones    %zu (%zu distinct, %s labels), %.3f-%.3f s\n",
+                j["phones"].get<std::size_t>(), j["distinct_phones"].get<std::size_t>(),
+                j["dialect"].get<std::string>().c_str(), j["start"].get<double>(),
                 j["end"].get<double>());
     if (!j["first"].is_null())
-      std::printf("  first     %s (label '%s') %.2f-%.2f s\n", j["first"]["phone"].get<std::string>().c_str(),
-                  j["first"]["label"].get<std::string>().c_str(),
-                  j["first"]["start"].get<double>(), j["first"]["end"].get<double>());
+      std::printf("  first     %s (label '%s') %.2f-%.2f s\n",
+                  j["first"]["phone"].get<std::string>().c_str(),
+                  j["first"]["label"].get<std::string>().c_str(), j["first"]["start"].get<double>(),
+                  j["first"]["end"].get<double>());
     std::string unknown;
     for (const auto& u : j["unknown_labels"]) unknown += " '" + u.get<std::string>() + "'";
     std::printf("  unknown   %s\n", unknown.empty() ? "none" : unknown.c_str() + 1);
   } else {
-    std::printf("  mesh      %lld vertices, %lld triangles\n", j["vertices"].get<long long>(), j["triangles"].get<long long>());
+    std::printf("  mesh      %lld vertices, %lld triangles\n", j["vertices"].get<long long>(),
+                j["triangles"].get<long long>());
   }
 }
 
 }  // namespace
 
 Action add_inspect(CLI::App& app) {
-  auto* cmd = app.add_subcommand("inspect", "Report what motion, alignment and mesh files hold (check them before learning)");
+  auto* cmd = app.add_subcommand(
+      "inspect", "Report what motion, alignment and mesh files hold (check them before learning)");
   auto files = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("files", *files, "Motion (.json .csv .trc .c3d .ema .est), alignment (.TextGrid .lab ...) or .obj files")
+  cmd->add_option(
+         "files", *files,
+         "Motion (.json .csv .trc .c3d .ema .est), alignment (.TextGrid .lab ...) or .obj files")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", *json, "Print one JSON array, one object per file");
@@ -102,11 +114,16 @@ Action add_inspect(CLI::App& app) {
       try {
         nlohmann::json j;
         const auto ext = detail::extension_of(f);
-        if (detail::equals_ci(ext, "obj")) j = inspect_mesh(f);
-        else if (file_kind(f) == FileKind::alignment) j = inspect_alignment(f);
-        else j = inspect_motion(f);
-        if (*json) all.push_back(j);
-        else print_text(j);
+        if (detail::equals_ci(ext, "obj"))
+          j = inspect_mesh(f);
+        else if (file_kind(f) == FileKind::alignment)
+          j = inspect_alignment(f);
+        else
+          j = inspect_motion(f);
+        if (*json)
+          all.push_back(j);
+        else
+          print_text(j);
       } catch (const Error& e) {
         std::fprintf(stderr, "%s\n", e.what());
         if (*json) all.push_back({{"file", f}, {"error", e.what()}});

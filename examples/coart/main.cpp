@@ -9,8 +9,9 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-  CLI::App app{"coart: learn compact speech co-articulation models from motion capture, and "
-               "synthesize speech animation from timed phones and key shapes"};
+  CLI::App app{
+      "coart: learn compact speech co-articulation models from motion capture, and "
+      "synthesize speech animation from timed phones and key shapes"};
   app.set_version_flag("--version", std::string("coart ") + coart::version_string);
   app.require_subcommand(0, 1);
   std::vector<coart::tool::Action> actions{coart::tool::add_inspect(app)};

@@ -7,7 +7,8 @@
 #include <cmath>
 
 TEST_CASE("blendshape CSV: the bundled take") {
-  const auto t = coart::read_blendshape_csv(coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head.csv"));
+  const auto t = coart::read_blendshape_csv(
+      coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head.csv"));
   CHECK(t.frames() == 3059);
   CHECK(t.channel_count() == 51);
   CHECK(t.rate == 60.0);
@@ -35,11 +36,15 @@ TEST_CASE("blendshape CSV: malformed inputs") {
       {"empty", "", ":1: empty file"},
       {"no time column", "jawOpen,mouthClose\n0.1,0.2\n", ":1: expected a time column first"},
       {"wrong field count", "time,a,b\n0.0,0.1,0.2\n0.1,0.3\n", ":3: expected 3 fields, found 2"},
-      {"text for a number", "time,a\n0.0,0.1\n0.1,abc\n", ":3: expected a number in column 'a', found 'abc'"},
+      {"text for a number", "time,a\n0.0,0.1\n0.1,abc\n",
+       ":3: expected a number in column 'a', found 'abc'"},
       {"NaN", "time,a\n0.0,nan\n", ":2: expected a number in column 'a', found 'nan'"},
       {"time backwards", "time,a\n0.1,0.1\n0.0,0.2\n", ":3: time 0.000000 does not come after"},
       {"duplicate channel", "time,a,a\n", ":1: channel 'a' appears twice"},
-      {"bad timecode", "Timecode,BlendShapeCount,JawOpen\n12:00,1,0.5\n", ":2: expected a timecode"},
+      {"bad timecode", "Timecode,BlendShapeCount,JawOpen\n12:00,1,0.5\n",
+       ":2: expected a timecode"},
   };
-  coart_test::check_malformed(cases, "bad.csv", [](const std::string& in, const std::string& src) { coart::parse_blendshape_csv(in, src); });
+  coart_test::check_malformed(cases, "bad.csv", [](const std::string& in, const std::string& src) {
+    coart::parse_blendshape_csv(in, src);
+  });
 }

@@ -18,23 +18,29 @@ struct C3dWriter {
 
   void u16(std::size_t at, int v) {
     const auto u = static_cast<std::uint16_t>(v);
-    if (processor == 86) b[at] = static_cast<char>(u >> 8), b[at + 1] = static_cast<char>(u & 0xFF);
-    else b[at] = static_cast<char>(u & 0xFF), b[at + 1] = static_cast<char>(u >> 8);
+    if (processor == 86)
+      b[at] = static_cast<char>(u >> 8), b[at + 1] = static_cast<char>(u & 0xFF);
+    else
+      b[at] = static_cast<char>(u & 0xFF), b[at + 1] = static_cast<char>(u >> 8);
   }
   void f32(std::size_t at, float v) {
     unsigned char x[4];
     if (processor == 85) v *= 4.0f;
     std::memcpy(x, &v, 4);
     unsigned char o[4];
-    if (processor == 86) o[0] = x[3], o[1] = x[2], o[2] = x[1], o[3] = x[0];
-    else if (processor == 85) o[0] = x[2], o[1] = x[3], o[2] = x[0], o[3] = x[1];
-    else std::memcpy(o, x, 4);
+    if (processor == 86)
+      o[0] = x[3], o[1] = x[2], o[2] = x[1], o[3] = x[0];
+    else if (processor == 85)
+      o[0] = x[2], o[1] = x[3], o[2] = x[0], o[3] = x[1];
+    else
+      std::memcpy(o, x, 4);
     std::memcpy(b.data() + at, o, 4);
   }
 
   // points[frame][point] = {x, y, z, residual}
-  std::string write(const std::vector<std::vector<std::array<float, 4>>>& points, const std::vector<std::string>& labels,
-                    float scale, float rate, int analog_per_frame = 0) {
+  std::string write(const std::vector<std::vector<std::array<float, 4>>>& points,
+                    const std::vector<std::string>& labels, float scale, float rate,
+                    int analog_per_frame = 0) {
     const int np = static_cast<int>(labels.size()), nf = static_cast<int>(points.size());
     b.assign(512 * 3, '\0');
     b[0] = 2;  // parameters in block 2
@@ -62,7 +68,8 @@ struct C3dWriter {
     b[at] = 6, b[at + 1] = 1;
     std::memcpy(b.data() + at + 2, "LABELS", 6);
     const std::size_t off = at + 8;
-    const std::size_t body = 2 + 2 + 4 * static_cast<std::size_t>(np) + 1;  // type ndims dims data desc
+    const std::size_t body =
+        2 + 2 + 4 * static_cast<std::size_t>(np) + 1;  // type ndims dims data desc
     u16(off, static_cast<int>(2 + body));
     b[off + 2] = -1;
     b[off + 3] = 2;
@@ -82,8 +89,12 @@ struct C3dWriter {
       for (const auto& pt : frame) {
         b.resize(d + 4 * word);
         for (int a = 0; a < 4; ++a) {
-          if (floats) f32(d + 4 * static_cast<std::size_t>(a), pt[static_cast<std::size_t>(a)]);
-          else u16(d + 2 * static_cast<std::size_t>(a), static_cast<int>(std::lround(a < 3 ? pt[static_cast<std::size_t>(a)] / scale : pt[3])));
+          if (floats)
+            f32(d + 4 * static_cast<std::size_t>(a), pt[static_cast<std::size_t>(a)]);
+          else
+            u16(d + 2 * static_cast<std::size_t>(a),
+                static_cast<int>(
+                    std::lround(a < 3 ? pt[static_cast<std::size_t>(a)] / scale : pt[3])));
         }
         d += 4 * word;
       }
@@ -110,7 +121,8 @@ TEST_CASE("C3D: integer and float storage, Intel, DEC and MIPS, invalid points, 
       w.processor = processor;
       w.floats = floats;
       const auto t = coart::parse_c3d(w.write(frames, {"NOSE", "ULIP"}, 0.5f, 120.0f, 2), "w.c3d");
-      CHECK(t.channels == std::vector<std::string>{"NOSE.x", "NOSE.y", "NOSE.z", "ULIP.x", "ULIP.y", "ULIP.z"});
+      CHECK(t.channels ==
+            std::vector<std::string>{"NOSE.x", "NOSE.y", "NOSE.z", "ULIP.x", "ULIP.y", "ULIP.z"});
       REQUIRE(t.frames() == 3);
       CHECK(t.rate == 120);
       CHECK(t.times[2] == doctest::Approx(2.0 / 120));
@@ -141,11 +153,14 @@ TEST_CASE("C3D: malformed inputs, with byte offsets") {
       {"not C3D", with(1, 0x12), "byte 1: not a C3D file"},
       {"bad processor", with(512 + 3, 99), "byte 515: unknown processor type 99"},
       {"parameter block 0", with(0, 0), "byte 0: parameter block number 0"},
-      {"parameter block past the end", with(0, 100), "file ends inside the parameter section header"},
+      {"parameter block past the end", with(0, 100),
+       "file ends inside the parameter section header"},
       {"truncated data", good.substr(0, good.size() - 5), "header claims 3 frames"},
       {"header claims 32767 frames", many, "header claims 32767 frames"},
       {"zero frame rate", rate0, "frame rate must be positive"},
       {"last before first", with(6, 9), "last frame 3 before first frame 9"},
   };
-  coart_test::check_malformed(cases, "bad.c3d", [](const std::string& in, const std::string& src) { coart::parse_c3d(in, src); });
+  coart_test::check_malformed(cases, "bad.c3d", [](const std::string& in, const std::string& src) {
+    coart::parse_c3d(in, src);
+  });
 }

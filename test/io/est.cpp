@@ -8,12 +8,14 @@
 
 namespace {
 const std::string ema_path = coart_test::data_path("mocha-fsew0-001/fsew0_001.ema");
-const char* names[] = {"ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y", "ul_y", "ll_y", "tt_y",
-                       "tb_x", "td_x", "v_x",  "****", "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
+const char* names[] = {"ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y",
+                       "ul_y", "ll_y", "tt_y", "tb_x", "td_x", "v_x",  "****",
+                       "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
 
 std::string header(const char* type, std::size_t frames, const char* order = "01") {
-  std::string h = std::string("EST_File Track\nDataType ") + type + "\nNumFrames " + std::to_string(frames) +
-                  "\nByteOrder " + order + "\nNumChannels 20\nEqualSpace 1\nBreaksPresent true\nCommentChar ;\n";
+  std::string h = std::string("EST_File Track\nDataType ") + type + "\nNumFrames " +
+                  std::to_string(frames) + "\nByteOrder " + order +
+                  "\nNumChannels 20\nEqualSpace 1\nBreaksPresent true\nCommentChar ;\n";
   for (int k = 0; k < 20; ++k) h += "Channel_" + std::to_string(k) + " " + names[k] + "\n";
   return h + "EST_Header_End\n";
 }
@@ -61,10 +63,13 @@ TEST_CASE("EST binary, little- and big-endian, and EST ASCII read the same numbe
     CHECK(b.format == std::string("MOCHA EST (binary, ") + (big ? "big" : "little") + "-endian)");
     CHECK(b.frames() == 966);
     CHECK(b.channels == ascii.channels);
-    CHECK(((b.values - ascii.values).cwiseAbs().array() <= 1e-3 * (1 + ascii.values.cwiseAbs().array())).all());
+    CHECK(((b.values - ascii.values).cwiseAbs().array() <=
+           1e-3 * (1 + ascii.values.cwiseAbs().array()))
+              .all());
   }
   const auto e = coart::parse_est(header("ascii", 2) + "0 1 " + std::string(40, ' ') +
-                                      "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n0.002 0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n",
+                                      "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n0.002 0 "
+                                      "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n",
                                   "a.est");
   CHECK(e.frames() == 2);
   CHECK(e.values(0, 0) == 1);
@@ -83,14 +88,21 @@ TEST_CASE("EST: malformed inputs") {
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "empty file"},
       {"wrong column count", "0.0 1 2 3\n", ":1: expected 22 columns"},
-      {"text for a number", "0.0 1 " + std::string("x ") + "2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n", ":1: expected a coordinate, found 'x'"},
-      {"truncated binary", bin.substr(0, bin.size() - 10), "NumFrames 966 x 22 float32 needs 85008 bytes"},
+      {"text for a number",
+       "0.0 1 " + std::string("x ") + "2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n",
+       ":1: expected a coordinate, found 'x'"},
+      {"truncated binary", bin.substr(0, bin.size() - 10),
+       "NumFrames 966 x 22 float32 needs 85008 bytes"},
       {"header claims a billion frames", huge, "NumFrames 999999999"},
       {"bad byte order", wrong_order, "ByteOrder must be 01"},
       {"NaN in binary", nan_bin, "not a finite number"},
       {"no header end", header("binary", 1).substr(0, 60), "file ends before EST_Header_End"},
       {"not a track", "EST_File Wave\n", ":1: expected 'EST_File Track'"},
-      {"ascii count off", header("ascii", 3) + "0 1 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n", "NumFrames says 3, the file has 1"},
+      {"ascii count off",
+       header("ascii", 3) + "0 1 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20\n",
+       "NumFrames says 3, the file has 1"},
   };
-  coart_test::check_malformed(cases, "bad.est", [](const std::string& in, const std::string& src) { coart::parse_est(in, src); });
+  coart_test::check_malformed(cases, "bad.est", [](const std::string& in, const std::string& src) {
+    coart::parse_est(in, src);
+  });
 }

@@ -13,9 +13,9 @@
 namespace coart_test {
 
 struct Malformed {
-  const char* what;      // the defect
-  std::string input;     // the bytes
-  const char* expect;    // a fragment of the message (a line ":12:" or "byte", and the cause)
+  const char* what;    // the defect
+  std::string input;   // the bytes
+  const char* expect;  // a fragment of the message (a line ":12:" or "byte", and the cause)
 };
 
 template <class Parse>
@@ -34,6 +34,8 @@ void check_malformed(const std::vector<Malformed>& cases, const std::string& sou
   }
 }
 
-inline std::string data_path(const std::string& rel) { return std::string(COART_TEST_DATA) + "/" + rel; }
+inline std::string data_path(const std::string& rel) {
+  return std::string(COART_TEST_DATA) + "/" + rel;
+}
 
 }  // namespace coart_test

@@ -20,7 +20,8 @@ const char* quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
 TEST_CASE("OBJ blendshape sets: neutral plus named shapes, ARKit names") {
   const auto neutral = temp_file("neutral.obj", quad);
   const auto open = temp_file("jawOpen.obj", "v 0 -1 0\nv 1 -1 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-  const auto smile = temp_file("mouthSmile_L.obj", "v 0 0 0\nv 1.2 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  const auto smile =
+      temp_file("mouthSmile_L.obj", "v 0 0 0\nv 1.2 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   const auto set = coart::read_obj_blendshapes(neutral, {open, smile});
   CHECK(set.neutral.positions.rows() == 4);
   CHECK(set.neutral.triangles.rows() == 2);  // the quad, fanned
@@ -35,9 +36,11 @@ TEST_CASE("OBJ blendshape sets: neutral plus named shapes, ARKit names") {
 TEST_CASE("OBJ: a shape of another topology, and files that are not meshes") {
   const auto neutral = temp_file("n2.obj", quad);
   const auto tri = temp_file("tri.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n");
-  CHECK_THROWS_WITH_AS(coart::read_obj_blendshapes(neutral, {tri}), doctest::Contains("3 vertices and 1 triangles"), coart::DimensionError);
+  CHECK_THROWS_WITH_AS(coart::read_obj_blendshapes(neutral, {tri}),
+                       doctest::Contains("3 vertices and 1 triangles"), coart::DimensionError);
   const auto empty = temp_file("empty.obj", "# nothing\n");
-  CHECK_THROWS_WITH_AS(coart::read_obj_mesh(empty), doctest::Contains("OBJ has no vertices"), coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::read_obj_mesh(empty), doctest::Contains("OBJ has no vertices"),
+                       coart::ParseError);
   CHECK_THROWS_AS(coart::read_obj_mesh("/nonexistent/x.obj"), coart::ParseError);
   const auto bad_face = temp_file("badface.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
   CHECK_THROWS_AS(coart::read_obj_mesh(bad_face), coart::Error);

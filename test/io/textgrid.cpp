@@ -5,14 +5,17 @@
 #include <doctest/doctest.h>
 
 namespace {
-const std::string beat_tg = coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head.TextGrid");
+const std::string beat_tg =
+    coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head.TextGrid");
 
 std::string utf16(const std::string& ascii, bool little, bool bom) {
   std::string out;
   if (bom) out += little ? "\xFF\xFE" : "\xFE\xFF";
   for (char c : ascii) {
-    if (little) out += c, out += '\0';
-    else out += '\0', out += c;
+    if (little)
+      out += c, out += '\0';
+    else
+      out += '\0', out += c;
   }
   return out;
 }
@@ -20,7 +23,8 @@ std::string utf16(const std::string& ascii, bool little, bool bom) {
 const char* short_form =
     "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1.5\n<exists>\n2\n"
     "\"IntervalTier\"\n\"words\"\n0\n1.5\n1\n0\n1.5\n\"hello\"\n"
-    "\"IntervalTier\"\n\"phones\"\n0\n1.5\n4\n0\n0.2\n\"\"\n0.2\n0.5\n\"HH\"\n0.5\n1.0\n\"AH0\"\n1.0\n1.5\n\"L\"\n";
+    "\"IntervalTier\"\n\"phones\"\n0\n1.5\n4\n0\n0.2\n\"\"\n0.2\n0.5\n\"HH\"\n0.5\n1.0\n\"AH0\"\n1."
+    "0\n1.5\n\"L\"\n";
 }  // namespace
 
 TEST_CASE("TextGrid, long form: the bundled BEAT alignment") {
@@ -69,9 +73,10 @@ TEST_CASE("TextGrid, short form, and UTF-16 in both byte orders") {
 TEST_CASE("TextGrid: tier errors name the tiers there are") {
   coart::TextGridOptions o;
   o.tier = "syllables";
-  CHECK_THROWS_WITH_AS(coart::parse_textgrid(short_form, "t.TextGrid", o),
-                       "coart: t.TextGrid: no tier named \"syllables\"; the tiers are \"words\", \"phones\"",
-                       coart::OptionError);
+  CHECK_THROWS_WITH_AS(
+      coart::parse_textgrid(short_form, "t.TextGrid", o),
+      "coart: t.TextGrid: no tier named \"syllables\"; the tiers are \"words\", \"phones\"",
+      coart::OptionError);
   o.tier.clear();
   o.tier_index = 3;
   CHECK_THROWS_AS(coart::parse_textgrid(short_form, "t.TextGrid", o), coart::OptionError);
@@ -88,22 +93,34 @@ TEST_CASE("TextGrid: malformed inputs give errors naming the file and line") {
   const std::vector<coart_test::Malformed> cases = {
       {"empty file", "", "file ends where"},
       {"truncated", good.substr(0, good.size() - 40), "file ends where"},
-      {"truncated mid-way", good.substr(0, good.size() / 2), "the interval count 522 is more than the input can hold"},
-      {"not a TextGrid", "File type = \"ooTextFile\"\nObject class = \"Pitch 1\"\n", ":2: expected a TextGrid"},
-      {"wrong interval count", replace("intervals: size = 182", "intervals: size = 183"), ": expected an interval xmin"},
-      {"text where a number belongs", replace("xmax = 1.87 ", "xmax = abc "), ":17: expected an interval xmax, found 'abc'"},
-      {"NaN time", replace("xmax = 1.87 ", "xmax = nan "), ":17: expected an interval xmax, found 'nan'"},
-      {"negative interval", std::string(short_form).replace(std::string(short_form).find("0.2\n0.5\n\"HH"), 7, "0.2\n0.1"), ":24: interval ends (0.100000 s) before it starts (0.200000 s)"},
-      {"billions of intervals", replace("intervals: size = 182", "intervals: size = 4000000000"), "is more than the input can hold"},
+      {"truncated mid-way", good.substr(0, good.size() / 2),
+       "the interval count 522 is more than the input can hold"},
+      {"not a TextGrid", "File type = \"ooTextFile\"\nObject class = \"Pitch 1\"\n",
+       ":2: expected a TextGrid"},
+      {"wrong interval count", replace("intervals: size = 182", "intervals: size = 183"),
+       ": expected an interval xmin"},
+      {"text where a number belongs", replace("xmax = 1.87 ", "xmax = abc "),
+       ":17: expected an interval xmax, found 'abc'"},
+      {"NaN time", replace("xmax = 1.87 ", "xmax = nan "),
+       ":17: expected an interval xmax, found 'nan'"},
+      {"negative interval",
+       std::string(short_form)
+           .replace(std::string(short_form).find("0.2\n0.5\n\"HH"), 7, "0.2\n0.1"),
+       ":24: interval ends (0.100000 s) before it starts (0.200000 s)"},
+      {"billions of intervals", replace("intervals: size = 182", "intervals: size = 4000000000"),
+       "is more than the input can hold"},
       {"unterminated string", short_form + std::string("\"IntervalTier\n"), "unterminated string"},
-      {"unknown tier class", replace("class = \"IntervalTier\"", "class = \"Bogus\""), ":10: unknown tier class"},
+      {"unknown tier class", replace("class = \"IntervalTier\"", "class = \"Bogus\""),
+       ":10: unknown tier class"},
   };
-  coart_test::check_malformed(cases, "bad.TextGrid",
-                              [](const std::string& in, const std::string& src) { coart::parse_textgrid(in, src); });
+  coart_test::check_malformed(
+      cases, "bad.TextGrid",
+      [](const std::string& in, const std::string& src) { coart::parse_textgrid(in, src); });
 }
 
 TEST_CASE("TextGrid: overlapping or backwards phone intervals are refused") {
-  const std::string overlap = std::string(short_form).replace(std::string(short_form).find("0.5\n1.0"), 7, "0.4\n1.0");
+  const std::string overlap =
+      std::string(short_form).replace(std::string(short_form).find("0.5\n1.0"), 7, "0.4\n1.0");
   CHECK_THROWS_WITH_AS(coart::parse_textgrid(overlap, "o.TextGrid"),
                        doctest::Contains("intervals overlap or go backwards"), coart::ParseError);
 }

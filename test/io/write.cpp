@@ -37,7 +37,8 @@ TEST_CASE("outputs are written atomically: a failure leaves no file") {
   const auto path = (dir / "out.csv").string();
   coart::write_motion(path, small_track());
   CHECK(std::filesystem::exists(path));
-  CHECK_THROWS_AS(coart::write_motion((dir / "missing" / "out.csv").string(), small_track()), coart::IoError);
+  CHECK_THROWS_AS(coart::write_motion((dir / "missing" / "out.csv").string(), small_track()),
+                  coart::IoError);
   CHECK_THROWS_AS(coart::write_motion((dir / "out.xyz").string(), small_track()), coart::IoError);
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;

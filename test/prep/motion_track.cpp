@@ -3,12 +3,14 @@
 #include <doctest/doctest.h>
 
 TEST_CASE("channel selection by glob patterns, case-insensitive, in track order") {
-  const std::vector<std::string> arkit{"browDownLeft", "cheekPuff", "jawForward", "jawOpen", "mouthClose", "mouthSmileLeft", "eyeBlinkLeft"};
-  CHECK(coart::match_channels(arkit, "jaw*,mouth*,cheekPuff*") == std::vector<Eigen::Index>{1, 2, 3, 4, 5});
+  const std::vector<std::string> arkit{"browDownLeft", "cheekPuff",      "jawForward",  "jawOpen",
+                                       "mouthClose",   "mouthSmileLeft", "eyeBlinkLeft"};
+  CHECK(coart::match_channels(arkit, "jaw*,mouth*,cheekPuff*") ==
+        std::vector<Eigen::Index>{1, 2, 3, 4, 5});
   CHECK(coart::match_channels(arkit, "JAWOPEN") == std::vector<Eigen::Index>{3});
   CHECK(coart::match_channels(arkit, "*Left") == std::vector<Eigen::Index>{0, 5, 6});
-  CHECK_THROWS_WITH_AS(coart::match_channels(arkit, "jaw*, tongue*"), "coart: channel pattern 'tongue*' matches no channel",
-                       coart::OptionError);
+  CHECK_THROWS_WITH_AS(coart::match_channels(arkit, "jaw*, tongue*"),
+                       "coart: channel pattern 'tongue*' matches no channel", coart::OptionError);
   const std::vector<std::string> ema{"ui.x", "ul.x", "ul.y", "ll.x", "ll.y", "tt.x"};
   CHECK(coart::match_channels(ema, "UL.*,LL.*") == std::vector<Eigen::Index>{1, 2, 3, 4});
   CHECK(coart::match_channels(ema, "?l.y") == std::vector<Eigen::Index>{2, 4});

@@ -80,7 +80,8 @@ class LineCursor {
 };
 
 /// Split on any of `seps`; keep_empty keeps empty fields (CSV, TRC tabs).
-inline std::vector<std::string_view> split(std::string_view s, std::string_view seps, bool keep_empty) {
+inline std::vector<std::string_view> split(std::string_view s, std::string_view seps,
+                                           bool keep_empty) {
   std::vector<std::string_view> out;
   std::size_t b = 0;
   for (;;) {
@@ -93,7 +94,9 @@ inline std::vector<std::string_view> split(std::string_view s, std::string_view 
   return out;
 }
 
-inline std::vector<std::string_view> split_ws(std::string_view s) { return split(s, " \t\r\n", false); }
+inline std::vector<std::string_view> split_ws(std::string_view s) {
+  return split(s, " \t\r\n", false);
+}
 
 inline std::string quoted(std::string_view s) {
   std::string r = "'";
@@ -113,10 +116,12 @@ inline bool try_parse_double(std::string_view tok, double& out) {
 }
 
 /// A finite double; ParseError at `where` naming what was expected and what was found.
-inline double parse_double(std::string_view tok, const Location& where, std::string_view what = "a number") {
+inline double parse_double(std::string_view tok, const Location& where,
+                           std::string_view what = "a number") {
   double v;
   if (!try_parse_double(tok, v))
-    throw ParseError(where, "expected " + std::string(what) + ", found " + detail::quoted(trim(tok)));
+    throw ParseError(where,
+                     "expected " + std::string(what) + ", found " + detail::quoted(trim(tok)));
   return v;
 }
 
@@ -127,10 +132,11 @@ inline std::uint64_t parse_count(std::string_view tok, const Location& where, st
   std::uint64_t v = 0;
   const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
   if (r.ec != std::errc() || r.ptr != tok.data() + tok.size() || tok.empty())
-    throw ParseError(where, "expected " + std::string(what) + " (a whole number), found " + detail::quoted(tok));
+    throw ParseError(
+        where, "expected " + std::string(what) + " (a whole number), found " + detail::quoted(tok));
   if (v > max)
-    throw ParseError(where, std::string(what) + " " + std::to_string(v) + " is more than the input can hold (" +
-                                std::to_string(max) + ")");
+    throw ParseError(where, std::string(what) + " " + std::to_string(v) +
+                                " is more than the input can hold (" + std::to_string(max) + ")");
   return v;
 }
 
@@ -162,14 +168,19 @@ inline std::string to_utf8(std::string data, const std::string& source) {
   std::size_t start = 0;
   if (data.size() >= 2) {
     const auto b0 = static_cast<unsigned char>(data[0]), b1 = static_cast<unsigned char>(data[1]);
-    if (b0 == 0xFF && b1 == 0xFE) le = true, start = 2;
-    else if (b0 == 0xFE && b1 == 0xFF) be = true, start = 2;
-    else if (b0 != 0 && b1 == 0) le = true;
-    else if (b0 == 0 && b1 != 0) be = true;
+    if (b0 == 0xFF && b1 == 0xFE)
+      le = true, start = 2;
+    else if (b0 == 0xFE && b1 == 0xFF)
+      be = true, start = 2;
+    else if (b0 != 0 && b1 == 0)
+      le = true;
+    else if (b0 == 0 && b1 != 0)
+      be = true;
   }
   if (!le && !be) return data;
   if ((data.size() - start) % 2 != 0)
-    throw ParseError(Location::at_byte(source, data.size() - 1), "UTF-16 text with an odd number of bytes");
+    throw ParseError(Location::at_byte(source, data.size() - 1),
+                     "UTF-16 text with an odd number of bytes");
   std::string out;
   out.reserve((data.size() - start) / 2);
   auto unit = [&](std::size_t i) -> std::uint32_t {

@@ -54,7 +54,8 @@ class BeatSax : public nlohmann::json_sax<nlohmann::json> {
       frame_time_ = std::nan("");
       return true;
     }
-    if (expect_value_ && depth_ <= 4) return fail("expected a number for \"" + key_ + "\", found an object");
+    if (expect_value_ && depth_ <= 4)
+      return fail("expected a number for \"" + key_ + "\", found an object");
     return true;
   }
   bool end_object() override {
@@ -62,7 +63,8 @@ class BeatSax : public nlohmann::json_sax<nlohmann::json> {
       if (frame_weights_ != names.size())
         return fail("frame " + std::to_string(frames) + " has " + std::to_string(frame_weights_) +
                     " weights for " + std::to_string(names.size()) + " names");
-      if (!std::isfinite(frame_time_)) return fail("frame " + std::to_string(frames) + " has no numeric \"time\"");
+      if (!std::isfinite(frame_time_))
+        return fail("frame " + std::to_string(frames) + " has no numeric \"time\"");
       times.push_back(frame_time_);
       ++frames;
     }
@@ -94,7 +96,8 @@ class BeatSax : public nlohmann::json_sax<nlohmann::json> {
     expect_value_ = state_ == in_frames && depth_ == 3 && k == "time";
     return true;
   }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
     std::string what = ex.what();
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     error = "invalid JSON: " + what;
@@ -114,13 +117,17 @@ class BeatSax : public nlohmann::json_sax<nlohmann::json> {
   bool scalar(double v, bool not_number = false) {
     if (state_ == in_frames && in_weights_ && depth_ == 4) {
       if (not_number) return fail("frame " + std::to_string(frames) + ": weights must be numbers");
-      if (!std::isfinite(v)) return fail("frame " + std::to_string(frames) + ": weight " + std::to_string(frame_weights_) + " is not a finite number");
+      if (!std::isfinite(v))
+        return fail("frame " + std::to_string(frames) + ": weight " +
+                    std::to_string(frame_weights_) + " is not a finite number");
       if (frame_weights_ >= names.size())
-        return fail("frame " + std::to_string(frames) + " has more weights than the " + std::to_string(names.size()) + " names");
+        return fail("frame " + std::to_string(frames) + " has more weights than the " +
+                    std::to_string(names.size()) + " names");
       values.push_back(v);
       ++frame_weights_;
     } else if (expect_value_ && depth_ == 3) {
-      if (not_number || !std::isfinite(v)) return fail("frame " + std::to_string(frames) + ": \"time\" must be a finite number");
+      if (not_number || !std::isfinite(v))
+        return fail("frame " + std::to_string(frames) + ": \"time\" must be a finite number");
       frame_time_ = v;
       expect_value_ = false;
     } else if (state_ == in_names && depth_ == 2) {
@@ -141,18 +148,24 @@ MotionTrack beat_json_from(Input&& input, const std::string& source) {
   detail::BeatSax sax(source);
   const bool ok = nlohmann::json::sax_parse(std::forward<Input>(input), &sax);
   if (!ok || !sax.error.empty()) {
-    if (sax.error_byte > 0) throw ParseError(Location::at_byte(source, sax.error_byte - 1), sax.error);
+    if (sax.error_byte > 0)
+      throw ParseError(Location::at_byte(source, sax.error_byte - 1), sax.error);
     throw ParseError(Location{source}, sax.error.empty() ? "invalid BEAT JSON" : sax.error);
   }
-  if (!sax.saw_names) throw ParseError(Location{source}, "no \"names\" array: not a BEAT JSON file");
-  if (!sax.saw_frames) throw ParseError(Location{source}, "no \"frames\" array: not a BEAT JSON file");
+  if (!sax.saw_names)
+    throw ParseError(Location{source}, "no \"names\" array: not a BEAT JSON file");
+  if (!sax.saw_frames)
+    throw ParseError(Location{source}, "no \"frames\" array: not a BEAT JSON file");
   MotionTrack t;
   t.source = source;
   t.format = "BEAT JSON";
   t.channels = std::move(sax.names);
   t.times = std::move(sax.times);
-  const auto n = static_cast<Eigen::Index>(sax.frames), c = static_cast<Eigen::Index>(t.channels.size());
-  t.values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(sax.values.data(), n, c);
+  const auto n = static_cast<Eigen::Index>(sax.frames),
+             c = static_cast<Eigen::Index>(t.channels.size());
+  t.values =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          sax.values.data(), n, c);
   t.rate = MotionTrack::estimate_rate(t.times);
   t.validate();
   return t;

@@ -50,9 +50,11 @@ inline MotionTrack parse_blendshape_csv(std::string_view text, const std::string
   const auto header = detail::split(detail::trim(line), ",", true);
   const std::string_view first = detail::trim(header[0]);
   const bool llf = detail::equals_ci(first, "Timecode");
-  if (!llf && !detail::equals_ci(first, "time") && !detail::equals_ci(first, "timestamp") && !detail::equals_ci(first, "t"))
+  if (!llf && !detail::equals_ci(first, "time") && !detail::equals_ci(first, "timestamp") &&
+      !detail::equals_ci(first, "t"))
     throw ParseError(Location::at_line(source, 1),
-                     "expected a time column first ('time' or Live Link Face 'Timecode'), found " + detail::quoted(first));
+                     "expected a time column first ('time' or Live Link Face 'Timecode'), found " +
+                         detail::quoted(first));
   std::vector<std::size_t> cols;
   MotionTrack t;
   t.source = source;
@@ -60,10 +62,13 @@ inline MotionTrack parse_blendshape_csv(std::string_view text, const std::string
   for (std::size_t k = 1; k < header.size(); ++k) {
     std::string name(detail::trim(header[k]));
     if (llf && detail::equals_ci(name, "BlendShapeCount")) continue;
-    if (name.empty()) throw ParseError(Location::at_line(source, 1), "column " + std::to_string(k + 1) + " has no name");
+    if (name.empty())
+      throw ParseError(Location::at_line(source, 1),
+                       "column " + std::to_string(k + 1) + " has no name");
     if (llf) name[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
     for (const auto& c : t.channels)
-      if (c == name) throw ParseError(Location::at_line(source, 1), "channel '" + name + "' appears twice");
+      if (c == name)
+        throw ParseError(Location::at_line(source, 1), "channel '" + name + "' appears twice");
     t.channels.push_back(name);
     cols.push_back(k);
   }
@@ -74,35 +79,44 @@ inline MotionTrack parse_blendshape_csv(std::string_view text, const std::string
     const Location where = Location::at_line(source, lines.line());
     const auto f = detail::split(trimmed, ",", true);
     if (f.size() != header.size())
-      throw ParseError(where, "expected " + std::to_string(header.size()) + " fields, found " + std::to_string(f.size()));
+      throw ParseError(where, "expected " + std::to_string(header.size()) + " fields, found " +
+                                  std::to_string(f.size()));
     double time;
     if (llf) {
       if (!detail::parse_timecode(f[0], options.fps, time))
-        throw ParseError(where, "expected a timecode HH:MM:SS:FF.fff, found " + detail::quoted(f[0]));
+        throw ParseError(where,
+                         "expected a timecode HH:MM:SS:FF.fff, found " + detail::quoted(f[0]));
     } else {
       time = detail::parse_double(f[0], where, "a time in seconds");
     }
     if (!t.times.empty() && !(time > t.times.back()))
-      throw ParseError(where, "time " + std::to_string(time) + " does not come after " + std::to_string(t.times.back()));
+      throw ParseError(where, "time " + std::to_string(time) + " does not come after " +
+                                  std::to_string(t.times.back()));
     t.times.push_back(time);
     for (std::size_t j = 0; j < cols.size(); ++j) {
       const auto cell = detail::trim(f[cols[j]]);
-      values.push_back(cell.empty() ? std::nan("")
-                                    : detail::parse_double(cell, where, "a number in column '" + t.channels[j] + "'"));
+      values.push_back(
+          cell.empty()
+              ? std::nan("")
+              : detail::parse_double(cell, where, "a number in column '" + t.channels[j] + "'"));
     }
   }
   if (llf && !t.times.empty()) {
     const double t0 = t.times.front();
     for (auto& x : t.times) x -= t0;
   }
-  const auto n = static_cast<Eigen::Index>(t.times.size()), c = static_cast<Eigen::Index>(t.channels.size());
-  t.values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(values.data(), n, c);
+  const auto n = static_cast<Eigen::Index>(t.times.size()),
+             c = static_cast<Eigen::Index>(t.channels.size());
+  t.values =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          values.data(), n, c);
   t.rate = llf ? options.fps : MotionTrack::estimate_rate(t.times);
   t.validate();
   return t;
 }
 
-inline MotionTrack read_blendshape_csv(const std::string& path, const BlendshapeCsvOptions& options = {}) {
+inline MotionTrack read_blendshape_csv(const std::string& path,
+                                       const BlendshapeCsvOptions& options = {}) {
   return parse_blendshape_csv(detail::read_file(path), path, options);
 }
 

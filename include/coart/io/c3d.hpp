@@ -39,8 +39,9 @@ class C3dBytes {
   void need(std::size_t at, std::size_t n, const char* what) const {
     if (at > d_.size() || n > d_.size() - at)
       throw ParseError(Location::at_byte(src_, std::min(at, d_.size())),
-                       std::string("file ends inside ") + what + " (needs " + std::to_string(n) + " bytes at offset " +
-                           std::to_string(at) + ", file has " + std::to_string(d_.size()) + ")");
+                       std::string("file ends inside ") + what + " (needs " + std::to_string(n) +
+                           " bytes at offset " + std::to_string(at) + ", file has " +
+                           std::to_string(d_.size()) + ")");
   }
   std::uint8_t u8(std::size_t at) const {
     need(at, 1, "a byte");
@@ -50,7 +51,8 @@ class C3dBytes {
   std::uint16_t u16(std::size_t at) const {
     need(at, 2, "a 16-bit word");
     const auto a = static_cast<std::uint8_t>(d_[at]), b = static_cast<std::uint8_t>(d_[at + 1]);
-    return processor == 86 ? static_cast<std::uint16_t>((a << 8) | b) : static_cast<std::uint16_t>(a | (b << 8));
+    return processor == 86 ? static_cast<std::uint16_t>((a << 8) | b)
+                           : static_cast<std::uint16_t>(a | (b << 8));
   }
   std::int16_t i16(std::size_t at) const { return static_cast<std::int16_t>(u16(at)); }
   float f32(std::size_t at) const {
@@ -61,7 +63,8 @@ class C3dBytes {
     if (processor == 86) {  // big-endian IEEE
       const unsigned char r[4] = {b[3], b[2], b[1], b[0]};
       std::memcpy(&v, r, 4);
-    } else if (processor == 85) {  // DEC VAX F-floating: word-swapped, exponent bias 128 + hidden 0.1f
+    } else if (processor ==
+               85) {  // DEC VAX F-floating: word-swapped, exponent bias 128 + hidden 0.1f
       const unsigned char r[4] = {b[2], b[3], b[0], b[1]};
       std::memcpy(&v, r, 4);
       v /= 4.0f;
@@ -91,32 +94,39 @@ struct C3dParameter {
 inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
   detail::C3dBytes b(data, source);
   b.need(0, 512, "the 512-byte header");
-  if (b.u8(1) != 0x50) throw ParseError(Location::at_byte(source, 1), "not a C3D file (byte 1 is not 0x50)");
+  if (b.u8(1) != 0x50)
+    throw ParseError(Location::at_byte(source, 1), "not a C3D file (byte 1 is not 0x50)");
   if (b.u8(0) == 0) throw ParseError(Location::at_byte(source, 0), "parameter block number 0");
   const std::size_t param_at = (static_cast<std::size_t>(b.u8(0)) - 1) * 512;
   b.need(param_at, 4, "the parameter section header");
   b.processor = b.u8(param_at + 3);
   if (b.processor < 84 || b.processor > 86)
-    throw ParseError(Location::at_byte(source, param_at + 3),
-                     "unknown processor type " + std::to_string(b.processor) + " (84 Intel, 85 DEC, 86 MIPS)");
+    throw ParseError(
+        Location::at_byte(source, param_at + 3),
+        "unknown processor type " + std::to_string(b.processor) + " (84 Intel, 85 DEC, 86 MIPS)");
   const std::size_t points = b.u16(2), analog_per_frame = b.u16(4);
   const std::size_t first = b.u16(6), last = b.u16(8);
   const float header_scale = b.f32(12);
   std::size_t data_block = b.u16(16);
   const float header_rate = b.f32(20);
-  if (last < first) throw ParseError(Location::at_byte(source, 8), "last frame " + std::to_string(last) + " before first frame " + std::to_string(first));
+  if (last < first)
+    throw ParseError(
+        Location::at_byte(source, 8),
+        "last frame " + std::to_string(last) + " before first frame " + std::to_string(first));
 
   // Parameters: group id -> name, and (GROUP:PARAM) -> parameter.
   std::map<int, std::string> groups;
   std::map<std::string, detail::C3dParameter> params;
   std::size_t at = param_at + 4;
-  const std::size_t param_end = param_at + 512 * static_cast<std::size_t>(std::max<int>(1, b.u8(param_at + 2)));
+  const std::size_t param_end =
+      param_at + 512 * static_cast<std::size_t>(std::max<int>(1, b.u8(param_at + 2)));
   for (int guard = 0; guard < 100000 && at + 2 <= std::min(param_end, b.size()); ++guard) {
     const int name_len = std::abs(static_cast<int>(b.i8(at)));
     const int id = b.i8(at + 1);
     if (name_len == 0 || id == 0) break;
     std::string name;
-    for (char c : b.chars(at + 2, static_cast<std::size_t>(name_len))) name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (char c : b.chars(at + 2, static_cast<std::size_t>(name_len)))
+      name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     const std::size_t offset_at = at + 2 + static_cast<std::size_t>(name_len);
     const std::size_t next = b.u16(offset_at);
     if (id < 0) {
@@ -125,7 +135,8 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
       detail::C3dParameter p;
       p.type = b.i8(offset_at + 2);
       if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4)
-        throw ParseError(Location::at_byte(source, offset_at + 2), "parameter " + name + " has unknown type " + std::to_string(p.type));
+        throw ParseError(Location::at_byte(source, offset_at + 2),
+                         "parameter " + name + " has unknown type " + std::to_string(p.type));
       const int ndims = b.u8(offset_at + 3);
       std::size_t count = 1;
       for (int k = 0; k < ndims; ++k) {
@@ -139,7 +150,8 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
     if (next == 0) break;
     at = offset_at + next;
   }
-  auto find = [&](const std::string& group, const std::string& name) -> const detail::C3dParameter* {
+  auto find = [&](const std::string& group,
+                  const std::string& name) -> const detail::C3dParameter* {
     for (const auto& [gid, gname] : groups)
       if (gname == group) {
         auto it = params.find(std::to_string(gid) + ":" + name);
@@ -155,10 +167,14 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
   std::vector<std::string> labels;
   if (auto p = find("POINT", "LABELS"); p && p->type == -1 && p->dims.size() == 2) {
     for (int k = 0; k < p->dims[1]; ++k)
-      labels.emplace_back(detail::trim(b.chars(p->data_at + static_cast<std::size_t>(k * p->dims[0]), static_cast<std::size_t>(p->dims[0]))));
+      labels.emplace_back(
+          detail::trim(b.chars(p->data_at + static_cast<std::size_t>(k * p->dims[0]),
+                               static_cast<std::size_t>(p->dims[0]))));
   }
-  if (!std::isfinite(scale) || scale == 0) throw ParseError(Location::at_byte(source, 12), "point scale must be finite and non-zero");
-  if (!std::isfinite(rate) || rate <= 0) throw ParseError(Location::at_byte(source, 20), "frame rate must be positive");
+  if (!std::isfinite(scale) || scale == 0)
+    throw ParseError(Location::at_byte(source, 12), "point scale must be finite and non-zero");
+  if (!std::isfinite(rate) || rate <= 0)
+    throw ParseError(Location::at_byte(source, 20), "frame rate must be positive");
   if (data_block == 0) throw ParseError(Location::at_byte(source, 16), "data start block 0");
 
   const bool is_float = scale < 0;
@@ -167,16 +183,22 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
   const std::size_t frame_bytes = (points * 4 + analog_per_frame) * word;
   const std::size_t data_at = (data_block - 1) * 512;
   if (data_at > b.size() || (frame_bytes > 0 && frames > (b.size() - data_at) / frame_bytes))
-    throw ParseError(Location::at_byte(source, 8), "header claims " + std::to_string(frames) + " frames of " + std::to_string(frame_bytes) +
-                                                       " bytes from byte " + std::to_string(data_at) + "; the file has " +
+    throw ParseError(Location::at_byte(source, 8), "header claims " + std::to_string(frames) +
+                                                       " frames of " + std::to_string(frame_bytes) +
+                                                       " bytes from byte " +
+                                                       std::to_string(data_at) + "; the file has " +
                                                        std::to_string(b.size()) + " bytes");
   MotionTrack t;
   t.source = source;
   t.format = std::string("C3D (") + (is_float ? "float" : "integer") + ", " +
-             (b.processor == 84 ? "Intel" : b.processor == 85 ? "DEC" : "MIPS") + ")";
+             (b.processor == 84   ? "Intel"
+              : b.processor == 85 ? "DEC"
+                                  : "MIPS") +
+             ")";
   t.rate = rate;
   for (std::size_t k = 0; k < points; ++k) {
-    const std::string name = k < labels.size() && !labels[k].empty() ? labels[k] : "P" + std::to_string(k + 1);
+    const std::string name =
+        k < labels.size() && !labels[k].empty() ? labels[k] : "P" + std::to_string(k + 1);
     for (const char* axis : {".x", ".y", ".z"}) t.channels.push_back(name + axis);
   }
   t.values.resize(static_cast<Eigen::Index>(frames), static_cast<Eigen::Index>(3 * points));
@@ -194,9 +216,11 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
         for (int a = 0; a < 3; ++a) xyz[a] = s * b.i16(p + static_cast<std::size_t>(a) * 2);
         residual = b.i16(p + 6);
       }
-      const bool valid = residual >= 0 && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+      const bool valid =
+          residual >= 0 && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
       for (int a = 0; a < 3; ++a)
-        t.values(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(3 * k + static_cast<std::size_t>(a))) =
+        t.values(static_cast<Eigen::Index>(f),
+                 static_cast<Eigen::Index>(3 * k + static_cast<std::size_t>(a))) =
             valid ? xyz[a] : std::nan("");
     }
   }
@@ -204,6 +228,8 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
   return t;
 }
 
-inline MotionTrack read_c3d(const std::string& path) { return parse_c3d(detail::read_file(path), path); }
+inline MotionTrack read_c3d(const std::string& path) {
+  return parse_c3d(detail::read_file(path), path);
+}
 
 }  // namespace coart

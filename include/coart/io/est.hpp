@@ -31,13 +31,15 @@ namespace detail {
 inline std::string ema_channel_name(std::string_view raw) {
   std::string n(trim(raw));
   const auto u = n.rfind('_');
-  if (u != std::string::npos && u + 2 == n.size() && (n[u + 1] == 'x' || n[u + 1] == 'y' || n[u + 1] == 'z'))
+  if (u != std::string::npos && u + 2 == n.size() &&
+      (n[u + 1] == 'x' || n[u + 1] == 'y' || n[u + 1] == 'z'))
     n[u] = '.';
   return n;
 }
 
-inline MotionTrack est_finish(std::string source, std::string format, const std::vector<std::string>& raw_names,
-                              std::vector<double>& times, const std::vector<double>& values,
+inline MotionTrack est_finish(std::string source, std::string format,
+                              const std::vector<std::string>& raw_names, std::vector<double>& times,
+                              const std::vector<double>& values,
                               const std::vector<double>& presence) {
   MotionTrack t;
   t.source = std::move(source);
@@ -64,9 +66,9 @@ inline MotionTrack est_finish(std::string source, std::string format, const std:
 inline MotionTrack parse_est(std::string_view data, const std::string& source) {
   if (data.substr(0, 8) != "EST_File") {
     // the headerless MOCHA ASCII .ema
-    static const std::vector<std::string> mocha = {"ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y",
-                                                   "ul_y", "ll_y", "tt_y", "tb_x", "td_x", "v_x",  "****",
-                                                   "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
+    static const std::vector<std::string> mocha = {
+        "ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y", "ul_y", "ll_y", "tt_y",
+        "tb_x", "td_x", "v_x",  "****", "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
     std::vector<double> times, values, presence;
     detail::LineCursor lines(data);
     std::string_view line;
@@ -75,14 +77,18 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
       if (f.empty()) continue;
       const Location where = Location::at_line(source, lines.line());
       if (f.size() != 22)
-        throw ParseError(where, "expected 22 columns (time, presence, 20 MOCHA channels) or an 'EST_File Track' header, found " +
-                                    std::to_string(f.size()) + " columns");
+        throw ParseError(where,
+                         "expected 22 columns (time, presence, 20 MOCHA channels) or an 'EST_File "
+                         "Track' header, found " +
+                             std::to_string(f.size()) + " columns");
       times.push_back(detail::parse_double(f[0], where, "a time"));
       presence.push_back(detail::parse_double(f[1], where, "a presence flag"));
-      for (std::size_t k = 2; k < 22; ++k) values.push_back(detail::parse_double(f[k], where, "a coordinate"));
+      for (std::size_t k = 2; k < 22; ++k)
+        values.push_back(detail::parse_double(f[k], where, "a coordinate"));
     }
     if (times.empty()) throw ParseError(Location{source}, "empty file: no EMA frames");
-    return detail::est_finish(source, "MOCHA EMA (ASCII, headerless)", mocha, times, values, presence);
+    return detail::est_finish(source, "MOCHA EMA (ASCII, headerless)", mocha, times, values,
+                              presence);
   }
 
   // EST header
@@ -94,7 +100,8 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
   std::vector<std::size_t> name_lines;
   while (pos < data.size()) {
     const auto e = data.find('\n', pos);
-    const auto line = detail::trim(data.substr(pos, e == std::string_view::npos ? std::string_view::npos : e - pos));
+    const auto line = detail::trim(
+        data.substr(pos, e == std::string_view::npos ? std::string_view::npos : e - pos));
     pos = e == std::string_view::npos ? data.size() : e + 1;
     ++line_no;
     const Location where = Location::at_line(source, line_no);
@@ -105,14 +112,19 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
     const auto f = detail::split_ws(line);
     if (f.empty()) continue;
     if (line_no == 1) {
-      if (f.size() < 2 || f[1] != "Track") throw ParseError(where, "expected 'EST_File Track', found " + detail::quoted(line));
+      if (f.size() < 2 || f[1] != "Track")
+        throw ParseError(where, "expected 'EST_File Track', found " + detail::quoted(line));
       continue;
     }
     const std::string_view value = f.size() >= 2 ? f[1] : std::string_view();
-    if (f[0] == "DataType") type = std::string(value);
-    else if (f[0] == "ByteOrder") byte_order = std::string(value);
-    else if (f[0] == "NumFrames") frames = detail::parse_count(value, where, "NumFrames", data.size()), have_frames = true;
-    else if (f[0] == "NumChannels") channels = detail::parse_count(value, where, "NumChannels", 4096), have_channels = true;
+    if (f[0] == "DataType")
+      type = std::string(value);
+    else if (f[0] == "ByteOrder")
+      byte_order = std::string(value);
+    else if (f[0] == "NumFrames")
+      frames = detail::parse_count(value, where, "NumFrames", data.size()), have_frames = true;
+    else if (f[0] == "NumChannels")
+      channels = detail::parse_count(value, where, "NumChannels", 4096), have_channels = true;
     else if (f[0].substr(0, 8) == "Channel_") {
       const auto idx = detail::parse_count(f[0].substr(8), where, "a channel index", 4095);
       if (names.size() <= idx) names.resize(idx + 1), name_lines.resize(idx + 1);
@@ -122,8 +134,11 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
   }
   const Location head = Location::at_line(source, line_no);
   if (!ended) throw ParseError(head, "file ends before EST_Header_End");
-  if (!have_frames || !have_channels) throw ParseError(head, "the header lacks NumFrames or NumChannels");
-  if (names.size() > channels) throw ParseError(Location::at_line(source, name_lines.back()), "channel index beyond NumChannels");
+  if (!have_frames || !have_channels)
+    throw ParseError(head, "the header lacks NumFrames or NumChannels");
+  if (names.size() > channels)
+    throw ParseError(Location::at_line(source, name_lines.back()),
+                     "channel index beyond NumChannels");
   names.resize(channels);
   for (std::size_t k = 0; k < names.size(); ++k)
     if (names[k].empty()) names[k] = "ch" + std::to_string(k);
@@ -132,14 +147,15 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
   const std::size_t width = 2 + channels;
   if (type == "binary") {
     if (byte_order != "01" && byte_order != "10")
-      throw ParseError(head, "ByteOrder must be 01 (little-endian) or 10 (big-endian), found '" + byte_order + "'");
+      throw ParseError(head, "ByteOrder must be 01 (little-endian) or 10 (big-endian), found '" +
+                                 byte_order + "'");
     const bool swap = byte_order == "10";
     const std::size_t have = data.size() - pos, need = frames * width * 4;
     if (frames > have / (width * 4) || need != have)
-      throw ParseError(Location::at_byte(source, pos), "NumFrames " + std::to_string(frames) + " x " +
-                                                           std::to_string(width) + " float32 needs " +
-                                                           std::to_string(frames * width * 4) + " bytes, the file has " +
-                                                           std::to_string(have));
+      throw ParseError(Location::at_byte(source, pos),
+                       "NumFrames " + std::to_string(frames) + " x " + std::to_string(width) +
+                           " float32 needs " + std::to_string(frames * width * 4) +
+                           " bytes, the file has " + std::to_string(have));
     times.reserve(frames);
     values.reserve(frames * channels);
     for (std::size_t i = 0; i < frames; ++i)
@@ -150,15 +166,21 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
         float v;
         std::memcpy(&v, b, 4);
         if (!std::isfinite(v))
-          throw ParseError(Location::at_byte(source, pos + (i * width + k) * 4), "not a finite number");
-        if (k == 0) times.push_back(v);
-        else if (k == 1) presence.push_back(v);
-        else values.push_back(v);
+          throw ParseError(Location::at_byte(source, pos + (i * width + k) * 4),
+                           "not a finite number");
+        if (k == 0)
+          times.push_back(v);
+        else if (k == 1)
+          presence.push_back(v);
+        else
+          values.push_back(v);
       }
-    return detail::est_finish(source, std::string("MOCHA EST (binary, ") + (swap ? "big" : "little") + "-endian)", names,
-                              times, values, presence);
+    return detail::est_finish(
+        source, std::string("MOCHA EST (binary, ") + (swap ? "big" : "little") + "-endian)", names,
+        times, values, presence);
   }
-  if (type != "ascii") throw ParseError(head, "DataType must be ascii or binary, found '" + type + "'");
+  if (type != "ascii")
+    throw ParseError(head, "DataType must be ascii or binary, found '" + type + "'");
   detail::LineCursor lines(data.substr(pos));
   std::string_view line;
   while (lines.next(line)) {
@@ -166,17 +188,23 @@ inline MotionTrack parse_est(std::string_view data, const std::string& source) {
     if (f.empty()) continue;
     const Location where = Location::at_line(source, line_no + lines.line());
     if (f.size() != width)
-      throw ParseError(where, "expected " + std::to_string(width) + " columns, found " + std::to_string(f.size()));
-    if (times.size() >= frames) throw ParseError(where, "more frames than NumFrames (" + std::to_string(frames) + ")");
+      throw ParseError(where, "expected " + std::to_string(width) + " columns, found " +
+                                  std::to_string(f.size()));
+    if (times.size() >= frames)
+      throw ParseError(where, "more frames than NumFrames (" + std::to_string(frames) + ")");
     times.push_back(detail::parse_double(f[0], where, "a time"));
     presence.push_back(detail::parse_double(f[1], where, "a presence flag"));
-    for (std::size_t k = 2; k < width; ++k) values.push_back(detail::parse_double(f[k], where, "a value"));
+    for (std::size_t k = 2; k < width; ++k)
+      values.push_back(detail::parse_double(f[k], where, "a value"));
   }
   if (times.size() != frames)
-    throw ParseError(Location{source}, "NumFrames says " + std::to_string(frames) + ", the file has " + std::to_string(times.size()));
+    throw ParseError(Location{source}, "NumFrames says " + std::to_string(frames) +
+                                           ", the file has " + std::to_string(times.size()));
   return detail::est_finish(source, "MOCHA EST (ASCII)", names, times, values, presence);
 }
 
-inline MotionTrack read_est(const std::string& path) { return parse_est(detail::read_file(path), path); }
+inline MotionTrack read_est(const std::string& path) {
+  return parse_est(detail::read_file(path), path);
+}
 
 }  // namespace coart

@@ -80,7 +80,8 @@ inline PhoneSequence parse_label_file(std::string_view text, const std::string& 
     LabelInterval iv;
     iv.line = r.line;
     if (layout == LabelLayout::esps) {
-      if (r.f.size() < 2) throw ParseError(where, "expected 'end color label', found " + detail::quoted(r.f[0]));
+      if (r.f.size() < 2)
+        throw ParseError(where, "expected 'end color label', found " + detail::quoted(r.f[0]));
       iv.start = prev_end;
       iv.end = detail::parse_double(r.f[0], where, "an end time in seconds");
       iv.label = r.f.size() >= 3 ? std::string(r.f[2]) : std::string();
@@ -101,7 +102,8 @@ inline PhoneSequence parse_label_file(std::string_view text, const std::string& 
   return to_phone_sequence(intervals, source, name, options.alignment);
 }
 
-inline PhoneSequence read_label_file(const std::string& path, const LabelFileOptions& options = {}) {
+inline PhoneSequence read_label_file(const std::string& path,
+                                     const LabelFileOptions& options = {}) {
   return parse_label_file(detail::read_file(path), path, options);
 }
 
@@ -117,7 +119,8 @@ inline PhoneSequence parse_festival_segments(std::string_view text, const std::s
     if (t.empty() || t.front() == ';') continue;
     const auto f = detail::split_ws(t);
     const Location where = Location::at_line(source, lines.line());
-    if (f.size() != 3) throw ParseError(where, "expected 'phone start end', found " + detail::quoted(t));
+    if (f.size() != 3)
+      throw ParseError(where, "expected 'phone start end', found " + detail::quoted(t));
     LabelInterval iv;
     iv.line = lines.line();
     iv.label = std::string(f[0]);
@@ -128,7 +131,8 @@ inline PhoneSequence parse_festival_segments(std::string_view text, const std::s
   return to_phone_sequence(intervals, source, "Festival segments", options);
 }
 
-inline PhoneSequence read_festival_segments(const std::string& path, const AlignmentOptions& options = {}) {
+inline PhoneSequence read_festival_segments(const std::string& path,
+                                            const AlignmentOptions& options = {}) {
   return parse_festival_segments(detail::read_file(path), path, options);
 }
 

@@ -11,7 +11,8 @@
 ///     neutral: #V by 3;  shapes[i].positions: #V by 3 (absolute positions, not deltas)
 ///
 /// Example:
-///     auto set = coart::read_obj_blendshapes("generic_neutral_mesh.obj", {"jawOpen.obj", "mouthClose.obj"});
+///     auto set = coart::read_obj_blendshapes("generic_neutral_mesh.obj", {"jawOpen.obj",
+///     "mouthClose.obj"});
 
 #include <coart/core/error.hpp>
 
@@ -19,8 +20,8 @@
 #include <coart/detail/text.hpp>
 #undef COART_DETAIL_INSIDE
 
-#include <Eigen/Core>
 #include <tiny_obj_loader.h>
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
@@ -30,13 +31,13 @@ namespace coart {
 using MeshPositions = Eigen::Matrix<float, Eigen::Dynamic, 3>;
 
 struct ObjMesh {
-  MeshPositions positions;       ///< #V by 3
+  MeshPositions positions;                          ///< #V by 3
   Eigen::Matrix<int, Eigen::Dynamic, 3> triangles;  ///< #F by 3 vertex indices (polygons fanned)
 };
 
 struct NamedShape {
-  std::string name;          ///< ARKit spelling
-  MeshPositions positions;   ///< #V by 3
+  std::string name;         ///< ARKit spelling
+  MeshPositions positions;  ///< #V by 3
 };
 
 struct BlendshapeSet {
@@ -65,14 +66,16 @@ inline ObjMesh read_obj_mesh(const std::string& path) {
   if (!reader.ParseFromFile(path, config)) {
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
-    throw ParseError(Location{path}, "cannot read OBJ: " + (why.empty() ? std::string("unknown error") : why));
+    throw ParseError(Location{path},
+                     "cannot read OBJ: " + (why.empty() ? std::string("unknown error") : why));
   }
   const auto& attrib = reader.GetAttrib();
   if (attrib.vertices.empty() || attrib.vertices.size() % 3 != 0)
     throw ParseError(Location{path}, "OBJ has no vertices");
   ObjMesh mesh;
   const auto nv = static_cast<Eigen::Index>(attrib.vertices.size() / 3);
-  mesh.positions = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(attrib.vertices.data(), nv, 3);
+  mesh.positions = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+      attrib.vertices.data(), nv, 3);
   std::size_t tris = 0;
   for (const auto& shape : reader.GetShapes()) tris += shape.mesh.indices.size() / 3;
   mesh.triangles.resize(static_cast<Eigen::Index>(tris), 3);
@@ -81,25 +84,31 @@ inline ObjMesh read_obj_mesh(const std::string& path) {
     for (std::size_t i = 0; i + 2 < shape.mesh.indices.size(); i += 3, ++row)
       for (int k = 0; k < 3; ++k) {
         const int v = shape.mesh.indices[i + static_cast<std::size_t>(k)].vertex_index;
-        if (v < 0 || v >= nv) throw ParseError(Location{path}, "face refers to vertex " + std::to_string(v) + " of " + std::to_string(nv));
+        if (v < 0 || v >= nv)
+          throw ParseError(Location{path}, "face refers to vertex " + std::to_string(v) + " of " +
+                                               std::to_string(nv));
         mesh.triangles(row, k) = v;
       }
   return mesh;
 }
 
 /// A neutral mesh and expression meshes of the same topology.
-inline BlendshapeSet read_obj_blendshapes(const std::string& neutral_path, const std::vector<std::string>& shape_paths) {
+inline BlendshapeSet read_obj_blendshapes(const std::string& neutral_path,
+                                          const std::vector<std::string>& shape_paths) {
   BlendshapeSet set;
   set.source = neutral_path;
   set.neutral = read_obj_mesh(neutral_path);
   for (const auto& p : shape_paths) {
     ObjMesh m = read_obj_mesh(p);
-    if (m.positions.rows() != set.neutral.positions.rows() || m.triangles.rows() != set.neutral.triangles.rows())
-      throw DimensionError(p + ": " + std::to_string(m.positions.rows()) + " vertices and " + std::to_string(m.triangles.rows()) +
-                           " triangles; the neutral mesh " + neutral_path + " has " +
-                           std::to_string(set.neutral.positions.rows()) + " and " + std::to_string(set.neutral.triangles.rows()));
+    if (m.positions.rows() != set.neutral.positions.rows() ||
+        m.triangles.rows() != set.neutral.triangles.rows())
+      throw DimensionError(p + ": " + std::to_string(m.positions.rows()) + " vertices and " +
+                           std::to_string(m.triangles.rows()) + " triangles; the neutral mesh " +
+                           neutral_path + " has " + std::to_string(set.neutral.positions.rows()) +
+                           " and " + std::to_string(set.neutral.triangles.rows()));
     std::string_view file = p;
-    if (auto slash = file.find_last_of("/\\"); slash != std::string_view::npos) file.remove_prefix(slash + 1);
+    if (auto slash = file.find_last_of("/\\"); slash != std::string_view::npos)
+      file.remove_prefix(slash + 1);
     if (auto dot = file.rfind('.'); dot != std::string_view::npos) file = file.substr(0, dot);
     set.shapes.push_back({arkit_shape_name(file), std::move(m.positions)});
   }

@@ -46,12 +46,15 @@ inline MotionTrack read_motion(const std::string& path) {
   if (detail::equals_ci(ext, "ema") || detail::equals_ci(ext, "est")) return read_est(path);
   // sniff
   const std::string data = detail::read_file(path);
-  if (data.size() >= 512 && static_cast<unsigned char>(data[1]) == 0x50) return parse_c3d(data, path);
+  if (data.size() >= 512 && static_cast<unsigned char>(data[1]) == 0x50)
+    return parse_c3d(data, path);
   if (data.rfind("EST_File", 0) == 0) return parse_est(data, path);
   if (data.rfind("PathFileType", 0) == 0) return parse_trc(data, path);
-  if (!data.empty() && data.find_first_not_of(" \t\r\n") != std::string::npos && data[data.find_first_not_of(" \t\r\n")] == '{')
+  if (!data.empty() && data.find_first_not_of(" \t\r\n") != std::string::npos &&
+      data[data.find_first_not_of(" \t\r\n")] == '{')
     return parse_beat_json(data, path);
-  throw ParseError(Location{path}, "unknown motion format (expected .json, .csv, .trc, .c3d, .ema or .est)");
+  throw ParseError(Location{path},
+                   "unknown motion format (expected .json, .csv, .trc, .c3d, .ema or .est)");
 }
 
 inline PhoneSequence read_alignment(const std::string& path, const AlignmentOptions& options = {}) {
@@ -63,7 +66,8 @@ inline PhoneSequence read_alignment(const std::string& path, const AlignmentOpti
     o.alignment = options;
     return parse_textgrid(std::move(data), path, o);
   }
-  if (detail::equals_ci(ext, "seg") || detail::equals_ci(ext, "segs")) return parse_festival_segments(data, path, options);
+  if (detail::equals_ci(ext, "seg") || detail::equals_ci(ext, "segs"))
+    return parse_festival_segments(data, path, options);
   // a label file whose first field is not a number is Festival segment output
   detail::LineCursor lines(data);
   std::string_view line;

@@ -24,8 +24,8 @@
 namespace coart {
 
 struct TextGridOptions {
-  std::string tier;          ///< tier name; empty = "phones", else "phone", else the only tier
-  int tier_index = 0;        ///< 1-based tier index, used when > 0 (overrides the name)
+  std::string tier;    ///< tier name; empty = "phones", else "phone", else the only tier
+  int tier_index = 0;  ///< 1-based tier index, used when > 0 (overrides the name)
   AlignmentOptions alignment{};
 };
 
@@ -49,7 +49,8 @@ inline std::vector<PraatToken> praat_tokens(std::string_view s, const std::strin
       ++i;
       continue;
     }
-    if (c != ' ' && c != '\t' && c != '\r' && !std::isalpha(static_cast<unsigned char>(c))) after_equals = false;
+    if (c != ' ' && c != '\t' && c != '\r' && !std::isalpha(static_cast<unsigned char>(c)))
+      after_equals = false;
     if (c == '\n') {
       ++line, ++i;
     } else if (c == '"') {
@@ -57,7 +58,8 @@ inline std::vector<PraatToken> praat_tokens(std::string_view s, const std::strin
       std::string text;
       ++i;
       for (;;) {
-        if (i >= s.size()) throw ParseError(Location::at_line(source, start_line), "unterminated string");
+        if (i >= s.size())
+          throw ParseError(Location::at_line(source, start_line), "unterminated string");
         if (s[i] == '"') {
           if (i + 1 < s.size() && s[i + 1] == '"') {
             text += '"';
@@ -73,7 +75,8 @@ inline std::vector<PraatToken> praat_tokens(std::string_view s, const std::strin
       out.push_back({PraatToken::string, std::move(text), start_line});
     } else if (c == '<') {
       const auto e = s.find('>', i);
-      if (e == std::string_view::npos) throw ParseError(Location::at_line(source, line), "unterminated <flag>");
+      if (e == std::string_view::npos)
+        throw ParseError(Location::at_line(source, line), "unterminated <flag>");
       out.push_back({PraatToken::flag, std::string(s.substr(i + 1, e - i - 1)), line});
       i = e + 1;
     } else if (c == '[') {
@@ -85,13 +88,15 @@ inline std::vector<PraatToken> praat_tokens(std::string_view s, const std::strin
       while (i < s.size() && s[i] != '\n') ++i;
     } else if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.') {
       const auto b = i;
-      while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '.' || s[i] == '-' ||
-                              s[i] == '+'))
+      while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '.' ||
+                              s[i] == '-' || s[i] == '+'))
         ++i;
       out.push_back({PraatToken::number, std::string(s.substr(b, i - b)), line});
     } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       const auto b = i;
-      while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_' || s[i] == '?')) ++i;
+      while (i < s.size() &&
+             (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '_' || s[i] == '?'))
+        ++i;
       if (after_equals) out.push_back({PraatToken::word, std::string(s.substr(b, i - b)), line});
       after_equals = false;
     } else {
@@ -103,17 +108,23 @@ inline std::vector<PraatToken> praat_tokens(std::string_view s, const std::strin
 
 class PraatReader {
  public:
-  PraatReader(std::vector<PraatToken> tokens, std::string source) : t_(std::move(tokens)), src_(std::move(source)) {}
+  PraatReader(std::vector<PraatToken> tokens, std::string source)
+      : t_(std::move(tokens)), src_(std::move(source)) {}
   bool done() const { return i_ >= t_.size(); }
   std::size_t remaining() const { return t_.size() - i_; }
-  std::size_t line() const { return i_ < t_.size() ? t_[i_].line : (t_.empty() ? 1 : t_.back().line); }
+  std::size_t line() const {
+    return i_ < t_.size() ? t_[i_].line : (t_.empty() ? 1 : t_.back().line);
+  }
   const PraatToken& next(PraatToken::Kind kind, std::string_view what) {
-    if (done()) throw ParseError(Location::at_line(src_, line()), "file ends where " + std::string(what) + " was expected");
+    if (done())
+      throw ParseError(Location::at_line(src_, line()),
+                       "file ends where " + std::string(what) + " was expected");
     const auto& tok = t_[i_];
     if (tok.kind != kind)
       throw ParseError(Location::at_line(src_, tok.line),
                        "expected " + std::string(what) + ", found " +
-                           (tok.kind == PraatToken::string ? "\"" + tok.text.substr(0, 40) + "\"" : detail::quoted(tok.text)));
+                           (tok.kind == PraatToken::string ? "\"" + tok.text.substr(0, 40) + "\""
+                                                           : detail::quoted(tok.text)));
     ++i_;
     return tok;
   }
@@ -139,15 +150,19 @@ class PraatReader {
 }  // namespace detail
 
 /// Parse TextGrid text (already in memory); `source` names it in errors.
-inline PhoneSequence parse_textgrid(std::string data, const std::string& source, const TextGridOptions& options = {}) {
+inline PhoneSequence parse_textgrid(std::string data, const std::string& source,
+                                    const TextGridOptions& options = {}) {
   const std::string text = detail::to_utf8(std::move(data), source);
   if (text.find("ooBinaryFile") != std::string::npos && text.find("ooBinaryFile") < 64)
     throw ParseError(Location{source}, "binary TextGrid: save it from Praat as a text file");
-  const bool long_form = text.find("xmin =") != std::string::npos || text.find("xmin=") != std::string::npos;
+  const bool long_form =
+      text.find("xmin =") != std::string::npos || text.find("xmin=") != std::string::npos;
   detail::PraatReader r(detail::praat_tokens(text, source), source);
-  if (r.string("\"ooTextFile\"") != "ooTextFile") throw ParseError(Location::at_line(source, 1), "not a Praat text file");
+  if (r.string("\"ooTextFile\"") != "ooTextFile")
+    throw ParseError(Location::at_line(source, 1), "not a Praat text file");
   const std::string cls = r.string("the object class");
-  if (cls != "TextGrid") throw ParseError(Location::at_line(source, 2), "expected a TextGrid, found a " + cls);
+  if (cls != "TextGrid")
+    throw ParseError(Location::at_line(source, 2), "expected a TextGrid, found a " + cls);
   r.number("the TextGrid xmin");
   r.number("the TextGrid xmax");
   r.flag("<exists>");
@@ -183,7 +198,8 @@ inline PhoneSequence parse_textgrid(std::string data, const std::string& source,
         r.string("a point mark");
       }
     } else {
-      throw ParseError(Location::at_line(source, class_line), "unknown tier class \"" + tier_class + "\"");
+      throw ParseError(Location::at_line(source, class_line),
+                       "unknown tier class \"" + tier_class + "\"");
     }
     found.push_back(std::move(tier));
   }
@@ -193,23 +209,26 @@ inline PhoneSequence parse_textgrid(std::string data, const std::string& source,
   for (const auto& t : found) names += (names.empty() ? "\"" : ", \"") + t.name + "\"";
   if (options.tier_index > 0) {
     if (static_cast<std::size_t>(options.tier_index) > found.size())
-      throw OptionError(source + ": tier " + std::to_string(options.tier_index) + " asked for, the file has " +
-                        std::to_string(found.size()) + " (" + names + ")");
+      throw OptionError(source + ": tier " + std::to_string(options.tier_index) +
+                        " asked for, the file has " + std::to_string(found.size()) + " (" + names +
+                        ")");
     chosen = &found[static_cast<std::size_t>(options.tier_index - 1)];
   } else {
-    const std::vector<std::string> wanted = options.tier.empty() ? std::vector<std::string>{"phones", "phone"}
-                                                                 : std::vector<std::string>{options.tier};
+    const std::vector<std::string> wanted = options.tier.empty()
+                                                ? std::vector<std::string>{"phones", "phone"}
+                                                : std::vector<std::string>{options.tier};
     for (const auto& w : wanted)
       for (const auto& t : found)
         if (!chosen && detail::equals_ci(t.name, w)) chosen = &t;
     if (!chosen && options.tier.empty() && found.size() == 1) chosen = &found[0];
     if (!chosen)
-      throw OptionError(source + ": no tier named \"" + (options.tier.empty() ? "phones" : options.tier) +
-                        "\"; the tiers are " + (names.empty() ? "none" : names));
+      throw OptionError(source + ": no tier named \"" +
+                        (options.tier.empty() ? "phones" : options.tier) + "\"; the tiers are " +
+                        (names.empty() ? "none" : names));
   }
   return to_phone_sequence(chosen->intervals, source,
-                           std::string("TextGrid (") + (long_form ? "long" : "short") + " text, tier \"" +
-                               chosen->name + "\")",
+                           std::string("TextGrid (") + (long_form ? "long" : "short") +
+                               " text, tier \"" + chosen->name + "\")",
                            options.alignment);
 }
 

@@ -4,9 +4,8 @@
 /// `<marker>.x`, `<marker>.y`, `<marker>.z`. Empty cells are missing markers (NaN).
 ///
 ///     PathFileType  4  (X/Y/Z)  take.trc
-///     DataRate  CameraRate  NumFrames  NumMarkers  Units  OrigDataRate  OrigDataStartFrame  OrigNumFrames
-///     120  120  2  3  mm  120  1  2
-///     Frame#  Time  Nose  <tab><tab>  ULip ...
+///     DataRate  CameraRate  NumFrames  NumMarkers  Units  OrigDataRate  OrigDataStartFrame
+///     OrigNumFrames 120  120  2  3  mm  120  1  2 Frame#  Time  Nose  <tab><tab>  ULip ...
 ///             X1  Y1  Z1  X2 ...
 ///     1  0.000  x y z ...
 ///
@@ -28,11 +27,14 @@ inline MotionTrack parse_trc(std::string_view text, const std::string& source) {
   detail::LineCursor lines(text);
   std::string_view line;
   auto need = [&](const char* what) {
-    if (!lines.next(line)) throw ParseError(Location::at_line(source, lines.line() + 1), std::string("file ends before ") + what);
+    if (!lines.next(line))
+      throw ParseError(Location::at_line(source, lines.line() + 1),
+                       std::string("file ends before ") + what);
   };
   need("the PathFileType line");
   if (!detail::starts_with_ci(detail::trim(line), "PathFileType"))
-    throw ParseError(Location::at_line(source, 1), "expected 'PathFileType', found " + detail::quoted(detail::trim(line)));
+    throw ParseError(Location::at_line(source, 1),
+                     "expected 'PathFileType', found " + detail::quoted(detail::trim(line)));
   need("the DataRate header line");
   const auto keys = detail::split(detail::trim(line), "\t", false);
   need("the DataRate values line");
@@ -41,13 +43,15 @@ inline MotionTrack parse_trc(std::string_view text, const std::string& source) {
   auto field = [&](std::string_view key) -> std::string_view {
     for (std::size_t k = 0; k < keys.size() && k < vals.size(); ++k)
       if (detail::equals_ci(detail::trim(keys[k]), key)) return detail::trim(vals[k]);
-    throw ParseError(Location::at_line(source, values_line), "no " + std::string(key) + " in the header");
+    throw ParseError(Location::at_line(source, values_line),
+                     "no " + std::string(key) + " in the header");
   };
   const Location at_values = Location::at_line(source, values_line);
   const double rate = detail::parse_double(field("DataRate"), at_values, "DataRate");
   const std::size_t max_rows = text.size() / 2 + 1;  // a frame needs at least a few bytes
   const auto frames = detail::parse_count(field("NumFrames"), at_values, "NumFrames", max_rows);
-  const auto markers = detail::parse_count(field("NumMarkers"), at_values, "NumMarkers", text.size() / 2 + 1);
+  const auto markers =
+      detail::parse_count(field("NumMarkers"), at_values, "NumMarkers", text.size() / 2 + 1);
   need("the marker-name line");
   const std::size_t names_line = lines.line();
   const auto name_fields = detail::split(line, "\t", true);
@@ -55,8 +59,9 @@ inline MotionTrack parse_trc(std::string_view text, const std::string& source) {
   for (std::size_t k = 2; k < name_fields.size(); ++k)
     if (!detail::trim(name_fields[k]).empty()) names.emplace_back(detail::trim(name_fields[k]));
   if (names.size() != markers)
-    throw ParseError(Location::at_line(source, names_line), "NumMarkers says " + std::to_string(markers) + ", the name line has " +
-                                                                std::to_string(names.size()) + " markers");
+    throw ParseError(Location::at_line(source, names_line),
+                     "NumMarkers says " + std::to_string(markers) + ", the name line has " +
+                         std::to_string(names.size()) + " markers");
   need("the X1 Y1 Z1 line");
 
   MotionTrack t;
@@ -73,27 +78,35 @@ inline MotionTrack parse_trc(std::string_view text, const std::string& source) {
     auto f = detail::split(line, "\t", true);
     while (f.size() > width && detail::trim(f.back()).empty()) f.pop_back();
     if (f.size() > width || f.size() < 2)
-      throw ParseError(where, "expected " + std::to_string(width) + " tab-separated fields, found " + std::to_string(f.size()));
+      throw ParseError(where, "expected " + std::to_string(width) +
+                                  " tab-separated fields, found " + std::to_string(f.size()));
     if (t.times.size() >= frames)
       throw ParseError(where, "more data rows than NumFrames (" + std::to_string(frames) + ")");
     const double time = detail::parse_double(f[1], where, "a time");
     if (!t.times.empty() && !(time > t.times.back()))
-      throw ParseError(where, "time " + std::to_string(time) + " does not come after " + std::to_string(t.times.back()));
+      throw ParseError(where, "time " + std::to_string(time) + " does not come after " +
+                                  std::to_string(t.times.back()));
     t.times.push_back(time);
     for (std::size_t k = 2; k < width; ++k) {
       const auto cell = k < f.size() ? detail::trim(f[k]) : std::string_view();
-      values.push_back(cell.empty() ? std::nan("") : detail::parse_double(cell, where, "a coordinate"));
+      values.push_back(cell.empty() ? std::nan("")
+                                    : detail::parse_double(cell, where, "a coordinate"));
     }
   }
   if (t.times.size() != frames)
-    throw ParseError(Location::at_line(source, lines.line()), "NumFrames says " + std::to_string(frames) + ", the file has " +
-                                                                  std::to_string(t.times.size()) + " data rows");
-  t.values = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      values.data(), static_cast<Eigen::Index>(t.times.size()), static_cast<Eigen::Index>(t.channels.size()));
+    throw ParseError(Location::at_line(source, lines.line()),
+                     "NumFrames says " + std::to_string(frames) + ", the file has " +
+                         std::to_string(t.times.size()) + " data rows");
+  t.values =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          values.data(), static_cast<Eigen::Index>(t.times.size()),
+          static_cast<Eigen::Index>(t.channels.size()));
   t.validate();
   return t;
 }
 
-inline MotionTrack read_trc(const std::string& path) { return parse_trc(detail::read_file(path), path); }
+inline MotionTrack read_trc(const std::string& path) {
+  return parse_trc(detail::read_file(path), path);
+}
 
 }  // namespace coart

@@ -79,7 +79,10 @@ inline nlohmann::json motion_to_json(const MotionTrack& t) {
     }
     frames.push_back(std::move(row));
   }
-  return {{"rate", t.rate}, {"channels", t.channels}, {"times", t.times}, {"frames", std::move(frames)}};
+  return {{"rate", t.rate},
+          {"channels", t.channels},
+          {"times", t.times},
+          {"frames", std::move(frames)}};
 }
 
 /// Write a track as CSV or JSON, chosen by the extension (.csv, .json); atomically.

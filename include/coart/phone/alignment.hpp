@@ -59,8 +59,9 @@ struct AlignmentOptions {
 
 /// Check and map raw intervals. Throws ParseError (bad times) or UnknownLabelError, naming
 /// `source` and the interval's line.
-inline PhoneSequence to_phone_sequence(const std::vector<LabelInterval>& intervals, std::string source,
-                                       std::string format, const AlignmentOptions& options = {}) {
+inline PhoneSequence to_phone_sequence(const std::vector<LabelInterval>& intervals,
+                                       std::string source, std::string format,
+                                       const AlignmentOptions& options = {}) {
   const PhoneSet& ps = options.phone_set ? *options.phone_set : PhoneSet::arpabet();
   PhoneSequence seq;
   seq.source = std::move(source);
@@ -78,10 +79,11 @@ inline PhoneSequence to_phone_sequence(const std::vector<LabelInterval>& interva
     const Location where = Location::at_line(seq.source, iv.line);
     if (!std::isfinite(iv.start) || !std::isfinite(iv.end))
       throw ParseError(where, "interval times must be finite numbers");
-    if (iv.start < 0) throw ParseError(where, "interval starts before 0 s (" + std::to_string(iv.start) + ")");
+    if (iv.start < 0)
+      throw ParseError(where, "interval starts before 0 s (" + std::to_string(iv.start) + ")");
     if (iv.end < iv.start)
-      throw ParseError(where, "interval ends (" + std::to_string(iv.end) + " s) before it starts (" +
-                                  std::to_string(iv.start) + " s)");
+      throw ParseError(where, "interval ends (" + std::to_string(iv.end) +
+                                  " s) before it starts (" + std::to_string(iv.start) + " s)");
     if (iv.start < prev_end - options.tolerance)
       throw ParseError(where, "interval starts at " + std::to_string(iv.start) +
                                   " s, before the previous one ends (" + std::to_string(prev_end) +

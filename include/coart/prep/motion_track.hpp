@@ -58,8 +58,9 @@ struct MotionTrack {
       if (!std::isfinite(times[i]))
         throw ParseError(Location{source}, "frame " + std::to_string(i) + " has a non-finite time");
       if (i > 0 && !(times[i] > times[i - 1]))
-        throw ParseError(Location{source}, "frame " + std::to_string(i) + " time " + std::to_string(times[i]) +
-                                               " s does not come after " + std::to_string(times[i - 1]) + " s");
+        throw ParseError(Location{source},
+                         "frame " + std::to_string(i) + " time " + std::to_string(times[i]) +
+                             " s does not come after " + std::to_string(times[i - 1]) + " s");
     }
   }
 
@@ -84,7 +85,8 @@ namespace detail {
 inline bool glob_match_ci(std::string_view pat, std::string_view s) {
   std::size_t p = 0, i = 0, star = std::string_view::npos, mark = 0;
   auto eq = [](char a, char b) {
-    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    return std::tolower(static_cast<unsigned char>(a)) ==
+           std::tolower(static_cast<unsigned char>(b));
   };
   while (i < s.size()) {
     if (p < pat.size() && (pat[p] == '?' || (pat[p] != '*' && eq(pat[p], s[i])))) {
@@ -133,7 +135,8 @@ inline std::vector<Eigen::Index> match_channels(const std::vector<std::string>& 
 }
 
 /// A track with only the given columns.
-inline MotionTrack select_channels(const MotionTrack& track, const std::vector<Eigen::Index>& columns) {
+inline MotionTrack select_channels(const MotionTrack& track,
+                                   const std::vector<Eigen::Index>& columns) {
   MotionTrack out;
   out.times = track.times;
   out.rate = track.rate;

@@ -1,0 +1,9 @@
+# libFuzzer harnesses (clang only): configure with -DCMAKE_CXX_COMPILER=clang++ -DCOART_BUILD_FUZZERS=ON.
+# .ci/run builds them with ASan + UBSan and runs each for a bounded time over test/fuzz/corpus/<name>;
+# every crash found becomes a file in test/fuzz/crashes/, which the replay test below keeps running.
+foreach(name c3d est textgrid)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE coart::coart)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g -O1)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
