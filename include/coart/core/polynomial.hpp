@@ -148,6 +148,12 @@ class Polynomial {
     return m;
   }
 
+  /// Eigenvalues of the normal equations below this fraction of the largest count as zero: the
+  /// directions that rounding alone makes nonzero when points repeat (singular-value ratio 3e-5).
+  static constexpr Scalar min_norm_tolerance() {
+    return std::is_same_v<Scalar, float> ? Scalar(1e-5) : Scalar(1e-9);
+  }
+
   /// Weighted least-squares fit of (t_i, y_i), t in [0, 1]; see the file comment.
   /// Throws NumericError for non-finite input or negative weights, DimensionError for size
   /// mismatches. Zero points give the prior with rank 0.
@@ -191,7 +197,7 @@ class Polynomial {
     if (m == 0 && options.ridge == 0) return out;
     Coeffs delta;
     out.rank = detail::psd_solve_min_norm<D + 1, Scalar>(
-        g, rhs, delta, Scalar(1e3) * std::numeric_limits<Scalar>::epsilon());
+        g, rhs, delta, min_norm_tolerance());
     for (int k = 0; k <= D; ++k) delta[k] *= std::sqrt(Scalar(2 * k + 1));
     out.curve = Polynomial(Coeffs(options.prior.c_ + legendre_to_monomial() * delta));
 

@@ -1,0 +1,142 @@
+#pragma once
+/// \file learner.hpp
+/// learn<M>(utterances, options): relations of every order 2..N, then curves of degree D for
+/// each phone n-gram, each viseme-class n-gram and each order's pooled curve (paper sec. 5, and
+/// past it: class tables for back-off, shrinkage).
+///
+/// Shrinkage (options.shrink = lambda; 0 is the paper): each curve F_j of an n-gram seen `count`
+/// times minimizes  mean_i (w_ij - F_j(t_i))^2 + (lambda / count) * integral (F_j - parent_j)^2,
+/// where the parent of a phone n-gram is its class n-gram (else the pooled curve), and the parent
+/// of a class n-gram is the pooled curve. Rare n-grams lean on their parents; frequent ones on
+/// their data.
+///
+/// Example:
+///     auto model = coart::learn<coart::TriphoneModel>(utterances, {.shrink = 0});
+///     double c = coart::total_fitting_error(model);   // C(D): diphones + triphones
+
+#include <coart/learn/relations.hpp>
+#include <coart/model/model.hpp>
+#include <coart/phone/viseme_map.hpp>
+
+#include <functional>
+#include <map>
+#include <span>
+#include <vector>
+
+namespace coart {
+
+struct LearnOptions {
+  double shrink = 0;                    ///< lambda; 0 = the paper
+  const VisemeMap* visemes = nullptr;   ///< nullptr = VisemeMap::oculus15()
+  const PhoneSet* phones = nullptr;     ///< nullptr = PhoneSet::arpabet()
+  std::function<void(int order, std::size_t done, std::size_t total)> progress{};
+};
+
+namespace detail {
+template <int N>
+struct Bucket {
+  std::vector<double> t;
+  std::array<std::vector<double>, N> w;
+  std::uint32_t count = 0;
+  void add(const std::vector<Relation<N>>& rels) {
+    ++count;
+    for (const auto& r : rels) {
+      t.push_back(r.t);
+      for (int j = 0; j < N; ++j) w[static_cast<std::size_t>(j)].push_back(r.w[static_cast<std::size_t>(j)]);
+    }
+  }
+};
+
+template <int N, int D>
+NgramEntry<N, D> fit_bucket(const Bucket<N>& b, double shrink, const NgramEntry<N, D>* parent) {
+  NgramEntry<N, D> e;
+  e.count = b.count;
+  e.points = static_cast<std::uint32_t>(b.t.size());
+  for (int j = 0; j < N; ++j) {
+    typename Polynomial<D>::FitOptions o;
+    if (parent && shrink > 0 && b.count > 0) {
+      o.prior = parent->curves[static_cast<std::size_t>(j)];
+      o.ridge = shrink * static_cast<double>(b.t.size()) / static_cast<double>(b.count);
+    }
+    const auto fit = Polynomial<D>::fit(b.t, b.w[static_cast<std::size_t>(j)], o);
+    e.curves[static_cast<std::size_t>(j)] = fit.curve;
+    e.error += fit.mean_squared_error;
+  }
+  return e;
+}
+}  // namespace detail
+
+template <class M>
+M learn(const std::vector<Utterance>& utterances, const LearnOptions& options = {}) {
+  constexpr int D = M::degree;
+  const PhoneSet& ps = options.phones ? *options.phones : PhoneSet::arpabet();
+  const VisemeMap& vm = options.visemes ? *options.visemes : VisemeMap::oculus15();
+  if (!(options.shrink >= 0)) throw OptionError("learn: the shrinkage lambda must be >= 0");
+  M model;
+  model.info.phones.assign(ps.names().begin(), ps.names().end());
+  model.info.classes.assign(vm.class_names().begin(), vm.class_names().end());
+  for (std::size_t p = 0; p < ps.size(); ++p) model.info.class_of.push_back(vm.of(static_cast<PhoneId>(p)));
+  model.info.shrink = options.shrink;
+  if (!utterances.empty()) model.info.pca_dims = static_cast<int>(utterances.front().coeffs.cols());
+
+  std::vector<std::vector<PhoneSample>> samples;
+  for (const auto& u : utterances) {
+    samples.push_back(phone_samples(u.times, u.phones));
+    model.info.training_frames += static_cast<std::uint32_t>(u.times.size());
+    model.info.training_phones += static_cast<std::uint32_t>(samples.back().size());
+  }
+
+  M::for_each_order([&](auto order) {
+    constexpr int N = decltype(order)::value;
+    std::map<NgramKey<N>, detail::Bucket<N>> exact, classes;
+    detail::Bucket<N> pooled;
+    std::vector<Relation<N>> scratch;
+    for (std::size_t ui = 0; ui < utterances.size(); ++ui) {
+      for_each_occurrence<N>(utterances[ui], samples[ui], scratch, [&](const NgramKey<N>& key, std::size_t, const auto& rels) {
+        exact[key].add(rels);
+        NgramKey<N> ck;
+        for (int j = 0; j < N; ++j) ck[static_cast<std::size_t>(j)] = vm.of(key[static_cast<std::size_t>(j)]);
+        classes[ck].add(rels);
+        pooled.add(rels);
+      });
+      if (options.progress) options.progress(N, ui + 1, utterances.size());
+    }
+    auto& pooled_entry = model.template pooled<N>();
+    pooled_entry = detail::fit_bucket<N, D>(pooled, 0, nullptr);
+    auto& ct = model.template class_table<N>();
+    for (const auto& [k, b] : classes) ct[k] = detail::fit_bucket<N, D>(b, options.shrink, &pooled_entry);
+    auto& et = model.template table<N>();
+    for (const auto& [k, b] : exact) {
+      NgramKey<N> ck;
+      for (int j = 0; j < N; ++j) ck[static_cast<std::size_t>(j)] = vm.of(k[static_cast<std::size_t>(j)]);
+      const auto* parent = ct.find(ck);
+      et[k] = detail::fit_bucket<N, D>(b, options.shrink, parent ? parent : &pooled_entry);
+    }
+  });
+  return model;
+}
+
+/// C(D): the sum of the co-articulation errors of every learned diphone and triphone (the
+/// orders 2 and 3 the model has; paper Figure 6).
+template <class M>
+double total_fitting_error(const M& model) {
+  double c = model.template table<2>().total_error();
+  if constexpr (M::max_order >= 3) c += model.template table<3>().total_error();
+  return c;
+}
+
+/// The point-weighted mean squared residual over all relations of orders 2..N (a per-point
+/// version of C(D), comparable between data sets of different sizes).
+template <class M>
+double mean_relation_error(const M& model) {
+  double sse = 0, points = 0;
+  M::for_each_order([&](auto order) {
+    for (const auto& [k, e] : model.template table<decltype(order)::value>()) {
+      sse += e.error * e.points;
+      points += e.points;
+    }
+  });
+  return points > 0 ? sse / points : 0;
+}
+
+}  // namespace coart

@@ -1,0 +1,160 @@
+#pragma once
+/// \file model.hpp
+/// Model<Options...>: a learned co-articulation model. It holds, for each order n = 2..N, a table
+/// from phone n-gram to n curves with error and count, the same tables over viseme classes (for
+/// back-off), the pooled curve of each order, and the phone set. It does not depend on how a face
+/// is represented: that is the point of the paper. Optionally it carries data-driven key shapes
+/// (phone means in the training channel space, with channel names and the PCA basis).
+///
+/// Compile-time options, named tags in any order (defaults: Degree<3>, MaxOrder<3>):
+///
+///     using TriphoneModel = coart::Model<coart::Degree<3>, coart::MaxOrder<3>>;
+///     coart::Model<coart::MaxOrder<4>, coart::Degree<5>> m;   // order does not matter
+///     m.table<3>().find({aa, k, t});                           // a triphone entry or nullptr
+///
+/// The tables are a Boost.Hana tuple of NgramTable<n, D>, n = 2..N, built from
+/// hana::range_c<int, 2, N + 1>; nothing Hana appears in the public signatures.
+
+#include <coart/learn/ngram_table.hpp>
+#include <coart/phone/phone_set.hpp>
+#include <coart/phone/viseme_map.hpp>
+
+#include <Eigen/Core>
+#include <boost/hana/at.hpp>
+#include <boost/hana/for_each.hpp>
+#include <boost/hana/range.hpp>
+#include <boost/hana/transform.hpp>
+#include <boost/hana/tuple.hpp>
+#include <boost/hana/type.hpp>
+#include <boost/hana/unpack.hpp>
+
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace coart {
+
+/// Polynomial degree of the curves (the paper: 3). 1 <= D <= 8.
+template <int D>
+struct Degree {
+  static constexpr int value = D;
+  static_assert(D >= 1 && D <= 8, "coart: DEGREE_MUST_BE_BETWEEN_1_AND_8");
+};
+/// Highest n-gram order (2 diphone, 3 triphone, 4 ...). 2 <= N <= 6.
+template <int N>
+struct MaxOrder {
+  static constexpr int value = N;
+  static_assert(N >= 2 && N <= 6, "coart: MAX_ORDER_MUST_BE_BETWEEN_2_AND_6");
+};
+
+namespace detail {
+template <class T>
+struct is_degree : std::false_type {};
+template <int D>
+struct is_degree<Degree<D>> : std::true_type {};
+template <class T>
+struct is_max_order : std::false_type {};
+template <int N>
+struct is_max_order<MaxOrder<N>> : std::true_type {};
+
+template <template <class> class Is, int Default, class... Opts>
+constexpr int option_value() {
+  int v = Default, found = 0;
+  ((Is<Opts>::value ? (v = Opts::value, ++found) : 0), ...);
+  return found <= 1 ? v : -1;
+}
+}  // namespace detail
+
+/// A compile-time option of Model: Degree<D> or MaxOrder<N>.
+template <class T>
+concept ModelOption = detail::is_degree<T>::value || detail::is_max_order<T>::value;
+
+/// What a model knows besides its curves.
+struct ModelInfo {
+  std::vector<std::string> phones;        ///< the phone set, silence first
+  std::vector<std::string> classes;       ///< viseme class names
+  std::vector<std::uint8_t> class_of;     ///< phone -> class
+  double shrink = 0;                      ///< lambda of the shrinkage (0 = the paper)
+  double lag = 0;                         ///< audio-to-motion lag used in training (s)
+  int pca_dims = 0;                       ///< K of the training PCA space
+  double pca_covered = 0;                 ///< variance fraction K covered
+  std::uint32_t training_frames = 0;
+  std::uint32_t training_phones = 0;
+
+  /// Data-driven key shapes (optional): phone means in the training channel space.
+  struct KeyShapes {
+    std::vector<std::string> channels;    ///< #C channel names
+    Eigen::MatrixXd means;                ///< #phones by #C; rows of unseen phones are NaN
+    std::vector<std::uint32_t> counts;    ///< samples per phone
+    Eigen::VectorXd pca_mean;             ///< #C
+    Eigen::MatrixXd pca_basis;            ///< #C by K
+  };
+  std::optional<KeyShapes> key_shapes;
+
+  VisemeId class_of_phone(PhoneId p) const { return class_of.at(p); }
+};
+
+template <ModelOption... Opts>
+class Model {
+ public:
+  static constexpr int degree = detail::option_value<detail::is_degree, 3, Opts...>();
+  static constexpr int max_order = detail::option_value<detail::is_max_order, 3, Opts...>();
+  static_assert(degree > 0, "coart: MODEL_TAKES_ONE_DEGREE_OPTION");
+  static_assert(max_order > 0, "coart: MODEL_TAKES_ONE_MAX_ORDER_OPTION");
+
+  template <int N>
+  using Table = NgramTable<N, degree>;
+  template <int N>
+  using Entry = NgramEntry<N, degree>;
+
+  /// The exact (phone) table of order N.
+  template <int N>
+  const Table<N>& table() const { return boost::hana::at_c<N - 2>(tables_); }
+  template <int N>
+  Table<N>& table() { return boost::hana::at_c<N - 2>(tables_); }
+  /// The viseme-class table of order N (keys are class ids widened to PhoneId).
+  template <int N>
+  const Table<N>& class_table() const { return boost::hana::at_c<N - 2>(class_tables_); }
+  template <int N>
+  Table<N>& class_table() { return boost::hana::at_c<N - 2>(class_tables_); }
+  /// The pooled curve of order N: fitted to every relation of that order.
+  template <int N>
+  const Entry<N>& pooled() const { return boost::hana::at_c<N - 2>(pooled_); }
+  template <int N>
+  Entry<N>& pooled() { return boost::hana::at_c<N - 2>(pooled_); }
+
+  ModelInfo info;
+
+  /// Calls f(std::integral_constant<int, n>) for n = 2..N.
+  template <class F>
+  static void for_each_order(F&& f) {
+    boost::hana::for_each(boost::hana::range_c<int, 2, max_order + 1>, [&](auto n) {
+      f(std::integral_constant<int, decltype(n)::value>{});
+    });
+  }
+
+  /// Entries per order, exact and class.
+  std::vector<std::size_t> counts() const {
+    std::vector<std::size_t> c;
+    for_each_order([&](auto n) { c.push_back(table<decltype(n)::value>().size()); });
+    return c;
+  }
+
+ private:
+  static constexpr auto orders_ = boost::hana::range_c<int, 2, max_order + 1>;
+  template <class F>
+  static constexpr auto tuple_of(F f) {
+    return boost::hana::unpack(orders_, [f](auto... n) { return boost::hana::make_tuple(f(n)...); });
+  }
+  using Tables = decltype(tuple_of([](auto n) { return NgramTable<decltype(n)::value, degree>{}; }));
+  using Pooled = decltype(tuple_of([](auto n) { return NgramEntry<decltype(n)::value, degree>{}; }));
+  Tables tables_{};
+  Tables class_tables_{};
+  Pooled pooled_{};
+};
+
+using DiphoneModel = Model<Degree<3>, MaxOrder<2>>;
+using TriphoneModel = Model<Degree<3>, MaxOrder<3>>;
+
+}  // namespace coart

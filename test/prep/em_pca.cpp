@@ -1,0 +1,76 @@
+#include <coart/prep/em_pca.hpp>
+
+#include <Eigen/SVD>
+#include <doctest/doctest.h>
+
+#include <random>
+
+namespace {
+// #frames by d data with a known, well-separated spectrum in a random subspace
+Eigen::MatrixXd spectral_data(int n, int d, const std::vector<double>& sd, double noise, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  Eigen::MatrixXd q(d, d);
+  for (int i = 0; i < q.size(); ++i) q.data()[i] = g(rng);
+  q = Eigen::HouseholderQR<Eigen::MatrixXd>(q).householderQ();
+  Eigen::MatrixXd z(n, d);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < d; ++j) z(i, j) = g(rng) * (j < static_cast<int>(sd.size()) ? sd[static_cast<std::size_t>(j)] : noise);
+  return (z * q.transpose()).rowwise() + Eigen::RowVectorXd::LinSpaced(d, 1, 2);
+}
+
+double max_principal_angle(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(a.transpose() * b).singularValues();
+  return std::acos(std::min(1.0, s.minCoeff()));
+}
+}  // namespace
+
+TEST_CASE("EM-PCA finds the dense eigen-solver's subspace (principal angles < 1e-6)") {
+  const Eigen::MatrixXd x = spectral_data(2000, 30, {10, 7, 5, 3, 2}, 0.05, 1);
+  coart::PcaOptions o;
+  o.dims = 5;
+  const auto pca = coart::em_pca(x, o);
+  const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c.transpose() * c / (x.rows() - 1));
+  const Eigen::MatrixXd dense = es.eigenvectors().rightCols(5);
+  CHECK(max_principal_angle(pca.basis, dense) < 1e-6);
+  for (int i = 0; i < 5; ++i) CHECK(pca.variances[i] == doctest::Approx(es.eigenvalues()[29 - i]).epsilon(1e-9));
+  CHECK((pca.basis.transpose() * pca.basis - Eigen::MatrixXd::Identity(5, 5)).norm() < 1e-10);
+  // projection and reconstruction
+  const Eigen::MatrixXd back = pca.reconstruct(pca.project(x));
+  CHECK((back - x).squaredNorm() / static_cast<double>(x.rows() - 1) == doctest::Approx(pca.total_variance - pca.variances.sum()).epsilon(1e-6));
+}
+
+TEST_CASE("EM-PCA: the least K covering a variance fraction") {
+  const Eigen::MatrixXd x = spectral_data(1500, 20, {10, 5, 2, 1}, 0.01, 2);
+  coart::PcaOptions o;
+  o.variance = 0.975;
+  const auto pca = coart::em_pca(x, o);
+  CHECK(pca.dims() == 3);  // 100 + 25 + 4 = 129 of about 130.0: 3 components reach 97.5%
+  CHECK(pca.covered() >= 0.975);
+  o.variance = 1.0;
+  CHECK(coart::em_pca(x, o).dims() == 20);
+}
+
+TEST_CASE("EM-PCA with more channels than frames") {
+  const Eigen::MatrixXd x = spectral_data(50, 200, {8, 4, 2}, 0.001, 3);
+  coart::PcaOptions o;
+  o.dims = 3;
+  const auto pca = coart::em_pca(x, o);
+  CHECK(pca.dims() == 3);
+  const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
+  const Eigen::MatrixXd dense = Eigen::JacobiSVD<Eigen::MatrixXd>(c, Eigen::ComputeThinV).matrixV().leftCols(3);
+  CHECK(max_principal_angle(pca.basis, dense) < 1e-6);
+  o.variance = 0.99;
+  o.dims = 0;
+  CHECK(coart::em_pca(x, o).dims() <= 49);
+}
+
+TEST_CASE("EM-PCA refuses NaN and impossible K") {
+  Eigen::MatrixXd x = Eigen::MatrixXd::Random(10, 4);
+  coart::PcaOptions o;
+  o.dims = 5;
+  CHECK_THROWS_AS(coart::em_pca(x, o), coart::OptionError);
+  x(3, 2) = std::nan("");
+  CHECK_THROWS_AS(coart::em_pca(x), coart::NumericError);
+}
