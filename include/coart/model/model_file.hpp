@@ -1,0 +1,349 @@
+#pragma once
+/// \file model_file.hpp
+/// The model file: a compact, versioned, checksummed binary form of a Model, and a JSON export.
+///
+/// Layout (version 1, little-endian; see docs/model-file.md):
+///
+///     "COARTMDL"  u32 version  u8 degree  u8 max_order  u16 flags(0)
+///     f64 shrink  f64 lag  u16 pca_dims  f64 pca_covered  u32 training_frames  u32 training_phones
+///     phones:  u16 P, P x (u8 length, bytes)          classes: u8 V, V x (u8 length, bytes), P x u8 class
+///     for n = 2..max_order:
+///       pooled entry;  u32 E, E x (n x u16 phone, entry);  u32 C, C x (n x u8 class, entry)
+///       entry = f32 error, u16 count, u16 points (both saturating), n x (degree + 1) x f32 coefficients
+///     u8 has_key_shapes; if 1: u16 C, C x (u8 length, bytes) channel names, u16 K,
+///       C x f32 PCA mean, C x K x f32 basis (column-major), P x u32 sample counts, P x C x f32 means
+///     u32 CRC-32 (IEEE) of every byte before it
+///
+/// Loading checks the magic, the version, every count against the bytes left, and the checksum,
+/// so another version, a truncated file or a flipped byte gives a clear coart::ParseError.
+
+#include <coart/io/write.hpp>
+#include <coart/model/model.hpp>
+
+#define COART_DETAIL_INSIDE
+#include <coart/detail/text.hpp>
+#undef COART_DETAIL_INSIDE
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace coart {
+
+inline constexpr std::uint32_t model_file_version = 1;
+inline constexpr char model_file_magic[9] = "COARTMDL";
+
+namespace detail {
+inline std::uint32_t crc32(std::string_view bytes) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) c = table[(c ^ b) & 0xFF] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+class ByteWriter {
+ public:
+  std::string bytes;
+  template <class T>
+  void put(T v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));  // little-endian hosts (checked in load/save)
+    bytes.append(b, sizeof(T));
+  }
+  void str8(const std::string& s) {
+    if (s.size() > 255) throw Error("model file: name longer than 255 bytes: " + s.substr(0, 40));
+    put<std::uint8_t>(static_cast<std::uint8_t>(s.size()));
+    bytes += s;
+  }
+  static std::uint16_t sat16(std::uint32_t v) { return static_cast<std::uint16_t>(std::min<std::uint32_t>(v, 0xFFFF)); }
+};
+
+class ByteReader {
+ public:
+  ByteReader(std::string_view d, std::string source) : d_(d), src_(std::move(source)) {}
+  template <class T>
+  T get(const char* what) {
+    need(sizeof(T), what);
+    T v;
+    std::memcpy(&v, d_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::string str8(const char* what) {
+    const auto n = get<std::uint8_t>(what);
+    need(n, what);
+    std::string s(d_.substr(pos_, n));
+    pos_ += n;
+    return s;
+  }
+  /// A count whose elements take at least `min_bytes` each: refused when the file cannot hold it.
+  std::size_t count(std::size_t n, std::size_t min_bytes, const char* what) {
+    if (min_bytes > 0 && n > (d_.size() - pos_) / min_bytes)
+      throw ParseError(Location::at_byte(src_, pos_), std::string(what) + ": " + std::to_string(n) + " entries cannot fit in the " +
+                                                          std::to_string(d_.size() - pos_) + " bytes left");
+    return n;
+  }
+  void need(std::size_t n, const char* what) {
+    if (n > d_.size() - pos_)
+      throw ParseError(Location::at_byte(src_, pos_), std::string("file ends inside ") + what + " (truncated?)");
+  }
+  std::size_t pos() const { return pos_; }
+  const std::string& source() const { return src_; }
+
+ private:
+  std::string_view d_;
+  std::size_t pos_ = 0;
+  std::string src_;
+};
+
+inline bool little_endian_host() {
+  const std::uint16_t one = 1;
+  unsigned char b;
+  std::memcpy(&b, &one, 1);
+  return b == 1;
+}
+}  // namespace detail
+
+/// The first fields of a model file: enough to pick the Model type to load it into.
+struct ModelFileHeader {
+  std::uint32_t version = 0;
+  int degree = 0, max_order = 0;
+};
+
+inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string& source) {
+  if (bytes.size() < 16 || bytes.substr(0, 8) != std::string_view(model_file_magic, 8))
+    throw ParseError(Location::at_byte(source, 0), "not a coart model file (no COARTMDL magic)");
+  detail::ByteReader r(bytes, source);
+  r.get<std::array<char, 8>>("the magic");
+  ModelFileHeader h;
+  h.version = r.get<std::uint32_t>("the version");
+  if (h.version != model_file_version)
+    throw ParseError(Location::at_byte(source, 8), "model file version " + std::to_string(h.version) +
+                                                       "; this coart reads version " + std::to_string(model_file_version));
+  h.degree = r.get<std::uint8_t>("the degree");
+  h.max_order = r.get<std::uint8_t>("the max order");
+  return h;
+}
+
+template <class M>
+std::string model_to_bytes(const M& m) {
+  if (!detail::little_endian_host()) throw Error("model file: big-endian hosts are not supported yet");
+  constexpr int D = M::degree;
+  detail::ByteWriter w;
+  w.bytes.append(model_file_magic, 8);
+  w.put<std::uint32_t>(model_file_version);
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(D));
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(M::max_order));
+  w.put<std::uint16_t>(0);
+  const auto& info = m.info;
+  w.put<double>(info.shrink);
+  w.put<double>(info.lag);
+  w.put<std::uint16_t>(static_cast<std::uint16_t>(info.pca_dims));
+  w.put<double>(info.pca_covered);
+  w.put<std::uint32_t>(info.training_frames);
+  w.put<std::uint32_t>(info.training_phones);
+  w.put<std::uint16_t>(static_cast<std::uint16_t>(info.phones.size()));
+  for (const auto& p : info.phones) w.str8(p);
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(info.classes.size()));
+  for (const auto& c : info.classes) w.str8(c);
+  for (std::size_t p = 0; p < info.phones.size(); ++p) w.put<std::uint8_t>(p < info.class_of.size() ? info.class_of[p] : 0);
+  M::for_each_order([&](auto order) {
+    constexpr int N = decltype(order)::value;
+    auto entry = [&](const NgramEntry<N, D>& e) {
+      w.put<float>(static_cast<float>(e.error));
+      w.put<std::uint16_t>(detail::ByteWriter::sat16(e.count));
+      w.put<std::uint16_t>(detail::ByteWriter::sat16(e.points));
+      for (const auto& c : e.curves)
+        for (int k = 0; k <= D; ++k) w.put<float>(static_cast<float>(c.coeffs()[k]));
+    };
+    entry(m.template pooled<N>());
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(m.template table<N>().size()));
+    for (const auto& [k, e] : m.template table<N>()) {
+      for (auto p : k) w.put<std::uint16_t>(p);
+      entry(e);
+    }
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(m.template class_table<N>().size()));
+    for (const auto& [k, e] : m.template class_table<N>()) {
+      for (auto c : k) w.put<std::uint8_t>(static_cast<std::uint8_t>(c));
+      entry(e);
+    }
+  });
+  w.put<std::uint8_t>(info.key_shapes ? 1 : 0);
+  if (info.key_shapes) {
+    const auto& ks = *info.key_shapes;
+    w.put<std::uint16_t>(static_cast<std::uint16_t>(ks.channels.size()));
+    for (const auto& c : ks.channels) w.str8(c);
+    w.put<std::uint16_t>(static_cast<std::uint16_t>(ks.pca_basis.cols()));
+    for (Eigen::Index i = 0; i < ks.pca_mean.size(); ++i) w.put<float>(static_cast<float>(ks.pca_mean[i]));
+    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i) w.put<float>(static_cast<float>(ks.pca_basis.data()[i]));
+    for (std::size_t p = 0; p < info.phones.size(); ++p) w.put<std::uint32_t>(p < ks.counts.size() ? ks.counts[p] : 0);
+    for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
+      for (Eigen::Index c = 0; c < ks.means.cols(); ++c) w.put<float>(static_cast<float>(ks.means(p, c)));
+  }
+  w.put<std::uint32_t>(detail::crc32(w.bytes));
+  return w.bytes;
+}
+
+template <class M>
+M model_from_bytes(std::string_view bytes, const std::string& source) {
+  constexpr int D = M::degree;
+  const ModelFileHeader h = peek_model_file(bytes, source);
+  if (h.degree != D || h.max_order != M::max_order)
+    throw ParseError(Location{source}, "model has degree " + std::to_string(h.degree) + " and max order " +
+                                           std::to_string(h.max_order) + "; expected degree " + std::to_string(D) +
+                                           " and max order " + std::to_string(M::max_order));
+  if (bytes.size() < 20) throw ParseError(Location::at_byte(source, bytes.size()), "truncated model file");
+  std::uint32_t stored;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
+  if (detail::crc32(bytes.substr(0, bytes.size() - 4)) != stored)
+    throw ParseError(Location{source}, "checksum mismatch: the model file is damaged or truncated");
+  detail::ByteReader r(bytes.substr(0, bytes.size() - 4), source);
+  r.get<std::array<char, 8>>("the magic");
+  r.get<std::uint32_t>("the version");
+  r.get<std::uint8_t>("the degree");
+  r.get<std::uint8_t>("the max order");
+  r.get<std::uint16_t>("the flags");
+  M m;
+  auto& info = m.info;
+  info.shrink = r.get<double>("lambda");
+  info.lag = r.get<double>("the lag");
+  info.pca_dims = r.get<std::uint16_t>("the PCA dimensions");
+  info.pca_covered = r.get<double>("the PCA coverage");
+  info.training_frames = r.get<std::uint32_t>("the frame count");
+  info.training_phones = r.get<std::uint32_t>("the phone count");
+  const std::size_t phones = r.count(r.get<std::uint16_t>("the phone count"), 1, "phones");
+  for (std::size_t p = 0; p < phones; ++p) info.phones.push_back(r.str8("a phone name"));
+  const std::size_t classes = r.count(r.get<std::uint8_t>("the class count"), 1, "classes");
+  for (std::size_t c = 0; c < classes; ++c) info.classes.push_back(r.str8("a class name"));
+  for (std::size_t p = 0; p < phones; ++p) {
+    const auto c = r.get<std::uint8_t>("a phone class");
+    if (c >= classes && classes > 0) throw ParseError(Location::at_byte(source, r.pos() - 1), "phone class out of range");
+    info.class_of.push_back(c);
+  }
+  M::for_each_order([&](auto order) {
+    constexpr int N = decltype(order)::value;
+    constexpr std::size_t entry_bytes = 8 + N * (D + 1) * 4;
+    auto entry = [&] {
+      NgramEntry<N, D> e;
+      e.error = r.template get<float>("an entry");
+      e.count = r.template get<std::uint16_t>("an entry");
+      e.points = r.template get<std::uint16_t>("an entry");
+      for (auto& c : e.curves)
+        for (int k = 0; k <= D; ++k) c.coeffs()[k] = r.template get<float>("curve coefficients");
+      return e;
+    };
+    m.template pooled<N>() = entry();
+    const std::size_t exact = r.count(r.template get<std::uint32_t>("an n-gram count"), N * 2 + entry_bytes, "n-grams");
+    for (std::size_t i = 0; i < exact; ++i) {
+      NgramKey<N> k;
+      for (auto& p : k) {
+        p = r.template get<std::uint16_t>("an n-gram key");
+        if (p >= phones) throw ParseError(Location::at_byte(source, r.pos() - 2), "phone id " + std::to_string(p) + " out of range");
+      }
+      m.template table<N>()[k] = entry();
+    }
+    const std::size_t cls = r.count(r.template get<std::uint32_t>("a class n-gram count"), N + entry_bytes, "class n-grams");
+    for (std::size_t i = 0; i < cls; ++i) {
+      NgramKey<N> k;
+      for (auto& c : k) c = r.template get<std::uint8_t>("a class n-gram key");
+      m.template class_table<N>()[k] = entry();
+    }
+  });
+  if (r.get<std::uint8_t>("the key-shape flag")) {
+    ModelInfo::KeyShapes ks;
+    const std::size_t c = r.count(r.get<std::uint16_t>("the channel count"), 1, "channels");
+    for (std::size_t i = 0; i < c; ++i) ks.channels.push_back(r.str8("a channel name"));
+    const std::size_t k = r.get<std::uint16_t>("the PCA dimensions");
+    r.count(c * (k + 1) + phones * (c + 1), 4, "key shapes");
+    const auto ci = static_cast<Eigen::Index>(c), ki = static_cast<Eigen::Index>(k);
+    ks.pca_mean.resize(ci);
+    for (Eigen::Index i = 0; i < ci; ++i) ks.pca_mean[i] = r.get<float>("the PCA mean");
+    ks.pca_basis.resize(ci, ki);
+    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i) ks.pca_basis.data()[i] = r.get<float>("the PCA basis");
+    for (std::size_t p = 0; p < phones; ++p) ks.counts.push_back(r.get<std::uint32_t>("a sample count"));
+    ks.means.resize(static_cast<Eigen::Index>(phones), ci);
+    for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
+      for (Eigen::Index j = 0; j < ci; ++j) ks.means(p, j) = r.get<float>("a key shape");
+    info.key_shapes = std::move(ks);
+  }
+  if (r.pos() != bytes.size() - 4)
+    throw ParseError(Location::at_byte(source, r.pos()), std::to_string(bytes.size() - 4 - r.pos()) + " unexpected bytes after the model");
+  return m;
+}
+
+template <class M>
+void save_model(const std::string& path, const M& m) {
+  write_file_atomically(path, model_to_bytes(m));
+}
+
+template <class M>
+M load_model(const std::string& path) {
+  return model_from_bytes<M>(detail::read_file(path), path);
+}
+
+/// The model as JSON: options, info, every table with its curves (monomial coefficients).
+template <class M>
+nlohmann::json model_to_json(const M& m) {
+  constexpr int D = M::degree;
+  const auto& info = m.info;
+  nlohmann::json j = {{"format", "coart model"},
+                      {"version", model_file_version},
+                      {"degree", D},
+                      {"max_order", M::max_order},
+                      {"shrink", info.shrink},
+                      {"lag", info.lag},
+                      {"pca_dims", info.pca_dims},
+                      {"pca_covered", info.pca_covered},
+                      {"training_frames", info.training_frames},
+                      {"training_phones", info.training_phones},
+                      {"phones", info.phones},
+                      {"classes", info.classes}};
+  auto entry = [&](const auto& e) {
+    nlohmann::json curves = nlohmann::json::array();
+    for (const auto& c : e.curves) {
+      std::vector<double> v(c.coeffs().data(), c.coeffs().data() + D + 1);
+      curves.push_back(v);
+    }
+    return nlohmann::json{{"error", e.error}, {"count", e.count}, {"points", e.points}, {"curves", curves}};
+  };
+  nlohmann::json orders = nlohmann::json::array();
+  M::for_each_order([&](auto order) {
+    constexpr int N = decltype(order)::value;
+    nlohmann::json exact = nlohmann::json::array(), cls = nlohmann::json::array();
+    for (const auto& [k, e] : m.template table<N>()) {
+      auto je = entry(e);
+      std::vector<std::string> key;
+      for (auto p : k) key.push_back(p < info.phones.size() ? info.phones[p] : std::to_string(p));
+      je["phones"] = key;
+      exact.push_back(je);
+    }
+    for (const auto& [k, e] : m.template class_table<N>()) {
+      auto je = entry(e);
+      std::vector<std::string> key;
+      for (auto c : k) key.push_back(c < info.classes.size() ? info.classes[c] : std::to_string(c));
+      je["classes"] = key;
+      cls.push_back(je);
+    }
+    orders.push_back({{"order", N}, {"pooled", entry(m.template pooled<N>())}, {"ngrams", exact}, {"class_ngrams", cls}});
+  });
+  j["orders"] = orders;
+  if (info.key_shapes) {
+    j["key_shapes"] = {{"channels", info.key_shapes->channels}, {"pca_dims", info.key_shapes->pca_basis.cols()}};
+  }
+  return j;
+}
+
+}  // namespace coart

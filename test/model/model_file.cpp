@@ -1,0 +1,88 @@
+#include <coart/learn/learner.hpp>
+#include <coart/model/model_file.hpp>
+
+#include "../io/malformed.hpp"
+#include "../learn/synthetic.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+namespace {
+coart::TriphoneModel synthetic_model() {
+  const auto s = coart_test::make_synthetic(6, 200, 5, 0.01, 21);
+  coart::LearnOptions o;
+  o.shrink = 0.5;
+  auto m = coart::learn<coart::TriphoneModel>({s.utterance}, o);
+  m.info.lag = 0.15;
+  coart::ModelInfo::KeyShapes ks;
+  ks.channels = {"a", "b", "c"};
+  ks.means = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
+  ks.means.row(5).setConstant(std::nan(""));
+  ks.counts.assign(m.info.phones.size(), 2);
+  ks.pca_mean = Eigen::Vector3d(1, 2, 3);
+  ks.pca_basis = Eigen::MatrixXd::Identity(3, 2);
+  m.info.key_shapes = ks;
+  return m;
+}
+}  // namespace
+
+TEST_CASE("model file round trip: tables, pooled and class curves, options, key shapes") {
+  const auto m = synthetic_model();
+  const std::string bytes = coart::model_to_bytes(m);
+  const auto back = coart::model_from_bytes<coart::TriphoneModel>(bytes, "m.coart");
+  CHECK(back.info.phones == m.info.phones);
+  CHECK(back.info.shrink == 0.5);
+  CHECK(back.info.lag == 0.15);
+  CHECK(back.counts() == m.counts());
+  CHECK(back.class_table<3>().size() == m.class_table<3>().size());
+  for (const auto& [k, e] : m.table<3>()) {
+    const auto* f = back.table<3>().find(k);
+    REQUIRE(f != nullptr);
+    CHECK(f->count == e.count);
+    for (int j = 0; j < 3; ++j)
+      CHECK((f->curves[static_cast<std::size_t>(j)].coeffs() - e.curves[static_cast<std::size_t>(j)].coeffs()).cwiseAbs().maxCoeff() <
+            1e-5 * (1 + e.curves[static_cast<std::size_t>(j)].coeffs().cwiseAbs().maxCoeff()));
+  }
+  CHECK(back.pooled<2>().points == m.pooled<2>().points);
+  REQUIRE(back.info.key_shapes.has_value());
+  CHECK(back.info.key_shapes->channels == m.info.key_shapes->channels);
+  CHECK(std::isnan(back.info.key_shapes->means(5, 0)));
+  CHECK(back.info.key_shapes->pca_basis.isApprox(m.info.key_shapes->pca_basis));
+  CHECK(coart::model_to_json(back)["orders"][1]["order"] == 3);
+}
+
+TEST_CASE("model files: another version, a truncated file, a flipped byte, the wrong type") {
+  const std::string bytes = coart::model_to_bytes(synthetic_model());
+  std::string v2 = bytes;
+  v2[8] = 2;
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
+  const std::vector<coart_test::Malformed> cases = {
+      {"empty", "", "byte 0: not a coart model file"},
+      {"not a model", "hello world, this is text", "not a coart model file"},
+      {"another version", v2, "byte 8: model file version 2; this coart reads version 1"},
+      {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
+      {"flipped byte", flipped, "checksum mismatch"},
+  };
+  coart_test::check_malformed(cases, "m.coart", [](const std::string& in, const std::string& src) {
+    coart::model_from_bytes<coart::TriphoneModel>(in, src);
+  });
+  CHECK_THROWS_WITH_AS(coart::model_from_bytes<coart::DiphoneModel>(bytes, "m.coart"),
+                       "coart: m.coart: model has degree 3 and max order 3; expected degree 3 and max order 2", coart::ParseError);
+  const auto h = coart::peek_model_file(bytes, "m.coart");
+  CHECK(h.degree == 3);
+  CHECK(h.max_order == 3);
+}
+
+TEST_CASE("version-1 model files keep loading") {
+  // test/data/models/v1-synthetic.coart was written by coart 0.1 (model file version 1) from the
+  // synthetic model above; when the format changes, this file must still load.
+  const auto path = coart_test::data_path("models/v1-synthetic.coart");
+  REQUIRE(std::filesystem::exists(path));
+  const auto m = coart::load_model<coart::TriphoneModel>(path);
+  CHECK(m.info.lag == 0.15);
+  CHECK(m.info.shrink == 0.5);
+  CHECK(m.table<2>().size() == synthetic_model().table<2>().size());
+  CHECK(m.info.key_shapes.has_value());
+}
