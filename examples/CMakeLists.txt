@@ -13,7 +13,8 @@ foreach(example polynomial_fit nnls_weights key_shapes phones)
 endforeach()
 
 # The coart tool.
-add_executable(coart_tool coart/main.cpp coart/inspect.cpp)
+add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/learn_order2.cpp
+               coart/learn_order3.cpp coart/learn_order4.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(COART_BUILD_TESTS)
@@ -26,4 +27,8 @@ if(COART_BUILD_TESTS)
   add_test(NAME tool/inspect_bad_file COMMAND coart_tool inspect ${PROJECT_SOURCE_DIR}/test/tool/check_inspect.cmake)
   set_tests_properties(tool/inspect_bad_file PROPERTIES WILL_FAIL TRUE LABELS tool)
   set_tests_properties(tool/inspect_real_data PROPERTIES LABELS tool)
+  add_test(NAME tool/learn_info_sweep
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/learn_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_learn.cmake)
+  set_tests_properties(tool/learn_info_sweep PROPERTIES LABELS tool)
 endif()

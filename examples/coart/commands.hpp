@@ -1,15 +1,63 @@
-// The coart tool's subcommands: each file adds one to the CLI11 app and runs it.
+// The coart tool's subcommands: each file adds one to the CLI11 app and returns its action.
 #pragma once
 
+#include <coart/learn/dataset.hpp>
+
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <functional>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace coart::tool {
 
-/// A registered subcommand's action, run after parsing; returns the exit code.
+/// A registered subcommand's action, run after parsing; returns the exit code, or -1 when its
+/// subcommand was not the one given.
 using Action = std::function<int()>;
 
 Action add_inspect(CLI::App& app);
+Action add_learn(CLI::App& app);
+Action add_sweep(CLI::App& app);
+Action add_info(CLI::App& app);
+
+/// Progress on stderr, only when it is a terminal.
+void progress(const std::string& message);
+void progress_done();
+
+/// Options shared by learn and sweep: the input pairs, channels, lag, PCA.
+struct InputOptions {
+  std::vector<std::string> motion, align, range;
+  std::string channels = arkit_mouth_channels;
+  std::string lag = "auto";
+  int dims = 0;
+  double variance = 0.975;
+  int order = 3;
+  double shrink = 0;
+  CLI::App* cmd = nullptr;
+};
+void add_input_options(CLI::App* cmd, InputOptions& o);
+/// Read the files and build the PCA dataset (progress on stderr).
+Dataset load_inputs(const InputOptions& o);
+/// The lag: a number, or "auto" (searched on the dataset; returns the search too).
+double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report);
+
+struct LearnJob {
+  const Dataset* dataset = nullptr;
+  double lag = 0;
+  int degree = 3;
+  int order = 3;
+  double shrink = 0;
+  std::string out;
+};
+/// Learn with the compile-time order N and the runtime degree, save, return a summary.
+nlohmann::json learn_order2(const LearnJob&);
+nlohmann::json learn_order3(const LearnJob&);
+nlohmann::json learn_order4(const LearnJob&);
+/// Load a model file of order N and describe it.
+nlohmann::json info_order2(const std::string& bytes, const std::string& path, int degree);
+nlohmann::json info_order3(const std::string& bytes, const std::string& path, int degree);
+nlohmann::json info_order4(const std::string& bytes, const std::string& path, int degree);
 
 }  // namespace coart::tool

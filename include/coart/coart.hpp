@@ -13,7 +13,22 @@
 #include <coart/phone/phone_set.hpp>
 #include <coart/phone/viseme_map.hpp>
 
+#include <coart/prep/em_pca.hpp>
+#include <coart/prep/fill_gaps.hpp>
 #include <coart/prep/motion_track.hpp>
+#include <coart/prep/resample.hpp>
+#include <coart/prep/rigid_normalize.hpp>
+
+#include <coart/learn/dataset.hpp>
+#include <coart/learn/degree_sweep.hpp>
+#include <coart/learn/key_shapes.hpp>
+#include <coart/learn/lag.hpp>
+#include <coart/learn/learner.hpp>
+#include <coart/learn/ngram_table.hpp>
+#include <coart/learn/relations.hpp>
+
+#include <coart/model/model.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>

@@ -9,7 +9,8 @@
 
 TEST_CASE("C(D) on the bundled BEAT take: D = 1..8, non-increasing") {
   const std::string b = coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head");
-  const auto ds = coart::build_dataset({{coart::read_beat_json(b + ".json"), coart::read_textgrid(b + ".TextGrid")}});
+  const auto ds = coart::build_dataset(
+      {{coart::read_beat_json(b + ".json"), coart::read_textgrid(b + ".TextGrid")}});
   const auto rows = coart::degree_sweep<3>(ds.utterances(0.15));
   REQUIRE(rows.size() == 8);
   for (std::size_t i = 0; i < rows.size(); ++i) {

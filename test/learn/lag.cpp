@@ -8,7 +8,8 @@
 
 TEST_CASE("the bundled BEAT take: PCA to 97.5%, and the lag found is about 0.15 s") {
   const std::string b = coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head");
-  const coart::TakeInput take{coart::read_beat_json(b + ".json"), coart::read_textgrid(b + ".TextGrid")};
+  const coart::TakeInput take{coart::read_beat_json(b + ".json"),
+                              coart::read_textgrid(b + ".TextGrid")};
   const auto ds = coart::build_dataset({take});
   CHECK(ds.channels.size() == 28);  // jaw*, mouth*, cheekPuff
   CHECK(ds.pca.dims() == 9);        // 97.9% (DESIGN.md: K = 9)

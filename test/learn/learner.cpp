@@ -15,8 +15,12 @@ TEST_CASE("noise-free synthetic data: learning recovers the diphone curves to 1e
   for (const auto& [key, a] : s.a) {
     const auto* e = m.table<2>().find(key);
     REQUIRE(e != nullptr);
-    worst = std::max(worst, (e->curves[0].coeffs() - coart_test::Synthetic::starting(a).coeffs()).cwiseAbs().maxCoeff());
-    worst = std::max(worst, (e->curves[1].coeffs() - coart_test::Synthetic::ending(a).coeffs()).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (e->curves[0].coeffs() - coart_test::Synthetic::starting(a).coeffs())
+                                .cwiseAbs()
+                                .maxCoeff());
+    worst = std::max(
+        worst,
+        (e->curves[1].coeffs() - coart_test::Synthetic::ending(a).coeffs()).cwiseAbs().maxCoeff());
     CHECK(e->error < 1e-20);
   }
   CHECK(worst < 1e-6);
@@ -66,7 +70,8 @@ TEST_CASE("orders 2..4 compile and run; class tables and pooled curves are fille
   CHECK(m.pooled<4>().points > 0);
   // the pooled diphone curve of these data is a decay for the starting phone
   CHECK(m.pooled<2>().curves[0](0.05) > m.pooled<2>().curves[0](0.95));
-  CHECK(m.counts() == std::vector<std::size_t>{m.table<2>().size(), m.table<3>().size(), m.table<4>().size()});
+  CHECK(m.counts() ==
+        std::vector<std::size_t>{m.table<2>().size(), m.table<3>().size(), m.table<4>().size()});
   static_assert(decltype(m)::degree == 2 && decltype(m)::max_order == 4);
 }
 
@@ -78,12 +83,14 @@ TEST_CASE("shrinkage pulls rare n-grams toward their parents, and lambda = 0 is 
   const auto shrunk = coart::learn<coart::DiphoneModel>({s.utterance}, o);
   int moved = 0;
   for (const auto& [k, e] : shrunk.table<2>()) {
-    coart::NgramKey<2> ck{coart::VisemeMap::oculus15().of(k[0]), coart::VisemeMap::oculus15().of(k[1])};
+    coart::NgramKey<2> ck{coart::VisemeMap::oculus15().of(k[0]),
+                          coart::VisemeMap::oculus15().of(k[1])};
     const auto* parent = shrunk.class_table<2>().find(ck);
     REQUIRE(parent != nullptr);
     // with a huge lambda each curve equals its parent's
     CHECK((e.curves[1].coeffs() - parent->curves[1].coeffs()).cwiseAbs().maxCoeff() < 1e-3);
-    if ((plain.table<2>().find(k)->curves[1].coeffs() - e.curves[1].coeffs()).norm() > 1e-3) ++moved;
+    if ((plain.table<2>().find(k)->curves[1].coeffs() - e.curves[1].coeffs()).norm() > 1e-3)
+      ++moved;
   }
   CHECK(moved > 0);
   CHECK(coart::total_fitting_error(shrunk) >= coart::total_fitting_error(plain));

@@ -3,8 +3,8 @@
 // says speech motion is made: between two phoneme samples, F_s(t) K_s + F_e(t) K_e.
 #pragma once
 
-#include <coart/learn/relations.hpp>
 #include <coart/learn/ngram_table.hpp>
+#include <coart/learn/relations.hpp>
 
 #include <random>
 
@@ -15,13 +15,18 @@ struct Synthetic {
   Eigen::MatrixXd keys;  // #phones by K
   // the true diphone curve of each pair: F_e(t) = g(t) = t + a_pair t (1 - t), F_s = 1 - g
   std::map<coart::NgramKey<2>, double> a;
-  static coart::Polynomial<3> ending(double a) { return coart::Polynomial<3>(Eigen::Vector4d(0, 1 + a, -a, 0)); }
-  static coart::Polynomial<3> starting(double a) { return coart::Polynomial<3>(Eigen::Vector4d(1, -1 - a, a, 0)); }
+  static coart::Polynomial<3> ending(double a) {
+    return coart::Polynomial<3>(Eigen::Vector4d(0, 1 + a, -a, 0));
+  }
+  static coart::Polynomial<3> starting(double a) {
+    return coart::Polynomial<3>(Eigen::Vector4d(1, -1 - a, a, 0));
+  }
 };
 
 /// `phones` distinct phone ids 1..P used, `count` phones, K dims, frames at `rate`; every phone
 /// lasts an even number of frames, so its midpoint is a frame time and its sample its own key.
-inline Synthetic make_synthetic(int phone_types, int count, int k, double noise, unsigned seed, double rate = 100) {
+inline Synthetic make_synthetic(int phone_types, int count, int k, double noise, unsigned seed,
+                                double rate = 100) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0, 1);
   std::uniform_int_distribution<int> pick(1, phone_types), dur(3, 9);
@@ -48,7 +53,8 @@ inline Synthetic make_synthetic(int phone_types, int count, int k, double noise,
     frame += d;
   }
   for (int i = 0; i + 1 < count; ++i) {
-    const coart::NgramKey<2> key{seq.phones[static_cast<std::size_t>(i)].id, seq.phones[static_cast<std::size_t>(i + 1)].id};
+    const coart::NgramKey<2> key{seq.phones[static_cast<std::size_t>(i)].id,
+                                 seq.phones[static_cast<std::size_t>(i + 1)].id};
     if (!s.a.count(key)) s.a[key] = ua(rng);
   }
   auto& u = s.utterance;
@@ -57,14 +63,18 @@ inline Synthetic make_synthetic(int phone_types, int count, int k, double noise,
     u.times.push_back(f / rate);
     int i = 0;
     while (i + 1 < count && mids[static_cast<std::size_t>(i + 1)] <= f) ++i;
-    if (f <= mids.front()) u.coeffs.row(f) = s.keys.row(seq.phones[0].id);
-    else if (i + 1 >= count) u.coeffs.row(f) = s.keys.row(seq.phones.back().id);
+    if (f <= mids.front())
+      u.coeffs.row(f) = s.keys.row(seq.phones[0].id);
+    else if (i + 1 >= count)
+      u.coeffs.row(f) = s.keys.row(seq.phones.back().id);
     else {
       const auto& a = seq.phones[static_cast<std::size_t>(i)];
       const auto& b = seq.phones[static_cast<std::size_t>(i + 1)];
-      const double t = double(f - mids[static_cast<std::size_t>(i)]) / (mids[static_cast<std::size_t>(i + 1)] - mids[static_cast<std::size_t>(i)]);
+      const double t = double(f - mids[static_cast<std::size_t>(i)]) /
+                       (mids[static_cast<std::size_t>(i + 1)] - mids[static_cast<std::size_t>(i)]);
       const double ap = s.a.at({a.id, b.id});
-      u.coeffs.row(f) = Synthetic::starting(ap)(t) * s.keys.row(a.id) + Synthetic::ending(ap)(t) * s.keys.row(b.id);
+      u.coeffs.row(f) = Synthetic::starting(ap)(t) * s.keys.row(a.id) +
+                        Synthetic::ending(ap)(t) * s.keys.row(b.id);
     }
     for (int j = 0; j < k; ++j) u.coeffs(f, j) += noise * g(rng);
   }

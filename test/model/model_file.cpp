@@ -41,7 +41,10 @@ TEST_CASE("model file round trip: tables, pooled and class curves, options, key 
     REQUIRE(f != nullptr);
     CHECK(f->count == e.count);
     for (int j = 0; j < 3; ++j)
-      CHECK((f->curves[static_cast<std::size_t>(j)].coeffs() - e.curves[static_cast<std::size_t>(j)].coeffs()).cwiseAbs().maxCoeff() <
+      CHECK((f->curves[static_cast<std::size_t>(j)].coeffs() -
+             e.curves[static_cast<std::size_t>(j)].coeffs())
+                .cwiseAbs()
+                .maxCoeff() <
             1e-5 * (1 + e.curves[static_cast<std::size_t>(j)].coeffs().cwiseAbs().maxCoeff()));
   }
   CHECK(back.pooled<2>().points == m.pooled<2>().points);
@@ -68,8 +71,10 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   coart_test::check_malformed(cases, "m.coart", [](const std::string& in, const std::string& src) {
     coart::model_from_bytes<coart::TriphoneModel>(in, src);
   });
-  CHECK_THROWS_WITH_AS(coart::model_from_bytes<coart::DiphoneModel>(bytes, "m.coart"),
-                       "coart: m.coart: model has degree 3 and max order 3; expected degree 3 and max order 2", coart::ParseError);
+  CHECK_THROWS_WITH_AS(
+      coart::model_from_bytes<coart::DiphoneModel>(bytes, "m.coart"),
+      "coart: m.coart: model has degree 3 and max order 3; expected degree 3 and max order 2",
+      coart::ParseError);
   const auto h = coart::peek_model_file(bytes, "m.coart");
   CHECK(h.degree == 3);
   CHECK(h.max_order == 3);

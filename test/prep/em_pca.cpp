@@ -1,13 +1,14 @@
 #include <coart/prep/em_pca.hpp>
 
-#include <Eigen/SVD>
 #include <doctest/doctest.h>
+#include <Eigen/SVD>
 
 #include <random>
 
 namespace {
 // #frames by d data with a known, well-separated spectrum in a random subspace
-Eigen::MatrixXd spectral_data(int n, int d, const std::vector<double>& sd, double noise, unsigned seed) {
+Eigen::MatrixXd spectral_data(int n, int d, const std::vector<double>& sd, double noise,
+                              unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0, 1);
   Eigen::MatrixXd q(d, d);
@@ -15,7 +16,9 @@ Eigen::MatrixXd spectral_data(int n, int d, const std::vector<double>& sd, doubl
   q = Eigen::HouseholderQR<Eigen::MatrixXd>(q).householderQ();
   Eigen::MatrixXd z(n, d);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < d; ++j) z(i, j) = g(rng) * (j < static_cast<int>(sd.size()) ? sd[static_cast<std::size_t>(j)] : noise);
+    for (int j = 0; j < d; ++j)
+      z(i, j) =
+          g(rng) * (j < static_cast<int>(sd.size()) ? sd[static_cast<std::size_t>(j)] : noise);
   return (z * q.transpose()).rowwise() + Eigen::RowVectorXd::LinSpaced(d, 1, 2);
 }
 
@@ -34,11 +37,13 @@ TEST_CASE("EM-PCA finds the dense eigen-solver's subspace (principal angles < 1e
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(c.transpose() * c / (x.rows() - 1));
   const Eigen::MatrixXd dense = es.eigenvectors().rightCols(5);
   CHECK(max_principal_angle(pca.basis, dense) < 1e-6);
-  for (int i = 0; i < 5; ++i) CHECK(pca.variances[i] == doctest::Approx(es.eigenvalues()[29 - i]).epsilon(1e-9));
+  for (int i = 0; i < 5; ++i)
+    CHECK(pca.variances[i] == doctest::Approx(es.eigenvalues()[29 - i]).epsilon(1e-9));
   CHECK((pca.basis.transpose() * pca.basis - Eigen::MatrixXd::Identity(5, 5)).norm() < 1e-10);
   // projection and reconstruction
   const Eigen::MatrixXd back = pca.reconstruct(pca.project(x));
-  CHECK((back - x).squaredNorm() / static_cast<double>(x.rows() - 1) == doctest::Approx(pca.total_variance - pca.variances.sum()).epsilon(1e-6));
+  CHECK((back - x).squaredNorm() / static_cast<double>(x.rows() - 1) ==
+        doctest::Approx(pca.total_variance - pca.variances.sum()).epsilon(1e-6));
 }
 
 TEST_CASE("EM-PCA: the least K covering a variance fraction") {
@@ -59,7 +64,8 @@ TEST_CASE("EM-PCA with more channels than frames") {
   const auto pca = coart::em_pca(x, o);
   CHECK(pca.dims() == 3);
   const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
-  const Eigen::MatrixXd dense = Eigen::JacobiSVD<Eigen::MatrixXd>(c, Eigen::ComputeThinV).matrixV().leftCols(3);
+  const Eigen::MatrixXd dense =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(c, Eigen::ComputeThinV).matrixV().leftCols(3);
   CHECK(max_principal_angle(pca.basis, dense) < 1e-6);
   o.variance = 0.99;
   o.dims = 0;

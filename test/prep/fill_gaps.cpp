@@ -11,8 +11,8 @@ TEST_CASE("short gaps are interpolated, long ones split the take") {
   for (int i = 0; i < 20; ++i) t.times.push_back(i * 0.01);
   t.values = Eigen::MatrixXd::Zero(20, 2);
   for (int i = 0; i < 20; ++i) t.values(i, 0) = i, t.values(i, 1) = 2 * i;
-  t.values(3, 0) = t.values(4, 0) = std::nan("");                                   // 0.03 s gap: filled
-  for (int i = 10; i < 16; ++i) t.values(i, 1) = std::nan("");                     // 0.07 s: too long
+  t.values(3, 0) = t.values(4, 0) = std::nan("");               // 0.03 s gap: filled
+  for (int i = 10; i < 16; ++i) t.values(i, 1) = std::nan("");  // 0.07 s: too long
   const auto f = coart::fill_gaps(t, 0.05);
   CHECK(f.track.values(3, 0) == doctest::Approx(3));
   CHECK(f.track.values(4, 0) == doctest::Approx(4));

@@ -24,18 +24,23 @@ TEST_CASE("a rigidly moved copy of a marker track normalizes back to the origina
   }
   coart::MotionTrack moved = t;
   for (int f = 1; f < frames; ++f) {  // frame 0, the reference, stays as it is
-    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.3 * g(rng), Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized()).toRotationMatrix();
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.3 * g(rng), Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized())
+            .toRotationMatrix();
     const Eigen::Vector3d s(10 * g(rng), 10 * g(rng), 10 * g(rng));
     for (int k = 0; k < 6; ++k)
-      moved.values.row(f).segment<3>(3 * k) = (r * t.values.row(f).segment<3>(3 * k).transpose() + s).transpose();
+      moved.values.row(f).segment<3>(3 * k) =
+          (r * t.values.row(f).segment<3>(3 * k).transpose() + s).transpose();
   }
   coart::RigidOptions o{"Nose", {"Nose", "LEye", "REye"}, 0, "ULip", "LLip"};
   const auto a = coart::rigid_normalize(moved, o);
   CHECK(a.max_residual < 1e-9);
-  CHECK((a.track.values - t.values).cwiseAbs().maxCoeff() < 1e-9);  // reference 0 is the original pose
+  CHECK((a.track.values - t.values).cwiseAbs().maxCoeff() <
+        1e-9);  // reference 0 is the original pose
 
   o.reference = -1;  // choose the neutral closed-mouth frame
   const auto b = coart::rigid_normalize(moved, o);
   CHECK(b.reference >= 0);
-  CHECK_THROWS_AS(coart::rigid_normalize(moved, {"Chin", {"Nose", "LEye", "REye"}, -1, "", ""}), coart::OptionError);
+  CHECK_THROWS_AS(coart::rigid_normalize(moved, {"Chin", {"Nose", "LEye", "REye"}, -1, "", ""}),
+                  coart::OptionError);
 }

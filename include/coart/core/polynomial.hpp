@@ -196,8 +196,7 @@ class Polynomial {
     PolynomialFit<D, Scalar> out{options.prior, 0, 0};
     if (m == 0 && options.ridge == 0) return out;
     Coeffs delta;
-    out.rank = detail::psd_solve_min_norm<D + 1, Scalar>(
-        g, rhs, delta, min_norm_tolerance());
+    out.rank = detail::psd_solve_min_norm<D + 1, Scalar>(g, rhs, delta, min_norm_tolerance());
     for (int k = 0; k <= D; ++k) delta[k] *= std::sqrt(Scalar(2 * k + 1));
     out.curve = Polynomial(Coeffs(options.prior.c_ + legendre_to_monomial() * delta));
 

@@ -8,8 +8,8 @@
 /// alignment at t - lag, so phones are moved by +lag into motion time.
 ///
 /// Example:
-///     coart::Dataset ds = coart::build_dataset({{motion, phones}}, {.channels = "jaw*,mouth*,cheekPuff*"});
-///     auto utterances = ds.utterances(0.15);
+///     coart::Dataset ds = coart::build_dataset({{motion, phones}}, {.channels =
+///     "jaw*,mouth*,cheekPuff*"}); auto utterances = ds.utterances(0.15);
 
 #include <coart/learn/relations.hpp>
 #include <coart/prep/em_pca.hpp>
@@ -78,9 +78,11 @@ inline Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetO
   std::vector<MotionTrack> selected;
   for (const auto& take : takes) {
     MotionTrack m = o.channels.empty() ? take.motion : select_channels(take.motion, o.channels);
-    if (ds.channels.empty()) ds.channels = m.channels;
+    if (ds.channels.empty())
+      ds.channels = m.channels;
     else if (m.channels != ds.channels)
-      throw DimensionError(take.motion.source + ": its selected channels differ from the first take's");
+      throw DimensionError(take.motion.source +
+                           ": its selected channels differ from the first take's");
     const FilledTrack filled = fill_gaps(m, o.max_gap);
     for (auto [a, b] : filled.pieces) {
       DatasetPiece piece;
@@ -99,7 +101,8 @@ inline Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetO
       piece.phones.source = take.phones.source;
       piece.phones.format = take.phones.format;
       for (const auto& ph : take.phones.phones)
-        if (ph.start >= take.range_start - 1e-9 && ph.end <= take.range_end + 1e-9) piece.phones.phones.push_back(ph);
+        if (ph.start >= take.range_start - 1e-9 && ph.end <= take.range_end + 1e-9)
+          piece.phones.phones.push_back(ph);
       ds.pieces.push_back(std::move(piece));
     }
   }

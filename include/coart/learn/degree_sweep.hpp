@@ -16,14 +16,14 @@ namespace coart {
 
 struct SweepRow {
   int degree = 0;
-  double total_error = 0;        ///< C(D): diphones + triphones
-  double mean_point_error = 0;   ///< per relation point, orders 2..N
+  double total_error = 0;       ///< C(D): diphones + triphones
+  double mean_point_error = 0;  ///< per relation point, orders 2..N
   std::size_t diphones = 0, triphones = 0;
 };
 
 template <int N>
-std::vector<SweepRow> degree_sweep(const std::vector<Utterance>& us, const LearnOptions& o = {}, int min_degree = 1,
-                                   int max_degree = 8) {
+std::vector<SweepRow> degree_sweep(const std::vector<Utterance>& us, const LearnOptions& o = {},
+                                   int min_degree = 1, int max_degree = 8) {
   std::vector<SweepRow> rows;
   boost::hana::for_each(boost::hana::range_c<int, 1, 9>, [&](auto d) {
     constexpr int D = decltype(d)::value;

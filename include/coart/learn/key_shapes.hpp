@@ -10,7 +10,8 @@ namespace coart {
 
 /// Phone means of the sample frames of every utterance (lag applied), with the PCA basis.
 /// Phones never sampled get NaN rows and count 0.
-inline ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag, std::size_t phone_count) {
+inline ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag,
+                                                  std::size_t phone_count) {
   ModelInfo::KeyShapes ks;
   ks.channels = ds.channels;
   const auto c = static_cast<Eigen::Index>(ds.channels.size());
@@ -24,8 +25,10 @@ inline ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag,
     }
   for (std::size_t p = 0; p < phone_count; ++p) {
     const auto row = static_cast<Eigen::Index>(p);
-    if (ks.counts[p] > 0) ks.means.row(row) /= static_cast<double>(ks.counts[p]);
-    else ks.means.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (ks.counts[p] > 0)
+      ks.means.row(row) /= static_cast<double>(ks.counts[p]);
+    else
+      ks.means.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   ks.pca_mean = ds.pca.mean;
   ks.pca_basis = ds.pca.basis;

@@ -8,8 +8,8 @@
 /// (each frame between two samples as F_s(t) P_s + F_e(t) P_e). It rewards a lag at which phone
 /// samples land on the mouth shapes that the motion passes through. The paper-faithful
 /// alternative (LagCriterion::coarticulation) minimizes the per-point co-articulation fitting
-/// error instead; on the bundled BEAT data that criterion is flat/misleading (see docs/learning.md),
-/// the resynthesis one finds 0.15 s.
+/// error instead; on the bundled BEAT data that criterion is flat/misleading (see
+/// docs/learning.md), the resynthesis one finds 0.15 s.
 
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/learner.hpp>
@@ -64,7 +64,8 @@ double resynthesis_error(const M& model, const std::vector<Utterance>& us) {
       for (Eigen::Index f = s[i].frame; f < s[i + 1].frame; ++f) {
         const double t = (u.times[static_cast<std::size_t>(f)] - s[i].time) / span;
         const auto w = e->weights(t);
-        sse += (u.coeffs.row(f) - w[0] * keys.row(s[i].id) - w[1] * keys.row(s[i + 1].id)).squaredNorm();
+        sse += (u.coeffs.row(f) - w[0] * keys.row(s[i].id) - w[1] * keys.row(s[i + 1].id))
+                   .squaredNorm();
         ++n;
       }
     }
@@ -82,7 +83,8 @@ LagSearch estimate_lag(const Dataset& ds, const LagOptions& o = {}) {
     const double lag = o.min + i * o.step;
     const auto us = ds.utterances(lag);
     const M model = learn<M>(us, o.learn);
-    const double score = o.criterion == LagCriterion::resynthesis ? resynthesis_error(model, us) : mean_relation_error(model);
+    const double score = o.criterion == LagCriterion::resynthesis ? resynthesis_error(model, us)
+                                                                  : mean_relation_error(model);
     r.lags.push_back(lag);
     r.scores.push_back(score);
     if (score < best) best = score, r.best = lag;

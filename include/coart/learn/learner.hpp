@@ -26,9 +26,9 @@
 namespace coart {
 
 struct LearnOptions {
-  double shrink = 0;                    ///< lambda; 0 = the paper
-  const VisemeMap* visemes = nullptr;   ///< nullptr = VisemeMap::oculus15()
-  const PhoneSet* phones = nullptr;     ///< nullptr = PhoneSet::arpabet()
+  double shrink = 0;                   ///< lambda; 0 = the paper
+  const VisemeMap* visemes = nullptr;  ///< nullptr = VisemeMap::oculus15()
+  const PhoneSet* phones = nullptr;    ///< nullptr = PhoneSet::arpabet()
   std::function<void(int order, std::size_t done, std::size_t total)> progress{};
 };
 
@@ -42,7 +42,8 @@ struct Bucket {
     ++count;
     for (const auto& r : rels) {
       t.push_back(r.t);
-      for (int j = 0; j < N; ++j) w[static_cast<std::size_t>(j)].push_back(r.w[static_cast<std::size_t>(j)]);
+      for (int j = 0; j < N; ++j)
+        w[static_cast<std::size_t>(j)].push_back(r.w[static_cast<std::size_t>(j)]);
     }
   }
 };
@@ -75,7 +76,8 @@ M learn(const std::vector<Utterance>& utterances, const LearnOptions& options = 
   M model;
   model.info.phones.assign(ps.names().begin(), ps.names().end());
   model.info.classes.assign(vm.class_names().begin(), vm.class_names().end());
-  for (std::size_t p = 0; p < ps.size(); ++p) model.info.class_of.push_back(vm.of(static_cast<PhoneId>(p)));
+  for (std::size_t p = 0; p < ps.size(); ++p)
+    model.info.class_of.push_back(vm.of(static_cast<PhoneId>(p)));
   model.info.shrink = options.shrink;
   if (!utterances.empty()) model.info.pca_dims = static_cast<int>(utterances.front().coeffs.cols());
 
@@ -92,23 +94,28 @@ M learn(const std::vector<Utterance>& utterances, const LearnOptions& options = 
     detail::Bucket<N> pooled;
     std::vector<Relation<N>> scratch;
     for (std::size_t ui = 0; ui < utterances.size(); ++ui) {
-      for_each_occurrence<N>(utterances[ui], samples[ui], scratch, [&](const NgramKey<N>& key, std::size_t, const auto& rels) {
-        exact[key].add(rels);
-        NgramKey<N> ck;
-        for (int j = 0; j < N; ++j) ck[static_cast<std::size_t>(j)] = vm.of(key[static_cast<std::size_t>(j)]);
-        classes[ck].add(rels);
-        pooled.add(rels);
-      });
+      for_each_occurrence<N>(utterances[ui], samples[ui], scratch,
+                             [&](const NgramKey<N>& key, std::size_t, const auto& rels) {
+                               exact[key].add(rels);
+                               NgramKey<N> ck;
+                               for (int j = 0; j < N; ++j)
+                                 ck[static_cast<std::size_t>(j)] =
+                                     vm.of(key[static_cast<std::size_t>(j)]);
+                               classes[ck].add(rels);
+                               pooled.add(rels);
+                             });
       if (options.progress) options.progress(N, ui + 1, utterances.size());
     }
     auto& pooled_entry = model.template pooled<N>();
     pooled_entry = detail::fit_bucket<N, D>(pooled, 0, nullptr);
     auto& ct = model.template class_table<N>();
-    for (const auto& [k, b] : classes) ct[k] = detail::fit_bucket<N, D>(b, options.shrink, &pooled_entry);
+    for (const auto& [k, b] : classes)
+      ct[k] = detail::fit_bucket<N, D>(b, options.shrink, &pooled_entry);
     auto& et = model.template table<N>();
     for (const auto& [k, b] : exact) {
       NgramKey<N> ck;
-      for (int j = 0; j < N; ++j) ck[static_cast<std::size_t>(j)] = vm.of(k[static_cast<std::size_t>(j)]);
+      for (int j = 0; j < N; ++j)
+        ck[static_cast<std::size_t>(j)] = vm.of(k[static_cast<std::size_t>(j)]);
       const auto* parent = ct.find(ck);
       et[k] = detail::fit_bucket<N, D>(b, options.shrink, parent ? parent : &pooled_entry);
     }

@@ -28,7 +28,8 @@ struct NgramEntry {
   /// The N weights at relative time t.
   std::array<double, N> weights(double t) const {
     std::array<double, N> w;
-    for (int j = 0; j < N; ++j) w[static_cast<std::size_t>(j)] = curves[static_cast<std::size_t>(j)](t);
+    for (int j = 0; j < N; ++j)
+      w[static_cast<std::size_t>(j)] = curves[static_cast<std::size_t>(j)](t);
     return w;
   }
 };

@@ -29,12 +29,13 @@ struct Utterance {
 struct PhoneSample {
   PhoneId id = 0;
   Eigen::Index frame = 0;
-  double time = 0;       ///< the sample frame's time
-  std::size_t phone = 0; ///< index into Utterance::phones
+  double time = 0;        ///< the sample frame's time
+  std::size_t phone = 0;  ///< index into Utterance::phones
 };
 
 /// The middle frame of each phone whose midpoint lies inside the track.
-inline std::vector<PhoneSample> phone_samples(const std::vector<double>& times, const PhoneSequence& phones) {
+inline std::vector<PhoneSample> phone_samples(const std::vector<double>& times,
+                                              const PhoneSequence& phones) {
   std::vector<PhoneSample> s;
   if (times.empty()) return s;
   std::size_t f = 0;
@@ -58,7 +59,8 @@ struct Relation {
 /// Calls f(key, first_sample_index, relations) for every occurrence of N consecutive samples with
 /// at least one frame strictly between its first and last sample. `scratch` is reused.
 template <int N, class F>
-void for_each_occurrence(const Utterance& u, const std::vector<PhoneSample>& s, std::vector<Relation<N>>& scratch, F&& f) {
+void for_each_occurrence(const Utterance& u, const std::vector<PhoneSample>& s,
+                         std::vector<Relation<N>>& scratch, F&& f) {
   if (s.size() < static_cast<std::size_t>(N)) return;
   const Eigen::Index k = u.coeffs.cols();
   Eigen::Matrix<double, Eigen::Dynamic, N> a(k, N);

@@ -72,23 +72,23 @@ concept ModelOption = detail::is_degree<T>::value || detail::is_max_order<T>::va
 
 /// What a model knows besides its curves.
 struct ModelInfo {
-  std::vector<std::string> phones;        ///< the phone set, silence first
-  std::vector<std::string> classes;       ///< viseme class names
-  std::vector<std::uint8_t> class_of;     ///< phone -> class
-  double shrink = 0;                      ///< lambda of the shrinkage (0 = the paper)
-  double lag = 0;                         ///< audio-to-motion lag used in training (s)
-  int pca_dims = 0;                       ///< K of the training PCA space
-  double pca_covered = 0;                 ///< variance fraction K covered
+  std::vector<std::string> phones;     ///< the phone set, silence first
+  std::vector<std::string> classes;    ///< viseme class names
+  std::vector<std::uint8_t> class_of;  ///< phone -> class
+  double shrink = 0;                   ///< lambda of the shrinkage (0 = the paper)
+  double lag = 0;                      ///< audio-to-motion lag used in training (s)
+  int pca_dims = 0;                    ///< K of the training PCA space
+  double pca_covered = 0;              ///< variance fraction K covered
   std::uint32_t training_frames = 0;
   std::uint32_t training_phones = 0;
 
   /// Data-driven key shapes (optional): phone means in the training channel space.
   struct KeyShapes {
-    std::vector<std::string> channels;    ///< #C channel names
-    Eigen::MatrixXd means;                ///< #phones by #C; rows of unseen phones are NaN
-    std::vector<std::uint32_t> counts;    ///< samples per phone
-    Eigen::VectorXd pca_mean;             ///< #C
-    Eigen::MatrixXd pca_basis;            ///< #C by K
+    std::vector<std::string> channels;  ///< #C channel names
+    Eigen::MatrixXd means;              ///< #phones by #C; rows of unseen phones are NaN
+    std::vector<std::uint32_t> counts;  ///< samples per phone
+    Eigen::VectorXd pca_mean;           ///< #C
+    Eigen::MatrixXd pca_basis;          ///< #C by K
   };
   std::optional<KeyShapes> key_shapes;
 
@@ -110,28 +110,39 @@ class Model {
 
   /// The exact (phone) table of order N.
   template <int N>
-  const Table<N>& table() const { return boost::hana::at_c<N - 2>(tables_); }
+  const Table<N>& table() const {
+    return boost::hana::at_c<N - 2>(tables_);
+  }
   template <int N>
-  Table<N>& table() { return boost::hana::at_c<N - 2>(tables_); }
+  Table<N>& table() {
+    return boost::hana::at_c<N - 2>(tables_);
+  }
   /// The viseme-class table of order N (keys are class ids widened to PhoneId).
   template <int N>
-  const Table<N>& class_table() const { return boost::hana::at_c<N - 2>(class_tables_); }
+  const Table<N>& class_table() const {
+    return boost::hana::at_c<N - 2>(class_tables_);
+  }
   template <int N>
-  Table<N>& class_table() { return boost::hana::at_c<N - 2>(class_tables_); }
+  Table<N>& class_table() {
+    return boost::hana::at_c<N - 2>(class_tables_);
+  }
   /// The pooled curve of order N: fitted to every relation of that order.
   template <int N>
-  const Entry<N>& pooled() const { return boost::hana::at_c<N - 2>(pooled_); }
+  const Entry<N>& pooled() const {
+    return boost::hana::at_c<N - 2>(pooled_);
+  }
   template <int N>
-  Entry<N>& pooled() { return boost::hana::at_c<N - 2>(pooled_); }
+  Entry<N>& pooled() {
+    return boost::hana::at_c<N - 2>(pooled_);
+  }
 
   ModelInfo info;
 
   /// Calls f(std::integral_constant<int, n>) for n = 2..N.
   template <class F>
   static void for_each_order(F&& f) {
-    boost::hana::for_each(boost::hana::range_c<int, 2, max_order + 1>, [&](auto n) {
-      f(std::integral_constant<int, decltype(n)::value>{});
-    });
+    boost::hana::for_each(boost::hana::range_c<int, 2, max_order + 1>,
+                          [&](auto n) { f(std::integral_constant<int, decltype(n)::value>{}); });
   }
 
   /// Entries per order, exact and class.
@@ -145,10 +156,13 @@ class Model {
   static constexpr auto orders_ = boost::hana::range_c<int, 2, max_order + 1>;
   template <class F>
   static constexpr auto tuple_of(F f) {
-    return boost::hana::unpack(orders_, [f](auto... n) { return boost::hana::make_tuple(f(n)...); });
+    return boost::hana::unpack(orders_,
+                               [f](auto... n) { return boost::hana::make_tuple(f(n)...); });
   }
-  using Tables = decltype(tuple_of([](auto n) { return NgramTable<decltype(n)::value, degree>{}; }));
-  using Pooled = decltype(tuple_of([](auto n) { return NgramEntry<decltype(n)::value, degree>{}; }));
+  using Tables =
+      decltype(tuple_of([](auto n) { return NgramTable<decltype(n)::value, degree>{}; }));
+  using Pooled =
+      decltype(tuple_of([](auto n) { return NgramEntry<decltype(n)::value, degree>{}; }));
   Tables tables_{};
   Tables class_tables_{};
   Pooled pooled_{};

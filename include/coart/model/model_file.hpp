@@ -6,12 +6,14 @@
 ///
 ///     "COARTMDL"  u32 version  u8 degree  u8 max_order  u16 flags(0)
 ///     f64 shrink  f64 lag  u16 pca_dims  f64 pca_covered  u32 training_frames  u32 training_phones
-///     phones:  u16 P, P x (u8 length, bytes)          classes: u8 V, V x (u8 length, bytes), P x u8 class
-///     for n = 2..max_order:
+///     phones:  u16 P, P x (u8 length, bytes)          classes: u8 V, V x (u8 length, bytes), P x
+///     u8 class for n = 2..max_order:
 ///       pooled entry;  u32 E, E x (n x u16 phone, entry);  u32 C, C x (n x u8 class, entry)
-///       entry = f32 error, u16 count, u16 points (both saturating), n x (degree + 1) x f32 coefficients
+///       entry = f32 error, u16 count, u16 points (both saturating), n x (degree + 1) x f32
+///       coefficients
 ///     u8 has_key_shapes; if 1: u16 C, C x (u8 length, bytes) channel names, u16 K,
-///       C x f32 PCA mean, C x K x f32 basis (column-major), P x u32 sample counts, P x C x f32 means
+///       C x f32 PCA mean, C x K x f32 basis (column-major), P x u32 sample counts, P x C x f32
+///       means
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -68,7 +70,9 @@ class ByteWriter {
     put<std::uint8_t>(static_cast<std::uint8_t>(s.size()));
     bytes += s;
   }
-  static std::uint16_t sat16(std::uint32_t v) { return static_cast<std::uint16_t>(std::min<std::uint32_t>(v, 0xFFFF)); }
+  static std::uint16_t sat16(std::uint32_t v) {
+    return static_cast<std::uint16_t>(std::min<std::uint32_t>(v, 0xFFFF));
+  }
 };
 
 class ByteReader {
@@ -92,13 +96,16 @@ class ByteReader {
   /// A count whose elements take at least `min_bytes` each: refused when the file cannot hold it.
   std::size_t count(std::size_t n, std::size_t min_bytes, const char* what) {
     if (min_bytes > 0 && n > (d_.size() - pos_) / min_bytes)
-      throw ParseError(Location::at_byte(src_, pos_), std::string(what) + ": " + std::to_string(n) + " entries cannot fit in the " +
-                                                          std::to_string(d_.size() - pos_) + " bytes left");
+      throw ParseError(Location::at_byte(src_, pos_), std::string(what) + ": " + std::to_string(n) +
+                                                          " entries cannot fit in the " +
+                                                          std::to_string(d_.size() - pos_) +
+                                                          " bytes left");
     return n;
   }
   void need(std::size_t n, const char* what) {
     if (n > d_.size() - pos_)
-      throw ParseError(Location::at_byte(src_, pos_), std::string("file ends inside ") + what + " (truncated?)");
+      throw ParseError(Location::at_byte(src_, pos_),
+                       std::string("file ends inside ") + what + " (truncated?)");
   }
   std::size_t pos() const { return pos_; }
   const std::string& source() const { return src_; }
@@ -131,8 +138,9 @@ inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string
   ModelFileHeader h;
   h.version = r.get<std::uint32_t>("the version");
   if (h.version != model_file_version)
-    throw ParseError(Location::at_byte(source, 8), "model file version " + std::to_string(h.version) +
-                                                       "; this coart reads version " + std::to_string(model_file_version));
+    throw ParseError(Location::at_byte(source, 8),
+                     "model file version " + std::to_string(h.version) +
+                         "; this coart reads version " + std::to_string(model_file_version));
   h.degree = r.get<std::uint8_t>("the degree");
   h.max_order = r.get<std::uint8_t>("the max order");
   return h;
@@ -140,7 +148,8 @@ inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string
 
 template <class M>
 std::string model_to_bytes(const M& m) {
-  if (!detail::little_endian_host()) throw Error("model file: big-endian hosts are not supported yet");
+  if (!detail::little_endian_host())
+    throw Error("model file: big-endian hosts are not supported yet");
   constexpr int D = M::degree;
   detail::ByteWriter w;
   w.bytes.append(model_file_magic, 8);
@@ -159,7 +168,8 @@ std::string model_to_bytes(const M& m) {
   for (const auto& p : info.phones) w.str8(p);
   w.put<std::uint8_t>(static_cast<std::uint8_t>(info.classes.size()));
   for (const auto& c : info.classes) w.str8(c);
-  for (std::size_t p = 0; p < info.phones.size(); ++p) w.put<std::uint8_t>(p < info.class_of.size() ? info.class_of[p] : 0);
+  for (std::size_t p = 0; p < info.phones.size(); ++p)
+    w.put<std::uint8_t>(p < info.class_of.size() ? info.class_of[p] : 0);
   M::for_each_order([&](auto order) {
     constexpr int N = decltype(order)::value;
     auto entry = [&](const NgramEntry<N, D>& e) {
@@ -187,11 +197,15 @@ std::string model_to_bytes(const M& m) {
     w.put<std::uint16_t>(static_cast<std::uint16_t>(ks.channels.size()));
     for (const auto& c : ks.channels) w.str8(c);
     w.put<std::uint16_t>(static_cast<std::uint16_t>(ks.pca_basis.cols()));
-    for (Eigen::Index i = 0; i < ks.pca_mean.size(); ++i) w.put<float>(static_cast<float>(ks.pca_mean[i]));
-    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i) w.put<float>(static_cast<float>(ks.pca_basis.data()[i]));
-    for (std::size_t p = 0; p < info.phones.size(); ++p) w.put<std::uint32_t>(p < ks.counts.size() ? ks.counts[p] : 0);
+    for (Eigen::Index i = 0; i < ks.pca_mean.size(); ++i)
+      w.put<float>(static_cast<float>(ks.pca_mean[i]));
+    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i)
+      w.put<float>(static_cast<float>(ks.pca_basis.data()[i]));
+    for (std::size_t p = 0; p < info.phones.size(); ++p)
+      w.put<std::uint32_t>(p < ks.counts.size() ? ks.counts[p] : 0);
     for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
-      for (Eigen::Index c = 0; c < ks.means.cols(); ++c) w.put<float>(static_cast<float>(ks.means(p, c)));
+      for (Eigen::Index c = 0; c < ks.means.cols(); ++c)
+        w.put<float>(static_cast<float>(ks.means(p, c)));
   }
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
@@ -202,10 +216,12 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
   constexpr int D = M::degree;
   const ModelFileHeader h = peek_model_file(bytes, source);
   if (h.degree != D || h.max_order != M::max_order)
-    throw ParseError(Location{source}, "model has degree " + std::to_string(h.degree) + " and max order " +
-                                           std::to_string(h.max_order) + "; expected degree " + std::to_string(D) +
+    throw ParseError(Location{source}, "model has degree " + std::to_string(h.degree) +
+                                           " and max order " + std::to_string(h.max_order) +
+                                           "; expected degree " + std::to_string(D) +
                                            " and max order " + std::to_string(M::max_order));
-  if (bytes.size() < 20) throw ParseError(Location::at_byte(source, bytes.size()), "truncated model file");
+  if (bytes.size() < 20)
+    throw ParseError(Location::at_byte(source, bytes.size()), "truncated model file");
   std::uint32_t stored;
   std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
   if (detail::crc32(bytes.substr(0, bytes.size() - 4)) != stored)
@@ -230,7 +246,8 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
   for (std::size_t c = 0; c < classes; ++c) info.classes.push_back(r.str8("a class name"));
   for (std::size_t p = 0; p < phones; ++p) {
     const auto c = r.get<std::uint8_t>("a phone class");
-    if (c >= classes && classes > 0) throw ParseError(Location::at_byte(source, r.pos() - 1), "phone class out of range");
+    if (c >= classes && classes > 0)
+      throw ParseError(Location::at_byte(source, r.pos() - 1), "phone class out of range");
     info.class_of.push_back(c);
   }
   M::for_each_order([&](auto order) {
@@ -246,16 +263,20 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
       return e;
     };
     m.template pooled<N>() = entry();
-    const std::size_t exact = r.count(r.template get<std::uint32_t>("an n-gram count"), N * 2 + entry_bytes, "n-grams");
+    const std::size_t exact =
+        r.count(r.template get<std::uint32_t>("an n-gram count"), N * 2 + entry_bytes, "n-grams");
     for (std::size_t i = 0; i < exact; ++i) {
       NgramKey<N> k;
       for (auto& p : k) {
         p = r.template get<std::uint16_t>("an n-gram key");
-        if (p >= phones) throw ParseError(Location::at_byte(source, r.pos() - 2), "phone id " + std::to_string(p) + " out of range");
+        if (p >= phones)
+          throw ParseError(Location::at_byte(source, r.pos() - 2),
+                           "phone id " + std::to_string(p) + " out of range");
       }
       m.template table<N>()[k] = entry();
     }
-    const std::size_t cls = r.count(r.template get<std::uint32_t>("a class n-gram count"), N + entry_bytes, "class n-grams");
+    const std::size_t cls = r.count(r.template get<std::uint32_t>("a class n-gram count"),
+                                    N + entry_bytes, "class n-grams");
     for (std::size_t i = 0; i < cls; ++i) {
       NgramKey<N> k;
       for (auto& c : k) c = r.template get<std::uint8_t>("a class n-gram key");
@@ -272,15 +293,19 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
     ks.pca_mean.resize(ci);
     for (Eigen::Index i = 0; i < ci; ++i) ks.pca_mean[i] = r.get<float>("the PCA mean");
     ks.pca_basis.resize(ci, ki);
-    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i) ks.pca_basis.data()[i] = r.get<float>("the PCA basis");
-    for (std::size_t p = 0; p < phones; ++p) ks.counts.push_back(r.get<std::uint32_t>("a sample count"));
+    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i)
+      ks.pca_basis.data()[i] = r.get<float>("the PCA basis");
+    for (std::size_t p = 0; p < phones; ++p)
+      ks.counts.push_back(r.get<std::uint32_t>("a sample count"));
     ks.means.resize(static_cast<Eigen::Index>(phones), ci);
     for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
       for (Eigen::Index j = 0; j < ci; ++j) ks.means(p, j) = r.get<float>("a key shape");
     info.key_shapes = std::move(ks);
   }
   if (r.pos() != bytes.size() - 4)
-    throw ParseError(Location::at_byte(source, r.pos()), std::to_string(bytes.size() - 4 - r.pos()) + " unexpected bytes after the model");
+    throw ParseError(
+        Location::at_byte(source, r.pos()),
+        std::to_string(bytes.size() - 4 - r.pos()) + " unexpected bytes after the model");
   return m;
 }
 
@@ -317,7 +342,8 @@ nlohmann::json model_to_json(const M& m) {
       std::vector<double> v(c.coeffs().data(), c.coeffs().data() + D + 1);
       curves.push_back(v);
     }
-    return nlohmann::json{{"error", e.error}, {"count", e.count}, {"points", e.points}, {"curves", curves}};
+    return nlohmann::json{
+        {"error", e.error}, {"count", e.count}, {"points", e.points}, {"curves", curves}};
   };
   nlohmann::json orders = nlohmann::json::array();
   M::for_each_order([&](auto order) {
@@ -337,11 +363,15 @@ nlohmann::json model_to_json(const M& m) {
       je["classes"] = key;
       cls.push_back(je);
     }
-    orders.push_back({{"order", N}, {"pooled", entry(m.template pooled<N>())}, {"ngrams", exact}, {"class_ngrams", cls}});
+    orders.push_back({{"order", N},
+                      {"pooled", entry(m.template pooled<N>())},
+                      {"ngrams", exact},
+                      {"class_ngrams", cls}});
   });
   j["orders"] = orders;
   if (info.key_shapes) {
-    j["key_shapes"] = {{"channels", info.key_shapes->channels}, {"pca_dims", info.key_shapes->pca_basis.cols()}};
+    j["key_shapes"] = {{"channels", info.key_shapes->channels},
+                       {"pca_dims", info.key_shapes->pca_basis.cols()}};
   }
   return j;
 }

@@ -29,10 +29,11 @@
 namespace coart {
 
 struct PcaOptions {
-  int dims = 0;              ///< K; 0 = choose by `variance`
-  double variance = 0.975;   ///< the fraction to cover when dims == 0
+  int dims = 0;             ///< K; 0 = choose by `variance`
+  double variance = 0.975;  ///< the fraction to cover when dims == 0
   int max_iterations = 500;
-  double tolerance = 1e-12;  ///< stop when the subspace moves less than this (1 - cos of principal angles)
+  double tolerance =
+      1e-12;  ///< stop when the subspace moves less than this (1 - cos of principal angles)
   unsigned seed = 1;
 };
 
@@ -56,7 +57,8 @@ struct Pca {
 };
 
 /// The subspace found by EM, K components. `centered` is #frames by d with zero column means.
-inline Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::Index k, const PcaOptions& o, int& iterations) {
+inline Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::Index k,
+                                       const PcaOptions& o, int& iterations) {
   const Eigen::Index d = centered.cols();
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> g(0, 1);
@@ -70,11 +72,13 @@ inline Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::I
     const Eigen::MatrixXd x = c.transpose() * centered.transpose();
     // M-step: C = Y^T X^T (X X^T)^-1
     const Eigen::MatrixXd xxt = x * x.transpose();
-    Eigen::MatrixXd c_new = (centered.transpose() * x.transpose()) *
-                            xxt.ldlt().solve(Eigen::MatrixXd::Identity(k, k));
-    c_new = Eigen::HouseholderQR<Eigen::MatrixXd>(c_new).householderQ() * Eigen::MatrixXd::Identity(d, k);
+    Eigen::MatrixXd c_new =
+        (centered.transpose() * x.transpose()) * xxt.ldlt().solve(Eigen::MatrixXd::Identity(k, k));
+    c_new = Eigen::HouseholderQR<Eigen::MatrixXd>(c_new).householderQ() *
+            Eigen::MatrixXd::Identity(d, k);
     // subspace change: singular values of C^T C_new are the cosines of the principal angles
-    const Eigen::VectorXd cosines = Eigen::JacobiSVD<Eigen::MatrixXd>(c.transpose() * c_new).singularValues();
+    const Eigen::VectorXd cosines =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(c.transpose() * c_new).singularValues();
     c = c_new;
     if (1.0 - cosines.minCoeff() < o.tolerance) break;
   }
@@ -83,18 +87,23 @@ inline Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::I
 
 /// PCA of #frames by d data by EM. Throws NumericError for NaN, OptionError for a bad K.
 inline Pca em_pca(const Eigen::MatrixXd& data, const PcaOptions& o = {}) {
-  if (!data.allFinite()) throw NumericError("PCA: the data contains NaN or infinity (fill gaps first)");
+  if (!data.allFinite())
+    throw NumericError("PCA: the data contains NaN or infinity (fill gaps first)");
   const Eigen::Index n = data.rows(), d = data.cols();
   if (n < 2 || d < 1) throw OptionError("PCA: needs at least 2 frames and 1 channel");
-  if (o.dims < 0 || o.dims > d) throw OptionError("PCA: " + std::to_string(o.dims) + " dimensions asked of " + std::to_string(d) + " channels");
-  if (o.dims == 0 && !(o.variance > 0 && o.variance <= 1)) throw OptionError("PCA: the variance fraction must be in (0, 1]");
+  if (o.dims < 0 || o.dims > d)
+    throw OptionError("PCA: " + std::to_string(o.dims) + " dimensions asked of " +
+                      std::to_string(d) + " channels");
+  if (o.dims == 0 && !(o.variance > 0 && o.variance <= 1))
+    throw OptionError("PCA: the variance fraction must be in (0, 1]");
   Pca p;
   p.mean = data.colwise().mean();
   const Eigen::MatrixXd centered = data.rowwise() - p.mean.transpose();
   const double denom = static_cast<double>(n - 1);
   p.total_variance = centered.squaredNorm() / denom;
   const Eigen::Index rank_cap = std::min<Eigen::Index>(d, n - 1);
-  const Eigen::Index k_run = o.dims > 0 ? std::min<Eigen::Index>(o.dims, rank_cap) : std::min<Eigen::Index>(rank_cap, 64);
+  const Eigen::Index k_run =
+      o.dims > 0 ? std::min<Eigen::Index>(o.dims, rank_cap) : std::min<Eigen::Index>(rank_cap, 64);
   Eigen::MatrixXd c = em_pca_subspace(centered, std::max<Eigen::Index>(k_run, 1), o, p.iterations);
   // rotate to the principal axes inside the subspace
   const Eigen::MatrixXd proj = centered * c;

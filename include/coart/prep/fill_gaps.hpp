@@ -18,9 +18,9 @@
 namespace coart {
 
 struct FilledTrack {
-  MotionTrack track;                                   ///< gaps up to max_gap filled
+  MotionTrack track;                                          ///< gaps up to max_gap filled
   std::vector<std::pair<Eigen::Index, Eigen::Index>> pieces;  ///< complete frame ranges [a, b)
-  Eigen::Index filled_values = 0;                      ///< how many values were interpolated
+  Eigen::Index filled_values = 0;                             ///< how many values were interpolated
 };
 
 inline FilledTrack fill_gaps(const MotionTrack& in, double max_gap) {
@@ -38,9 +38,12 @@ inline FilledTrack fill_gaps(const MotionTrack& in, double max_gap) {
       Eigen::Index j = i;
       while (j < n && std::isnan(t.values(j, c))) ++j;  // gap [i, j)
       const bool inner = i > 0 && j < n;
-      const double span = inner ? t.times[static_cast<std::size_t>(j)] - t.times[static_cast<std::size_t>(i - 1)] : INFINITY;
+      const double span =
+          inner ? t.times[static_cast<std::size_t>(j)] - t.times[static_cast<std::size_t>(i - 1)]
+                : INFINITY;
       if (inner && span <= max_gap + 1e-9) {
-        const double t0 = t.times[static_cast<std::size_t>(i - 1)], v0 = t.values(i - 1, c), v1 = t.values(j, c);
+        const double t0 = t.times[static_cast<std::size_t>(i - 1)], v0 = t.values(i - 1, c),
+                     v1 = t.values(j, c);
         for (Eigen::Index k = i; k < j; ++k) {
           const double a = (t.times[static_cast<std::size_t>(k)] - t0) / span;
           t.values(k, c) = (1 - a) * v0 + a * v1;

@@ -35,7 +35,8 @@ inline MotionTrack resample(const MotionTrack& in, double rate) {
       continue;
     }
     const double a = (t - in.times[j]) / (in.times[j + 1] - in.times[j]);
-    out.values.row(i) = (1 - a) * in.values.row(static_cast<Eigen::Index>(j)) + a * in.values.row(static_cast<Eigen::Index>(j + 1));
+    out.values.row(i) = (1 - a) * in.values.row(static_cast<Eigen::Index>(j)) +
+                        a * in.values.row(static_cast<Eigen::Index>(j + 1));
   }
   return out;
 }

@@ -9,7 +9,8 @@
 ///     markers are channels `<name>.x`, `<name>.y`, `<name>.z`
 ///
 /// Example:
-///     auto norm = coart::rigid_normalize(track, {.nose = "Nose", .rigid = {"Nose", "LEye", "REye"}});
+///     auto norm = coart::rigid_normalize(track, {.nose = "Nose", .rigid = {"Nose", "LEye",
+///     "REye"}});
 
 #include <coart/prep/motion_track.hpp>
 
@@ -21,9 +22,9 @@
 namespace coart {
 
 struct RigidOptions {
-  std::string nose;                ///< marker that becomes the origin
-  std::vector<std::string> rigid;  ///< markers that move with the skull (at least 3)
-  Eigen::Index reference = -1;     ///< frame index; -1 = choose (see the file comment)
+  std::string nose;                  ///< marker that becomes the origin
+  std::vector<std::string> rigid;    ///< markers that move with the skull (at least 3)
+  Eigen::Index reference = -1;       ///< frame index; -1 = choose (see the file comment)
   std::string upper_lip, lower_lip;  ///< for choosing a closed-mouth reference (optional)
 };
 
@@ -37,13 +38,15 @@ namespace detail {
 inline Eigen::Index marker_column(const MotionTrack& t, const std::string& name) {
   const Eigen::Index c = t.channel_index(name + ".x");
   if (c < 0 || t.channel_index(name + ".y") != c + 1 || t.channel_index(name + ".z") != c + 2)
-    throw OptionError("rigid normalization: no marker '" + name + "' (channels " + name + ".x/.y/.z) in " + t.source);
+    throw OptionError("rigid normalization: no marker '" + name + "' (channels " + name +
+                      ".x/.y/.z) in " + t.source);
   return c;
 }
 }  // namespace detail
 
 inline RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o) {
-  if (in.channel_count() % 3 != 0) throw DimensionError("rigid normalization: the channels are not x/y/z triples");
+  if (in.channel_count() % 3 != 0)
+    throw DimensionError("rigid normalization: the channels are not x/y/z triples");
   if (o.rigid.size() < 3) throw OptionError("rigid normalization needs at least 3 rigid markers");
   const Eigen::Index nose = detail::marker_column(in, o.nose);
   std::vector<Eigen::Index> rigid;
@@ -61,11 +64,14 @@ inline RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o)
   if (out.reference < 0) {
     out.reference = 0;
     if (!o.upper_lip.empty() && !o.lower_lip.empty()) {
-      const Eigen::Index ul = detail::marker_column(in, o.upper_lip), ll = detail::marker_column(in, o.lower_lip);
+      const Eigen::Index ul = detail::marker_column(in, o.upper_lip),
+                         ll = detail::marker_column(in, o.lower_lip);
       Eigen::VectorXd opening(n);
-      for (Eigen::Index i = 0; i < n; ++i) opening[i] = (t.values.row(i).segment<3>(ul) - t.values.row(i).segment<3>(ll)).norm();
+      for (Eigen::Index i = 0; i < n; ++i)
+        opening[i] = (t.values.row(i).segment<3>(ul) - t.values.row(i).segment<3>(ll)).norm();
       std::vector<double> sorted(opening.data(), opening.data() + n);
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 10), sorted.end());
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 10),
+                       sorted.end());
       const double closed = sorted[static_cast<std::size_t>(n / 10)];
       const Eigen::RowVectorXd mean = t.values.colwise().mean();
       double best = INFINITY;
@@ -76,13 +82,18 @@ inline RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o)
         }
     }
   }
-  if (out.reference >= n) throw OptionError("rigid normalization: reference frame " + std::to_string(out.reference) + " of " + std::to_string(n));
+  if (out.reference >= n)
+    throw OptionError("rigid normalization: reference frame " + std::to_string(out.reference) +
+                      " of " + std::to_string(n));
   const auto rk = static_cast<Eigen::Index>(rigid.size());
   Eigen::Matrix3Xd ref(3, rk);
-  for (Eigen::Index k = 0; k < rk; ++k) ref.col(k) = t.values.row(out.reference).segment<3>(rigid[static_cast<std::size_t>(k)]).transpose();
+  for (Eigen::Index k = 0; k < rk; ++k)
+    ref.col(k) =
+        t.values.row(out.reference).segment<3>(rigid[static_cast<std::size_t>(k)]).transpose();
   Eigen::Matrix3Xd cur(3, rk);
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index k = 0; k < rk; ++k) cur.col(k) = t.values.row(i).segment<3>(rigid[static_cast<std::size_t>(k)]).transpose();
+    for (Eigen::Index k = 0; k < rk; ++k)
+      cur.col(k) = t.values.row(i).segment<3>(rigid[static_cast<std::size_t>(k)]).transpose();
     if (!cur.allFinite()) continue;  // leave frames with missing rigid markers for gap filling
     const Eigen::Matrix4d tr = Eigen::umeyama(cur, ref, false);
     const Eigen::Matrix3d r = tr.topLeftCorner<3, 3>();
@@ -92,8 +103,7 @@ inline RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o)
       t.values.row(i).segment<3>(3 * k) = (r * p + s).transpose();
     }
     double res = 0;
-    for (Eigen::Index k = 0; k < rk; ++k)
-      res += (r * cur.col(k) + s - ref.col(k)).squaredNorm();
+    for (Eigen::Index k = 0; k < rk; ++k) res += (r * cur.col(k) + s - ref.col(k)).squaredNorm();
     out.max_residual = std::max(out.max_residual, std::sqrt(res / static_cast<double>(rk)));
   }
   return out;

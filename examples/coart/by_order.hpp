@@ -1,0 +1,99 @@
+// Learning and describing models of one compile-time order N, for every degree 1..8: included by
+// learn_order2.cpp .. learn_order4.cpp so that the 24 instantiations build in parallel.
+#pragma once
+
+#include "commands.hpp"
+
+#include <coart/learn/key_shapes.hpp>
+#include <coart/learn/learner.hpp>
+#include <coart/model/model_file.hpp>
+
+#include <boost/hana/for_each.hpp>
+#include <boost/hana/range.hpp>
+
+namespace coart::tool {
+
+template <int N, class F>
+auto with_degree(int degree, F&& f) {
+  nlohmann::json result;
+  bool found = false;
+  boost::hana::for_each(boost::hana::range_c<int, 1, 9>, [&](auto d) {
+    if (decltype(d)::value == degree) {
+      result = f.template operator()<Model<Degree<decltype(d)::value>, MaxOrder<N>>>();
+      found = true;
+    }
+  });
+  if (!found) throw OptionError("the degree must be 1..8, not " + std::to_string(degree));
+  return result;
+}
+
+template <class M>
+nlohmann::json describe(const M& m, std::size_t bytes) {
+  nlohmann::json orders = nlohmann::json::array();
+  std::size_t ngrams = 0;
+  M::for_each_order([&](auto order) {
+    constexpr int n = decltype(order)::value;
+    ngrams += m.template table<n>().size() + m.template class_table<n>().size();
+    orders.push_back({{"order", n},
+                      {"ngrams", m.template table<n>().size()},
+                      {"class_ngrams", m.template class_table<n>().size()},
+                      {"error", m.template table<n>().total_error()},
+                      {"pooled_points", m.template pooled<n>().points}});
+  });
+  nlohmann::json j = {
+      {"degree", M::degree},
+      {"max_order", M::max_order},
+      {"shrink", m.info.shrink},
+      {"lag", m.info.lag},
+      {"pca_dims", m.info.pca_dims},
+      {"pca_covered", m.info.pca_covered},
+      {"training_frames", m.info.training_frames},
+      {"training_phones", m.info.training_phones},
+      {"orders", orders},
+      {"total_fitting_error", total_fitting_error(m)},
+      {"bytes", bytes},
+      {"bytes_per_ngram", ngrams ? static_cast<double>(bytes) / static_cast<double>(ngrams) : 0.0}};
+  if (m.info.key_shapes) {
+    j["channels"] = m.info.key_shapes->channels;
+    j["key_shape_bytes"] = 4 * m.info.key_shapes->means.size();
+  }
+  return j;
+}
+
+template <int N>
+nlohmann::json learn_order(const LearnJob& job) {
+  return with_degree<N>(job.degree, [&]<class M>() {
+    LearnOptions o;
+    o.shrink = job.shrink;
+    o.progress = [](int order, std::size_t done, std::size_t total) {
+      progress("learning order " + std::to_string(order) + ": " + std::to_string(done) + "/" +
+               std::to_string(total) + " pieces");
+    };
+    M m = learn<M>(job.dataset->utterances(job.lag), o);
+    progress_done();
+    m.info.lag = job.lag;
+    m.info.pca_covered = job.dataset->pca.covered();
+    const std::size_t curve_bytes = model_to_bytes(m).size();
+    m.info.key_shapes = phone_mean_key_shapes(*job.dataset, job.lag, m.info.phones.size());
+    const std::string bytes = model_to_bytes(m);
+    if (!job.out.empty()) save_model(job.out, m);
+    nlohmann::json j = describe(m, bytes.size());
+    j["bytes_without_key_shapes"] = curve_bytes;
+    return j;
+  });
+}
+
+template <int N>
+nlohmann::json info_order(const std::string& bytes, const std::string& path, int degree) {
+  return with_degree<N>(degree, [&]<class M>() {
+    const M m = model_from_bytes<M>(bytes, path);
+    M bare = m;
+    bare.info.key_shapes.reset();
+    nlohmann::json j = describe(m, bytes.size());
+    j["bytes_without_key_shapes"] = model_to_bytes(bare).size();
+    j["file"] = path;
+    return j;
+  });
+}
+
+}  // namespace coart::tool

@@ -1,0 +1,9 @@
+// Instantiations for models of max order 3 (see by_order.hpp).
+#include "by_order.hpp"
+
+namespace coart::tool {
+nlohmann::json learn_order3(const LearnJob& job) { return learn_order<3>(job); }
+nlohmann::json info_order3(const std::string& bytes, const std::string& path, int degree) {
+  return info_order<3>(bytes, path, degree);
+}
+}  // namespace coart::tool

@@ -1,0 +1,9 @@
+// Instantiations for models of max order 4 (see by_order.hpp).
+#include "by_order.hpp"
+
+namespace coart::tool {
+nlohmann::json learn_order4(const LearnJob& job) { return learn_order<4>(job); }
+nlohmann::json info_order4(const std::string& bytes, const std::string& path, int degree) {
+  return info_order<4>(bytes, path, degree);
+}
+}  // namespace coart::tool
