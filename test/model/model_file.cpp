@@ -15,6 +15,7 @@ coart::TriphoneModel synthetic_model() {
   o.shrink = 0.5;
   auto m = coart::learn<coart::TriphoneModel>({s.utterance}, o);
   m.info.lag = 0.15;
+  m.info.cm_theta = 14;
   coart::ModelInfo::KeyShapes ks;
   ks.channels = {"a", "b", "c"};
   ks.means = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
@@ -34,6 +35,7 @@ TEST_CASE("model file round trip: tables, pooled and class curves, options, key 
   CHECK(back.info.phones == m.info.phones);
   CHECK(back.info.shrink == 0.5);
   CHECK(back.info.lag == 0.15);
+  CHECK(back.info.cm_theta == 14);
   CHECK(back.counts() == m.counts());
   CHECK(back.class_table<3>().size() == m.class_table<3>().size());
   for (const auto& [k, e] : m.table<3>()) {
@@ -58,13 +60,13 @@ TEST_CASE("model file round trip: tables, pooled and class curves, options, key 
 TEST_CASE("model files: another version, a truncated file, a flipped byte, the wrong type") {
   const std::string bytes = coart::model_to_bytes(synthetic_model());
   std::string v2 = bytes;
-  v2[8] = 2;
+  v2[8] = 9;
   std::string flipped = bytes;
   flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
-      {"another version", v2, "byte 8: model file version 2; this coart reads version 1"},
+      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 2"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
   };
@@ -81,8 +83,8 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
 }
 
 TEST_CASE("version-1 model files keep loading") {
-  // test/data/models/v1-synthetic.coart was written by coart 0.1 (model file version 1) from the
-  // synthetic model above; when the format changes, this file must still load.
+  // test/data/models/v1-synthetic.coart was written by coart 0.1 with model file version 1 (from
+  // the synthetic model above, before version 2 added the Cohen-Massaro fit); it must still load.
   const auto path = coart_test::data_path("models/v1-synthetic.coart");
   REQUIRE(std::filesystem::exists(path));
   const auto m = coart::load_model<coart::TriphoneModel>(path);
@@ -90,4 +92,5 @@ TEST_CASE("version-1 model files keep loading") {
   CHECK(m.info.shrink == 0.5);
   CHECK(m.table<2>().size() == synthetic_model().table<2>().size());
   CHECK(m.info.key_shapes.has_value());
+  CHECK(m.info.cm_theta == 20);  // version 1 has no fitted baseline: the defaults
 }

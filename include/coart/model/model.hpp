@@ -81,6 +81,8 @@ struct ModelInfo {
   double pca_covered = 0;              ///< variance fraction K covered
   std::uint32_t training_frames = 0;
   std::uint32_t training_phones = 0;
+  double cm_theta = 20;  ///< the Cohen-Massaro baseline fitted on the same training data (1/s)
+  double cm_c = 1;       ///< its exponent
 
   /// Data-driven key shapes (optional): phone means in the training channel space.
   struct KeyShapes {

@@ -2,7 +2,7 @@
 /// \file model_file.hpp
 /// The model file: a compact, versioned, checksummed binary form of a Model, and a JSON export.
 ///
-/// Layout (version 1, little-endian; see docs/model-file.md):
+/// Layout (version 2, little-endian; see docs/model-file.md; version 1 lacks the last two f64):
 ///
 ///     "COARTMDL"  u32 version  u8 degree  u8 max_order  u16 flags(0)
 ///     f64 shrink  f64 lag  u16 pca_dims  f64 pca_covered  u32 training_frames  u32 training_phones
@@ -14,6 +14,7 @@
 ///     u8 has_key_shapes; if 1: u16 C, C x (u8 length, bytes) channel names, u16 K,
 ///       C x f32 PCA mean, C x K x f32 basis (column-major), P x u32 sample counts, P x C x f32
 ///       means
+///     f64 Cohen-Massaro theta, f64 exponent c (the baseline fitted on the same training data)
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -36,7 +37,8 @@
 
 namespace coart {
 
-inline constexpr std::uint32_t model_file_version = 1;
+inline constexpr std::uint32_t model_file_version = 2;
+inline constexpr std::uint32_t model_file_oldest_version = 1;
 inline constexpr char model_file_magic[9] = "COARTMDL";
 
 namespace detail {
@@ -137,10 +139,10 @@ inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string
   r.get<std::array<char, 8>>("the magic");
   ModelFileHeader h;
   h.version = r.get<std::uint32_t>("the version");
-  if (h.version != model_file_version)
+  if (h.version < model_file_oldest_version || h.version > model_file_version)
     throw ParseError(Location::at_byte(source, 8),
-                     "model file version " + std::to_string(h.version) +
-                         "; this coart reads version " + std::to_string(model_file_version));
+                     "model file version " + std::to_string(h.version) + "; this coart reads versions " +
+                         std::to_string(model_file_oldest_version) + " to " + std::to_string(model_file_version));
   h.degree = r.get<std::uint8_t>("the degree");
   h.max_order = r.get<std::uint8_t>("the max order");
   return h;
@@ -207,6 +209,8 @@ std::string model_to_bytes(const M& m) {
       for (Eigen::Index c = 0; c < ks.means.cols(); ++c)
         w.put<float>(static_cast<float>(ks.means(p, c)));
   }
+  w.put<double>(info.cm_theta);  // version 2
+  w.put<double>(info.cm_c);
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
 }
@@ -301,6 +305,10 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
     for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
       for (Eigen::Index j = 0; j < ci; ++j) ks.means(p, j) = r.get<float>("a key shape");
     info.key_shapes = std::move(ks);
+  }
+  if (h.version >= 2) {
+    info.cm_theta = r.get<double>("the Cohen-Massaro theta");
+    info.cm_c = r.get<double>("the Cohen-Massaro exponent");
   }
   if (r.pos() != bytes.size() - 4)
     throw ParseError(

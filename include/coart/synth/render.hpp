@@ -1,0 +1,75 @@
+#pragma once
+/// \file render.hpp
+/// Rendering a plan: frames of any KeyShape at any times, and sparse weight curves.
+///
+/// A frame at time T inside segment [T_i, T_j] is sum_m F_m(t) K_(i+m), t = (T - T_i) / (T_j - T_i)
+/// (paper sec. 6). Before the first and after the last sample the silence key shape is held.
+/// Keys are given per sample (a pointer each), so an animator's per-occurrence override is just a
+/// different pointer for that sample.
+///
+///     std::vector<const Eigen::VectorXd*> keys = ...;      // one per plan sample
+///     coart::Renderer<Plan> r;
+///     for (double t : times) r.frame(plan, keys, silence, t, out);   // no allocation per frame
+
+#include <coart/core/concepts.hpp>
+#include <coart/synth/planner.hpp>
+
+#include <algorithm>
+#include <array>
+#include <span>
+
+namespace coart {
+
+/// The blend at one time: up to MaxN (sample index, weight) pairs; count = 0 means "silence".
+template <int MaxN>
+struct BlendWeights {
+  int count = 0;
+  std::array<int, MaxN> sample{};
+  std::array<double, MaxN> weight{};
+};
+
+/// Walks a plan in time; frames asked in increasing time cost O(1) each.
+template <class P>
+class Renderer {
+ public:
+  static constexpr int MaxN = P::max_order;
+
+  BlendWeights<MaxN> weights(const P& plan, double t) {
+    BlendWeights<MaxN> b;
+    if (plan.segments.empty() || t < plan.times.front() || t > plan.times.back()) return b;
+    if (cursor_ >= plan.segments.size() || t < seg_start(plan, cursor_)) cursor_ = 0;
+    while (cursor_ + 1 < plan.segments.size() && t > seg_end(plan, cursor_)) ++cursor_;
+    const auto& s = plan.segments[cursor_];
+    const double t0 = seg_start(plan, cursor_), t1 = seg_end(plan, cursor_);
+    const double u = t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+    b.count = s.order;
+    for (int m = 0; m < s.order; ++m) {
+      b.sample[static_cast<std::size_t>(m)] = s.first + m;
+      b.weight[static_cast<std::size_t>(m)] = s.curves[static_cast<std::size_t>(m)](u);
+    }
+    return b;
+  }
+
+  /// out = the blended key shape at time t. `keys[i]` is sample i's key shape.
+  template <KeyShape K>
+  void frame(const P& plan, std::span<const K* const> keys, const K& silence, double t, K& out) {
+    const auto b = weights(plan, t);
+    if (b.count == 0) {
+      KeyShapeTraits<K>::coeffs(out) = KeyShapeTraits<K>::coeffs(silence);
+      return;
+    }
+    std::array<const K*, MaxN> k{};
+    for (int m = 0; m < b.count; ++m) k[static_cast<std::size_t>(m)] = keys[static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)])];
+    blend(std::span<const double>(b.weight.data(), static_cast<std::size_t>(b.count)),
+          std::span<const K* const>(k.data(), static_cast<std::size_t>(b.count)), out);
+  }
+
+ private:
+  static double seg_start(const P& p, std::size_t s) { return p.times[static_cast<std::size_t>(p.segments[s].first)]; }
+  static double seg_end(const P& p, std::size_t s) {
+    return p.times[static_cast<std::size_t>(p.segments[s].first + p.segments[s].order - 1)];
+  }
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace coart

@@ -1,0 +1,70 @@
+#include <coart/eval/evaluate.hpp>
+#include <coart/io/beat_json.hpp>
+#include <coart/io/textgrid.hpp>
+#include <coart/learn/key_shapes.hpp>
+#include <coart/learn/learner.hpp>
+
+#include "../io/malformed.hpp"
+
+#include <doctest/doctest.h>
+
+namespace {
+struct Split {
+  coart::MotionTrack motion;
+  coart::PhoneSequence phones;
+  coart::TriphoneModel model;
+};
+Split train(double lag, double shrink) {
+  const std::string b = coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head");
+  Split s{coart::read_beat_json(b + ".json"), coart::read_textgrid(b + ".TextGrid"), {}};
+  coart::TakeInput take{s.motion, s.phones, -INFINITY, 39.9};
+  const auto ds = coart::build_dataset({take});
+  const auto us = ds.utterances(lag);
+  coart::LearnOptions lo;
+  lo.shrink = shrink;
+  s.model = coart::learn<coart::TriphoneModel>(us, lo);
+  s.model.info.lag = lag;
+  s.model.info.key_shapes = coart::phone_mean_key_shapes(ds, lag, s.model.info.phones.size());
+  std::vector<Eigen::MatrixXd> ch;
+  for (const auto& p : ds.pieces) ch.push_back(p.channels);
+  const auto cm = coart::fit_cohen_massaro(ch, us, coart::data_key_shapes(s.model.info));
+  s.model.info.cm_theta = cm.theta;
+  s.model.info.cm_c = cm.c;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("paper-faithful settings reproduce DESIGN.md's reference figures within 3%") {
+  // Reference (independent prototype): train 0-39.9 s, test 39.9-51 s, K = 9, degree 3, orders
+  // 2-3, phone-mean keys, unseen diphones linear. Lag 0.15: learned 0.0694, linear 0.0685,
+  // Cohen-Massaro 0.0683 (theta 20/s). Lag 0: 0.0819, 0.0813, 0.0810.
+  for (auto [lag, learned, linear, cm] : {std::array<double, 4>{0.15, 0.0694, 0.0685, 0.0683}, std::array<double, 4>{0.0, 0.0819, 0.0813, 0.0810}}) {
+    CAPTURE(lag);
+    const auto s = train(lag, 0);
+    coart::EvalOptions o;
+    o.range_start = 39.9;
+    o.plan = coart::PlanOptions::paper();
+    const auto r = coart::evaluate(s.model, s.motion, s.phones, o);
+    CHECK(r.learned.rmse == doctest::Approx(learned).epsilon(0.03));
+    CHECK(r.linear.rmse == doctest::Approx(linear).epsilon(0.03));
+    CHECK(r.cohen_massaro.rmse == doctest::Approx(cm).epsilon(0.03));
+    CHECK(r.coverage[1] == 0);  // no class back-off in the paper
+    CHECK(r.coverage[2] == 0);
+    CHECK(r.phones > 100);
+    MESSAGE("lag " << lag << ": learned " << r.learned.rmse << ", linear " << r.linear.rmse << ", CM " << r.cohen_massaro.rmse
+                   << " (theta " << s.model.info.cm_theta << ", c " << s.model.info.cm_c << ")");
+  }
+}
+
+TEST_CASE("oracle keys isolate co-articulation: every method's error drops") {
+  const auto s = train(0.15, 0);
+  coart::EvalOptions o;
+  o.range_start = 39.9;
+  const auto data = coart::evaluate(s.model, s.motion, s.phones, o);
+  o.keys = coart::KeySource::oracle;
+  const auto oracle = coart::evaluate(s.model, s.motion, s.phones, o);
+  CHECK(oracle.learned.rmse < data.learned.rmse);
+  CHECK(oracle.linear.rmse < data.linear.rmse);
+  CHECK(oracle.cohen_massaro.rmse < data.cohen_massaro.rmse);
+  CHECK(oracle.learned.corr > data.learned.corr);
+}

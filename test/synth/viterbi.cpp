@@ -1,0 +1,67 @@
+#include <coart/synth/viterbi.hpp>
+
+#include <doctest/doctest.h>
+
+#include <functional>
+#include <random>
+
+namespace {
+// every composition of the positions 0..n-1 into segments of span <= s_max
+void brute(int n, int s_max, int at, std::vector<std::pair<int, int>>& cur, const std::function<void(const std::vector<std::pair<int, int>>&)>& f) {
+  if (at == n - 1) {
+    f(cur);
+    return;
+  }
+  for (int s = 1; s <= s_max && at + s <= n - 1; ++s) {
+    cur.emplace_back(at, at + s);
+    brute(n, s_max, at + s, cur, f);
+    cur.pop_back();
+  }
+}
+}  // namespace
+
+TEST_CASE("segment DP equals brute-force enumeration of all covers") {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::uniform_int_distribution<int> len(1, 9), span(1, 4);
+  coart::SegmentDp dp;  // one workspace for every instance
+  int mismatches = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = len(rng), s_max = span(rng);
+    const bool with_transition = trial % 2 == 1;
+    std::vector<double> edge(100), trans(1000);
+    for (auto& e : edge) e = u(rng) < 0.15 ? INFINITY : u(rng);  // some edges missing
+    for (auto& t : trans) t = u(rng);
+    auto e = [&](int i, int j) { return edge[static_cast<std::size_t>(i * 10 + j)]; };
+    auto t = [&](int i, int j, int k) { return trans[static_cast<std::size_t>(i * 100 + j * 10 + k)]; };
+    double best = INFINITY;
+    std::vector<std::pair<int, int>> cur;
+    brute(n, s_max, 0, cur, [&](const auto& cover) {
+      double c = 0;
+      for (std::size_t k = 0; k < cover.size(); ++k) {
+        c += e(cover[k].first, cover[k].second);
+        if (with_transition && k > 0) c += t(cover[k - 1].first, cover[k].first, cover[k].second);
+      }
+      best = std::min(best, c);
+    });
+    if (n <= 1) best = 0;
+    const double got = with_transition ? dp.solve(n, s_max, e, t) : dp.solve(n, s_max, e);
+    if (!(std::isinf(best) && std::isinf(got)) && std::abs(got - best) > 1e-12) ++mismatches;
+    if (std::isfinite(got) && n > 1) {  // the returned segments are a cover with that cost
+      double c = 0;
+      int at = 0;
+      for (std::size_t k = 0; k < dp.segments().size(); ++k) {
+        const auto [i, j] = dp.segments()[k];
+        CHECK(i == at);
+        CHECK(j - i >= 1);
+        CHECK(j - i <= s_max);
+        at = j;
+        c += e(i, j);
+        if (with_transition && k > 0) c += t(dp.segments()[k - 1].first, i, j);
+      }
+      CHECK(at == n - 1);
+      CHECK(c == doctest::Approx(got));
+    }
+  }
+  CHECK(mismatches == 0);
+}
