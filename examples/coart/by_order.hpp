@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 
+#include <coart/eval/evaluate.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/model/model_file.hpp>
@@ -75,6 +76,14 @@ nlohmann::json learn_order(const LearnJob& job) {
     m.info.pca_covered = job.dataset->pca.covered();
     const std::size_t curve_bytes = model_to_bytes(m).size();
     m.info.key_shapes = phone_mean_key_shapes(*job.dataset, job.lag, m.info.phones.size());
+    progress("fitting the Cohen-Massaro baseline");
+    std::vector<Eigen::MatrixXd> channels;
+    for (const auto& p : job.dataset->pieces) channels.push_back(p.channels);
+    const CohenMassaro cm =
+        fit_cohen_massaro(channels, job.dataset->utterances(job.lag), data_key_shapes(m.info));
+    progress_done();
+    m.info.cm_theta = cm.theta;
+    m.info.cm_c = cm.c;
     const std::string bytes = model_to_bytes(m);
     if (!job.out.empty()) save_model(job.out, m);
     nlohmann::json j = describe(m, bytes.size());
@@ -93,6 +102,33 @@ nlohmann::json info_order(const std::string& bytes, const std::string& path, int
     j["bytes_without_key_shapes"] = model_to_bytes(bare).size();
     j["file"] = path;
     return j;
+  });
+}
+
+template <int N>
+nlohmann::json eval_order(const EvalJob& job) {
+  return with_degree<N>(job.degree, [&]<class M>() {
+    const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    EvalOptions o;
+    o.range_start = job.range_start;
+    o.range_end = job.range_end;
+    o.keys = job.oracle ? KeySource::oracle : KeySource::data;
+    if (job.paper) o.plan = PlanOptions::paper();
+    const EvalResult r = evaluate(m, job.motion, job.phones, o);
+    auto scores = [](const Scores& s) {
+      return nlohmann::json{{"rmse", s.rmse}, {"corr", s.corr}, {"bilabial", s.bilabial}};
+    };
+    return nlohmann::json{{"frames", r.learned.frames},
+                          {"phones", r.phones},
+                          {"methods",
+                           {{"learned", scores(r.learned)},
+                            {"linear", scores(r.linear)},
+                            {"cohen_massaro", scores(r.cohen_massaro)}}},
+                          {"coverage",
+                           {{"exact", r.coverage[0]},
+                            {"class", r.coverage[1]},
+                            {"pooled", r.coverage[2]},
+                            {"linear", r.coverage[3]}}}};
   });
 }
 

@@ -21,6 +21,7 @@ Action add_inspect(CLI::App& app);
 Action add_learn(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_info(CLI::App& app);
+Action add_eval(CLI::App& app);
 
 /// Progress on stderr, only when it is a terminal.
 void progress(const std::string& message);
@@ -34,12 +35,13 @@ struct InputOptions {
   int dims = 0;
   double variance = 0.975;
   int order = 3;
-  double shrink = 0;
+  double shrink = 5;
+  std::string preset = "best";
   CLI::App* cmd = nullptr;
 };
 void add_input_options(CLI::App* cmd, InputOptions& o);
 /// Read the files and build the PCA dataset (progress on stderr).
-Dataset load_inputs(const InputOptions& o);
+Dataset load_inputs(InputOptions& o);
 /// The lag: a number, or "auto" (searched on the dataset; returns the search too).
 double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report);
 
@@ -55,6 +57,19 @@ struct LearnJob {
 nlohmann::json learn_order2(const LearnJob&);
 nlohmann::json learn_order3(const LearnJob&);
 nlohmann::json learn_order4(const LearnJob&);
+struct EvalJob {
+  std::string model_bytes, model_path;
+  int degree = 3;
+  MotionTrack motion;
+  PhoneSequence phones;
+  double range_start = -INFINITY, range_end = INFINITY;
+  bool oracle = false;
+  bool paper = false;  ///< paper-faithful planning: no class or pooled back-off
+};
+/// Evaluate a model of order N on held-out data: the JSON of `coart eval --json`.
+nlohmann::json eval_order2(const EvalJob&);
+nlohmann::json eval_order3(const EvalJob&);
+nlohmann::json eval_order4(const EvalJob&);
 /// Load a model file of order N and describe it.
 nlohmann::json info_order2(const std::string& bytes, const std::string& path, int degree);
 nlohmann::json info_order3(const std::string& bytes, const std::string& path, int degree);

@@ -49,12 +49,20 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--order", o.order, "Highest n-gram order, 2..4")
       ->check(CLI::Range(2, 4))
       ->capture_default_str();
-  cmd->add_option("--shrink", o.shrink, "Shrinkage lambda toward parent curves (0 = the paper)")
+  cmd->add_option("--shrink", o.shrink,
+                  "Shrinkage lambda toward parent curves (0 = the paper; default by --preset)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--preset", o.preset,
+                  "paper: lambda 0 (the paper's curves); best: lambda 5, the best measured "
+                  "(docs/evaluation.md). "
+                  "An explicit --shrink wins")
+      ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
 }
 
-Dataset load_inputs(const InputOptions& o) {
+Dataset load_inputs(InputOptions& o) {
+  if (o.cmd->count("--shrink") == 0) o.shrink = o.preset == "paper" ? 0.0 : 5.0;
   if (o.motion.size() != o.align.size())
     throw OptionError(std::to_string(o.motion.size()) + " --motion files for " +
                       std::to_string(o.align.size()) + " --align files: give them in pairs");
@@ -251,6 +259,86 @@ Action add_info(CLI::App& app) {
       for (const auto& c : j["channels"]) names += " " + c.get<std::string>();
       std::printf("  key shapes over %zu channels:%s\n", j["channels"].size(), names.c_str());
     }
+    return 0;
+  };
+}
+
+}  // namespace coart::tool
+
+namespace coart::tool {
+
+Action add_eval(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "eval", "Score a model on held-out motion beside the linear and Cohen-Massaro baselines");
+  auto model = std::make_shared<std::string>();
+  auto motion = std::make_shared<std::string>();
+  auto align = std::make_shared<std::string>();
+  auto range = std::make_shared<std::string>();
+  auto keys = std::make_shared<std::string>("data");
+  auto preset = std::make_shared<std::string>("best");
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--motion", *motion, "Held-out motion file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--range", *range, "START:END seconds to score (alignment time), e.g. 39.9:51");
+  cmd->add_option(
+         "--keys", *keys,
+         "Key shapes: data (the model's phone means) or oracle (each test phone's own sample)")
+      ->check(CLI::IsMember({"data", "oracle"}))
+      ->capture_default_str();
+  cmd->add_option("--preset", *preset,
+                  "Planning: paper (exact n-grams, unseen diphones linear) or best (class and "
+                  "pooled back-off)")
+      ->check(CLI::IsMember({"paper", "best"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", *json, "Print exactly one JSON object");
+  return [=]() {
+    if (!cmd->parsed()) return -1;
+    EvalJob job;
+    job.model_bytes = detail::read_file(*model);
+    job.model_path = *model;
+    const auto h = peek_model_file(job.model_bytes, *model);
+    job.degree = h.degree;
+    job.motion = read_motion(*motion);
+    job.phones = read_alignment(*align);
+    if (!range->empty()) {
+      const auto colon = range->find(':');
+      if (colon == std::string::npos ||
+          (colon > 0 && !detail::try_parse_double(range->substr(0, colon), job.range_start)) ||
+          (colon + 1 < range->size() &&
+           !detail::try_parse_double(range->substr(colon + 1), job.range_end)) ||
+          !(job.range_start < job.range_end))
+        throw OptionError("--range '" + *range + "': expected START:END seconds with START < END");
+    }
+    job.oracle = *keys == "oracle";
+    job.paper = *preset == "paper";
+    nlohmann::json j;
+    switch (h.max_order) {
+      case 2: j = eval_order2(job); break;
+      case 3: j = eval_order3(job); break;
+      case 4: j = eval_order4(job); break;
+      default:
+        throw ParseError(Location{*model}, "max order " + std::to_string(h.max_order) +
+                                               " is not supported by this tool");
+    }
+    if (*json) {
+      std::cout << j.dump() << "\n";
+      return 0;
+    }
+    std::printf("%zu frames, %zu phones, %s keys, %s planning\n", j["frames"].get<std::size_t>(),
+                j["phones"].get<std::size_t>(), keys->c_str(), preset->c_str());
+    std::printf("  method          RMSE     corr   bilabial\n");
+    for (const char* name : {"learned", "linear", "cohen_massaro"}) {
+      const auto& s = j["methods"][name];
+      std::printf("  %-14s %.4f   %.3f   %.4f\n", name, s["rmse"].get<double>(),
+                  s["corr"].get<double>(), s["bilabial"].get<double>());
+    }
+    const auto& c = j["coverage"];
+    std::printf("  segments: %.0f%% exact, %.0f%% class, %.0f%% pooled, %.0f%% linear\n",
+                100 * c["exact"].get<double>(), 100 * c["class"].get<double>(),
+                100 * c["pooled"].get<double>(), 100 * c["linear"].get<double>());
     return 0;
   };
 }

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   std::vector<coart::tool::Action> actions{coart::tool::add_inspect(app),
                                            coart::tool::add_learn(app), coart::tool::add_sweep(app),
-                                           coart::tool::add_info(app)};
+                                           coart::tool::add_info(app), coart::tool::add_eval(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

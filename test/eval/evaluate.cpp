@@ -38,7 +38,8 @@ TEST_CASE("paper-faithful settings reproduce DESIGN.md's reference figures withi
   // Reference (independent prototype): train 0-39.9 s, test 39.9-51 s, K = 9, degree 3, orders
   // 2-3, phone-mean keys, unseen diphones linear. Lag 0.15: learned 0.0694, linear 0.0685,
   // Cohen-Massaro 0.0683 (theta 20/s). Lag 0: 0.0819, 0.0813, 0.0810.
-  for (auto [lag, learned, linear, cm] : {std::array<double, 4>{0.15, 0.0694, 0.0685, 0.0683}, std::array<double, 4>{0.0, 0.0819, 0.0813, 0.0810}}) {
+  for (auto [lag, learned, linear, cm] : {std::array<double, 4>{0.15, 0.0694, 0.0685, 0.0683},
+                                          std::array<double, 4>{0.0, 0.0819, 0.0813, 0.0810}}) {
     CAPTURE(lag);
     const auto s = train(lag, 0);
     coart::EvalOptions o;
@@ -51,8 +52,9 @@ TEST_CASE("paper-faithful settings reproduce DESIGN.md's reference figures withi
     CHECK(r.coverage[1] == 0);  // no class back-off in the paper
     CHECK(r.coverage[2] == 0);
     CHECK(r.phones > 100);
-    MESSAGE("lag " << lag << ": learned " << r.learned.rmse << ", linear " << r.linear.rmse << ", CM " << r.cohen_massaro.rmse
-                   << " (theta " << s.model.info.cm_theta << ", c " << s.model.info.cm_c << ")");
+    MESSAGE("lag " << lag << ": learned " << r.learned.rmse << ", linear " << r.linear.rmse
+                   << ", CM " << r.cohen_massaro.rmse << " (theta " << s.model.info.cm_theta
+                   << ", c " << s.model.info.cm_c << ")");
   }
 }
 

@@ -4,8 +4,8 @@
 
 #include "../learn/synthetic.hpp"
 
-#include <boost/hana/define_struct.hpp>
 #include <doctest/doctest.h>
+#include <boost/hana/define_struct.hpp>
 
 namespace {
 using DiModel = coart::Model<coart::Degree<3>, coart::MaxOrder<2>>;
@@ -16,7 +16,8 @@ struct Sampled {
 };
 Sampled samples_of(const coart::Utterance& u) {
   Sampled s;
-  for (const auto& p : coart::phone_samples(u.times, u.phones)) s.times.push_back(p.time), s.ids.push_back(p.id);
+  for (const auto& p : coart::phone_samples(u.times, u.phones))
+    s.times.push_back(p.time), s.ids.push_back(p.id);
   return s;
 }
 }  // namespace
@@ -40,7 +41,10 @@ TEST_CASE("plan + render reproduce noise-free synthetic motion exactly (known an
     const double t = syn.utterance.times[f];
     if (t < s.times.front() || t > s.times.back()) continue;
     r.frame(plan, std::span<const Eigen::VectorXd* const>(ptrs), keys.front(), t, frame);
-    worst = std::max(worst, (frame.transpose() - syn.utterance.coeffs.row(static_cast<Eigen::Index>(f))).cwiseAbs().maxCoeff());
+    worst =
+        std::max(worst, (frame.transpose() - syn.utterance.coeffs.row(static_cast<Eigen::Index>(f)))
+                            .cwiseAbs()
+                            .maxCoeff());
   }
   CHECK(worst < 1e-6);
 }
@@ -91,7 +95,8 @@ struct Mouth {
 };
 }  // namespace
 
-TEST_CASE_TEMPLATE("rendering to any key-shape type gives the same numbers", K, Eigen::Vector3f, std::array<float, 3>, Mouth) {
+TEST_CASE_TEMPLATE("rendering to any key-shape type gives the same numbers", K, Eigen::Vector3f,
+                   std::array<float, 3>, Mouth) {
   const std::vector<double> t{0.0, 1.0};
   const std::vector<coart::PhoneId> ids{1, 2};
   const auto plan = coart::linear_plan<coart::DiphoneModel>(t, ids);

@@ -7,7 +7,8 @@
 
 namespace {
 // every composition of the positions 0..n-1 into segments of span <= s_max
-void brute(int n, int s_max, int at, std::vector<std::pair<int, int>>& cur, const std::function<void(const std::vector<std::pair<int, int>>&)>& f) {
+void brute(int n, int s_max, int at, std::vector<std::pair<int, int>>& cur,
+           const std::function<void(const std::vector<std::pair<int, int>>&)>& f) {
   if (at == n - 1) {
     f(cur);
     return;
@@ -33,7 +34,9 @@ TEST_CASE("segment DP equals brute-force enumeration of all covers") {
     for (auto& e : edge) e = u(rng) < 0.15 ? INFINITY : u(rng);  // some edges missing
     for (auto& t : trans) t = u(rng);
     auto e = [&](int i, int j) { return edge[static_cast<std::size_t>(i * 10 + j)]; };
-    auto t = [&](int i, int j, int k) { return trans[static_cast<std::size_t>(i * 100 + j * 10 + k)]; };
+    auto t = [&](int i, int j, int k) {
+      return trans[static_cast<std::size_t>(i * 100 + j * 10 + k)];
+    };
     double best = INFINITY;
     std::vector<std::pair<int, int>> cur;
     brute(n, s_max, 0, cur, [&](const auto& cover) {

@@ -41,3 +41,25 @@ foreach(i RANGE 7)
   set(previous ${c})
 endforeach()
 message(STATUS "lag ${lag} s, ${diphones} diphones, ${triphones} triphones, ${bare} bytes; C(8) = ${previous}")
+
+# `coart eval --json` prints exactly one JSON object with the three methods and the coverage.
+execute_process(COMMAND ${COART} learn --motion ${beat}.json --align ${beat}.TextGrid --range 0:39.9 --lag 0.15 --preset paper
+                        -o ${OUT}/paper.coart OUTPUT_QUIET RESULT_VARIABLE rc)
+execute_process(COMMAND ${COART} eval --model ${OUT}/paper.coart --motion ${beat}.json --align ${beat}.TextGrid --range 39.9:51
+                        --preset paper --json OUTPUT_VARIABLE ev RESULT_VARIABLE rc2)
+if(rc OR rc2)
+  message(FATAL_ERROR "coart learn/eval --preset paper failed: ${ev}")
+endif()
+foreach(method learned linear cohen_massaro)
+  foreach(metric rmse corr bilabial)
+    string(JSON v GET "${ev}" methods ${method} ${metric})
+  endforeach()
+endforeach()
+string(JSON frames GET "${ev}" frames)
+string(JSON exact GET "${ev}" coverage exact)
+string(JSON lin GET "${ev}" coverage linear)
+string(JSON learned GET "${ev}" methods learned rmse)
+if(frames LESS 600 OR learned GREATER 0.0715 OR learned LESS 0.0673)  # DESIGN.md: 0.0694 +- 3%
+  message(FATAL_ERROR "eval: ${frames} frames, learned RMSE ${learned}")
+endif()
+message(STATUS "eval (paper): ${frames} frames, learned RMSE ${learned}, coverage exact ${exact}, linear ${lin}")

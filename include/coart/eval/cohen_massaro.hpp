@@ -19,8 +19,10 @@ struct CohenMassaro {
   double window = 1.0;  ///< phones further than this (s) are ignored
 
   /// #times by #C frames; keys: #samples by #C.
-  Eigen::MatrixXd render(std::span<const double> sample_times, const Eigen::MatrixXd& keys, std::span<const double> times) const {
-    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(times.size()), keys.cols());
+  Eigen::MatrixXd render(std::span<const double> sample_times, const Eigen::MatrixXd& keys,
+                         std::span<const double> times) const {
+    Eigen::MatrixXd out =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(times.size()), keys.cols());
     std::size_t lo = 0;
     for (std::size_t f = 0; f < times.size(); ++f) {
       const double t = times[f];

@@ -35,7 +35,7 @@ struct EvalResult {
   Scores learned, linear, cohen_massaro;
   std::array<double, 4> coverage{};  ///< exact, class, pooled, linear
   std::size_t phones = 0;
-  std::vector<double> times;                             ///< the scored frames
+  std::vector<double> times;                                  ///< the scored frames
   Eigen::MatrixXd truth, pred_learned, pred_linear, pred_cm;  ///< #scored frames by #C
   std::vector<std::string> channels;
 };
@@ -50,15 +50,20 @@ inline Eigen::MatrixXd data_key_shapes(const ModelInfo& info) {
   Eigen::RowVectorXd grand = Eigen::RowVectorXd::Zero(keys.cols());
   double n = 0;
   for (Eigen::Index p = 0; p < keys.rows(); ++p)
-    if (ks.counts[static_cast<std::size_t>(p)] > 0) grand += ks.means.row(p) * ks.counts[static_cast<std::size_t>(p)], n += ks.counts[static_cast<std::size_t>(p)];
+    if (ks.counts[static_cast<std::size_t>(p)] > 0)
+      grand += ks.means.row(p) * ks.counts[static_cast<std::size_t>(p)],
+          n += ks.counts[static_cast<std::size_t>(p)];
   if (n > 0) grand /= n;
   for (Eigen::Index p = 0; p < keys.rows(); ++p) {
     if (ks.counts[static_cast<std::size_t>(p)] > 0) continue;
     Eigen::RowVectorXd cls = Eigen::RowVectorXd::Zero(keys.cols());
     double m = 0;
     for (Eigen::Index q = 0; q < keys.rows(); ++q)
-      if (ks.counts[static_cast<std::size_t>(q)] > 0 && info.class_of.at(static_cast<std::size_t>(q)) == info.class_of.at(static_cast<std::size_t>(p)))
-        cls += ks.means.row(q) * ks.counts[static_cast<std::size_t>(q)], m += ks.counts[static_cast<std::size_t>(q)];
+      if (ks.counts[static_cast<std::size_t>(q)] > 0 &&
+          info.class_of.at(static_cast<std::size_t>(q)) ==
+              info.class_of.at(static_cast<std::size_t>(p)))
+        cls += ks.means.row(q) * ks.counts[static_cast<std::size_t>(q)],
+            m += ks.counts[static_cast<std::size_t>(q)];
     keys.row(p) = m > 0 ? Eigen::RowVectorXd(cls / m) : grand;
   }
   // through the PCA: mean + B B^T (key - mean)
@@ -67,13 +72,17 @@ inline Eigen::MatrixXd data_key_shapes(const ModelInfo& info) {
 }
 
 template <class M>
-EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequence& phones, const EvalOptions& o = {}) {
-  if (!model.info.key_shapes) throw OptionError("evaluate: the model has no key shapes (learn it with coart learn)");
+EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequence& phones,
+                    const EvalOptions& o = {}) {
+  if (!model.info.key_shapes)
+    throw OptionError("evaluate: the model has no key shapes (learn it with coart learn)");
   const auto& ks = *model.info.key_shapes;
   std::vector<Eigen::Index> cols;
   for (const auto& c : ks.channels) {
     const Eigen::Index i = motion.channel_index(c);
-    if (i < 0) throw DimensionError(motion.source + ": no channel '" + c + "', which the model was trained on");
+    if (i < 0)
+      throw DimensionError(motion.source + ": no channel '" + c +
+                           "', which the model was trained on");
     cols.push_back(i);
   }
   const FilledTrack filled = fill_gaps(select_channels(motion, cols), 0.1);
@@ -87,7 +96,8 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     if (p.start < o.range_start - 1e-9 || p.end > o.range_end + 1e-9) continue;
     const double t = p.mid() + model.info.lag;
     if (m.times.empty() || t < m.times.front() || t > m.times.back()) continue;
-    if (p.id >= model.info.phones.size()) throw DimensionError("evaluate: phone id beyond the model's phone set");
+    if (p.id >= model.info.phones.size())
+      throw DimensionError("evaluate: phone id beyond the model's phone set");
     st.push_back(t);
     ids.push_back(p.id);
   }
@@ -103,7 +113,8 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
   const Eigen::Index n = last - first + 1;
   r.times.assign(m.times.begin() + first, m.times.begin() + last + 1);
   r.truth = m.values.middleRows(first, n);
-  if (!r.truth.allFinite()) throw NumericError(motion.source + ": missing values inside the scored span");
+  if (!r.truth.allFinite())
+    throw NumericError(motion.source + ": missing values inside the scored span");
   auto nearest = [&](double t) {
     auto it = std::lower_bound(r.times.begin(), r.times.end(), t);
     if (it == r.times.end()) return static_cast<Eigen::Index>(r.times.size() - 1);
@@ -111,22 +122,26 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     return static_cast<Eigen::Index>(it - r.times.begin());
   };
   // key shapes per sample
-  Eigen::MatrixXd keys(static_cast<Eigen::Index>(st.size()), static_cast<Eigen::Index>(ks.channels.size()));
+  Eigen::MatrixXd keys(static_cast<Eigen::Index>(st.size()),
+                       static_cast<Eigen::Index>(ks.channels.size()));
   if (o.keys == KeySource::data) {
     const Eigen::MatrixXd phone_keys = data_key_shapes(model.info);
-    for (std::size_t i = 0; i < st.size(); ++i) keys.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
+    for (std::size_t i = 0; i < st.size(); ++i)
+      keys.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
   } else {
     const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
     for (std::size_t i = 0; i < st.size(); ++i) {
       const Eigen::RowVectorXd f = r.truth.row(nearest(st[i]));
-      keys.row(static_cast<Eigen::Index>(i)) = (f - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
+      keys.row(static_cast<Eigen::Index>(i)) =
+          (f - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
     }
   }
   // Blend about the training mean: the curves were learned on centred PCA coefficients, so a
   // weight sum below 1 means "toward the mean face", not toward all-zero channels.
   const Eigen::VectorXd origin = ks.pca_mean;
   std::vector<Eigen::VectorXd> key_vectors;
-  for (Eigen::Index i = 0; i < keys.rows(); ++i) key_vectors.push_back(keys.row(i).transpose() - origin);
+  for (Eigen::Index i = 0; i < keys.rows(); ++i)
+    key_vectors.push_back(keys.row(i).transpose() - origin);
   std::vector<const Eigen::VectorXd*> key_ptrs;
   for (const auto& k : key_vectors) key_ptrs.push_back(&k);
   const Eigen::VectorXd silence = key_vectors.front();
@@ -136,7 +151,8 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     Eigen::MatrixXd out(n, keys.cols());
     Eigen::VectorXd frame(keys.cols());
     for (Eigen::Index f = 0; f < n; ++f) {
-      rd.frame(plan, std::span<const Eigen::VectorXd* const>(key_ptrs), silence, r.times[static_cast<std::size_t>(f)], frame);
+      rd.frame(plan, std::span<const Eigen::VectorXd* const>(key_ptrs), silence,
+               r.times[static_cast<std::size_t>(f)], frame);
       out.row(f) = (frame + origin).transpose();
     }
     return out;
@@ -166,7 +182,8 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
 
 /// Fit Cohen-Massaro's theta and c on training utterances (lag applied) with the given phone
 /// key shapes (#phones by #C, channel space): grid search minimizing the training RMSE.
-inline CohenMassaro fit_cohen_massaro(const std::vector<Eigen::MatrixXd>& channels, const std::vector<Utterance>& us,
+inline CohenMassaro fit_cohen_massaro(const std::vector<Eigen::MatrixXd>& channels,
+                                      const std::vector<Utterance>& us,
                                       const Eigen::MatrixXd& phone_keys) {
   CohenMassaro best;
   double best_err = INFINITY;
@@ -189,10 +206,12 @@ inline CohenMassaro fit_cohen_massaro(const std::vector<Eigen::MatrixXd>& channe
         std::vector<double> times;
         std::vector<Eigen::Index> rows;
         for (std::size_t f = 0; f < us[u].times.size(); ++f)
-          if (us[u].times[f] >= st.front() && us[u].times[f] <= st.back()) times.push_back(us[u].times[f]), rows.push_back(static_cast<Eigen::Index>(f));
+          if (us[u].times[f] >= st.front() && us[u].times[f] <= st.back())
+            times.push_back(us[u].times[f]), rows.push_back(static_cast<Eigen::Index>(f));
         if (times.empty()) continue;
         const Eigen::MatrixXd pred = cm.render(st, keys.topRows(k), times);
-        for (std::size_t i = 0; i < rows.size(); ++i) se += (pred.row(static_cast<Eigen::Index>(i)) - channels[u].row(rows[i])).squaredNorm();
+        for (std::size_t i = 0; i < rows.size(); ++i)
+          se += (pred.row(static_cast<Eigen::Index>(i)) - channels[u].row(rows[i])).squaredNorm();
         cnt += rows.size() * static_cast<std::size_t>(phone_keys.cols());
       }
       const double err = cnt ? se / static_cast<double>(cnt) : INFINITY;

@@ -59,14 +59,16 @@ struct Aperture {
             ap.b.push_back(find(std::string(lower) + axis));
           }
     }
-    if (ap.a.empty()) throw OptionError("lip aperture: no jawOpen/mouthClose and no ul/ll lip channels");
+    if (ap.a.empty())
+      throw OptionError("lip aperture: no jawOpen/mouthClose and no ul/ll lip channels");
     return ap;
   }
 };
 
 /// Scores over rows [first, last] of predicted vs truth; `bilabial_rows` are the frames nearest
 /// the P/B/M sample times.
-inline Scores score(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth, Eigen::Index first, Eigen::Index last,
+inline Scores score(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth,
+                    Eigen::Index first, Eigen::Index last,
                     const std::vector<Eigen::Index>& bilabial_rows, const Aperture& aperture) {
   if (predicted.rows() != truth.rows() || predicted.cols() != truth.cols())
     throw DimensionError("score: predicted and truth differ in shape");
@@ -79,7 +81,8 @@ inline Scores score(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& tru
   double corr = 0;
   int used = 0;
   for (Eigen::Index c = 0; c < t.cols(); ++c) {
-    const Eigen::VectorXd a = p.col(c).array() - p.col(c).mean(), b = t.col(c).array() - t.col(c).mean();
+    const Eigen::VectorXd a = p.col(c).array() - p.col(c).mean(),
+                          b = t.col(c).array() - t.col(c).mean();
     const double den = a.norm() * b.norm();
     if (b.norm() < 1e-12) continue;
     corr += den > 0 ? a.dot(b) / den : 0;

@@ -140,9 +140,11 @@ inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string
   ModelFileHeader h;
   h.version = r.get<std::uint32_t>("the version");
   if (h.version < model_file_oldest_version || h.version > model_file_version)
-    throw ParseError(Location::at_byte(source, 8),
-                     "model file version " + std::to_string(h.version) + "; this coart reads versions " +
-                         std::to_string(model_file_oldest_version) + " to " + std::to_string(model_file_version));
+    throw ParseError(Location::at_byte(source, 8), "model file version " +
+                                                       std::to_string(h.version) +
+                                                       "; this coart reads versions " +
+                                                       std::to_string(model_file_oldest_version) +
+                                                       " to " + std::to_string(model_file_version));
   h.degree = r.get<std::uint8_t>("the degree");
   h.max_order = r.get<std::uint8_t>("the max order");
   return h;

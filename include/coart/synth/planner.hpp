@@ -63,9 +63,9 @@ struct Plan {
   static constexpr int degree = M::degree;
   static constexpr int max_order = M::max_order;
   using Segment = PlanSegment<M::degree, M::max_order>;
-  std::vector<double> times;     ///< sample times (phone midpoints), increasing
-  std::vector<PhoneId> phones;   ///< the phone of each sample
-  std::vector<Segment> segments; ///< in order, covering sample 0 .. n-1
+  std::vector<double> times;      ///< sample times (phone midpoints), increasing
+  std::vector<PhoneId> phones;    ///< the phone of each sample
+  std::vector<Segment> segments;  ///< in order, covering sample 0 .. n-1
   double cost = 0;
 
   /// Fractions of segments served by each level: exact, class, pooled, linear.
@@ -91,12 +91,14 @@ class Planner {
 
   /// Plan over samples at `times` with phones `phones` (same length).
   PlanType plan(std::span<const double> times, std::span<const PhoneId> phones) {
-    if (times.size() != phones.size()) throw DimensionError("planner: times and phones differ in length");
+    if (times.size() != phones.size())
+      throw DimensionError("planner: times and phones differ in length");
     PlanType p;
     p.times.assign(times.begin(), times.end());
     p.phones.assign(phones.begin(), phones.end());
     const int n = static_cast<int>(times.size());
-    p.cost = dp_.solve(n, o_.max_order - 1, [&](int i, int j) { return candidate(p, i, j, nullptr); });
+    p.cost =
+        dp_.solve(n, o_.max_order - 1, [&](int i, int j) { return candidate(p, i, j, nullptr); });
     for (auto [i, j] : dp_.segments()) {
       Segment s;
       candidate(p, i, j, &s);
@@ -116,7 +118,10 @@ class Planner {
       NgramKey<N> key, ck;
       for (int m = 0; m < N; ++m) {
         key[static_cast<std::size_t>(m)] = p.phones[static_cast<std::size_t>(i + m)];
-        ck[static_cast<std::size_t>(m)] = model_.info.class_of.empty() ? 0 : model_.info.class_of_phone(key[static_cast<std::size_t>(m)]);
+        ck[static_cast<std::size_t>(m)] =
+            model_.info.class_of.empty()
+                ? 0
+                : model_.info.class_of_phone(key[static_cast<std::size_t>(m)]);
       }
       auto take = [&](const NgramEntry<N, D>& e, Level level, double cost) {
         if (cost >= best) return;
@@ -125,7 +130,8 @@ class Planner {
           out->first = i;
           out->order = N;
           out->level = level;
-          for (int m = 0; m < N; ++m) out->curves[static_cast<std::size_t>(m)] = e.curves[static_cast<std::size_t>(m)];
+          for (int m = 0; m < N; ++m)
+            out->curves[static_cast<std::size_t>(m)] = e.curves[static_cast<std::size_t>(m)];
         }
       };
       if (const auto* e = model_.template table<N>().find(key)) {
@@ -144,7 +150,8 @@ class Planner {
           return;
         }
         NgramEntry<2, D> lin;
-        typename Polynomial<D>::Coeffs c0 = Polynomial<D>::Coeffs::Zero(), c1 = Polynomial<D>::Coeffs::Zero();
+        typename Polynomial<D>::Coeffs c0 = Polynomial<D>::Coeffs::Zero(),
+                                       c1 = Polynomial<D>::Coeffs::Zero();
         c0[0] = 1;
         c0[1] = -1;
         c1[1] = 1;

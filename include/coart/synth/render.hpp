@@ -59,13 +59,17 @@ class Renderer {
       return;
     }
     std::array<const K*, MaxN> k{};
-    for (int m = 0; m < b.count; ++m) k[static_cast<std::size_t>(m)] = keys[static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)])];
+    for (int m = 0; m < b.count; ++m)
+      k[static_cast<std::size_t>(m)] =
+          keys[static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)])];
     blend(std::span<const double>(b.weight.data(), static_cast<std::size_t>(b.count)),
           std::span<const K* const>(k.data(), static_cast<std::size_t>(b.count)), out);
   }
 
  private:
-  static double seg_start(const P& p, std::size_t s) { return p.times[static_cast<std::size_t>(p.segments[s].first)]; }
+  static double seg_start(const P& p, std::size_t s) {
+    return p.times[static_cast<std::size_t>(p.segments[s].first)];
+  }
   static double seg_end(const P& p, std::size_t s) {
     return p.times[static_cast<std::size_t>(p.segments[s].first + p.segments[s].order - 1)];
   }

@@ -17,8 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,7 +43,10 @@ class SegmentDp {
     // best[j * S + (s - 1)]: cheapest cover of 0..j whose last segment is [j - s, j]
     cost_.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(s_max), inf);
     back_.assign(cost_.size(), 0);
-    auto at = [&](int j, int s) -> std::size_t { return static_cast<std::size_t>(j) * static_cast<std::size_t>(s_max) + static_cast<std::size_t>(s - 1); };
+    auto at = [&](int j, int s) -> std::size_t {
+      return static_cast<std::size_t>(j) * static_cast<std::size_t>(s_max) +
+             static_cast<std::size_t>(s - 1);
+    };
     for (int j = 1; j < n; ++j) {
       for (int s = 1; s <= s_max && s <= j; ++s) {
         const int i = j - s;
