@@ -10,10 +10,22 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 namespace coart::tool {
 
 namespace {
+/// "START:END" seconds; either side may be empty (open).
+std::pair<double, double> parse_range(const std::string& r) {
+  const auto colon = r.find(':');
+  double a = -INFINITY, b = INFINITY;
+  if (colon == std::string::npos ||
+      (colon > 0 && !detail::try_parse_double(r.substr(0, colon), a)) ||
+      (colon + 1 < r.size() && !detail::try_parse_double(r.substr(colon + 1), b)) || !(a < b))
+    throw OptionError("--range '" + r + "': expected START:END seconds with START < END");
+  return {a, b};
+}
+
 bool stderr_is_terminal() {
   static const bool tty = isatty(2) != 0;
   return tty;
@@ -73,14 +85,7 @@ Dataset load_inputs(InputOptions& o) {
     if (opt->get_name() == "--align") ++pairs;
     if (opt->get_name() == "--range") {
       if (pairs == 0) throw OptionError("--range comes before any --motion/--align pair");
-      const std::string& r = o.range.at(next_range++);
-      const auto colon = r.find(':');
-      double a = -INFINITY, b = INFINITY;
-      if (colon == std::string::npos ||
-          (colon > 0 && !detail::try_parse_double(r.substr(0, colon), a)) ||
-          (colon + 1 < r.size() && !detail::try_parse_double(r.substr(colon + 1), b)) || !(a < b))
-        throw OptionError("--range '" + r + "': expected START:END seconds with START < END");
-      ranges[pairs - 1] = {a, b};
+      ranges[pairs - 1] = parse_range(o.range.at(next_range++));
     }
   }
   std::vector<TakeInput> takes;
@@ -304,13 +309,7 @@ Action add_eval(CLI::App& app) {
     job.motion = read_motion(*motion);
     job.phones = read_alignment(*align);
     if (!range->empty()) {
-      const auto colon = range->find(':');
-      if (colon == std::string::npos ||
-          (colon > 0 && !detail::try_parse_double(range->substr(0, colon), job.range_start)) ||
-          (colon + 1 < range->size() &&
-           !detail::try_parse_double(range->substr(colon + 1), job.range_end)) ||
-          !(job.range_start < job.range_end))
-        throw OptionError("--range '" + *range + "': expected START:END seconds with START < END");
+      std::tie(job.range_start, job.range_end) = parse_range(*range);
     }
     job.oracle = *keys == "oracle";
     job.paper = *preset == "paper";

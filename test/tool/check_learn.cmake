@@ -23,7 +23,7 @@ string(JSON bare GET "${info}" bytes_without_key_shapes)
 if(diphones LESS 100 OR triphones LESS 100 OR bare GREATER_EQUAL 65536)
   message(FATAL_ERROR "info: ${diphones} diphones, ${triphones} triphones, ${bare} bytes")
 endif()
-execute_process(COMMAND ${COART} sweep --motion ${beat}.json --align ${beat}.TextGrid --lag 0.15 --json
+execute_process(COMMAND ${COART} sweep --motion ${beat}.json --align ${beat}.TextGrid --lag 0.15 --preset paper --json
                 OUTPUT_VARIABLE sweep RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "coart sweep failed: ${sweep}")

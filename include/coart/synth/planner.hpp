@@ -49,6 +49,19 @@ struct PlanOptions {
   }
 };
 
+/// Linear blending as a diphone entry: F_s(t) = 1 - t, F_e(t) = t.
+template <int D>
+NgramEntry<2, D> linear_entry() {
+  NgramEntry<2, D> e;
+  typename Polynomial<D>::Coeffs c0 = Polynomial<D>::Coeffs::Zero(), c1 = c0;
+  c0[0] = 1;
+  c0[1] = -1;
+  c1[1] = 1;
+  e.curves[0] = Polynomial<D>(c0);
+  e.curves[1] = Polynomial<D>(c1);
+  return e;
+}
+
 /// One segment of a plan: samples first .. first + order - 1, the curves that blend them.
 template <int D, int MaxN>
 struct PlanSegment {
@@ -149,15 +162,7 @@ class Planner {
           take(pooled, Level::pooled, pooled.error + o_.pooled_penalty);
           return;
         }
-        NgramEntry<2, D> lin;
-        typename Polynomial<D>::Coeffs c0 = Polynomial<D>::Coeffs::Zero(),
-                                       c1 = Polynomial<D>::Coeffs::Zero();
-        c0[0] = 1;
-        c0[1] = -1;
-        c1[1] = 1;
-        lin.curves[0] = Polynomial<D>(c0);
-        lin.curves[1] = Polynomial<D>(c1);
-        take(lin, Level::linear, pooled.error + o_.linear_penalty);
+        take(linear_entry<D>(), Level::linear, pooled.error + o_.linear_penalty);
       }
     });
     return best;
@@ -180,12 +185,9 @@ Plan<M> linear_plan(std::span<const double> times, std::span<const PhoneId> phon
     s.first = i;
     s.order = 2;
     s.level = Level::linear;
-    typename Polynomial<M::degree>::Coeffs c0 = Polynomial<M::degree>::Coeffs::Zero(), c1 = c0;
-    c0[0] = 1;
-    c0[1] = -1;
-    c1[1] = 1;
-    s.curves[0] = Polynomial<M::degree>(c0);
-    s.curves[1] = Polynomial<M::degree>(c1);
+    const auto lin = linear_entry<M::degree>();
+    s.curves[0] = lin.curves[0];
+    s.curves[1] = lin.curves[1];
     p.segments.push_back(s);
   }
   return p;
