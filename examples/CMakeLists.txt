@@ -13,7 +13,7 @@ foreach(example polynomial_fit nnls_weights key_shapes phones)
 endforeach()
 
 # The coart tool.
-add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/learn_order2.cpp
+add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/learn_order2.cpp
                coart/learn_order3.cpp coart/learn_order4.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
@@ -31,4 +31,8 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/learn_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_learn.cmake)
   set_tests_properties(tool/learn_info_sweep PROPERTIES LABELS tool)
+  add_test(NAME tool/eval_best_and_synth
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_synth.cmake)
+  set_tests_properties(tool/eval_best_and_synth PROPERTIES LABELS tool)
 endif()

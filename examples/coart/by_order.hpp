@@ -5,9 +5,12 @@
 #include "commands.hpp"
 
 #include <coart/eval/evaluate.hpp>
+#include <coart/io/key_set_json.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learner.hpp>
+#include <coart/learn/solve_key_shapes.hpp>
 #include <coart/model/model_file.hpp>
+#include <coart/synth/synthesize.hpp>
 
 #include <boost/hana/for_each.hpp>
 #include <boost/hana/range.hpp>
@@ -84,8 +87,16 @@ nlohmann::json learn_order(const LearnJob& job) {
     progress_done();
     m.info.cm_theta = cm.theta;
     m.info.cm_c = cm.c;
+    if (job.key_ridge > 0) {
+      progress("solving key shapes for the model's blending");
+      SolveKeyOptions so;
+      so.ridge = job.key_ridge;
+      m.info.key_shapes->solved = solve_key_shapes(m, *job.dataset, job.lag, so);
+      m.info.key_shapes->solved_ridge = job.key_ridge;
+      progress_done();
+    }
     const std::string bytes = model_to_bytes(m);
-    if (!job.out.empty()) save_model(job.out, m);
+    if (!job.out.empty()) write_file_atomically(job.out, bytes);
     nlohmann::json j = describe(m, bytes.size());
     j["bytes_without_key_shapes"] = curve_bytes;
     return j;
@@ -112,13 +123,19 @@ nlohmann::json eval_order(const EvalJob& job) {
     EvalOptions o;
     o.range_start = job.range_start;
     o.range_end = job.range_end;
-    o.keys = job.oracle ? KeySource::oracle : KeySource::data;
+    o.keys = job.keys == "oracle"                         ? KeySource::oracle
+             : job.keys == "solved"                       ? KeySource::solved
+             : job.keys == "data"                         ? KeySource::data
+             : (!job.paper && KeySet::has_solved(m.info)) ? KeySource::solved
+                                                          : KeySource::data;
     if (job.paper) o.plan = PlanOptions::paper();
     const EvalResult r = evaluate(m, job.motion, job.phones, o);
     auto scores = [](const Scores& s) {
       return nlohmann::json{{"rmse", s.rmse}, {"corr", s.corr}, {"bilabial", s.bilabial}};
     };
+    const char* key_names[] = {"data", "solved", "oracle"};
     return nlohmann::json{{"frames", r.learned.frames},
+                          {"keys", key_names[static_cast<int>(o.keys)]},
                           {"phones", r.phones},
                           {"methods",
                            {{"learned", scores(r.learned)},
@@ -130,6 +147,51 @@ nlohmann::json eval_order(const EvalJob& job) {
                             {"pooled", r.coverage[2]},
                             {"linear", r.coverage[3]}}}};
   });
+}
+
+template <int N>
+SynthResult synth_order(const SynthJob& job) {
+  SynthResult out;
+  out.summary = with_degree<N>(job.degree, [&]<class M>() {
+    const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    KeySetFile keys;
+    if (job.keys == "model" || job.keys == "solved" || job.keys == "means") {
+      const bool solved = job.keys != "means" && !job.paper;
+      keys.keys = KeySet::from_model(m.info, solved ? KeySet::Kind::solved : KeySet::Kind::means);
+    } else {
+      keys = read_key_set_json(job.keys, m.info);
+    }
+    for (auto& [name, gain] : job.gains) {
+      auto p = keys.keys.phone(name);
+      bool found = p.has_value();
+      if (p) keys.keys.gain[*p] = gain;
+      for (std::size_t c = 0; !p && c < m.info.classes.size(); ++c)
+        if (detail::equals_ci(m.info.classes[c], name))
+          for (std::size_t q = 0; q < m.info.class_of.size(); ++q)
+            if (m.info.class_of[q] == c) keys.keys.gain[q] = gain, found = true;
+      if (!found)
+        throw OptionError("--gain " + name + ": neither a phone of the model nor a viseme class");
+    }
+    SynthOptions o;
+    o.fps = job.fps;
+    o.lag = job.lag_from_model ? m.info.lag : job.lag;
+    if (job.paper) o.plan = PlanOptions::paper();
+    out.animation = synthesize(m, job.phones, keys.keys, o, keys.overrides);
+    out.phones = m.info.phones;
+    return nlohmann::json{{"frames", out.animation.times.size()},
+                          {"fps", o.fps},
+                          {"lag", o.lag},
+                          {"samples", out.animation.samples},
+                          {"channels", out.animation.channels.size()},
+                          {"keys", keys.keys.source},
+                          {"unresolved_phones", keys.unresolved},
+                          {"coverage",
+                           {{"exact", out.animation.coverage[0]},
+                            {"class", out.animation.coverage[1]},
+                            {"pooled", out.animation.coverage[2]},
+                            {"linear", out.animation.coverage[3]}}}};
+  });
+  return out;
 }
 
 }  // namespace coart::tool

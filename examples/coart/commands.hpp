@@ -2,6 +2,7 @@
 #pragma once
 
 #include <coart/learn/dataset.hpp>
+#include <coart/synth/synthesize.hpp>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@ Action add_learn(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_info(CLI::App& app);
 Action add_eval(CLI::App& app);
+Action add_synth(CLI::App& app);
 
 /// Progress on stderr, only when it is a terminal.
 void progress(const std::string& message);
@@ -37,6 +39,7 @@ struct InputOptions {
   int order = 3;
   double shrink = 5;
   std::string preset = "best";
+  double key_ridge = 300;
   CLI::App* cmd = nullptr;
 };
 void add_input_options(CLI::App* cmd, InputOptions& o);
@@ -52,6 +55,7 @@ struct LearnJob {
   int order = 3;
   double shrink = 0;
   std::string out;
+  double key_ridge = 0;  ///< > 0: solve key shapes for the model's blending with this ridge
 };
 /// Learn with the compile-time order N and the runtime degree, save, return a summary.
 nlohmann::json learn_order2(const LearnJob&);
@@ -63,13 +67,35 @@ struct EvalJob {
   MotionTrack motion;
   PhoneSequence phones;
   double range_start = -INFINITY, range_end = INFINITY;
-  bool oracle = false;
-  bool paper = false;  ///< paper-faithful planning: no class or pooled back-off
+  std::string keys = "preset";  ///< data, solved, oracle, or preset (solved when best and present)
+  bool paper = false;           ///< paper-faithful planning: no class or pooled back-off
 };
 /// Evaluate a model of order N on held-out data: the JSON of `coart eval --json`.
 nlohmann::json eval_order2(const EvalJob&);
 nlohmann::json eval_order3(const EvalJob&);
 nlohmann::json eval_order4(const EvalJob&);
+struct SynthJob {
+  std::string model_bytes, model_path;
+  int degree = 3;
+  PhoneSequence phones;
+  std::string keys = "model";  ///< model (solved if present), means, or a key-set JSON file
+  std::vector<std::pair<std::string, double>> gains;  ///< emphasis per phone or viseme
+  double fps = 60;
+  double lag = 0;
+  bool lag_from_model = false;
+  bool paper = false;
+};
+struct SynthResult {
+  Animation animation;
+  std::vector<std::string> phones;  ///< the model's phone set (weights refer to it)
+  nlohmann::json summary;
+};
+/// Dispatch on the model file's order and degree; write .csv or .json.
+SynthResult run_synth(const SynthJob& job);
+void write_animation(const std::string& path, const SynthResult& r);
+SynthResult synth_order2(const SynthJob&);
+SynthResult synth_order3(const SynthJob&);
+SynthResult synth_order4(const SynthJob&);
 /// Load a model file of order N and describe it.
 nlohmann::json info_order2(const std::string& bytes, const std::string& path, int degree);
 nlohmann::json info_order3(const std::string& bytes, const std::string& path, int degree);

@@ -149,14 +149,20 @@ Action add_learn(CLI::App& app) {
   cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
+  cmd->add_option("--key-ridge", o->key_ridge,
+                  "Solve key shapes for the model's blending, pulled toward the phone means with "
+                  "this ridge (frames' worth; 0 = do not; the paper preset does not)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("-o,--output", *out, "Model file to write")->required();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [cmd, o, degree, out, json]() {
     if (!cmd->parsed()) return -1;
+    if (cmd->count("--key-ridge") == 0 && o->preset == "paper") o->key_ridge = 0;
     const Dataset ds = load_inputs(*o);
     nlohmann::json report;
     const double lag = resolve_lag(*o, ds, &report);
-    LearnJob job{&ds, lag, *degree, o->order, o->shrink, *out};
+    LearnJob job{&ds, lag, *degree, o->order, o->shrink, *out, o->key_ridge};
     nlohmann::json summary = learn_any(job);
     summary["output"] = *out;
     summary["lag_source"] = report["lag"]["source"];
@@ -178,6 +184,8 @@ Action add_learn(CLI::App& app) {
                   ord["order"].get<int>(), ord["ngrams"].get<std::size_t>(),
                   ord["class_ngrams"].get<std::size_t>(), ord["error"].get<double>());
     std::printf("  C(%d)        %.4f\n", *degree, summary["total_fitting_error"].get<double>());
+    if (o->key_ridge > 0)
+      std::printf("  key shapes  phone means, and solved for the model (ridge %g)\n", o->key_ridge);
     std::printf("  size        %zu bytes (%zu without key shapes, %.1f bytes per n-gram)\n",
                 summary["bytes"].get<std::size_t>(),
                 summary["bytes_without_key_shapes"].get<std::size_t>(),
@@ -279,7 +287,7 @@ Action add_eval(CLI::App& app) {
   auto motion = std::make_shared<std::string>();
   auto align = std::make_shared<std::string>();
   auto range = std::make_shared<std::string>();
-  auto keys = std::make_shared<std::string>("data");
+  auto keys = std::make_shared<std::string>("preset");
   auto preset = std::make_shared<std::string>("best");
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
@@ -288,11 +296,12 @@ Action add_eval(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
   cmd->add_option("--range", *range, "START:END seconds to score (alignment time), e.g. 39.9:51");
-  cmd->add_option(
-         "--keys", *keys,
-         "Key shapes: data (the model's phone means) or oracle (each test phone's own sample)")
-      ->check(CLI::IsMember({"data", "oracle"}))
-      ->capture_default_str();
+  cmd->add_option("--keys", *keys,
+                  "Key shapes: data (the model's phone means, every method), solved (the learned "
+                  "method uses the key shapes solved for it, the baselines the means), oracle "
+                  "(each test phone's own sample); default: solved under --preset best when the "
+                  "model has them, else data")
+      ->check(CLI::IsMember({"data", "solved", "oracle"}));
   cmd->add_option("--preset", *preset,
                   "Planning: paper (exact n-grams, unseen diphones linear) or best (class and "
                   "pooled back-off)")
@@ -311,7 +320,7 @@ Action add_eval(CLI::App& app) {
     if (!range->empty()) {
       std::tie(job.range_start, job.range_end) = parse_range(*range);
     }
-    job.oracle = *keys == "oracle";
+    job.keys = *keys;
     job.paper = *preset == "paper";
     nlohmann::json j;
     switch (h.max_order) {
@@ -327,7 +336,8 @@ Action add_eval(CLI::App& app) {
       return 0;
     }
     std::printf("%zu frames, %zu phones, %s keys, %s planning\n", j["frames"].get<std::size_t>(),
-                j["phones"].get<std::size_t>(), keys->c_str(), preset->c_str());
+                j["phones"].get<std::size_t>(), j["keys"].get<std::string>().c_str(),
+                preset->c_str());
     std::printf("  method          RMSE     corr   bilabial\n");
     for (const char* name : {"learned", "linear", "cohen_massaro"}) {
       const auto& s = j["methods"][name];

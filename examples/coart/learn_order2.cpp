@@ -7,4 +7,5 @@ nlohmann::json info_order2(const std::string& bytes, const std::string& path, in
   return info_order<2>(bytes, path, degree);
 }
 nlohmann::json eval_order2(const EvalJob& job) { return eval_order<2>(job); }
+SynthResult synth_order2(const SynthJob& job) { return synth_order<2>(job); }
 }  // namespace coart::tool

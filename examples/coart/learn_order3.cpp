@@ -7,4 +7,5 @@ nlohmann::json info_order3(const std::string& bytes, const std::string& path, in
   return info_order<3>(bytes, path, degree);
 }
 nlohmann::json eval_order3(const EvalJob& job) { return eval_order<3>(job); }
+SynthResult synth_order3(const SynthJob& job) { return synth_order<3>(job); }
 }  // namespace coart::tool

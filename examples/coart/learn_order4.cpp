@@ -7,4 +7,5 @@ nlohmann::json info_order4(const std::string& bytes, const std::string& path, in
   return info_order<4>(bytes, path, degree);
 }
 nlohmann::json eval_order4(const EvalJob& job) { return eval_order<4>(job); }
+SynthResult synth_order4(const SynthJob& job) { return synth_order<4>(job); }
 }  // namespace coart::tool

@@ -14,9 +14,9 @@ int main(int argc, char** argv) {
       "synthesize speech animation from timed phones and key shapes"};
   app.set_version_flag("--version", std::string("coart ") + coart::version_string);
   app.require_subcommand(0, 1);
-  std::vector<coart::tool::Action> actions{coart::tool::add_inspect(app),
-                                           coart::tool::add_learn(app), coart::tool::add_sweep(app),
-                                           coart::tool::add_info(app), coart::tool::add_eval(app)};
+  std::vector<coart::tool::Action> actions{
+      coart::tool::add_inspect(app), coart::tool::add_learn(app), coart::tool::add_sweep(app),
+      coart::tool::add_info(app),    coart::tool::add_eval(app),  coart::tool::add_synth(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,6 +23,8 @@ coart::TriphoneModel synthetic_model() {
   ks.counts.assign(m.info.phones.size(), 2);
   ks.pca_mean = Eigen::Vector3d(1, 2, 3);
   ks.pca_basis = Eigen::MatrixXd::Identity(3, 2);
+  ks.solved = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
+  ks.solved_ridge = 300;
   m.info.key_shapes = ks;
   return m;
 }
@@ -54,6 +56,8 @@ TEST_CASE("model file round trip: tables, pooled and class curves, options, key 
   CHECK(back.info.key_shapes->channels == m.info.key_shapes->channels);
   CHECK(std::isnan(back.info.key_shapes->means(5, 0)));
   CHECK(back.info.key_shapes->pca_basis.isApprox(m.info.key_shapes->pca_basis));
+  CHECK(back.info.key_shapes->solved.isApprox(m.info.key_shapes->solved, 1e-6));
+  CHECK(back.info.key_shapes->solved_ridge == 300);
   CHECK(coart::model_to_json(back)["orders"][1]["order"] == 3);
 }
 
@@ -66,7 +70,7 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
-      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 2"},
+      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 3"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
   };
@@ -93,4 +97,28 @@ TEST_CASE("version-1 model files keep loading") {
   CHECK(m.table<2>().size() == synthetic_model().table<2>().size());
   CHECK(m.info.key_shapes.has_value());
   CHECK(m.info.cm_theta == 20);  // version 1 has no fitted baseline: the defaults
+}
+
+TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
+  // A version-2 file is the version-3 layout without the solved-key-shape flag byte.
+  auto m = synthetic_model();
+  m.info.key_shapes->solved.resize(0, 0);
+  std::string bytes = coart::model_to_bytes(m);
+  REQUIRE(bytes[bytes.size() - 5] == 0);  // the flag
+  bytes.erase(bytes.size() - 5, 1);
+  bytes[8] = 2;
+  const std::uint32_t crc =
+      coart::detail::crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  const auto back = coart::model_from_bytes<coart::TriphoneModel>(bytes, "v2.coart");
+  CHECK(back.info.cm_theta == 14);
+  REQUIRE(back.info.key_shapes.has_value());
+  CHECK(back.info.key_shapes->solved.size() == 0);
+  // and the same bytes claiming version 3 are one byte short
+  bytes[8] = 3;
+  const std::uint32_t crc3 =
+      coart::detail::crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc3, 4);
+  CHECK_THROWS_AS(coart::model_from_bytes<coart::TriphoneModel>(bytes, "v3.coart"),
+                  coart::ParseError);
 }

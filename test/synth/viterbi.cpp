@@ -68,3 +68,67 @@ TEST_CASE("segment DP equals brute-force enumeration of all covers") {
   }
   CHECK(mismatches == 0);
 }
+
+TEST_CASE("online segment DP: the settled prefix is the offline cover's, and it settles early") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::uniform_int_distribution<int> len(2, 40), span(1, 4);
+  coart::SegmentDp offline;
+  std::size_t taken_early = 0, total = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = len(rng), s_max = span(rng);
+    std::vector<double> edge(static_cast<std::size_t>(n) * 5);
+    for (auto& e : edge) e = u(rng) < 0.2 ? INFINITY : u(rng);
+    for (int j = 1; j < n; ++j)
+      edge[static_cast<std::size_t>(j * 5 + 1)] = u(rng);  // span 1 always
+    auto e = [&](int i, int j) { return edge[static_cast<std::size_t>(j * 5 + (j - i))]; };
+    offline.solve(n, s_max, e);
+    coart::OnlineSegmentDp online(s_max);
+    std::vector<std::pair<int, int>> got;
+    for (int j = 0; j < n; ++j) {
+      online.push(e);
+      for (auto seg : online.take_settled()) got.push_back(seg);
+      // whatever is settled is already the offline cover's prefix
+      REQUIRE(got.size() <= offline.segments().size());
+      for (std::size_t k = 0; k < got.size(); ++k) CHECK(got[k] == offline.segments()[k]);
+    }
+    taken_early += got.size();
+    online.finish();
+    for (auto seg : online.take_settled()) got.push_back(seg);
+    total += got.size();
+    CHECK(got == offline.segments());
+  }
+  // most segments settle before the input ends (spans of 1 settle at once)
+  CHECK(static_cast<double>(taken_early) > 0.5 * static_cast<double>(total));
+  MESSAGE(taken_early << " of " << total << " segments settled before the end");
+}
+
+TEST_CASE("online segment DP: force bounds the latency and still gives a cover") {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 500; ++trial) {
+    const int n = 60, s_max = 3, lookahead = 2;
+    std::vector<double> edge(static_cast<std::size_t>(n) * 4);
+    for (auto& x : edge) x = u(rng);
+    auto e = [&](int i, int j) { return edge[static_cast<std::size_t>(j * 4 + (j - i))]; };
+    coart::OnlineSegmentDp online(s_max);
+    std::vector<std::pair<int, int>> got;
+    for (int j = 0; j < n; ++j) {
+      online.push(e);
+      if (online.size() - 1 - online.settled() > lookahead)
+        online.force(online.size() - 1 - lookahead, e);
+      CHECK(online.size() - 1 - online.settled() <= lookahead + s_max - 1);
+      for (auto seg : online.take_settled()) got.push_back(seg);
+    }
+    online.finish();
+    for (auto seg : online.take_settled()) got.push_back(seg);
+    int at = 0;
+    for (auto [i, j] : got) {
+      CHECK(i == at);
+      CHECK(j - i >= 1);
+      CHECK(j - i <= s_max);
+      at = j;
+    }
+    CHECK(at == n - 1);
+  }
+}

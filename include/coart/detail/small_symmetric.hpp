@@ -116,4 +116,34 @@ int psd_solve_min_norm(Eigen::Matrix<S, N, N> a, const Eigen::Matrix<S, N, 1>& c
   return rank;
 }
 
+/// Solve A X = B in place (X into b) for a symmetric positive definite A of any size, by
+/// Cholesky. Returns false (b unspecified) when A is not numerically positive definite.
+inline bool spd_solve(Eigen::MatrixXd a, Eigen::MatrixXd& b) {
+  const Eigen::Index n = a.rows();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    double d = a(k, k);
+    for (Eigen::Index l = 0; l < k; ++l) d -= a(k, l) * a(k, l);
+    if (!(d > 0)) return false;
+    a(k, k) = std::sqrt(d);
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      double v = a(i, k);
+      for (Eigen::Index l = 0; l < k; ++l) v -= a(i, l) * a(k, l);
+      a(i, k) = v / a(k, k);
+    }
+  }
+  for (Eigen::Index c = 0; c < b.cols(); ++c) {
+    for (Eigen::Index i = 0; i < n; ++i) {  // L y = b
+      double v = b(i, c);
+      for (Eigen::Index l = 0; l < i; ++l) v -= a(i, l) * b(l, c);
+      b(i, c) = v / a(i, i);
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) {  // L^T x = y
+      double v = b(i, c);
+      for (Eigen::Index l = i + 1; l < n; ++l) v -= a(l, i) * b(l, c);
+      b(i, c) = v / a(i, i);
+    }
+  }
+  return true;
+}
+
 }  // namespace coart::detail

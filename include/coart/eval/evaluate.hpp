@@ -6,14 +6,17 @@
 ///
 /// Key shapes: `data` = the model's phone means (training samples), reconstructed through the
 /// training PCA so that truncation counts (a phone never seen in training takes its viseme class's
-/// mean, else the mean of all phones); `oracle` = each test phone's own sample (the truth frame at
-/// its midpoint, PCA-reconstructed), which isolates the co-articulation part.
+/// mean, else the mean of all phones); `solved` = the learned method uses the key shapes solved
+/// for its own blending (learn/solve_key_shapes.hpp) while the baselines keep the phone means;
+/// `oracle` = each test phone's own sample (the truth frame at its midpoint, PCA-reconstructed),
+/// for every method, which isolates the co-articulation part.
 ///
 ///     auto r = coart::evaluate(model, test_motion, test_phones, {.keys = coart::KeySource::data});
 ///     r.learned.rmse, r.linear.rmse, r.cohen_massaro.rmse, r.coverage
 
 #include <coart/eval/cohen_massaro.hpp>
 #include <coart/eval/metrics.hpp>
+#include <coart/learn/key_shapes.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/synth/render.hpp>
@@ -22,7 +25,7 @@
 
 namespace coart {
 
-enum class KeySource { data, oracle };
+enum class KeySource { data, solved, oracle };
 
 struct EvalOptions {
   PlanOptions plan{};
@@ -39,37 +42,6 @@ struct EvalResult {
   Eigen::MatrixXd truth, pred_learned, pred_linear, pred_cm;  ///< #scored frames by #C
   std::vector<std::string> channels;
 };
-
-/// Phone key shapes in channel space from the model's phone means (PCA-reconstructed), with the
-/// fallbacks described above. #phones by #C.
-inline Eigen::MatrixXd data_key_shapes(const ModelInfo& info) {
-  if (!info.key_shapes) throw OptionError("the model has no data-driven key shapes");
-  const auto& ks = *info.key_shapes;
-  const Eigen::MatrixXd& b = ks.pca_basis;
-  Eigen::MatrixXd keys = ks.means;
-  Eigen::RowVectorXd grand = Eigen::RowVectorXd::Zero(keys.cols());
-  double n = 0;
-  for (Eigen::Index p = 0; p < keys.rows(); ++p)
-    if (ks.counts[static_cast<std::size_t>(p)] > 0)
-      grand += ks.means.row(p) * ks.counts[static_cast<std::size_t>(p)],
-          n += ks.counts[static_cast<std::size_t>(p)];
-  if (n > 0) grand /= n;
-  for (Eigen::Index p = 0; p < keys.rows(); ++p) {
-    if (ks.counts[static_cast<std::size_t>(p)] > 0) continue;
-    Eigen::RowVectorXd cls = Eigen::RowVectorXd::Zero(keys.cols());
-    double m = 0;
-    for (Eigen::Index q = 0; q < keys.rows(); ++q)
-      if (ks.counts[static_cast<std::size_t>(q)] > 0 &&
-          info.class_of.at(static_cast<std::size_t>(q)) ==
-              info.class_of.at(static_cast<std::size_t>(p)))
-        cls += ks.means.row(q) * ks.counts[static_cast<std::size_t>(q)],
-            m += ks.counts[static_cast<std::size_t>(q)];
-    keys.row(p) = m > 0 ? Eigen::RowVectorXd(cls / m) : grand;
-  }
-  // through the PCA: mean + B B^T (key - mean)
-  const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
-  return ((keys.rowwise() - mu) * b * b.transpose()).rowwise() + mu;
-}
 
 template <class M>
 EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequence& phones,
@@ -121,37 +93,47 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     if (it != r.times.begin() && t - *(it - 1) < *it - t) --it;
     return static_cast<Eigen::Index>(it - r.times.begin());
   };
-  // key shapes per sample
-  Eigen::MatrixXd keys(static_cast<Eigen::Index>(st.size()),
-                       static_cast<Eigen::Index>(ks.channels.size()));
-  if (o.keys == KeySource::data) {
-    const Eigen::MatrixXd phone_keys = data_key_shapes(model.info);
-    for (std::size_t i = 0; i < st.size(); ++i)
-      keys.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
-  } else {
-    const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
+  // key shapes per sample: `keys` for the baselines, `learned_keys` for the learned method
+  const auto rows = static_cast<Eigen::Index>(st.size());
+  const auto width = static_cast<Eigen::Index>(ks.channels.size());
+  Eigen::MatrixXd keys(rows, width), learned_keys;
+  const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
+  if (o.keys == KeySource::oracle) {
     for (std::size_t i = 0; i < st.size(); ++i) {
       const Eigen::RowVectorXd f = r.truth.row(nearest(st[i]));
       keys.row(static_cast<Eigen::Index>(i)) =
           (f - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
     }
+  } else {
+    const Eigen::MatrixXd phone_keys = data_key_shapes(model.info);
+    for (std::size_t i = 0; i < st.size(); ++i)
+      keys.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
+  }
+  learned_keys = keys;
+  if (o.keys == KeySource::solved) {
+    if (ks.solved.rows() != static_cast<Eigen::Index>(model.info.phones.size()))
+      throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
+    for (std::size_t i = 0; i < st.size(); ++i)
+      learned_keys.row(static_cast<Eigen::Index>(i)) = ks.solved.row(ids[i]);
   }
   // Blend about the training mean: the curves were learned on centred PCA coefficients, so a
   // weight sum below 1 means "toward the mean face", not toward all-zero channels.
   const Eigen::VectorXd origin = ks.pca_mean;
-  std::vector<Eigen::VectorXd> key_vectors;
-  for (Eigen::Index i = 0; i < keys.rows(); ++i)
-    key_vectors.push_back(keys.row(i).transpose() - origin);
-  std::vector<const Eigen::VectorXd*> key_ptrs;
-  for (const auto& k : key_vectors) key_ptrs.push_back(&k);
-  const Eigen::VectorXd silence = key_vectors.front();
-
-  auto render_plan = [&](const Plan<M>& plan) {
+  auto centred = [&](const Eigen::MatrixXd& k) {
+    std::vector<Eigen::VectorXd> v;
+    for (Eigen::Index i = 0; i < k.rows(); ++i) v.push_back(k.row(i).transpose() - origin);
+    return v;
+  };
+  const std::vector<Eigen::VectorXd> base_vectors = centred(keys),
+                                     learned_vectors = centred(learned_keys);
+  auto render_plan = [&](const Plan<M>& plan, const std::vector<Eigen::VectorXd>& vectors) {
+    std::vector<const Eigen::VectorXd*> ptrs;
+    for (const auto& k : vectors) ptrs.push_back(&k);
     Renderer<Plan<M>> rd;
-    Eigen::MatrixXd out(n, keys.cols());
-    Eigen::VectorXd frame(keys.cols());
+    Eigen::MatrixXd out(n, width);
+    Eigen::VectorXd frame(width);
     for (Eigen::Index f = 0; f < n; ++f) {
-      rd.frame(plan, std::span<const Eigen::VectorXd* const>(key_ptrs), silence,
+      rd.frame(plan, std::span<const Eigen::VectorXd* const>(ptrs), vectors.front(),
                r.times[static_cast<std::size_t>(f)], frame);
       out.row(f) = (frame + origin).transpose();
     }
@@ -160,8 +142,8 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
   Planner<M> planner(model, o.plan);
   const auto plan = planner.plan(st, ids);
   r.coverage = plan.coverage();
-  r.pred_learned = render_plan(plan);
-  r.pred_linear = render_plan(linear_plan<M>(st, ids));
+  r.pred_learned = render_plan(plan, learned_vectors);
+  r.pred_linear = render_plan(linear_plan<M>(st, ids), base_vectors);
   CohenMassaro cm;
   cm.theta = model.info.cm_theta;
   cm.c = model.info.cm_c;

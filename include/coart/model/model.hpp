@@ -91,6 +91,10 @@ struct ModelInfo {
     std::vector<std::uint32_t> counts;  ///< samples per phone
     Eigen::VectorXd pca_mean;           ///< #C
     Eigen::MatrixXd pca_basis;          ///< #C by K
+    /// Key shapes solved by least squares for this model's own blending of the training frames
+    /// (learn/solve_key_shapes.hpp): #phones by #C, or empty. Model file version 3.
+    Eigen::MatrixXd solved;
+    double solved_ridge = 0;  ///< the ridge toward the phone means they were solved with
   };
   std::optional<KeyShapes> key_shapes;
 

@@ -2,7 +2,8 @@
 /// \file model_file.hpp
 /// The model file: a compact, versioned, checksummed binary form of a Model, and a JSON export.
 ///
-/// Layout (version 2, little-endian; see docs/model-file.md; version 1 lacks the last two f64):
+/// Layout (version 3, little-endian; see docs/model-file.md; version 1 ends before the
+/// Cohen-Massaro f64s, version 2 before the solved key shapes):
 ///
 ///     "COARTMDL"  u32 version  u8 degree  u8 max_order  u16 flags(0)
 ///     f64 shrink  f64 lag  u16 pca_dims  f64 pca_covered  u32 training_frames  u32 training_phones
@@ -15,6 +16,7 @@
 ///       C x f32 PCA mean, C x K x f32 basis (column-major), P x u32 sample counts, P x C x f32
 ///       means
 ///     f64 Cohen-Massaro theta, f64 exponent c (the baseline fitted on the same training data)
+///     u8 has_solved (0 without key shapes); if 1: f64 ridge, P x C x f32 solved key shapes
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -37,7 +39,7 @@
 
 namespace coart {
 
-inline constexpr std::uint32_t model_file_version = 2;
+inline constexpr std::uint32_t model_file_version = 3;
 inline constexpr std::uint32_t model_file_oldest_version = 1;
 inline constexpr char model_file_magic[9] = "COARTMDL";
 
@@ -213,6 +215,18 @@ std::string model_to_bytes(const M& m) {
   }
   w.put<double>(info.cm_theta);  // version 2
   w.put<double>(info.cm_c);
+  const bool solved = info.key_shapes && info.key_shapes->solved.size() > 0;  // version 3
+  w.put<std::uint8_t>(solved ? 1 : 0);
+  if (solved) {
+    const auto& ks = *info.key_shapes;
+    if (ks.solved.rows() != static_cast<Eigen::Index>(info.phones.size()) ||
+        ks.solved.cols() != static_cast<Eigen::Index>(ks.channels.size()))
+      throw DimensionError("model file: solved key shapes are not #phones by #channels");
+    w.put<double>(ks.solved_ridge);
+    for (Eigen::Index p = 0; p < ks.solved.rows(); ++p)
+      for (Eigen::Index c = 0; c < ks.solved.cols(); ++c)
+        w.put<float>(static_cast<float>(ks.solved(p, c)));
+  }
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
 }
@@ -312,6 +326,18 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
     info.cm_theta = r.get<double>("the Cohen-Massaro theta");
     info.cm_c = r.get<double>("the Cohen-Massaro exponent");
   }
+  if (h.version >= 3 && r.get<std::uint8_t>("the solved key-shape flag")) {
+    if (!info.key_shapes)
+      throw ParseError(Location::at_byte(source, r.pos() - 1),
+                       "solved key shapes without the key-shape channels");
+    auto& ks = *info.key_shapes;
+    ks.solved_ridge = r.get<double>("the key-shape ridge");
+    r.count(phones * ks.channels.size(), 4, "solved key shapes");
+    ks.solved.resize(static_cast<Eigen::Index>(phones), ks.means.cols());
+    for (Eigen::Index p = 0; p < ks.solved.rows(); ++p)
+      for (Eigen::Index j = 0; j < ks.solved.cols(); ++j)
+        ks.solved(p, j) = r.get<float>("a solved key shape");
+  }
   if (r.pos() != bytes.size() - 4)
     throw ParseError(
         Location::at_byte(source, r.pos()),
@@ -381,7 +407,8 @@ nlohmann::json model_to_json(const M& m) {
   j["orders"] = orders;
   if (info.key_shapes) {
     j["key_shapes"] = {{"channels", info.key_shapes->channels},
-                       {"pca_dims", info.key_shapes->pca_basis.cols()}};
+                       {"pca_dims", info.key_shapes->pca_basis.cols()},
+                       {"solved", info.key_shapes->solved.size() > 0}};
   }
   return j;
 }

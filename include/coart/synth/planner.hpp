@@ -110,19 +110,21 @@ class Planner {
     p.times.assign(times.begin(), times.end());
     p.phones.assign(phones.begin(), phones.end());
     const int n = static_cast<int>(times.size());
-    p.cost =
-        dp_.solve(n, o_.max_order - 1, [&](int i, int j) { return candidate(p, i, j, nullptr); });
+    p.cost = dp_.solve(n, max_span(), [&](int i, int j) { return edge(p.phones, i, j, nullptr); });
     for (auto [i, j] : dp_.segments()) {
       Segment s;
-      candidate(p, i, j, &s);
+      edge(p.phones, i, j, &s);
       p.segments.push_back(s);
     }
     return p;
   }
 
- private:
-  /// The cost of the segment [i, j] (inf when no candidate), and it into *out when asked.
-  double candidate(const PlanType& p, int i, int j, Segment* out) const {
+  /// The longest segment in samples - 1 (the DP's max span): max order - 1.
+  int max_span() const { return o_.max_order - 1; }
+
+  /// The cost of the segment over samples i..j of `phones` (inf when no candidate), and the
+  /// segment into *out when asked. Depends only on phones i..j (what streaming relies on).
+  double edge(std::span<const PhoneId> phones, int i, int j, Segment* out) const {
     double best = std::numeric_limits<double>::infinity();
     const int order = j - i + 1;
     M::for_each_order([&](auto ord) {
@@ -130,7 +132,7 @@ class Planner {
       if (N != order || N > o_.max_order) return;
       NgramKey<N> key, ck;
       for (int m = 0; m < N; ++m) {
-        key[static_cast<std::size_t>(m)] = p.phones[static_cast<std::size_t>(i + m)];
+        key[static_cast<std::size_t>(m)] = phones[static_cast<std::size_t>(i + m)];
         ck[static_cast<std::size_t>(m)] =
             model_.info.class_of.empty()
                 ? 0
@@ -168,6 +170,7 @@ class Planner {
     return best;
   }
 
+ private:
   const M& model_;
   PlanOptions o_;
   SegmentDp dp_;

@@ -12,6 +12,10 @@
 ///     for (auto [i, j] : dp.segments()) ...
 ///
 /// Cost: O(n * max_span) edge calls without a transition cost, O(n * max_span^2) with one.
+///
+/// OnlineSegmentDp is the same program (without transition costs) fed one position at a time:
+/// after each push it knows the longest prefix of the cheapest cover that no later position can
+/// change (all covers that can still win share it), so a streaming caller can act on it at once.
 
 #include <coart/core/error.hpp>
 
@@ -92,6 +96,114 @@ class SegmentDp {
   std::vector<double> cost_;
   std::vector<int> back_;
   std::vector<std::pair<int, int>> segments_;
+};
+
+/// The segment DP fed position by position. Positions 0, 1, ... arrive through push(edge), where
+/// edge(i, j) is the cost of segment [i, j] for the new position j (only i >= j - max_span are
+/// asked). settled() is the last position through which every cover that can still win passes:
+/// the cheapest cover of any longer input starts with the segments up to it (take_settled()).
+///
+///     OnlineSegmentDp dp(2);
+///     for (each new position) { dp.push(edge); for (auto [i, j] : dp.take_settled()) ...; }
+///     dp.finish();  for (auto [i, j] : dp.take_settled()) ...;     // the rest of the cover
+///
+/// force(target) commits the current cheapest cover up to position target now (bounded latency);
+/// later segments then start there, so the result can differ from the offline cover. Memory grows
+/// by two numbers per position.
+class OnlineSegmentDp {
+ public:
+  explicit OnlineSegmentDp(int max_span) : s_max_(max_span) {
+    if (max_span < 1) throw OptionError("segment DP: max_span must be >= 1");
+  }
+
+  /// Positions pushed so far.
+  int size() const { return static_cast<int>(best_.size()); }
+
+  template <class Edge>
+  void push(Edge&& edge) {
+    const int j = size();
+    best_.push_back(j == floor_ ? 0.0 : inf());
+    back_.push_back(-1);
+    relax(j, edge);
+    update_settled();
+  }
+
+  /// The last settled position (-1 before any push).
+  int settled() const { return settled_; }
+
+  /// Segments of the settled prefix not taken before, in order.
+  std::vector<std::pair<int, int>> take_settled() {
+    std::vector<std::pair<int, int>> out;
+    for (int j = settled_; j > taken_; j = back_[static_cast<std::size_t>(j)])
+      out.emplace_back(back_[static_cast<std::size_t>(j)], j);
+    std::reverse(out.begin(), out.end());
+    taken_ = std::max(taken_, settled_);
+    return out;
+  }
+
+  /// The input ended: the cheapest cover of everything pushed is settled. Throws when none.
+  void finish() {
+    if (size() == 0) return;
+    if (!(best_.back() < inf())) throw NumericError("segment DP: no cover of the input exists");
+    settled_ = size() - 1;
+  }
+
+  /// Bounded latency: commit the cheapest cover of everything pushed so far up to its last
+  /// position <= target; later segments start there. `edge` is asked again for the positions
+  /// after it. No effect when that position is already settled.
+  template <class Edge>
+  void force(int target, Edge&& edge) {
+    int k = size() - 1;
+    if (k < 0 || !(best_.back() < inf())) return;
+    while (k > target) k = back_[static_cast<std::size_t>(k)];
+    if (k <= settled_) return;
+    settled_ = floor_ = k;
+    for (int j = k + 1; j < size(); ++j) {
+      best_[static_cast<std::size_t>(j)] = inf();
+      back_[static_cast<std::size_t>(j)] = -1;
+      relax(j, edge);
+    }
+    update_settled();
+  }
+
+ private:
+  static constexpr double inf() { return std::numeric_limits<double>::infinity(); }
+
+  template <class Edge>
+  void relax(int j, Edge& edge) {
+    for (int i = std::max(floor_, j - s_max_); i < j; ++i) {
+      const double c = best_[static_cast<std::size_t>(i)];
+      if (!(c < inf())) continue;
+      const double e = edge(i, j);
+      if (c + e < best_[static_cast<std::size_t>(j)])
+        best_[static_cast<std::size_t>(j)] = c + e, back_[static_cast<std::size_t>(j)] = i;
+    }
+  }
+
+  /// Every cover of a longer input leaves position last through a segment starting at one of
+  /// the last max_span positions: the settled prefix is their deepest common ancestor.
+  void update_settled() {
+    const int last = size() - 1;
+    live_.clear();
+    for (int b = std::max(floor_, last - s_max_ + 1); b <= last; ++b)
+      if (best_[static_cast<std::size_t>(b)] < inf()) live_.push_back(b);
+    if (live_.empty()) return;
+    for (;;) {
+      auto hi = std::max_element(live_.begin(), live_.end());
+      const int lo = *std::min_element(live_.begin(), live_.end());
+      if (*hi == lo) break;
+      *hi = back_[static_cast<std::size_t>(*hi)];
+    }
+    settled_ = std::max(settled_, live_.front());
+  }
+
+  int s_max_;
+  int floor_ = 0;  ///< no segment starts before this (force)
+  int settled_ = -1;
+  int taken_ = 0;
+  std::vector<double> best_;
+  std::vector<int> back_;
+  std::vector<int> live_;
 };
 
 }  // namespace coart

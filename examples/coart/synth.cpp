@@ -1,0 +1,144 @@
+// coart synth: timed phones + a model + key shapes -> an animation (CSV or JSON curves).
+#include "commands.hpp"
+
+#include <coart/io/read.hpp>
+#include <coart/io/write.hpp>
+#include <coart/model/model_file.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace coart::tool {
+
+namespace {
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+/// The animation as JSON: the curves (as io/write.hpp writes tracks) and, per frame, the sparse
+/// key-shape weights [[key, weight], ...] over `key_shapes` (the model's phones).
+nlohmann::json animation_json(const SynthResult& r) {
+  nlohmann::json j = motion_to_json(r.animation.track());
+  nlohmann::json weights = nlohmann::json::array();
+  const auto& a = r.animation;
+  for (std::size_t f = 0; f + 1 < a.weight_begin.size(); ++f) {
+    nlohmann::json row = nlohmann::json::array();
+    for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
+      row.push_back({a.weights[k].phone, a.weights[k].weight});
+    weights.push_back(std::move(row));
+  }
+  j["key_shapes"] = r.phones;
+  j["weights"] = std::move(weights);
+  return j;
+}
+}  // namespace
+
+SynthResult run_synth(const SynthJob& job) {
+  const auto h = peek_model_file(job.model_bytes, job.model_path);
+  SynthJob j = job;
+  j.degree = h.degree;
+  switch (h.max_order) {
+    case 2: return synth_order2(j);
+    case 3: return synth_order3(j);
+    case 4: return synth_order4(j);
+    default:
+      throw ParseError(Location{job.model_path}, "max order " + std::to_string(h.max_order) +
+                                                     " is not supported by this tool (2..4)");
+  }
+}
+
+void write_animation(const std::string& path, const SynthResult& r) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".json")
+    write_file_atomically(path, animation_json(r).dump() + "\n");
+  else if (ext == ".csv")
+    write_motion(path, r.animation.track());
+  else
+    throw OptionError("-o " + path + ": unknown output format (use .csv or .json)");
+}
+
+Action add_synth(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "synth", "Synthesize mouth animation from timed phones with a model and key shapes");
+  auto model = std::make_shared<std::string>();
+  auto phones = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto lag = std::make_shared<std::string>("0");
+  auto preset = std::make_shared<std::string>("best");
+  auto gains = std::make_shared<std::vector<std::string>>();
+  auto json = std::make_shared<bool>(false);
+  auto job = std::make_shared<SynthJob>();
+  cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--phones", *phones,
+                  "Timed phones: TextGrid, label file (.lab, HTK, ESPS) or Festival segments")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--keys", job->keys,
+                  "Key shapes: model (solved for the model when it has them, else its phone "
+                  "means), means, or a key-set JSON file (docs/formats.md)")
+      ->capture_default_str();
+  cmd->add_option("--gain", *gains,
+                  "Emphasis NAME=G for a phone or viseme class (1 = as given; repeat)");
+  cmd->add_option("--fps", job->fps, "Frames per second")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--lag", *lag,
+                  "Seconds added to the phone midpoints, or 'model' for the model's training lag")
+      ->capture_default_str();
+  cmd->add_option("--preset", *preset,
+                  "Planning and keys: paper (exact n-grams, linear otherwise, phone means) or "
+                  "best (class and pooled back-off, solved keys)")
+      ->check(CLI::IsMember({"paper", "best"}))
+      ->capture_default_str();
+  cmd->add_option("-o,--output", *out, "Animation to write: .csv (time + channels) or .json")
+      ->required();
+  cmd->add_flag("--json", *json, "Print the summary as JSON");
+  return [=]() {
+    if (!cmd->parsed()) return -1;
+    const std::string ext = lower_extension(*out);
+    if (ext != ".csv" && ext != ".json")
+      throw OptionError("-o " + *out + ": unknown output format (use .csv or .json)");
+    job->model_bytes = detail::read_file(*model);
+    job->model_path = *model;
+    job->phones = read_alignment(*phones);
+    job->paper = *preset == "paper";
+    if (*lag == "model")
+      job->lag_from_model = true;
+    else if (!detail::try_parse_double(*lag, job->lag) || std::abs(job->lag) > 5)
+      throw OptionError("--lag '" + *lag + "': expected seconds (|lag| <= 5) or 'model'");
+    for (const auto& g : *gains) {
+      const auto eq = g.find('=');
+      double v = 0;
+      if (eq == std::string::npos || eq == 0 || !detail::try_parse_double(g.substr(eq + 1), v) ||
+          !(v >= 0))
+        throw OptionError("--gain '" + g + "': expected NAME=GAIN with GAIN >= 0");
+      job->gains.emplace_back(g.substr(0, eq), v);
+    }
+    const SynthResult r = run_synth(*job);
+    write_animation(*out, r);
+    nlohmann::json s = r.summary;
+    s["output"] = *out;
+    if (*json) {
+      std::cout << s.dump(2) << "\n";
+      return 0;
+    }
+    const auto& c = s["coverage"];
+    std::printf("wrote %s: %zu frames at %g fps, %zu channels, %zu phones (%s)\n", out->c_str(),
+                s["frames"].get<std::size_t>(), s["fps"].get<double>(),
+                s["channels"].get<std::size_t>(), s["samples"].get<std::size_t>(),
+                s["keys"].get<std::string>().c_str());
+    std::printf("  segments: %.0f%% exact, %.0f%% class, %.0f%% pooled, %.0f%% linear\n",
+                100 * c["exact"].get<double>(), 100 * c["class"].get<double>(),
+                100 * c["pooled"].get<double>(), 100 * c["linear"].get<double>());
+    if (!s["unresolved_phones"].empty())
+      std::fprintf(stderr, "coart: note: %zu phones have no key and use the neutral face\n",
+                   s["unresolved_phones"].size());
+    return 0;
+  };
+}
+
+}  // namespace coart::tool

@@ -1,0 +1,112 @@
+#pragma once
+/// \file stream.hpp
+/// Streaming synthesis: push timed phones one at a time (from a TTS engine or a live aligner) and
+/// receive each frame as soon as no later phone can change it.
+///
+/// The planner's DP runs online (OnlineSegmentDp): after each phone it knows the prefix of the
+/// cheapest cover that every cover still in the running shares; frames up to that prefix's last
+/// sample are final and go to the sink. With `max_lookahead = 0` (unbounded) the frames are exactly
+/// synthesize()'s. A positive max_lookahead bounds the latency: when more than that many samples
+/// wait past the settled one, the current best cover is committed up to the sample max_lookahead
+/// back, and later segments start there; frames can then differ from the offline result (only
+/// around the forced sample, and only when a longer n-gram would have crossed it).
+///
+///     coart::Stream<Model> stream(model, keys, {.fps = 60});
+///     auto sink = [&](double t, const Eigen::RowVectorXd& frame) { ... };
+///     for (const auto& phone : phones) stream.push(phone, sink);
+///     stream.finish(sink);   // the rest, through the last phone's end
+
+#include <coart/synth/synthesize.hpp>
+
+namespace coart {
+
+struct StreamOptions {
+  int max_lookahead = 0;  ///< samples waiting past the settled one before forcing; 0 = unbounded
+};
+
+template <class M>
+class Stream {
+ public:
+  Stream(const M& model, const KeySet& keys, const SynthOptions& o = {}, StreamOptions so = {},
+         std::span<const KeyOverride> overrides = {})
+      : o_(o),
+        so_(so),
+        samples_(model, keys, o, overrides),
+        planner_(model, o.plan),
+        dp_(planner_.max_span()),
+        scratch_(static_cast<Eigen::Index>(keys.channels.size())),
+        row_(static_cast<Eigen::Index>(keys.channels.size())) {
+    if (so.max_lookahead < 0) throw OptionError("stream: max_lookahead must be >= 0");
+  }
+
+  /// Add the next phone; final frames go to sink(time, frame).
+  template <class Sink>
+  void push(const TimedPhone& p, Sink&& sink) {
+    samples_.add(p, pushed_++);
+    plan_.times.push_back(samples_.times.back());
+    plan_.phones.push_back(samples_.phones.back());
+    last_end_ = p.end;
+    auto edge = [this](int i, int j) { return planner_.edge(plan_.phones, i, j, nullptr); };
+    dp_.push(edge);
+    const int n = dp_.size();
+    if (so_.max_lookahead > 0 && n - 1 - dp_.settled() > so_.max_lookahead)
+      dp_.force(n - 1 - so_.max_lookahead, edge);
+    commit();
+    // frames up to the end of the committed segments are final (before the first sample: silence)
+    emit_until(plan_.segments.empty() ? -std::numeric_limits<double>::infinity()
+                                      : plan_.times[static_cast<std::size_t>(dp_.settled())],
+               sink);
+  }
+
+  /// No more phones: the remaining frames, through `end` (NaN: the last phone's end).
+  template <class Sink>
+  void finish(Sink&& sink, double end = std::numeric_limits<double>::quiet_NaN()) {
+    dp_.finish();
+    commit();
+    const double last = std::isnan(end) ? (std::isnan(o_.end) ? last_end_ : o_.end) : end;
+    emit_until(std::numeric_limits<double>::infinity(), sink,
+               detail::frame_count(o_.start, last, o_.fps));
+  }
+
+  /// The plan so far (committed segments only).
+  const Plan<M>& plan() const { return plan_; }
+  std::size_t frames_emitted() const { return next_frame_; }
+
+ private:
+  void commit() {
+    for (auto [i, j] : dp_.take_settled()) {
+      typename Plan<M>::Segment s;
+      planner_.edge(plan_.phones, i, j, &s);
+      plan_.segments.push_back(s);
+    }
+  }
+
+  /// Frames while t <= t_final (and all before the first sample), at most max_frames in all.
+  template <class Sink>
+  void emit_until(double t_final, Sink& sink,
+                  std::size_t max_frames = std::numeric_limits<std::size_t>::max()) {
+    if (plan_.times.empty()) return;
+    if (!std::isnan(o_.end))
+      max_frames = std::min(max_frames, detail::frame_count(o_.start, o_.end, o_.fps));
+    for (; next_frame_ < max_frames; ++next_frame_) {
+      const double t = o_.start + static_cast<double>(next_frame_) / o_.fps;
+      if (t >= plan_.times.front() && t > t_final) return;
+      samples_.frame(renderer_, plan_, t, row_, scratch_);
+      sink(t, static_cast<const Eigen::RowVectorXd&>(row_));
+    }
+  }
+
+  SynthOptions o_;
+  StreamOptions so_;
+  detail::SampleKeys<M> samples_;
+  Planner<M> planner_;
+  OnlineSegmentDp dp_;
+  Plan<M> plan_;
+  Renderer<Plan<M>> renderer_;
+  Eigen::VectorXd scratch_;
+  Eigen::RowVectorXd row_;
+  std::size_t pushed_ = 0, next_frame_ = 0;
+  double last_end_ = 0;
+};
+
+}  // namespace coart

@@ -1,0 +1,185 @@
+#pragma once
+/// \file synthesize.hpp
+/// Timed phones + a model + a key-shape set -> an animation: channel frames at a frame rate and
+/// the sparse blend weights behind each frame. The whole pipeline of the paper's synthesis
+/// (sec. 6) in one call; synth/stream.hpp does the same one phone at a time.
+///
+/// Samples are the phone midpoints (plus `lag`); the planner covers them with the cheapest
+/// n-gram segments (synth/planner.hpp); each frame blends its segment's keys (synth/render.hpp)
+/// about the key set's origin. Before the first and after the last sample the silence key (the
+/// key set's phone 0) is held.
+///
+///     auto keys = coart::KeySet::from_model(model.info);
+///     coart::Animation a = coart::synthesize(model, phones, keys, {.fps = 60});
+///     coart::write_motion("out.csv", a.track());
+
+#include <coart/prep/motion_track.hpp>
+#include <coart/synth/key_set.hpp>
+#include <coart/synth/render.hpp>
+
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace coart {
+
+struct SynthOptions {
+  double fps = 60;
+  /// Seconds added to every sample time. The model's own lag (ModelInfo::lag) is how far its
+  /// training motion trailed its alignment; 0 keeps the mouth on the phone midpoints.
+  double lag = 0;
+  PlanOptions plan{};
+  double start = 0;                                       ///< first frame time (s)
+  double end = std::numeric_limits<double>::quiet_NaN();  ///< last frame time; NaN = last phone end
+};
+
+/// One blend weight of a frame: the key of `phone` (the key set's row) times `weight` (gains
+/// included), about the origin.
+struct KeyWeight {
+  PhoneId phone = 0;
+  float weight = 0;
+};
+
+struct Animation {
+  double fps = 60;
+  std::vector<std::string> channels;
+  std::vector<double> times;  ///< #frames
+  Eigen::MatrixXd values;     ///< #frames by #C
+  /// Frame f's weights are weights[weight_begin[f] .. weight_begin[f + 1]) (CSR); a frame with
+  /// none holds the silence key. Overridden channel values are not expressible as weights.
+  std::vector<std::uint32_t> weight_begin;
+  std::vector<KeyWeight> weights;
+  std::array<double, 4> coverage{};  ///< exact, class, pooled, linear fractions of segments
+  std::size_t samples = 0;
+
+  /// As a MotionTrack, for io/write.hpp (CSV, JSON).
+  MotionTrack track(std::string source = "coart synth") const {
+    MotionTrack t;
+    t.times = times;
+    t.values = values;
+    t.channels = channels;
+    t.rate = fps;
+    t.source = std::move(source);
+    t.format = "coart animation";
+    return t;
+  }
+};
+
+namespace detail {
+
+/// The samples of a synthesis and their keys about the origin, filled phone by phone; shared by
+/// synthesize() and Stream so that both render the same frames.
+template <class M>
+class SampleKeys {
+ public:
+  SampleKeys(const M& model, const KeySet& set, const SynthOptions& o,
+             std::span<const KeyOverride> overrides)
+      : keys_(set), o_(o), overrides_(overrides) {
+    if (set.keys.rows() != static_cast<Eigen::Index>(model.info.phones.size()))
+      throw DimensionError(set.source + ": " + std::to_string(set.keys.rows()) +
+                           " key shapes for the model's " +
+                           std::to_string(model.info.phones.size()) + " phones");
+    if (!(o.fps > 0) || !std::isfinite(o.fps)) throw OptionError("synthesis: fps must be > 0");
+    silence_ = set.sample_key(0);
+  }
+
+  /// Add the phone at input position `index` as the next sample.
+  void add(const TimedPhone& p, std::size_t index) {
+    if (!std::isfinite(p.start) || !std::isfinite(p.end) || p.end < p.start)
+      throw OptionError("phone " + std::to_string(index) + " ('" + p.label + "'): bad times");
+    const double t = p.mid() + o_.lag;
+    if (!times.empty() && t < times.back())
+      throw OptionError("phone " + std::to_string(index) + " ('" + p.label +
+                        "') starts before the one before it: phones must come in time order");
+    if (p.id >= keys_.keys.rows())
+      throw DimensionError("phone " + std::to_string(index) + " ('" + p.label +
+                           "') is outside the model's phone set");
+    const KeyOverride* ov = nullptr;
+    for (const auto& o : overrides_)
+      if (o.index == index) ov = &o;
+    times.push_back(t);
+    phones.push_back(p.id);
+    gains.push_back(keys_.gain.empty() ? 1.0 : keys_.gain[p.id] * (ov ? ov->gain : 1.0));
+    keys.push_back(keys_.sample_key(p.id, ov));
+    ptrs.push_back(&keys.back());
+  }
+
+  /// The frame at time t of `plan` (whose samples are these) into `out`, absolute values.
+  template <class P, class R>
+  void frame(R& renderer, const P& plan, double t,
+             Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out,
+             Eigen::VectorXd& scratch) const {
+    renderer.frame(plan, std::span<const Eigen::VectorXd* const>(ptrs), silence_, t, scratch);
+    out = (scratch + keys_.origin).transpose();
+  }
+
+  /// The sparse weights at time t, merged per phone, gains included.
+  template <class P, class R>
+  void weights(R& renderer, const P& plan, double t, std::vector<KeyWeight>& out) const {
+    const auto b = renderer.weights(plan, t);
+    const std::size_t first = out.size();
+    for (int m = 0; m < b.count; ++m) {
+      const auto s = static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)]);
+      const auto w = static_cast<float>(b.weight[static_cast<std::size_t>(m)] * gains[s]);
+      bool merged = false;
+      for (std::size_t k = first; k < out.size(); ++k)
+        if (out[k].phone == phones[s]) out[k].weight += w, merged = true;
+      if (!merged) out.push_back({phones[s], w});
+    }
+  }
+
+  std::vector<double> times;
+  std::vector<PhoneId> phones;
+  std::vector<double> gains;
+  std::deque<Eigen::VectorXd> keys;  ///< stable addresses as samples are added
+  std::vector<const Eigen::VectorXd*> ptrs;
+
+ private:
+  const KeySet& keys_;
+  SynthOptions o_;
+  std::span<const KeyOverride> overrides_;
+  Eigen::VectorXd silence_;
+};
+
+inline std::size_t frame_count(double start, double end, double fps) {
+  if (!(end >= start)) return 0;
+  return static_cast<std::size_t>(std::floor((end - start) * fps + 1e-9)) + 1;
+}
+
+}  // namespace detail
+
+/// The offline synthesis of a whole phone sequence.
+template <class M>
+Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& keys,
+                     const SynthOptions& o = {}, std::span<const KeyOverride> overrides = {}) {
+  if (phones.empty()) throw OptionError(phones.source + ": no phones to synthesize");
+  detail::SampleKeys<M> s(model, keys, o, overrides);
+  for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
+  Planner<M> planner(model, o.plan);
+  const auto plan = planner.plan(s.times, s.phones);
+  Animation a;
+  a.fps = o.fps;
+  a.channels = keys.channels;
+  a.samples = s.times.size();
+  a.coverage = plan.coverage();
+  const double end = std::isnan(o.end) ? phones.end() : o.end;
+  const std::size_t n = detail::frame_count(o.start, end, o.fps);
+  a.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(keys.channels.size()));
+  Renderer<Plan<M>> renderer;
+  Eigen::VectorXd scratch(static_cast<Eigen::Index>(keys.channels.size()));
+  for (std::size_t f = 0; f < n; ++f) {
+    const double t = o.start + static_cast<double>(f) / o.fps;
+    a.times.push_back(t);
+    s.frame(renderer, plan, t, a.values.row(static_cast<Eigen::Index>(f)), scratch);
+    a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
+    s.weights(renderer, plan, t, a.weights);
+  }
+  a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
+  return a;
+}
+
+}  // namespace coart

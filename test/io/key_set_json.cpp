@@ -1,0 +1,71 @@
+#include <coart/io/key_set_json.hpp>
+#include <coart/learn/learner.hpp>
+
+#include "malformed.hpp"
+
+#include <doctest/doctest.h>
+
+namespace {
+coart::ModelInfo arpabet_info() { return coart::learn<coart::TriphoneModel>({}).info; }
+}  // namespace
+
+TEST_CASE("key-shape files: phone keys, viseme keys, neutral, gains, overrides") {
+  const auto info = arpabet_info();
+  const std::string text = R"({
+    "neutral": {"jawOpen": 0.05},
+    "keys": {"AA": {"jawOpen": 0.6, "mouthFunnel": 0.1},
+             "PP": {"mouthClose": 0.4},
+             "sil": {}},
+    "gain": {"AA": 1.5, "PP": 1.2},
+    "overrides": [{"index": 3, "values": {"jawOpen": 0.9}, "gain": 2}]
+  })";
+  const auto f = coart::parse_key_set_json(text, info, "keys.json");
+  const auto& k = f.keys;
+  REQUIRE(k.channels == std::vector<std::string>{"jawOpen", "mouthFunnel", "mouthClose"});
+  CHECK(k.origin == Eigen::Vector3d(0.05, 0, 0));
+  const auto aa = *k.phone("AA"), b = *k.phone("b"), m = *k.phone("M"), s = *k.phone("S");
+  CHECK(k.keys.row(aa) == Eigen::RowVector3d(0.6, 0.1, 0));
+  CHECK(k.keys.row(b) == Eigen::RowVector3d(0.05, 0, 0.4));  // B is in viseme class PP
+  CHECK(k.keys.row(m) == k.keys.row(b));
+  CHECK(k.keys.row(s) == k.origin.transpose());  // no key: the neutral face
+  CHECK(std::find(f.unresolved.begin(), f.unresolved.end(), "S") != f.unresolved.end());
+  CHECK(k.gain[aa] == 1.5);
+  CHECK(k.gain[b] == 1.2);
+  CHECK(k.gain[s] == 1.0);
+  REQUIRE(f.overrides.size() == 1);
+  CHECK(f.overrides[0].index == 3);
+  CHECK(f.overrides[0].gain == 2);
+  CHECK(f.overrides[0].values[0] == 0.9);
+  CHECK(std::isnan(f.overrides[0].values[1]));
+  // an occurrence's key: override, then gains, about the origin
+  const Eigen::VectorXd key = k.sample_key(aa, &f.overrides[0]);
+  CHECK(key.isApprox(3.0 * (Eigen::Vector3d(0.9, 0.1, 0) - k.origin)));
+}
+
+TEST_CASE("key-shape files: malformed input names the file and the place") {
+  auto info = arpabet_info();
+  const std::vector<coart_test::Malformed> cases = {
+      {"not JSON", "{\"keys\": {\"AA\": ", "byte"},
+      {"no keys", "{\"neutral\": {}}", "keys: expected an object"},
+      {"unknown phone", R"({"keys": {"QQ": {"jawOpen": 1}}})",
+       "keys.QQ: 'QQ' is neither a phone of the model nor a viseme class"},
+      {"a string value", R"({"keys": {"AA": {"jawOpen": "wide"}}})",
+       "keys.AA.jawOpen: expected a number"},
+      {"no channels", R"({"keys": {"AA": {}}})", "no channel values anywhere"},
+      {"bad override", R"({"keys": {"AA": {"jawOpen": 1}}, "overrides": [{"index": -1}]})",
+       "overrides[0]: expected"},
+      {"bad gain", R"({"keys": {"AA": {"jawOpen": 1}}, "gain": {"AA": null}})",
+       "gain.AA: expected a number"},
+  };
+  coart_test::check_malformed(cases, "keys.json", [&](const std::string& in, const std::string& s) {
+    coart::parse_key_set_json(in, info, s);
+  });
+  // with the model's channels fixed, a name outside them is an error
+  info.key_shapes.emplace();
+  info.key_shapes->channels = {"jawOpen"};
+  coart_test::check_malformed({{"unknown channel", R"({"keys": {"AA": {"jawWide": 1}}})",
+                                "keys.AA.jawWide: no channel 'jawWide' in the model"}},
+                              "keys.json", [&](const std::string& in, const std::string& s) {
+                                coart::parse_key_set_json(in, info, s);
+                              });
+}

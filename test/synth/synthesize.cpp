@@ -1,0 +1,146 @@
+#include <coart/synth/stream.hpp>
+#include <coart/synth/synthesize.hpp>
+
+#include "beat_model.hpp"
+
+#include <doctest/doctest.h>
+
+namespace {
+// A model with no curves: paper planning blends every diphone linearly, a known answer.
+coart::TriphoneModel linear_model() { return coart::learn<coart::TriphoneModel>({}); }
+
+coart::KeySet two_channel_keys(const coart::TriphoneModel& m) {
+  coart::KeySet k;
+  k.channels = {"a", "b"};
+  k.phones = m.info.phones;
+  k.keys = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.info.phones.size()), 2);
+  for (Eigen::Index p = 0; p < k.keys.rows(); ++p)
+    k.keys.row(p) << 0.1 * static_cast<double>(p), -0.05 * static_cast<double>(p);
+  k.origin = Eigen::Vector2d(0.5, 0.25);
+  k.gain.assign(m.info.phones.size(), 1.0);
+  k.source = "test keys";
+  return k;
+}
+
+coart::PhoneSequence three_phones(const coart::TriphoneModel& m) {
+  coart::PhoneSequence s;
+  auto id = [&](const char* n) {
+    for (std::size_t p = 0; p < m.info.phones.size(); ++p)
+      if (m.info.phones[p] == n) return static_cast<coart::PhoneId>(p);
+    return coart::PhoneId{0};
+  };
+  s.phones = {{id("sil"), 0.0, 0.2, "sil"}, {id("AA"), 0.2, 0.4, "AA"}, {id("M"), 0.4, 0.8, "M"}};
+  return s;
+}
+}  // namespace
+
+TEST_CASE("synthesis with linear segments: keys at the sample times, straight lines between") {
+  const auto m = linear_model();
+  const auto keys = two_channel_keys(m);
+  const auto phones = three_phones(m);
+  coart::SynthOptions o;
+  o.fps = 100;
+  o.plan = coart::PlanOptions::paper();
+  const auto a = coart::synthesize(m, phones, keys, o);
+  REQUIRE(a.times.size() == 81);  // 0 .. 0.8 s at 100 fps
+  CHECK(a.coverage[3] == 1.0);
+  auto at = [&](double t) { return a.values.row(static_cast<Eigen::Index>(std::lround(t * 100))); };
+  const Eigen::RowVectorXd sil = keys.keys.row(phones.phones[0].id),
+                           aa = keys.keys.row(phones.phones[1].id),
+                           mm = keys.keys.row(phones.phones[2].id);
+  CHECK((at(0.1) - sil).norm() < 1e-12);  // the first sample
+  CHECK((at(0.3) - aa).norm() < 1e-12);
+  CHECK((at(0.6) - mm).norm() < 1e-12);
+  CHECK((at(0.2) - 0.5 * (sil + aa)).norm() < 1e-12);  // halfway between samples
+  CHECK((at(0.45) - (0.5 * aa + 0.5 * mm)).norm() < 1e-12);
+  CHECK((at(0.0) - sil).norm() < 1e-12);  // silence held before the first sample
+  CHECK((at(0.8) - sil).norm() < 1e-12);  // and after the last
+  // the sparse weights say the same
+  for (std::size_t f = 0; f < a.times.size(); ++f) {
+    Eigen::RowVectorXd v = keys.origin.transpose();
+    if (a.weight_begin[f] == a.weight_begin[f + 1]) v = sil;
+    for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
+      v += a.weights[k].weight * (keys.keys.row(a.weights[k].phone) - keys.origin.transpose());
+    CHECK((v - a.values.row(static_cast<Eigen::Index>(f))).norm() < 1e-6);
+  }
+}
+
+TEST_CASE("emphasis gains and per-occurrence overrides") {
+  const auto m = linear_model();
+  auto keys = two_channel_keys(m);
+  const auto phones = three_phones(m);
+  coart::SynthOptions o;
+  o.fps = 100;
+  o.plan = coart::PlanOptions::paper();
+  const coart::PhoneId aa = phones.phones[1].id, mm = phones.phones[2].id;
+  keys.gain[aa] = 2;  // exaggerate AA about the origin
+  coart::KeyOverride ov;
+  ov.index = 2;  // the M occurrence: channel b set, a kept, then halved
+  ov.values = Eigen::Vector2d(std::nan(""), 0.9);
+  ov.gain = 0.5;
+  const std::vector<coart::KeyOverride> overrides{ov};
+  const auto a = coart::synthesize(m, phones, keys, o, overrides);
+  const Eigen::RowVectorXd origin = keys.origin.transpose();
+  CHECK((a.values.row(30) - (origin + 2 * (keys.keys.row(aa) - origin))).norm() < 1e-12);
+  const Eigen::RowVectorXd m_key(Eigen::RowVector2d(keys.keys(mm, 0), 0.9));
+  CHECK((a.values.row(60) - (origin + 0.5 * (m_key - origin))).norm() < 1e-12);
+  // bad input: phones out of order, a wrong override size, fps 0
+  auto bad = phones;
+  std::swap(bad.phones[1], bad.phones[2]);
+  CHECK_THROWS_WITH_AS(coart::synthesize(m, bad, keys, o),
+                       doctest::Contains("phones must come in time order"), coart::OptionError);
+  std::vector<coart::KeyOverride> wrong{ov};
+  wrong[0].values = Eigen::Vector3d(1, 2, 3);
+  CHECK_THROWS_AS(coart::synthesize(m, phones, keys, o, wrong), coart::DimensionError);
+  o.fps = 0;
+  CHECK_THROWS_AS(coart::synthesize(m, phones, keys, o), coart::OptionError);
+}
+
+TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays close") {
+  const auto& b = coart_test::beat_model();
+  const auto keys = coart::KeySet::from_model(b.model.info, coart::KeySet::Kind::means);
+  const auto phones = coart_test::held_out_phones();
+  REQUIRE(phones.size() > 100);
+  coart::SynthOptions o;
+  o.start = phones.start();
+  const auto offline = coart::synthesize(b.model, phones, keys, o);
+  CHECK(offline.coverage[0] > 0.5);  // mostly exact n-grams
+  for (int lookahead : {0, 1, 3}) {
+    CAPTURE(lookahead);
+    coart::Stream<coart::TriphoneModel> stream(b.model, keys, o, {lookahead});
+    std::vector<double> times;
+    std::vector<Eigen::RowVectorXd> frames;
+    double worst_latency = 0;  // how far the newest frame trails the newest phone's end
+    int worst_samples = 0;     // samples pushed past the last committed one
+    auto sink = [&](double t, const Eigen::RowVectorXd& f) {
+      times.push_back(t);
+      frames.push_back(f);
+    };
+    for (const auto& p : phones.phones) {
+      stream.push(p, sink);
+      if (!times.empty()) worst_latency = std::max(worst_latency, p.end - times.back());
+      const auto& plan = stream.plan();
+      if (!plan.segments.empty())
+        worst_samples = std::max(worst_samples,
+                                 static_cast<int>(plan.times.size()) - 1 -
+                                     (plan.segments.back().first + plan.segments.back().order - 1));
+    }
+    stream.finish(sink);
+    REQUIRE(frames.size() == offline.times.size());
+    double max_diff = 0;
+    std::size_t differing = 0;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      CHECK(times[f] == offline.times[f]);
+      const double d =
+          (frames[f] - offline.values.row(static_cast<Eigen::Index>(f))).cwiseAbs().maxCoeff();
+      max_diff = std::max(max_diff, d);
+      differing += d > 1e-9;
+    }
+    MESSAGE("lookahead " << lookahead << ": " << differing << " of " << frames.size()
+                         << " frames differ (max " << max_diff << "), worst latency "
+                         << worst_latency << " s, " << worst_samples << " samples");
+    if (lookahead == 0) CHECK(max_diff < 1e-12);
+    if (lookahead > 0) CHECK(worst_samples <= lookahead + 1);  // + the longest span - 1
+    CHECK(static_cast<double>(differing) < 0.2 * static_cast<double>(frames.size()));
+  }
+}
