@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include <random>
+
 namespace {
 // A model with no curves: paper planning blends every diphone linearly, a known answer.
 coart::TriphoneModel linear_model() { return coart::learn<coart::TriphoneModel>({}); }
@@ -143,4 +145,48 @@ TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays
     if (lookahead > 0) CHECK(worst_samples <= lookahead + 1);  // + the longest span - 1
     CHECK(static_cast<double>(differing) < 0.2 * static_cast<double>(frames.size()));
   }
+}
+
+TEST_CASE("mesh key shapes through a rig render what the channel curves do on the rig") {
+  using Mesh = Eigen::Matrix<float, Eigen::Dynamic, 3>;
+  const auto& b = coart_test::beat_model();
+  const auto keys = coart::KeySet::from_model(b.model.info, coart::KeySet::Kind::means);
+  // a random rig: 50 vertices, one shape per channel but the last
+  std::mt19937 rng(3);
+  std::normal_distribution<float> g(0, 1);
+  const Mesh neutral = Mesh::NullaryExpr(50, 3, [&] { return g(rng); });
+  std::vector<std::string> names(keys.channels.begin(), keys.channels.end() - 1);
+  std::vector<Mesh> shapes;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    shapes.push_back(neutral + Mesh::NullaryExpr(50, 3, [&] { return 0.1f * g(rng); }));
+  std::vector<std::string> missing;
+  const auto mesh_keys = coart::mesh_key_shapes(keys, neutral, names, shapes, &missing);
+  CHECK(missing == std::vector<std::string>{keys.channels.back()});
+  // channel frames of a short phrase, and the same phrase rendered as meshes
+  auto phones = coart_test::held_out_phones();
+  phones.phones.resize(12);
+  coart::SynthOptions o;
+  o.start = phones.start();
+  const auto a = coart::synthesize(b.model, phones, keys, o);
+  std::vector<double> st;
+  std::vector<coart::PhoneId> ids;
+  std::vector<const Mesh*> sample_keys;
+  for (const auto& p : phones.phones)
+    st.push_back(p.mid()), ids.push_back(p.id), sample_keys.push_back(&mesh_keys[p.id]);
+  coart::Planner<coart::TriphoneModel> planner(b.model);
+  const auto plan = planner.plan(st, ids);
+  coart::Renderer<coart::Plan<coart::TriphoneModel>> r;
+  Mesh frame(50, 3);
+  double worst = 0;
+  for (std::size_t f = 0; f < a.times.size(); ++f) {
+    r.frame(plan, std::span<const Mesh* const>(sample_keys), mesh_keys[0], a.times[f], frame);
+    Mesh rig = neutral;  // the channel frame applied to the rig
+    for (std::size_t c = 0; c < names.size(); ++c)
+      rig +=
+          static_cast<float>(a.values(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(c)) -
+                             keys.origin[static_cast<Eigen::Index>(c)]) *
+          (shapes[c] - neutral);
+    worst = std::max(worst, static_cast<double>((frame + neutral - rig).cwiseAbs().maxCoeff()));
+  }
+  CHECK(worst < 1e-4);
 }

@@ -98,4 +98,45 @@ struct KeySet {
   }
 };
 
+/// Key shapes as meshes, through a blendshape rig: phone p's mesh is
+/// neutral + sum_c (key(p, c) - origin(c)) (shape_c - neutral), about the neutral mesh, for the
+/// channels the rig has (`names[i]` names `shapes[i]`; channels without a shape are left out and
+/// returned in *missing). Rendering these with Renderer gives the same meshes as rendering the
+/// channel curves and applying them to the rig, since both are linear. Mesh: #V by 3 Eigen matrix.
+template <class Mesh>
+std::vector<Mesh> mesh_key_shapes(const KeySet& keys, const Mesh& neutral,
+                                  const std::vector<std::string>& names,
+                                  const std::vector<Mesh>& shapes,
+                                  std::vector<std::string>* missing = nullptr) {
+  if (names.size() != shapes.size())
+    throw DimensionError("mesh_key_shapes: " + std::to_string(names.size()) + " names for " +
+                         std::to_string(shapes.size()) + " shapes");
+  std::vector<Mesh> deltas(keys.channels.size());
+  std::vector<bool> has(keys.channels.size(), false);
+  for (std::size_t c = 0; c < keys.channels.size(); ++c)
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == keys.channels[c]) {
+        if (shapes[i].rows() != neutral.rows())
+          throw DimensionError("mesh_key_shapes: shape '" + names[i] + "' has " +
+                               std::to_string(shapes[i].rows()) + " vertices, the neutral " +
+                               std::to_string(neutral.rows()));
+        deltas[c] = shapes[i] - neutral;
+        has[c] = true;
+      }
+  if (missing)
+    for (std::size_t c = 0; c < has.size(); ++c)
+      if (!has[c]) missing->push_back(keys.channels[c]);
+  std::vector<Mesh> out;
+  for (Eigen::Index p = 0; p < keys.keys.rows(); ++p) {
+    Mesh m = Mesh::Zero(neutral.rows(), 3);
+    for (std::size_t c = 0; c < has.size(); ++c)
+      if (has[c])
+        m += static_cast<typename Mesh::Scalar>(keys.keys(p, static_cast<Eigen::Index>(c)) -
+                                                keys.origin[static_cast<Eigen::Index>(c)]) *
+             deltas[c];
+    out.push_back(std::move(m));  // about the neutral: add it back after blending
+  }
+  return out;
+}
+
 }  // namespace coart
