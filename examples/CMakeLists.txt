@@ -13,9 +13,10 @@ foreach(example polynomial_fit nnls_weights key_shapes phones)
 endforeach()
 
 # The coart tool.
-add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/learn_order2.cpp
+add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/learn_order2.cpp
                coart/learn_order3.cpp coart/learn_order4.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
+target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(COART_BUILD_TESTS)
   add_test(NAME tool/version COMMAND coart_tool --version)

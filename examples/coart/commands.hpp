@@ -24,6 +24,8 @@ Action add_sweep(CLI::App& app);
 Action add_info(CLI::App& app);
 Action add_eval(CLI::App& app);
 Action add_synth(CLI::App& app);
+Action add_rig(CLI::App& app);
+Action add_say(CLI::App& app);
 
 /// Progress on stderr, only when it is a terminal.
 void progress(const std::string& message);
@@ -92,7 +94,10 @@ struct SynthResult {
 };
 /// Dispatch on the model file's order and degree; write .csv or .json.
 SynthResult run_synth(const SynthJob& job);
-void write_animation(const std::string& path, const SynthResult& r);
+/// .csv, .json, or .glb (the rig with the animation; "" = the bundled rig).
+void write_animation(const std::string& path, const SynthResult& r, const std::string& rig);
+/// A file of the bundled default assets (examples/assets).
+std::string default_asset(const std::string& name);
 SynthResult synth_order2(const SynthJob&);
 SynthResult synth_order3(const SynthJob&);
 SynthResult synth_order4(const SynthJob&);

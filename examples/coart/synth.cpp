@@ -1,6 +1,7 @@
 // coart synth: timed phones + a model + key shapes -> an animation (CSV or JSON curves).
 #include "commands.hpp"
 
+#include <coart/io/gltf.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
 #include <coart/model/model_file.hpp>
@@ -51,14 +52,25 @@ SynthResult run_synth(const SynthJob& job) {
   }
 }
 
-void write_animation(const std::string& path, const SynthResult& r) {
+std::string default_asset(const std::string& name) {
+  return std::string(COART_ASSET_DIR) + "/" + name;
+}
+
+void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
   const std::string ext = lower_extension(path);
-  if (ext == ".json")
+  if (ext == ".glb") {
+    const std::string rig_path = rig.empty() ? default_asset("ict-mouth.glb") : rig;
+    WeightAnimation a;
+    a.names = r.animation.channels;
+    a.weights = r.animation.values.cast<float>();
+    for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
+    write_file_atomically(path, add_weight_animation(detail::read_file(rig_path), rig_path, a));
+  } else if (ext == ".json")
     write_file_atomically(path, animation_json(r).dump() + "\n");
   else if (ext == ".csv")
     write_motion(path, r.animation.track());
   else
-    throw OptionError("-o " + path + ": unknown output format (use .csv or .json)");
+    throw OptionError("-o " + path + ": unknown output format (use .csv, .json or .glb)");
 }
 
 Action add_synth(CLI::App& app) {
@@ -71,8 +83,10 @@ Action add_synth(CLI::App& app) {
   auto preset = std::make_shared<std::string>("best");
   auto gains = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
+  auto rig = std::make_shared<std::string>();
   auto job = std::make_shared<SynthJob>();
-  cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--model", *model, "Model file (.coart; default: the bundled model)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--phones", *phones,
                   "Timed phones: TextGrid, label file (.lab, HTK, ESPS) or Festival segments")
       ->required()
@@ -94,16 +108,21 @@ Action add_synth(CLI::App& app) {
                   "best (class and pooled back-off, solved keys)")
       ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
-  cmd->add_option("-o,--output", *out, "Animation to write: .csv (time + channels) or .json")
+  cmd->add_option("-o,--output", *out,
+                  "Animation to write: .csv (time + channels), .json (curves + key weights) or "
+                  ".glb (the rig with a glTF animation of its morph weights)")
       ->required();
+  cmd->add_option("--rig", *rig, "Rig .glb for -o .glb (default: the bundled ICT mouth rig)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
     const std::string ext = lower_extension(*out);
-    if (ext != ".csv" && ext != ".json")
-      throw OptionError("-o " + *out + ": unknown output format (use .csv or .json)");
-    job->model_bytes = detail::read_file(*model);
-    job->model_path = *model;
+    if (ext != ".csv" && ext != ".json" && ext != ".glb")
+      throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
+    const std::string model_path = model->empty() ? default_asset("default.coart") : *model;
+    job->model_bytes = detail::read_file(model_path);
+    job->model_path = model_path;
     job->phones = read_alignment(*phones);
     job->paper = *preset == "paper";
     if (*lag == "model")
@@ -119,7 +138,7 @@ Action add_synth(CLI::App& app) {
       job->gains.emplace_back(g.substr(0, eq), v);
     }
     const SynthResult r = run_synth(*job);
-    write_animation(*out, r);
+    write_animation(*out, r, *rig);
     nlohmann::json s = r.summary;
     s["output"] = *out;
     if (*json) {

@@ -15,6 +15,7 @@
 ///     "mouthClose.obj"});
 
 #include <coart/core/error.hpp>
+#include <coart/io/gltf.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>
@@ -113,6 +114,18 @@ inline BlendshapeSet read_obj_blendshapes(const std::string& neutral_path,
     set.shapes.push_back({arkit_shape_name(file), std::move(m.positions)});
   }
   return set;
+}
+
+/// The set as a glTF rig (io/gltf.hpp): the neutral mesh and one morph target per shape.
+inline Rig rig_from_blendshapes(const BlendshapeSet& set) {
+  Rig r;
+  r.neutral = set.neutral.positions;
+  r.triangles = set.neutral.triangles;
+  for (const auto& s : set.shapes) {
+    r.names.push_back(s.name);
+    r.shapes.push_back(s.positions);
+  }
+  return r;
 }
 
 }  // namespace coart

@@ -66,7 +66,12 @@ inline PhoneSequence read_alignment(const std::string& path, const AlignmentOpti
     o.alignment = options;
     return parse_textgrid(std::move(data), path, o);
   }
-  if (detail::equals_ci(ext, "seg") || detail::equals_ci(ext, "segs"))
+  // .seg/.segs: Festival's utt.save.segs writes an ESPS label file (header, `#`, `end color
+  // label`); coart's own segment dumps are `phone start end`
+  const bool esps_header = data.rfind("#\n", 0) == 0 || data.rfind("#\r\n", 0) == 0 ||
+                           data.find("\n#\n") != std::string::npos ||
+                           data.find("\n#\r\n") != std::string::npos;
+  if ((detail::equals_ci(ext, "seg") || detail::equals_ci(ext, "segs")) && !esps_header)
     return parse_festival_segments(data, path, options);
   // a label file whose first field is not a number is Festival segment output
   detail::LineCursor lines(data);

@@ -1,0 +1,59 @@
+// coart rig import: an OBJ blendshape set -> a compact glTF 2.0 rig (.glb).
+#include "commands.hpp"
+
+#include <coart/io/obj_blendshapes.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace coart::tool {
+
+Action add_rig(CLI::App& app) {
+  auto* rig = app.add_subcommand("rig", "Face rigs: import an OBJ blendshape set as glTF");
+  rig->require_subcommand(1);
+  auto* cmd = rig->add_subcommand(
+      "import", "Neutral OBJ + shape OBJs (same topology) -> .glb with one morph target per shape");
+  auto neutral = std::make_shared<std::string>();
+  auto shapes = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto crop = std::make_shared<float>(0.0f);
+  cmd->add_option("--neutral", *neutral, "The neutral mesh (.obj)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--shapes", *shapes,
+                  "Shape meshes (.obj); the file name is the shape's name, mapped to ARKit "
+                  "spelling (mouthSmile_L -> mouthSmileLeft)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--crop", *crop,
+                  "Keep only the vertices some shape moves by more than this, and store smaller "
+                  "offsets as zero (mesh units; 0 = keep the whole mesh)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("-o,--output", *out, "The .glb to write")->required();
+  return [=]() {
+    if (!cmd->parsed()) return -1;
+    if (std::filesystem::path(*out).extension() != ".glb")
+      throw OptionError("-o " + *out + ": the rig is written as .glb");
+    std::vector<std::string> paths;
+    for (std::size_t i = 0; i < shapes->size(); ++i) {
+      progress("reading shape " + std::to_string(i + 1) + "/" + std::to_string(shapes->size()));
+      paths.push_back((*shapes)[i]);
+    }
+    const BlendshapeSet set = read_obj_blendshapes(*neutral, paths);
+    progress_done();
+    Rig r = rig_from_blendshapes(set);
+    const auto before = r.neutral.rows();
+    if (*crop > 0) crop_to_moving(r, *crop);
+    const std::string bytes = rig_to_glb(r, nullptr, *crop);
+    write_file_atomically(*out, bytes);
+    std::printf("wrote %s: %zu bytes, %lld of %lld vertices, %lld triangles, %zu morph targets\n",
+                out->c_str(), bytes.size(), static_cast<long long>(r.neutral.rows()),
+                static_cast<long long>(before), static_cast<long long>(r.triangles.rows()),
+                r.shapes.size());
+    return 0;
+  };
+}
+
+}  // namespace coart::tool

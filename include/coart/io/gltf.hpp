@@ -1,0 +1,395 @@
+#pragma once
+/// \file gltf.hpp
+/// glTF 2.0 binary (.glb) face rigs and their animation.
+///
+/// A Rig is a triangle mesh with named morph targets (absolute shapes of the same topology).
+/// rig_to_glb() writes one mesh, one node, one scene: POSITION and NORMAL of the neutral, one
+/// morph target per shape (POSITION deltas; a sparse accessor when the shape moves few enough
+/// vertices that sparse storage is smaller), the target names in `mesh.extras.targetNames` (the
+/// convention Blender, three.js and Babylon read), and optionally an animation of the morph
+/// weights (LINEAR keys at the frame times). add_weight_animation() adds an animation to an
+/// existing rig .glb, matching curve names to its target names.
+///
+/// Layout follows the glTF 2.0 specification: a 12-byte header, a JSON chunk padded with spaces
+/// and a BIN chunk padded with zeros to 4 bytes; every accessor has its byteOffset aligned to its
+/// component size, POSITION accessors and animation inputs carry min/max.
+///
+///     coart::Rig rig = coart::rig_from_blendshapes(set);   // io/obj_blendshapes.hpp
+///     coart::crop_to_moving(rig, 0.01);                  // keep the region the shapes move
+///     coart::write_file_atomically("face.glb", coart::rig_to_glb(rig));
+
+#include <coart/core/error.hpp>
+#include <coart/io/write.hpp>
+
+#define COART_DETAIL_INSIDE
+#include <coart/detail/text.hpp>
+#undef COART_DETAIL_INSIDE
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace coart {
+
+struct Rig {
+  Eigen::Matrix<float, Eigen::Dynamic, 3> neutral;              ///< #V by 3
+  Eigen::Matrix<int, Eigen::Dynamic, 3> triangles;              ///< #F by 3
+  std::vector<std::string> names;                               ///< one per shape
+  std::vector<Eigen::Matrix<float, Eigen::Dynamic, 3>> shapes;  ///< absolute positions, #V by 3
+};
+
+/// Weight curves for a rig's morph targets: #frames times, #frames by #names values.
+struct WeightAnimation {
+  std::string name = "speech";
+  std::vector<float> times;
+  std::vector<std::string> names;  ///< curve names; matched to target names
+  Eigen::MatrixXf weights;         ///< #frames by #names
+};
+
+/// Keep the vertices some shape moves by more than `threshold` (any coordinate) and the
+/// triangles among them; returns the number of vertices kept.
+inline std::size_t crop_to_moving(Rig& rig, float threshold) {
+  const auto nv = rig.neutral.rows();
+  std::vector<int> keep(static_cast<std::size_t>(nv), 0);
+  for (const auto& s : rig.shapes)
+    for (Eigen::Index v = 0; v < nv; ++v)
+      if ((s.row(v) - rig.neutral.row(v)).cwiseAbs().maxCoeff() > threshold)
+        keep[static_cast<std::size_t>(v)] = 1;
+  std::vector<Eigen::Index> tris;
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f)
+    if (keep[static_cast<std::size_t>(rig.triangles(f, 0))] &&
+        keep[static_cast<std::size_t>(rig.triangles(f, 1))] &&
+        keep[static_cast<std::size_t>(rig.triangles(f, 2))])
+      tris.push_back(f);
+  std::vector<int> index(static_cast<std::size_t>(nv), -1);  // only vertices a triangle uses
+  std::vector<Eigen::Index> used;
+  for (auto f : tris)
+    for (int k = 0; k < 3; ++k) {
+      const auto v = static_cast<std::size_t>(rig.triangles(f, k));
+      if (index[v] < 0)
+        index[v] = static_cast<int>(used.size()), used.push_back(rig.triangles(f, k));
+    }
+  auto take = [&](const Eigen::Matrix<float, Eigen::Dynamic, 3>& m) {
+    Eigen::Matrix<float, Eigen::Dynamic, 3> out(static_cast<Eigen::Index>(used.size()), 3);
+    for (std::size_t i = 0; i < used.size(); ++i)
+      out.row(static_cast<Eigen::Index>(i)) = m.row(used[i]);
+    return out;
+  };
+  Eigen::Matrix<int, Eigen::Dynamic, 3> t(static_cast<Eigen::Index>(tris.size()), 3);
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      t(static_cast<Eigen::Index>(i), k) =
+          index[static_cast<std::size_t>(rig.triangles(tris[i], k))];
+  for (auto& s : rig.shapes) s = take(s);
+  rig.neutral = take(rig.neutral);
+  rig.triangles = t;
+  return used.size();
+}
+
+namespace detail {
+
+/// A glTF document under construction: JSON plus one binary buffer.
+struct GltfBuilder {
+  nlohmann::json doc;
+  std::string bin;
+
+  /// Append bytes as a bufferView (4-byte aligned); its index.
+  int view(const void* data, std::size_t bytes, int target = 0) {
+    while (bin.size() % 4) bin.push_back('\0');
+    nlohmann::json v = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes}};
+    if (target) v["target"] = target;
+    bin.append(static_cast<const char*>(data), bytes);
+    doc["bufferViews"].push_back(v);
+    return static_cast<int>(doc["bufferViews"].size() - 1);
+  }
+  int accessor(nlohmann::json a) {
+    doc["accessors"].push_back(std::move(a));
+    return static_cast<int>(doc["accessors"].size() - 1);
+  }
+  /// A float VEC3 accessor over rows of m, with min/max.
+  int vec3(const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& m, int target) {
+    const int v = view(m.data(), static_cast<std::size_t>(m.size()) * 4, target);
+    return accessor({{"bufferView", v},
+                     {"componentType", 5126},
+                     {"count", m.rows()},
+                     {"type", "VEC3"},
+                     {"min", minmax(m, true)},
+                     {"max", minmax(m, false)}});
+  }
+  static std::vector<float> minmax(
+      const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& m, bool min) {
+    if (m.rows() == 0) return {0, 0, 0};
+    std::vector<float> r(3);
+    for (int k = 0; k < 3; ++k)
+      r[static_cast<std::size_t>(k)] = min ? m.col(k).minCoeff() : m.col(k).maxCoeff();
+    return r;
+  }
+
+  std::string glb() {
+    while (bin.size() % 4) bin.push_back('\0');
+    doc["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}}});
+    std::string json = doc.dump();
+    while (json.size() % 4) json.push_back(' ');
+    std::string out;
+    auto u32 = [&](std::uint32_t x) { out.append(reinterpret_cast<const char*>(&x), 4); };
+    out.append("glTF", 4);
+    u32(2);
+    u32(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    u32(static_cast<std::uint32_t>(json.size()));
+    out.append("JSON", 4);
+    out += json;
+    u32(static_cast<std::uint32_t>(bin.size()));
+    out.append("BIN\0", 4);
+    out += bin;
+    return out;
+  }
+};
+
+/// Area-weighted unit vertex normals; (0, 0, 1) where undefined.
+inline Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> vertex_normals(const Rig& rig) {
+  Eigen::Matrix<double, Eigen::Dynamic, 3> n =
+      Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(rig.neutral.rows(), 3);
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f) {
+    const Eigen::Vector3d a = rig.neutral.row(rig.triangles(f, 0)).cast<double>().transpose(),
+                          b = rig.neutral.row(rig.triangles(f, 1)).cast<double>().transpose(),
+                          c = rig.neutral.row(rig.triangles(f, 2)).cast<double>().transpose();
+    const Eigen::RowVector3d fn = (b - a).cross(c - a).transpose();
+    for (int k = 0; k < 3; ++k) n.row(rig.triangles(f, k)) += fn;
+  }
+  Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> out(n.rows(), 3);
+  for (Eigen::Index v = 0; v < n.rows(); ++v) {
+    const double len = n.row(v).norm();
+    out.row(v) = len > 1e-20 ? (n.row(v) / len).cast<float>() : Eigen::RowVector3f(0, 0, 1);
+  }
+  return out;
+}
+
+inline void add_animation(GltfBuilder& b, const WeightAnimation& a,
+                          const std::vector<std::string>& targets, int node = 0) {
+  const auto frames = static_cast<Eigen::Index>(a.times.size());
+  if (frames < 1) throw OptionError("glTF animation: no frames");
+  if (a.weights.rows() != frames || a.weights.cols() != static_cast<Eigen::Index>(a.names.size()))
+    throw DimensionError("glTF animation: weights are not #frames by #names");
+  for (std::size_t i = 1; i < a.times.size(); ++i)
+    if (!(a.times[i] > a.times[i - 1]))
+      throw OptionError("glTF animation: times must increase (frame " + std::to_string(i) + ")");
+  // output: for each frame, one weight per target (0 where no curve names the target)
+  // (a target XLeft / XRight with no curve of its own takes curve X: BEAT's cheekPuff)
+  std::vector<float> out(static_cast<std::size_t>(frames) * targets.size(), 0.0f);
+  auto base = [](const std::string& n) {
+    for (const char* side : {"Left", "Right"})
+      if (n.size() > std::strlen(side) && n.ends_with(side))
+        return n.substr(0, n.size() - std::strlen(side));
+    return n;
+  };
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const bool own = std::find(a.names.begin(), a.names.end(), targets[t]) != a.names.end();
+    for (std::size_t c = 0; c < a.names.size(); ++c)
+      if (a.names[c] == targets[t] || (!own && a.names[c] == base(targets[t])))
+        for (Eigen::Index f = 0; f < frames; ++f)
+          out[static_cast<std::size_t>(f) * targets.size() + t] =
+              a.weights(f, static_cast<Eigen::Index>(c));
+  }
+  const int in_view = b.view(a.times.data(), a.times.size() * 4);
+  const int input = b.accessor({{"bufferView", in_view},
+                                {"componentType", 5126},
+                                {"count", frames},
+                                {"type", "SCALAR"},
+                                {"min", {a.times.front()}},
+                                {"max", {a.times.back()}}});
+  const int out_view = b.view(out.data(), out.size() * 4);
+  const int output = b.accessor({{"bufferView", out_view},
+                                 {"componentType", 5126},
+                                 {"count", out.size()},
+                                 {"type", "SCALAR"}});
+  b.doc["animations"].push_back(
+      {{"name", a.name},
+       {"samplers", {{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}}},
+       {"channels", {{{"sampler", 0}, {"target", {{"node", node}, {"path", "weights"}}}}}}});
+}
+
+}  // namespace detail
+
+/// The rig (and optionally an animation of it) as .glb bytes. Vertex offsets no larger than
+/// `drop_below` in every coordinate are stored as zero (so sparse targets stay sparse).
+inline std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation = nullptr,
+                              float drop_below = 0) {
+  using RowMesh = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  const auto nv = rig.neutral.rows();
+  if (nv == 0 || rig.triangles.rows() == 0) throw DimensionError("glTF rig: empty mesh");
+  if (rig.names.size() != rig.shapes.size())
+    throw DimensionError("glTF rig: names and shapes differ in number");
+  if (rig.triangles.minCoeff() < 0 || rig.triangles.maxCoeff() >= nv)
+    throw DimensionError("glTF rig: a triangle refers to a vertex out of range");
+  detail::GltfBuilder b;
+  b.doc = {{"asset", {{"version", "2.0"}, {"generator", "coart"}}},
+           {"scene", 0},
+           {"scenes", {{{"nodes", {0}}}}},
+           {"nodes", {{{"mesh", 0}, {"name", "face"}}}},
+           {"bufferViews", nlohmann::json::array()},
+           {"accessors", nlohmann::json::array()}};
+  const RowMesh pos = rig.neutral;
+  const int position = b.vec3(pos, 34962);
+  const RowMesh normals = detail::vertex_normals(rig);
+  const int normal = b.accessor(
+      {{"bufferView", b.view(normals.data(), static_cast<std::size_t>(normals.size()) * 4, 34962)},
+       {"componentType", 5126},
+       {"count", nv},
+       {"type", "VEC3"}});
+  const bool small = nv <= 65535;
+  std::vector<std::uint16_t> i16;
+  std::vector<std::uint32_t> i32;
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      small ? i16.push_back(static_cast<std::uint16_t>(rig.triangles(f, k)))
+            : i32.push_back(static_cast<std::uint32_t>(rig.triangles(f, k)));
+  const int index_view =
+      small ? b.view(i16.data(), i16.size() * 2, 34963) : b.view(i32.data(), i32.size() * 4, 34963);
+  const int indices = b.accessor({{"bufferView", index_view},
+                                  {"componentType", small ? 5123 : 5125},
+                                  {"count", rig.triangles.size()},
+                                  {"type", "SCALAR"}});
+  nlohmann::json targets = nlohmann::json::array();
+  for (std::size_t s = 0; s < rig.shapes.size(); ++s) {
+    if (rig.shapes[s].rows() != nv)
+      throw DimensionError("glTF rig: shape '" + rig.names[s] + "' has another vertex count");
+    RowMesh delta = rig.shapes[s] - rig.neutral;
+    std::vector<std::uint32_t> moved;
+    for (Eigen::Index v = 0; v < nv; ++v) {
+      if (delta.row(v).cwiseAbs().maxCoeff() > drop_below)
+        moved.push_back(static_cast<std::uint32_t>(v));
+      else
+        delta.row(v).setZero();
+    }
+    const std::size_t index_bytes = small ? 2 : 4;
+    const bool sparse =
+        moved.size() * (12 + index_bytes) < static_cast<std::size_t>(nv) * 12 && !moved.empty();
+    int acc;
+    if (sparse) {
+      RowMesh values(static_cast<Eigen::Index>(moved.size()), 3);
+      for (std::size_t i = 0; i < moved.size(); ++i)
+        values.row(static_cast<Eigen::Index>(i)) = delta.row(moved[i]);
+      std::vector<std::uint16_t> m16(moved.begin(), moved.end());
+      const int iv =
+          small ? b.view(m16.data(), m16.size() * 2) : b.view(moved.data(), moved.size() * 4);
+      const int vv = b.view(values.data(), static_cast<std::size_t>(values.size()) * 4);
+      acc = b.accessor({{"componentType", 5126},
+                        {"count", nv},
+                        {"type", "VEC3"},
+                        {"min", detail::GltfBuilder::minmax(values, true)},
+                        {"max", detail::GltfBuilder::minmax(values, false)},
+                        {"sparse",
+                         {{"count", moved.size()},
+                          {"indices", {{"bufferView", iv}, {"componentType", small ? 5123 : 5125}}},
+                          {"values", {{"bufferView", vv}}}}}});
+      // the zeros of the unmoved vertices count toward min/max
+      if (moved.size() < static_cast<std::size_t>(nv))
+        for (int k = 0; k < 3; ++k) {
+          auto& mn =
+              b.doc["accessors"][static_cast<std::size_t>(acc)]["min"][static_cast<std::size_t>(k)];
+          auto& mx =
+              b.doc["accessors"][static_cast<std::size_t>(acc)]["max"][static_cast<std::size_t>(k)];
+          mn = std::min(mn.get<float>(), 0.0f);
+          mx = std::max(mx.get<float>(), 0.0f);
+        }
+    } else {
+      acc = b.vec3(delta, 34962);
+    }
+    targets.push_back({{"POSITION", acc}});
+  }
+  nlohmann::json prim = {{"attributes", {{"POSITION", position}, {"NORMAL", normal}}},
+                         {"indices", indices},
+                         {"mode", 4}};
+  nlohmann::json mesh = {{"name", "face"}, {"primitives", {prim}}};
+  if (!rig.shapes.empty()) {
+    mesh["primitives"][0]["targets"] = targets;
+    mesh["weights"] = std::vector<float>(rig.shapes.size(), 0.0f);
+    mesh["extras"] = {{"targetNames", rig.names}};
+  }
+  b.doc["meshes"] = {mesh};
+  if (animation) {
+    if (rig.shapes.empty()) throw OptionError("glTF rig: an animation needs morph targets");
+    detail::add_animation(b, *animation, rig.names);
+  }
+  return b.glb();
+}
+
+/// A parsed .glb: its JSON and binary chunk.
+struct Glb {
+  nlohmann::json doc;
+  std::string bin;
+  /// The morph target names of mesh 0 (mesh.extras.targetNames), in target order.
+  std::vector<std::string> target_names() const {
+    if (doc.contains("meshes") && !doc["meshes"].empty() && doc["meshes"][0].contains("extras") &&
+        doc["meshes"][0]["extras"].contains("targetNames"))
+      return doc["meshes"][0]["extras"]["targetNames"].get<std::vector<std::string>>();
+    return {};
+  }
+};
+
+inline Glb parse_glb(std::string_view bytes, const std::string& source) {
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t x;
+    std::memcpy(&x, bytes.data() + at, 4);
+    return x;
+  };
+  if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF")
+    throw ParseError(Location::at_byte(source, 0), "not a glTF binary (.glb) file");
+  if (u32(4) != 2)
+    throw ParseError(Location::at_byte(source, 4),
+                     "glTF version " + std::to_string(u32(4)) + "; coart reads 2");
+  if (u32(8) != bytes.size())
+    throw ParseError(Location::at_byte(source, 8), "the header says " + std::to_string(u32(8)) +
+                                                       " bytes, the file has " +
+                                                       std::to_string(bytes.size()));
+  const std::size_t json_len = u32(12);
+  if (bytes.substr(16, 4) != "JSON" || 20 + json_len > bytes.size())
+    throw ParseError(Location::at_byte(source, 12),
+                     "the first chunk is not a JSON chunk that fits");
+  Glb g;
+  try {
+    g.doc = nlohmann::json::parse(bytes.substr(20, json_len));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ParseError(Location::at_byte(source, 20 + e.byte),
+                     std::string("bad glTF JSON: ") + e.what());
+  }
+  const std::size_t at = 20 + json_len;
+  if (at + 8 <= bytes.size()) {
+    const std::size_t bin_len = u32(at);
+    if (bytes.substr(at + 4, 4) != std::string_view("BIN\0", 4) || at + 8 + bin_len > bytes.size())
+      throw ParseError(Location::at_byte(source, at),
+                       "the second chunk is not a BIN chunk that fits");
+    g.bin = std::string(bytes.substr(at + 8, bin_len));
+  }
+  return g;
+}
+
+/// A rig .glb with an animation of its morph weights added (replacing any it had).
+inline std::string add_weight_animation(std::string_view rig_glb, const std::string& source,
+                                        const WeightAnimation& a) {
+  Glb g = parse_glb(rig_glb, source);
+  const auto targets = g.target_names();
+  if (targets.empty())
+    throw ParseError(Location{source},
+                     "the rig has no named morph targets (mesh.extras.targetNames)");
+  detail::GltfBuilder b;
+  b.doc = std::move(g.doc);
+  b.bin = std::move(g.bin);
+  b.doc.erase("animations");
+  if (!b.doc.contains("bufferViews")) b.doc["bufferViews"] = nlohmann::json::array();
+  if (!b.doc.contains("accessors")) b.doc["accessors"] = nlohmann::json::array();
+  int node = -1;
+  for (std::size_t n = 0; b.doc.contains("nodes") && n < b.doc["nodes"].size(); ++n)
+    if (b.doc["nodes"][n].value("mesh", -1) == 0) node = static_cast<int>(n);
+  if (node < 0) throw ParseError(Location{source}, "no node carries the rig's mesh");
+  detail::add_animation(b, a, targets, node);
+  return b.glb();
+}
+
+}  // namespace coart
