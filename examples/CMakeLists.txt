@@ -13,7 +13,7 @@ foreach(example polynomial_fit nnls_weights key_shapes phones)
 endforeach()
 
 # The coart tool.
-add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/learn_order2.cpp
+add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp coart/learn_order2.cpp
                coart/learn_order3.cpp coart/learn_order4.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
@@ -36,4 +36,13 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_synth.cmake)
   set_tests_properties(tool/eval_best_and_synth PROPERTIES LABELS tool)
+  find_program(COART_NODE node)
+  find_program(COART_CHROMIUM NAMES chromium chromium-browser)
+  add_test(NAME tool/outputs_glb_say_report
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/outputs_test -DNODE=${COART_NODE}
+                   -DVALIDATE=${PROJECT_SOURCE_DIR}/scripts/gltf-validate.cjs -DCHROMIUM=${COART_CHROMIUM}
+                   -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
+                   -P ${PROJECT_SOURCE_DIR}/test/tool/check_outputs.cmake)
+  set_tests_properties(tool/outputs_glb_say_report PROPERTIES LABELS tool)
 endif()

@@ -116,6 +116,47 @@ nlohmann::json info_order(const std::string& bytes, const std::string& path, int
   });
 }
 
+/// For coart report: held-out trajectories of some channels, and the curves of the most
+/// frequent n-grams of each order (sampled at 41 points of t).
+template <class M>
+nlohmann::json report_data(const M& m, const EvalResult& r,
+                           const std::vector<std::string>& channels) {
+  nlohmann::json traj = nlohmann::json::object();
+  for (const auto& name : channels) {
+    const auto it = std::find(r.channels.begin(), r.channels.end(), name);
+    if (it == r.channels.end()) continue;
+    const auto c = static_cast<Eigen::Index>(it - r.channels.begin());
+    auto col = [&](const Eigen::MatrixXd& x) {
+      return std::vector<double>(x.col(c).data(), x.col(c).data() + x.rows());
+    };
+    traj[name] = {{"truth", col(r.truth)},
+                  {"learned", col(r.pred_learned)},
+                  {"linear", col(r.pred_linear)},
+                  {"cohen_massaro", col(r.pred_cm)}};
+  }
+  nlohmann::json ngrams = nlohmann::json::array();
+  M::for_each_order([&](auto order) {
+    constexpr int n = decltype(order)::value;
+    std::vector<std::pair<int, const NgramKey<n>*>> by_count;
+    for (const auto& [k, e] : m.template table<n>()) by_count.emplace_back(e.count, &k);
+    std::sort(by_count.begin(), by_count.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < std::min<std::size_t>(2, by_count.size()); ++i) {
+      const auto& key = *by_count[i].second;
+      const auto* e = m.template table<n>().find(key);
+      nlohmann::json names = nlohmann::json::array(), curves = nlohmann::json::array();
+      for (auto p : key) names.push_back(m.info.phones.at(p));
+      for (const auto& f : e->curves) {
+        std::vector<double> y;
+        for (int t = 0; t <= 40; ++t) y.push_back(f(t / 40.0));
+        curves.push_back(y);
+      }
+      ngrams.push_back({{"phones", names}, {"count", e->count}, {"curves", curves}});
+    }
+  });
+  return {{"times", r.times}, {"trajectories", traj}, {"ngrams", ngrams}};
+}
+
 template <int N>
 nlohmann::json eval_order(const EvalJob& job) {
   return with_degree<N>(job.degree, [&]<class M>() {
@@ -134,18 +175,20 @@ nlohmann::json eval_order(const EvalJob& job) {
       return nlohmann::json{{"rmse", s.rmse}, {"corr", s.corr}, {"bilabial", s.bilabial}};
     };
     const char* key_names[] = {"data", "solved", "oracle"};
-    return nlohmann::json{{"frames", r.learned.frames},
-                          {"keys", key_names[static_cast<int>(o.keys)]},
-                          {"phones", r.phones},
-                          {"methods",
-                           {{"learned", scores(r.learned)},
-                            {"linear", scores(r.linear)},
-                            {"cohen_massaro", scores(r.cohen_massaro)}}},
-                          {"coverage",
-                           {{"exact", r.coverage[0]},
-                            {"class", r.coverage[1]},
-                            {"pooled", r.coverage[2]},
-                            {"linear", r.coverage[3]}}}};
+    nlohmann::json j{{"frames", r.learned.frames},
+                     {"keys", key_names[static_cast<int>(o.keys)]},
+                     {"phones", r.phones},
+                     {"methods",
+                      {{"learned", scores(r.learned)},
+                       {"linear", scores(r.linear)},
+                       {"cohen_massaro", scores(r.cohen_massaro)}}},
+                     {"coverage",
+                      {{"exact", r.coverage[0]},
+                       {"class", r.coverage[1]},
+                       {"pooled", r.coverage[2]},
+                       {"linear", r.coverage[3]}}}};
+    if (job.report) j["report"] = report_data(m, r, job.report_channels);
+    return j;
   });
 }
 

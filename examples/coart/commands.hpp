@@ -26,6 +26,10 @@ Action add_eval(CLI::App& app);
 Action add_synth(CLI::App& app);
 Action add_rig(CLI::App& app);
 Action add_say(CLI::App& app);
+Action add_report(CLI::App& app);
+
+/// "START:END" seconds (either side may be empty).
+std::pair<double, double> parse_range(const std::string& r);
 
 /// Progress on stderr, only when it is a terminal.
 void progress(const std::string& message);
@@ -71,7 +75,11 @@ struct EvalJob {
   double range_start = -INFINITY, range_end = INFINITY;
   std::string keys = "preset";  ///< data, solved, oracle, or preset (solved when best and present)
   bool paper = false;           ///< paper-faithful planning: no class or pooled back-off
+  bool report = false;          ///< add "report": trajectories of report_channels, n-gram curves
+  std::vector<std::string> report_channels;
 };
+/// Evaluate with the model file's order: the JSON of coart eval --json.
+nlohmann::json run_eval(const EvalJob& job);
 /// Evaluate a model of order N on held-out data: the JSON of `coart eval --json`.
 nlohmann::json eval_order2(const EvalJob&);
 nlohmann::json eval_order3(const EvalJob&);

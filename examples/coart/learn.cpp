@@ -14,7 +14,6 @@
 
 namespace coart::tool {
 
-namespace {
 /// "START:END" seconds; either side may be empty (open).
 std::pair<double, double> parse_range(const std::string& r) {
   const auto colon = r.find(':');
@@ -26,6 +25,7 @@ std::pair<double, double> parse_range(const std::string& r) {
   return {a, b};
 }
 
+namespace {
 bool stderr_is_terminal() {
   static const bool tty = isatty(2) != 0;
   return tty;
@@ -322,15 +322,7 @@ Action add_eval(CLI::App& app) {
     }
     job.keys = *keys;
     job.paper = *preset == "paper";
-    nlohmann::json j;
-    switch (h.max_order) {
-      case 2: j = eval_order2(job); break;
-      case 3: j = eval_order3(job); break;
-      case 4: j = eval_order4(job); break;
-      default:
-        throw ParseError(Location{*model}, "max order " + std::to_string(h.max_order) +
-                                               " is not supported by this tool");
-    }
+    const nlohmann::json j = run_eval(job);
     if (*json) {
       std::cout << j.dump() << "\n";
       return 0;
@@ -350,6 +342,20 @@ Action add_eval(CLI::App& app) {
                 100 * c["pooled"].get<double>(), 100 * c["linear"].get<double>());
     return 0;
   };
+}
+
+nlohmann::json run_eval(const EvalJob& job) {
+  const auto h = peek_model_file(job.model_bytes, job.model_path);
+  EvalJob j = job;
+  j.degree = h.degree;
+  switch (h.max_order) {
+    case 2: return eval_order2(j);
+    case 3: return eval_order3(j);
+    case 4: return eval_order4(j);
+    default:
+      throw ParseError(Location{job.model_path}, "max order " + std::to_string(h.max_order) +
+                                                     " is not supported by this tool");
+  }
 }
 
 }  // namespace coart::tool

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   std::vector<coart::tool::Action> actions{
       coart::tool::add_inspect(app), coart::tool::add_learn(app), coart::tool::add_sweep(app),
       coart::tool::add_info(app),    coart::tool::add_eval(app),  coart::tool::add_synth(app),
-      coart::tool::add_rig(app),     coart::tool::add_say(app)};
+      coart::tool::add_rig(app),     coart::tool::add_say(app),   coart::tool::add_report(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,218 @@
+// coart report: one self-contained HTML file with SVG plots of a model and its held-out scores.
+#include "commands.hpp"
+
+#include <coart/io/read.hpp>
+#include <coart/io/write.hpp>
+#include <coart/version.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace coart::tool {
+
+namespace {
+const char* const palette[] = {"#111111", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+std::string num(double v, int digits = 4) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+  bool dashed = false;
+};
+
+/// A line plot as inline SVG: axes with ticks, a legend, one polyline per series.
+std::string svg_plot(const std::string& title, const std::string& xlabel,
+                     const std::vector<Series>& series, double w = 560, double h = 300) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const auto& s : series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+    }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  const double pad = 0.05 * (y1 - y0);
+  y0 -= pad, y1 += pad;
+  const double l = 56, r = 12, t = 28, b = 40, pw = w - l - r, ph = h - t - b;
+  auto X = [&](double x) { return l + (x - x0) / (x1 - x0) * pw; };
+  auto Y = [&](double y) { return t + (1 - (y - y0) / (y1 - y0)) * ph; };
+  std::ostringstream o;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
+    << "' font-family='sans-serif' font-size='11'>";
+  o << "<text x='" << l << "' y='16' font-size='13' font-weight='bold'>" << esc(title) << "</text>";
+  o << "<rect x='" << l << "' y='" << t << "' width='" << pw << "' height='" << ph
+    << "' fill='none' stroke='#999'/>";
+  for (int k = 0; k <= 4; ++k) {
+    const double xv = x0 + (x1 - x0) * k / 4, yv = y0 + (y1 - y0) * k / 4;
+    o << "<text x='" << X(xv) << "' y='" << (t + ph + 14) << "' text-anchor='middle'>" << num(xv, 3)
+      << "</text>";
+    o << "<text x='" << (l - 4) << "' y='" << (Y(yv) + 4) << "' text-anchor='end'>" << num(yv, 3)
+      << "</text>";
+    o << "<line x1='" << l << "' x2='" << (l + pw) << "' y1='" << Y(yv) << "' y2='" << Y(yv)
+      << "' stroke='#eee'/>";
+  }
+  o << "<text x='" << (l + pw / 2) << "' y='" << (h - 6) << "' text-anchor='middle'>" << esc(xlabel)
+    << "</text>";
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const char* colour = palette[s % 6];
+    o << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.6'"
+      << (series[s].dashed ? " stroke-dasharray='5,3'" : "") << " points='";
+    for (std::size_t i = 0; i < series[s].x.size(); ++i)
+      o << num(X(series[s].x[i]), 6) << ',' << num(Y(series[s].y[i]), 6) << ' ';
+    o << "'/>";
+    const double lx = l + 8 + 110 * static_cast<double>(s % 4),
+                 ly = t + 12 + 14 * static_cast<double>(s / 4);
+    o << "<line x1='" << lx << "' x2='" << (lx + 16) << "' y1='" << (ly - 4) << "' y2='" << (ly - 4)
+      << "' stroke='" << colour << "' stroke-width='2'/><text x='" << (lx + 20) << "' y='" << ly
+      << "'>" << esc(series[s].name) << "</text>";
+  }
+  o << "</svg>";
+  return o.str();
+}
+}  // namespace
+
+std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
+                        const std::string& model_path, const std::string& motion_path) {
+  const auto& rep = ev["report"];
+  std::ostringstream h;
+  h << "<!doctype html><html><head><meta charset='utf-8'><title>coart report</title><style>"
+       "body{font-family:sans-serif;margin:24px;max-width:1200px}"
+       "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px "
+       "10px;text-align:right}"
+       "th:first-child,td:first-child{text-align:left}.plots{display:flex;flex-wrap:wrap;gap:12px}"
+       "</style></head><body>";
+  h << "<h1>coart report</h1><p>Model <code>" << esc(model_path)
+    << "</code>, held-out motion <code>" << esc(motion_path)
+    << "</code>: " << ev["frames"].get<std::size_t>() << " frames, "
+    << ev["phones"].get<std::size_t>() << " phones, " << esc(ev["keys"].get<std::string>())
+    << " key shapes. coart " << version_string << ".</p>";
+  h << "<h2>Held-out scores</h2><table><tr><th>method</th><th>RMSE</th><th>correlation</th>"
+       "<th>bilabial aperture error</th></tr>";
+  for (const char* m : {"learned", "linear", "cohen_massaro"}) {
+    const auto& s = ev["methods"][m];
+    h << "<tr><td>" << m << "</td><td>" << num(s["rmse"].get<double>()) << "</td><td>"
+      << num(s["corr"].get<double>(), 3) << "</td><td>" << num(s["bilabial"].get<double>())
+      << "</td></tr>";
+  }
+  const auto& c = ev["coverage"];
+  h << "</table><p>Segments: " << num(100 * c["exact"].get<double>(), 3) << "% exact n-grams, "
+    << num(100 * c["class"].get<double>(), 3) << "% viseme-class, "
+    << num(100 * c["pooled"].get<double>(), 3) << "% pooled, "
+    << num(100 * c["linear"].get<double>(), 3) << "% linear.</p>";
+  h << "<h2>Learned co-articulation curves (as the paper's Figures 4 and 5)</h2><div "
+       "class='plots'>";
+  for (const auto& g : rep["ngrams"]) {
+    std::vector<Series> ss;
+    std::string name;
+    for (const auto& p : g["phones"]) name += (name.empty() ? "" : "-") + p.get<std::string>();
+    std::size_t k = 0;
+    for (const auto& curve : g["curves"]) {
+      Series s;
+      s.name = "F" + std::to_string(k) + " (" + g["phones"][k].get<std::string>() + ")";
+      for (std::size_t i = 0; i < curve.size(); ++i)
+        s.x.push_back(static_cast<double>(i) / static_cast<double>(curve.size() - 1)),
+            s.y.push_back(curve[i].get<double>());
+      ss.push_back(std::move(s));
+      ++k;
+    }
+    h << svg_plot(name + " (" + std::to_string(g["count"].get<int>()) + " in training)", "t", ss,
+                  380, 260);
+  }
+  h << "</div>";
+  if (sweep) {
+    Series s;
+    s.name = "C(D)";
+    for (const auto& row : (*sweep)["sweep"])
+      s.x.push_back(row["degree"].get<double>()), s.y.push_back(row["C"].get<double>());
+    h << "<h2>Total fitting error by polynomial degree (as the paper's Figure 6)</h2>"
+      << svg_plot("C(D)", "degree D", {s});
+  }
+  h << "<h2>Held-out trajectories</h2><div class='plots'>";
+  const auto& times = rep["times"];
+  for (const auto& [name, tr] : rep["trajectories"].items()) {
+    std::vector<Series> ss;
+    for (const char* m : {"truth", "learned", "linear", "cohen_massaro"}) {
+      Series s;
+      s.name = m;
+      s.dashed = std::string(m) != "truth" && std::string(m) != "learned";
+      for (std::size_t i = 0; i < times.size(); ++i)
+        s.x.push_back(times[i].get<double>()), s.y.push_back(tr[m][i].get<double>());
+      ss.push_back(std::move(s));
+    }
+    h << svg_plot(name, "time (s)", ss, 1150, 280);
+  }
+  h << "</div></body></html>\n";
+  return h.str();
+}
+
+Action add_report(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "report",
+      "One self-contained HTML page: learned curves, C(D), held-out trajectories, scores");
+  auto model = std::make_shared<std::string>();
+  auto motion = std::make_shared<std::string>();
+  auto align = std::make_shared<std::string>();
+  auto range = std::make_shared<std::string>();
+  auto sweep = std::make_shared<std::string>();
+  auto channels = std::make_shared<std::string>("jawOpen,mouthClose,mouthFunnel");
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--motion", *motion, "Held-out motion")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--range", *range, "START:END seconds to score");
+  cmd->add_option("--sweep", *sweep, "C(D) from `coart sweep --json` to plot")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--channels", *channels, "Channels whose trajectories to plot (comma-separated)")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", *out, "The .html to write")->required();
+  return [=]() {
+    if (!cmd->parsed()) return -1;
+    EvalJob job;
+    job.model_bytes = detail::read_file(*model);
+    job.model_path = *model;
+    job.motion = read_motion(*motion);
+    job.phones = read_alignment(*align);
+    if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);
+    job.report = true;
+    for (auto c : detail::split(*channels, ",", false))
+      job.report_channels.emplace_back(detail::trim(c));
+    const nlohmann::json ev = run_eval(job);
+    nlohmann::json sw;
+    if (!sweep->empty()) {
+      try {
+        sw = nlohmann::json::parse(detail::read_file(*sweep));
+      } catch (const nlohmann::json::exception& e) {
+        throw ParseError(Location{*sweep}, std::string("not a coart sweep JSON: ") + e.what());
+      }
+      if (!sw.contains("sweep")) throw ParseError(Location{*sweep}, "no \"sweep\" array");
+    }
+    write_file_atomically(*out, report_html(ev, sweep->empty() ? nullptr : &sw, *model, *motion));
+    std::printf("wrote %s\n", out->c_str());
+    return 0;
+  };
+}
+
+}  // namespace coart::tool
