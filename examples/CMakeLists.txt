@@ -11,6 +11,13 @@ foreach(example polynomial_fit nnls_weights key_shapes phones)
     set_tests_properties(example/${example} PROPERTIES LABELS example)
   endif()
 endforeach()
+add_executable(example_synthesize synthesize.cpp)
+target_link_libraries(example_synthesize PRIVATE coart::coart coart_dev_flags)
+if(COART_BUILD_TESTS)
+  add_test(NAME example/synthesize COMMAND example_synthesize
+           ${PROJECT_SOURCE_DIR}/test/data/beat-reamey-26-103/26_reamey_0_103_103_head)
+  set_tests_properties(example/synthesize PROPERTIES LABELS example)
+endif()
 
 # The coart tool.
 add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp coart/learn_order2.cpp
