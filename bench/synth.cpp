@@ -194,7 +194,15 @@ void BM_StreamPushPhone(benchmark::State& state) {
   double sum = 0;
   std::size_t i = 0, frames = 0;
   auto sink = [&](double, const Eigen::RowVectorXd& f) { sum += f[0], ++frames; };
-  for (auto _ : state) stream.push(p.timed[i++ % p.timed.size()], sink);
+  const double span = p.timed.back().end;  // past the end, the sequence repeats later in time
+  for (auto _ : state) {
+    coart::TimedPhone ph = p.timed[i % p.timed.size()];
+    const double shift = span * static_cast<double>(i / p.timed.size());
+    ph.start += shift;
+    ph.end += shift;
+    stream.push(ph, sink);
+    ++i;
+  }
   benchmark::DoNotOptimize(sum);
   state.SetItemsProcessed(state.iterations());
   state.counters["frames_per_phone"] =
