@@ -104,14 +104,14 @@ nlohmann::json learn_order(const LearnJob& job) {
 }
 
 template <int N>
-nlohmann::json info_order(const std::string& bytes, const std::string& path, int degree) {
-  return with_degree<N>(degree, [&]<class M>() {
-    const M m = model_from_bytes<M>(bytes, path);
+nlohmann::json info_order(const ModelJob& job) {
+  return with_degree<N>(job.degree, [&]<class M>() {
+    const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
     M bare = m;
     bare.info.key_shapes.reset();
-    nlohmann::json j = describe(m, bytes.size());
+    nlohmann::json j = describe(m, job.model_bytes.size());
     j["bytes_without_key_shapes"] = model_to_bytes(bare).size();
-    j["file"] = path;
+    j["file"] = job.model_path;
     return j;
   });
 }
@@ -204,17 +204,9 @@ SynthResult synth_order(const SynthJob& job) {
     } else {
       keys = read_key_set_json(job.keys, m.info);
     }
-    for (auto& [name, gain] : job.gains) {
-      auto p = keys.keys.phone(name);
-      bool found = p.has_value();
-      if (p) keys.keys.gain[*p] = gain;
-      for (std::size_t c = 0; !p && c < m.info.classes.size(); ++c)
-        if (detail::equals_ci(m.info.classes[c], name))
-          for (std::size_t q = 0; q < m.info.class_of.size(); ++q)
-            if (m.info.class_of[q] == c) keys.keys.gain[q] = gain, found = true;
-      if (!found)
+    for (const auto& [name, gain] : job.gains)
+      if (!keys.keys.set_gain(name, gain, m.info))
         throw OptionError("--gain " + name + ": neither a phone of the model nor a viseme class");
-    }
     SynthOptions o;
     o.fps = job.fps;
     o.lag = job.lag_from_model ? m.info.lag : job.lag;

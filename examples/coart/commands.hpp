@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -67,9 +68,25 @@ struct LearnJob {
 nlohmann::json learn_order2(const LearnJob&);
 nlohmann::json learn_order3(const LearnJob&);
 nlohmann::json learn_order4(const LearnJob&);
-struct EvalJob {
+/// A model file read once: its bytes, where it came from, and its header's degree and order.
+struct ModelJob {
   std::string model_bytes, model_path;
   int degree = 3;
+  int max_order = 3;
+  /// Read `path` ("" = the bundled default model) and its header.
+  void load_model(const std::string& path);
+};
+
+/// fns[max_order - 2](job): the instantiation for the model file's order (2..4).
+template <class F, class Job>
+auto call_by_order(const std::array<F, 3>& fns, const Job& job) {
+  if (job.max_order < 2 || job.max_order > 4)
+    throw ParseError(Location{job.model_path}, "max order " + std::to_string(job.max_order) +
+                                                   " is not supported by this tool (2..4)");
+  return fns[static_cast<std::size_t>(job.max_order - 2)](job);
+}
+
+struct EvalJob : ModelJob {
   MotionTrack motion;
   PhoneSequence phones;
   double range_start = -INFINITY, range_end = INFINITY;
@@ -84,9 +101,7 @@ nlohmann::json run_eval(const EvalJob& job);
 nlohmann::json eval_order2(const EvalJob&);
 nlohmann::json eval_order3(const EvalJob&);
 nlohmann::json eval_order4(const EvalJob&);
-struct SynthJob {
-  std::string model_bytes, model_path;
-  int degree = 3;
+struct SynthJob : ModelJob {
   PhoneSequence phones;
   std::string keys = "model";  ///< model (solved if present), means, or a key-set JSON file
   std::vector<std::pair<std::string, double>> gains;  ///< emphasis per phone or viseme
@@ -109,9 +124,9 @@ std::string default_asset(const std::string& name);
 SynthResult synth_order2(const SynthJob&);
 SynthResult synth_order3(const SynthJob&);
 SynthResult synth_order4(const SynthJob&);
-/// Load a model file of order N and describe it.
-nlohmann::json info_order2(const std::string& bytes, const std::string& path, int degree);
-nlohmann::json info_order3(const std::string& bytes, const std::string& path, int degree);
-nlohmann::json info_order4(const std::string& bytes, const std::string& path, int degree);
+/// Describe a model file of order N.
+nlohmann::json info_order2(const ModelJob&);
+nlohmann::json info_order3(const ModelJob&);
+nlohmann::json info_order4(const ModelJob&);
 
 }  // namespace coart::tool

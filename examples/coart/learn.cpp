@@ -243,23 +243,15 @@ Action add_info(CLI::App& app) {
   cmd->add_flag("--json", *json, "Print JSON");
   return [cmd, path, json]() {
     if (!cmd->parsed()) return -1;
-    const std::string bytes = detail::read_file(*path);
-    const auto h = peek_model_file(bytes, *path);
-    nlohmann::json j;
-    switch (h.max_order) {
-      case 2: j = info_order2(bytes, *path, h.degree); break;
-      case 3: j = info_order3(bytes, *path, h.degree); break;
-      case 4: j = info_order4(bytes, *path, h.degree); break;
-      default:
-        throw ParseError(Location{*path}, "max order " + std::to_string(h.max_order) +
-                                              " is not supported by this tool (2..4)");
-    }
+    ModelJob job;
+    job.load_model(*path);
+    const nlohmann::json j = call_by_order(std::array{info_order2, info_order3, info_order4}, job);
     if (*json) {
       std::cout << j.dump(2) << "\n";
       return 0;
     }
     std::printf("%s\n  degree %d, orders 2..%d, lambda %g, lag %.2f s, PCA %d dims (%.1f%%)\n",
-                path->c_str(), h.degree, h.max_order, j["shrink"].get<double>(),
+                path->c_str(), job.degree, job.max_order, j["shrink"].get<double>(),
                 j["lag"].get<double>(), j["pca_dims"].get<int>(),
                 100 * j["pca_covered"].get<double>());
     for (const auto& ord : j["orders"])
@@ -311,10 +303,7 @@ Action add_eval(CLI::App& app) {
   return [=]() {
     if (!cmd->parsed()) return -1;
     EvalJob job;
-    job.model_bytes = detail::read_file(*model);
-    job.model_path = *model;
-    const auto h = peek_model_file(job.model_bytes, *model);
-    job.degree = h.degree;
+    job.load_model(*model);
     job.motion = read_motion(*motion);
     job.phones = read_alignment(*align);
     if (!range->empty()) {
@@ -345,17 +334,7 @@ Action add_eval(CLI::App& app) {
 }
 
 nlohmann::json run_eval(const EvalJob& job) {
-  const auto h = peek_model_file(job.model_bytes, job.model_path);
-  EvalJob j = job;
-  j.degree = h.degree;
-  switch (h.max_order) {
-    case 2: return eval_order2(j);
-    case 3: return eval_order3(j);
-    case 4: return eval_order4(j);
-    default:
-      throw ParseError(Location{job.model_path}, "max order " + std::to_string(h.max_order) +
-                                                     " is not supported by this tool");
-  }
+  return call_by_order(std::array{eval_order2, eval_order3, eval_order4}, job);
 }
 
 }  // namespace coart::tool

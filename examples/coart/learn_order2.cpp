@@ -3,9 +3,7 @@
 
 namespace coart::tool {
 nlohmann::json learn_order2(const LearnJob& job) { return learn_order<2>(job); }
-nlohmann::json info_order2(const std::string& bytes, const std::string& path, int degree) {
-  return info_order<2>(bytes, path, degree);
-}
+nlohmann::json info_order2(const ModelJob& job) { return info_order<2>(job); }
 nlohmann::json eval_order2(const EvalJob& job) { return eval_order<2>(job); }
 SynthResult synth_order2(const SynthJob& job) { return synth_order<2>(job); }
 }  // namespace coart::tool

@@ -3,9 +3,7 @@
 
 namespace coart::tool {
 nlohmann::json learn_order3(const LearnJob& job) { return learn_order<3>(job); }
-nlohmann::json info_order3(const std::string& bytes, const std::string& path, int degree) {
-  return info_order<3>(bytes, path, degree);
-}
+nlohmann::json info_order3(const ModelJob& job) { return info_order<3>(job); }
 nlohmann::json eval_order3(const EvalJob& job) { return eval_order<3>(job); }
 SynthResult synth_order3(const SynthJob& job) { return synth_order<3>(job); }
 }  // namespace coart::tool

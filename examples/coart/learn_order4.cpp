@@ -3,9 +3,7 @@
 
 namespace coart::tool {
 nlohmann::json learn_order4(const LearnJob& job) { return learn_order<4>(job); }
-nlohmann::json info_order4(const std::string& bytes, const std::string& path, int degree) {
-  return info_order<4>(bytes, path, degree);
-}
+nlohmann::json info_order4(const ModelJob& job) { return info_order<4>(job); }
 nlohmann::json eval_order4(const EvalJob& job) { return eval_order<4>(job); }
 SynthResult synth_order4(const SynthJob& job) { return synth_order<4>(job); }
 }  // namespace coart::tool

@@ -191,8 +191,7 @@ Action add_report(CLI::App& app) {
   return [=]() {
     if (!cmd->parsed()) return -1;
     EvalJob job;
-    job.model_bytes = detail::read_file(*model);
-    job.model_path = *model;
+    job.load_model(*model);
     job.motion = read_motion(*motion);
     job.phones = read_alignment(*align);
     if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);

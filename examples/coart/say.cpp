@@ -104,9 +104,7 @@ Action add_say(CLI::App& app) {
     progress("Festival: speaking");
     festival_say(*text, tmp, *voice);
     progress_done();
-    const std::string model_path = model->empty() ? default_asset("default.coart") : *model;
-    job->model_bytes = detail::read_file(model_path);
-    job->model_path = model_path;
+    job->load_model(*model);
     job->phones = read_alignment((tmp / "speech.segs").string());
     const SynthResult r = run_synth(*job);
     write_animation(*out, r, *rig);

@@ -39,21 +39,19 @@ nlohmann::json animation_json(const SynthResult& r) {
 }  // namespace
 
 SynthResult run_synth(const SynthJob& job) {
-  const auto h = peek_model_file(job.model_bytes, job.model_path);
-  SynthJob j = job;
-  j.degree = h.degree;
-  switch (h.max_order) {
-    case 2: return synth_order2(j);
-    case 3: return synth_order3(j);
-    case 4: return synth_order4(j);
-    default:
-      throw ParseError(Location{job.model_path}, "max order " + std::to_string(h.max_order) +
-                                                     " is not supported by this tool (2..4)");
-  }
+  return call_by_order(std::array{synth_order2, synth_order3, synth_order4}, job);
 }
 
 std::string default_asset(const std::string& name) {
   return std::string(COART_ASSET_DIR) + "/" + name;
+}
+
+void ModelJob::load_model(const std::string& path) {
+  model_path = path.empty() ? default_asset("default.coart") : path;
+  model_bytes = detail::read_file(model_path);
+  const auto h = peek_model_file(model_bytes, model_path);
+  degree = h.degree;
+  max_order = h.max_order;
 }
 
 void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
@@ -120,9 +118,7 @@ Action add_synth(CLI::App& app) {
     const std::string ext = lower_extension(*out);
     if (ext != ".csv" && ext != ".json" && ext != ".glb")
       throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
-    const std::string model_path = model->empty() ? default_asset("default.coart") : *model;
-    job->model_bytes = detail::read_file(model_path);
-    job->model_path = model_path;
+    job->load_model(*model);
     job->phones = read_alignment(*phones);
     job->paper = *preset == "paper";
     if (*lag == "model")

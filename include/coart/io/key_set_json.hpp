@@ -118,13 +118,8 @@ inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& inf
   if (j.contains("gain")) {
     if (!j["gain"].is_object()) fail("gain", "expected an object of key name -> gain");
     for (const auto& [name, x] : j["gain"].items()) {
-      const double g = number(x, "gain." + name);
-      resolve(
-          name, "gain." + name, [&](PhoneId p) { s.gain[p] = g; },
-          [&](std::size_t c) {
-            for (std::size_t p = 0; p < info.class_of.size(); ++p)
-              if (info.class_of[p] == c) s.gain[p] = g;
-          });
+      if (!s.set_gain(name, number(x, "gain." + name), info))
+        fail("gain." + name, "'" + name + "' is neither a phone of the model nor a viseme class");
     }
   }
   if (j.contains("overrides")) {

@@ -77,6 +77,23 @@ struct KeySet {
     return std::nullopt;
   }
 
+  /// Emphasis for a phone (by name) or for every phone of a viseme class of `info` (the model
+  /// the keys are for); false when `name` is neither.
+  bool set_gain(std::string_view name, double g, const ModelInfo& info) {
+    if (gain.size() != phones.size()) gain.assign(phones.size(), 1.0);
+    if (auto p = phone(name)) {
+      gain[*p] = g;
+      return true;
+    }
+    for (std::size_t c = 0; c < info.classes.size(); ++c)
+      if (detail::equals_ci(info.classes[c], name)) {
+        for (std::size_t p = 0; p < info.class_of.size() && p < gain.size(); ++p)
+          if (info.class_of[p] == c) gain[p] = g;
+        return true;
+      }
+    return false;
+  }
+
   /// Phone p's key at one occurrence, about the origin: the key (or the override's values), times
   /// the phone's gain and the override's gain.
   Eigen::VectorXd sample_key(PhoneId p, const KeyOverride* o = nullptr) const {

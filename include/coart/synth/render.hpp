@@ -53,7 +53,13 @@ class Renderer {
   /// out = the blended key shape at time t. `keys[i]` is sample i's key shape.
   template <KeyShape K>
   void frame(const P& plan, std::span<const K* const> keys, const K& silence, double t, K& out) {
-    const auto b = weights(plan, t);
+    blend_weights(weights(plan, t), keys, silence, out);
+  }
+
+  /// out = the blend of given weights (from weights()); count 0 gives the silence key.
+  template <KeyShape K>
+  static void blend_weights(const BlendWeights<MaxN>& b, std::span<const K* const> keys,
+                            const K& silence, K& out) {
     if (b.count == 0) {
       KeyShapeTraits<K>::coeffs(out) = KeyShapeTraits<K>::coeffs(silence);
       return;

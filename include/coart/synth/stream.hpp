@@ -91,7 +91,7 @@ class Stream {
     for (; next_frame_ < max_frames; ++next_frame_) {
       const double t = o_.start + static_cast<double>(next_frame_) / o_.fps;
       if (t >= plan_.times.front() && t > t_final) return;
-      samples_.frame(renderer_, plan_, t, row_, scratch_);
+      samples_.template frame<Renderer<Plan<M>>>(renderer_.weights(plan_, t), row_, scratch_);
       sink(t, static_cast<const Eigen::RowVectorXd&>(row_));
     }
   }

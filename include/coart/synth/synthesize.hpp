@@ -108,19 +108,18 @@ class SampleKeys {
     ptrs.push_back(&keys.back());
   }
 
-  /// The frame at time t of `plan` (whose samples are these) into `out`, absolute values.
-  template <class P, class R>
-  void frame(R& renderer, const P& plan, double t,
+  /// The frame blended by `b` (renderer weights over these samples) into `out`, absolute values.
+  template <class R>
+  void frame(const BlendWeights<R::MaxN>& b,
              Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out,
              Eigen::VectorXd& scratch) const {
-    renderer.frame(plan, std::span<const Eigen::VectorXd* const>(ptrs), silence_, t, scratch);
+    R::blend_weights(b, std::span<const Eigen::VectorXd* const>(ptrs), silence_, scratch);
     out = (scratch + keys_.origin).transpose();
   }
 
-  /// The sparse weights at time t, merged per phone, gains included.
-  template <class P, class R>
-  void weights(R& renderer, const P& plan, double t, std::vector<KeyWeight>& out) const {
-    const auto b = renderer.weights(plan, t);
+  /// The sparse weights of `b`, merged per phone, gains included, appended to `out`.
+  template <int MaxN>
+  void weights(const BlendWeights<MaxN>& b, std::vector<KeyWeight>& out) const {
     const std::size_t first = out.size();
     for (int m = 0; m < b.count; ++m) {
       const auto s = static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)]);
@@ -174,9 +173,10 @@ Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& 
   for (std::size_t f = 0; f < n; ++f) {
     const double t = o.start + static_cast<double>(f) / o.fps;
     a.times.push_back(t);
-    s.frame(renderer, plan, t, a.values.row(static_cast<Eigen::Index>(f)), scratch);
+    const auto b = renderer.weights(plan, t);  // once per frame, for the values and the weights
+    s.template frame<Renderer<Plan<M>>>(b, a.values.row(static_cast<Eigen::Index>(f)), scratch);
     a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
-    s.weights(renderer, plan, t, a.weights);
+    s.weights(b, a.weights);
   }
   a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
   return a;
