@@ -30,6 +30,18 @@
 #include <coart/model/model.hpp>
 #include <coart/model/model_file.hpp>
 
+#include <coart/eval/cohen_massaro.hpp>
+#include <coart/eval/evaluate.hpp>
+#include <coart/eval/metrics.hpp>
+#include <coart/io/gltf.hpp>
+#include <coart/io/key_set_json.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
+#include <coart/learn/solve_key_shapes.hpp>
+#include <coart/synth/key_set.hpp>
+#include <coart/synth/planner.hpp>
+#include <coart/synth/render.hpp>
+#include <coart/synth/stream.hpp>
+#include <coart/synth/synthesize.hpp>
+#include <coart/synth/viterbi.hpp>
 // coart/io/obj_blendshapes.hpp is not included here: it needs tinyobjloader linked.
