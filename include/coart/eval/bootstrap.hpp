@@ -1,0 +1,338 @@
+#pragma once
+/// \file bootstrap.hpp
+/// A paired moving-block bootstrap for comparing methods scored on the same frames: for each
+/// method and metric (eval/channel_metrics.hpp) a point estimate with a percentile interval, and
+/// for each pair of methods the difference with an interval from the same resamples.
+///
+///     truth, predictions[m]: #F by #C (same frames at `fps`), bilabial_rows: frames in [0, F)
+///
+///     const auto b = coart::bootstrap(truth, {learned, linear, cm}, 60, bilabial_rows, ap);
+///     b.at(0, coart::Metric::rmse)           // {estimate, lo, hi, valid}
+///     b.diff(0, 1, coart::Metric::rmse)      // learned - linear; hi < 0: learned clearly lower
+///
+/// Resampling (Kuensch's moving-block bootstrap): a block is a run of L = round(block_seconds *
+/// fps) contiguous frames (default 1 s) starting at any frame 0 .. F - L (blocks overlap); a
+/// resample draws ceil(F / L) block starts uniformly with replacement and concatenates the
+/// blocks, the last one cut short, to exactly F frames. Blocks keep the frame-to-frame
+/// dependence of speech motion inside them, which iid frame resampling would ignore (and make
+/// the intervals far too narrow); L should exceed the dependence, about a syllable or two. Every
+/// method is scored on the same resampled frames, so a difference's interval reflects only how
+/// the methods differ, not how hard the frames are (a paired comparison).
+///
+/// Per resample each metric is computed on the concatenated frames exactly as on the original
+/// ones: RMSE over all cells; per channel the Pearson correlation and std ratio of the pooled
+/// frames (channels whose resampled truth is constant are left out); closure hit rate and
+/// aperture error over the bilabial rows inside the drawn blocks (a row drawn twice counts
+/// twice), with the closure level fixed at the capture's level over all F frames; jerk ratio
+/// over the jerk windows (4 frames) lying inside one block, so block joins add no jerk. The
+/// interval is the percentile interval: the (1 - level) / 2 and (1 + level) / 2 quantiles of the
+/// resampled values (linear interpolation); resamples where a metric is undefined (no bilabial
+/// row drawn, every channel constant) are left out and `valid` says how many remain. The point
+/// estimate is the metric on the original frames (compute_metrics), the difference's estimate
+/// the difference of the two estimates. A metric that is undefined on the original frames (no
+/// bilabial rows, for the closure metrics) is NaN throughout.
+///
+/// Cost: per-frame sums (of error squares, per channel values, their squares and cross
+/// products, bilabial hits, squared jerk) are turned into prefix sums once, so a block adds in
+/// O(#C) and a resample costs O(#blocks * #C * #methods), independent of the block length.
+/// Deterministic: a std::mt19937_64 seeded with `seed`, uniform draws by rejection (the same
+/// numbers on every standard library).
+///
+/// Throws what compute_metrics throws, DimensionError when the predictions differ in shape from
+/// the truth, and OptionError for no predictions, block_seconds <= 0, fewer than 2 whole blocks
+/// in the frames (F < 2 L), no resamples, or a level outside (0, 1).
+
+#include <coart/eval/channel_metrics.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace coart {
+
+/// The bootstrapped metrics, in the order of BootstrapResult's arrays.
+enum class Metric { rmse, corr, range_ratio, closure_hit_rate, aperture_error, jerk_ratio };
+inline constexpr std::size_t metric_count = 6;
+
+/// "rmse", "corr", "range_ratio", "closure_hit_rate", "aperture_error", "jerk_ratio".
+inline const char* metric_name(Metric m) {
+  constexpr const char* names[metric_count] = {
+      "rmse", "corr", "range_ratio", "closure_hit_rate", "aperture_error", "jerk_ratio"};
+  return names[static_cast<std::size_t>(m)];
+}
+
+struct BootstrapOptions {
+  double block_seconds = 1.0;  ///< block length (rounded to whole frames, at least 1)
+  std::size_t resamples = 2000;
+  std::uint64_t seed = 1;
+  double level = 0.95;      ///< confidence level of the percentile intervals
+  MetricOptions metrics{};  ///< closure level and tolerance
+};
+
+/// A point estimate and its percentile interval [lo, hi].
+struct Interval {
+  double estimate = std::numeric_limits<double>::quiet_NaN();
+  double lo = std::numeric_limits<double>::quiet_NaN();
+  double hi = std::numeric_limits<double>::quiet_NaN();
+  std::size_t valid = 0;  ///< resamples where the metric was defined
+};
+
+struct BootstrapResult {
+  using Row = std::array<Interval, metric_count>;  ///< indexed by Metric
+  std::size_t frames = 0, block_frames = 0;
+  std::size_t blocks = 0;  ///< blocks per resample: ceil(frames / block_frames)
+  std::size_t resamples = 0;
+  double level = 0;              ///< confidence level
+  double closure_level = 0;      ///< the capture's closure level (ClosureMetrics::level)
+  std::vector<Row> method;       ///< [m]: method m's metrics
+  std::vector<Row> difference;   ///< [a * #methods + b]: method a minus method b (a == b: 0)
+  std::vector<Metrics> metrics;  ///< [m]: compute_metrics on the original frames
+
+  std::size_t methods() const { return method.size(); }
+  const Interval& at(std::size_t m, Metric k) const {
+    return method.at(m)[static_cast<std::size_t>(k)];
+  }
+  const Interval& diff(std::size_t a, std::size_t b, Metric k) const {
+    COART_ASSERT(a < methods() && b < methods());
+    return difference.at(a * methods() + b)[static_cast<std::size_t>(k)];
+  }
+};
+
+namespace detail {
+
+/// Uniform in [0, n) by rejection: the same on every standard library.
+inline std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t n) {
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+  const std::uint64_t limit = max - max % n;
+  for (;;) {
+    const std::uint64_t u = rng();
+    if (u < limit) return u % n;
+  }
+}
+
+/// The q-quantile (R type 7) of v once v[i] holds its i-th order statistic, i = floor(q (n - 1)),
+/// with nothing smaller after it (std::nth_element).
+inline double selected_quantile(std::vector<double>& v, double q) {
+  const double h = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(h));
+  if (i + 1 >= v.size()) return v[i];
+  const double next = *std::min_element(v.begin() + static_cast<std::ptrdiff_t>(i) + 1, v.end());
+  return v[i] + (h - static_cast<double>(i)) * (next - v[i]);
+}
+
+/// Percentile interval of the defined (non-NaN) values, by selection (no full sort);
+/// `values` is reordered.
+inline void percentile_interval(std::vector<double>& values, double level, Interval& out) {
+  std::erase_if(values, [](double x) { return std::isnan(x); });
+  out.valid = values.size();
+  if (values.empty()) return;
+  const double qlo = (1 - level) / 2, qhi = (1 + level) / 2;
+  const auto n = values.size();
+  auto index = [&](double q) {
+    return static_cast<std::ptrdiff_t>(std::floor(q * static_cast<double>(n - 1)));
+  };
+  // hi first over all values, then lo inside the part below it
+  std::nth_element(values.begin(), values.begin() + index(qhi), values.end());
+  out.hi = selected_quantile(values, qhi);
+  std::nth_element(values.begin(), values.begin() + index(qlo), values.begin() + index(qhi) + 1);
+  out.lo = selected_quantile(values, qlo);
+}
+
+}  // namespace detail
+
+/// The paired block bootstrap of every prediction against `truth` (see the file comment).
+inline BootstrapResult bootstrap(const Eigen::MatrixXd& truth,
+                                 const std::vector<Eigen::MatrixXd>& predictions, double fps,
+                                 const std::vector<Eigen::Index>& bilabial_rows,
+                                 const Aperture& aperture, const BootstrapOptions& o = {}) {
+  using std::size_t;
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (predictions.empty()) throw OptionError("bootstrap: no predictions");
+  BootstrapResult res;
+  for (size_t m = 0; m < predictions.size(); ++m) {
+    if (predictions[m].rows() != truth.rows() || predictions[m].cols() != truth.cols())
+      throw DimensionError("bootstrap: prediction " + std::to_string(m) + " (" +
+                           std::to_string(predictions[m].rows()) + " x " +
+                           std::to_string(predictions[m].cols()) + ") differs in shape from " +
+                           "the truth (" + std::to_string(truth.rows()) + " x " +
+                           std::to_string(truth.cols()) + ")");
+    res.metrics.push_back(
+        compute_metrics(predictions[m], truth, fps, bilabial_rows, aperture, o.metrics));
+  }
+  if (!(o.block_seconds > 0) || !std::isfinite(o.block_seconds))
+    throw OptionError("bootstrap: block length must be positive, got " +
+                      std::to_string(o.block_seconds) + " s");
+  if (o.resamples < 1) throw OptionError("bootstrap: no resamples");
+  if (!(o.level > 0 && o.level < 1))
+    throw OptionError("bootstrap: confidence level must be in (0, 1), got " +
+                      std::to_string(o.level));
+  const Eigen::Index F = truth.rows(), C = truth.cols();
+  const auto M = static_cast<Eigen::Index>(predictions.size());
+  const Eigen::Index L = std::max<Eigen::Index>(1, std::lround(o.block_seconds * fps));
+  if (F < 2 * L)
+    throw OptionError("bootstrap: " + std::to_string(F) + " frames hold fewer than 2 blocks of " +
+                      std::to_string(L) + " frames (" + std::to_string(o.block_seconds) + " s)");
+  const Eigen::Index K = (F + L - 1) / L, last_len = F - (K - 1) * L;
+  res.frames = static_cast<size_t>(F);
+  res.block_frames = static_cast<size_t>(L);
+  res.blocks = static_cast<size_t>(K);
+  res.resamples = o.resamples;
+  res.level = o.level;
+  res.closure_level = res.metrics[0].closure.level;
+
+  // Per-frame values, centred per column (correlation and std do not see the shift, and the
+  // pooled sums lose less to cancellation): truth [t, t^2] per channel, then per method
+  // [p, p^2, p t, (p - t)^2] per channel; then the scalars [bilabial rows, per method hits,
+  // squared aperture error].
+  const Eigen::Index W1 = C * (2 + 4 * M), W = W1 + 1 + 2 * M;
+  RowMajor prefix = RowMajor::Zero(F + 1, W);
+  {
+    const Eigen::MatrixXd tc = truth.rowwise() - truth.colwise().mean();
+    std::vector<Eigen::MatrixXd> pc;
+    for (const auto& p : predictions) pc.push_back(p.rowwise() - p.colwise().mean());
+    for (Eigen::Index f = 0; f < F; ++f) {
+      auto v = prefix.row(f + 1);
+      for (Eigen::Index c = 0; c < C; ++c) {
+        v[c] = tc(f, c);
+        v[C + c] = tc(f, c) * tc(f, c);
+      }
+      for (Eigen::Index m = 0; m < M; ++m) {
+        const Eigen::Index o0 = C * (2 + 4 * m);
+        const auto& p = pc[static_cast<size_t>(m)];
+        const auto& raw = predictions[static_cast<size_t>(m)];
+        for (Eigen::Index c = 0; c < C; ++c) {
+          const double e = raw(f, c) - truth(f, c);
+          v[o0 + c] = p(f, c);
+          v[o0 + C + c] = p(f, c) * p(f, c);
+          v[o0 + 2 * C + c] = p(f, c) * tc(f, c);
+          v[o0 + 3 * C + c] = e * e;
+        }
+      }
+    }
+    const double level = res.closure_level, tol = o.metrics.closure_tolerance;
+    for (auto r : bilabial_rows) {
+      auto v = prefix.row(r + 1);
+      const double t = aperture(truth.row(r));
+      v[W1] += 1;
+      for (Eigen::Index m = 0; m < M; ++m) {
+        const double p = aperture(predictions[static_cast<size_t>(m)].row(r));
+        v[W1 + 1 + m] += p <= std::max(level, t) + tol ? 1 : 0;
+        v[W1 + 1 + M + m] += (p - t) * (p - t);
+      }
+    }
+    for (Eigen::Index f = 0; f < F; ++f) prefix.row(f + 1) += prefix.row(f);
+  }
+  // Squared jerk summed over the channels, per window start f (windows f .. f + 3): truth, then
+  // each method; prefix sums over f.
+  RowMajor jerk = RowMajor::Zero(F + 1, 1 + M);
+  {
+    const double fps3 = fps * fps * fps;
+    for (Eigen::Index f = 0; f + 3 < F; ++f)
+      for (Eigen::Index c = 0; c < C; ++c) {
+        jerk(f + 1, 0) += detail::jerk_squared(truth, f, c, fps3);
+        for (Eigen::Index m = 0; m < M; ++m)
+          jerk(f + 1, 1 + m) +=
+              detail::jerk_squared(predictions[static_cast<size_t>(m)], f, c, fps3);
+      }
+    for (Eigen::Index f = 0; f < F; ++f) jerk.row(f + 1) += jerk.row(f);
+  }
+
+  // values[(m * metric_count + k) * R + r]
+  const size_t R = o.resamples;
+  std::vector<double> values(static_cast<size_t>(M) * metric_count * R);
+  auto value = [&](Eigen::Index m, Metric k, size_t r) -> double& {
+    return values[(static_cast<size_t>(m) * metric_count + static_cast<size_t>(k)) * R + r];
+  };
+  std::mt19937_64 rng(o.seed);
+  Eigen::RowVectorXd acc(W), jacc(1 + M);
+  const auto n = static_cast<double>(F);
+  for (size_t r = 0; r < R; ++r) {
+    acc.setZero();
+    jacc.setZero();
+    for (Eigen::Index b = 0; b < K; ++b) {
+      const auto s = static_cast<Eigen::Index>(
+          detail::uniform_below(rng, static_cast<std::uint64_t>(F - L + 1)));
+      const Eigen::Index len = b + 1 < K ? L : last_len;
+      const double *hi = prefix.data() + (s + len) * W, *lo = prefix.data() + s * W;
+      double* a = acc.data();
+      for (Eigen::Index w = 0; w < W; ++w) a[w] += hi[w] - lo[w];
+      if (len >= 4) jacc += jerk.row(s + len - 3) - jerk.row(s);
+    }
+    const double rows = acc[W1];
+    for (Eigen::Index m = 0; m < M; ++m) {
+      const Eigen::Index o0 = C * (2 + 4 * m);
+      double se = 0, corr = 0, range = 0;
+      int used = 0;
+      for (Eigen::Index c = 0; c < C; ++c) {
+        const double st = acc[c], stt = acc[C + c];
+        const double sp = acc[o0 + c], spp = acc[o0 + C + c], spt = acc[o0 + 2 * C + c];
+        se += acc[o0 + 3 * C + c];
+        const double ctt = stt - st * st / n;
+        if (ctt <= 1e-24 || ctt <= 1e-12 * stt) continue;  // constant truth in this resample
+        const double cpp = spp - sp * sp / n, cpt = spt - sp * st / n;
+        if (cpp > 1e-12 * spp && cpp > 0) {
+          corr += cpt / std::sqrt(cpp * ctt);
+          range += std::sqrt(cpp / ctt);
+        }
+        ++used;
+      }
+      value(m, Metric::rmse, r) = std::sqrt(se / (n * static_cast<double>(C)));
+      value(m, Metric::corr, r) = used ? corr / used : nan;
+      value(m, Metric::range_ratio, r) = used ? range / used : nan;
+      value(m, Metric::closure_hit_rate, r) = rows > 0 ? acc[W1 + 1 + m] / rows : nan;
+      value(m, Metric::aperture_error, r) = rows > 0 ? std::sqrt(acc[W1 + 1 + M + m] / rows) : nan;
+      value(m, Metric::jerk_ratio, r) = jacc[0] > 0 ? jacc[1 + m] / jacc[0] : nan;
+    }
+  }
+
+  auto estimate = [&](size_t m, Metric k) -> double {
+    const Metrics& x = res.metrics[m];
+    const bool closure = !bilabial_rows.empty();
+    switch (k) {
+      case Metric::rmse: return x.overall.rmse;
+      case Metric::corr: return x.overall.corr;
+      case Metric::range_ratio: return x.overall.range_ratio;
+      case Metric::closure_hit_rate: return closure ? x.closure.hit_rate : nan;
+      case Metric::aperture_error: return closure ? x.closure.aperture_rmse : nan;
+      case Metric::jerk_ratio: return x.overall.jerk_ratio;
+    }
+    return nan;
+  };
+  const auto Ms = static_cast<size_t>(M);
+  res.method.resize(Ms);
+  res.difference.resize(Ms * Ms);
+  std::vector<double> v(R);
+  for (size_t k = 0; k < metric_count; ++k) {
+    const auto metric = static_cast<Metric>(k);
+    for (size_t m = 0; m < Ms; ++m) {
+      Interval& out = res.method[m][k];
+      out.estimate = estimate(m, metric);
+      const double* x = &values[(m * metric_count + k) * R];
+      v.assign(x, x + R);
+      detail::percentile_interval(v, o.level, out);
+    }
+    for (size_t a = 0; a < Ms; ++a)
+      for (size_t b = a; b < Ms; ++b) {
+        Interval& out = res.difference[a * Ms + b][k];
+        out.estimate = estimate(a, metric) - estimate(b, metric);
+        const double* xa = &values[(a * metric_count + k) * R];
+        const double* xb = &values[(b * metric_count + k) * R];
+        v.resize(R);
+        for (size_t r = 0; r < R; ++r) v[r] = xa[r] - xb[r];
+        detail::percentile_interval(v, o.level, out);
+        // b - a: the mirror image (the same resamples, negated)
+        if (b != a) res.difference[b * Ms + a][k] = {-out.estimate, -out.hi, -out.lo, out.valid};
+      }
+  }
+  return res;
+}
+
+}  // namespace coart
