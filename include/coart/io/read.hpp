@@ -9,15 +9,20 @@
 /// | motion    | TRC markers                          | .trc                  |
 /// | motion    | C3D markers                          | .c3d                  |
 /// | motion    | MOCHA EST (ASCII, binary), .ema      | .ema .est             |
+/// | motion    | NumPy array (frames x channels)      | .npy                  |
 /// | alignment | Praat TextGrid (long, short; UTF-16) | .TextGrid             |
 /// | alignment | label files: seconds, HTK, ESPS      | .lab .txt .phn .rec   |
 /// | alignment | Festival segments                    | .seg .segs            |
+///
+/// `.npz` (NumPy zip archives, BEAT2 FLAME takes) needs libzip: read_motion refuses them and
+/// points to read_npz_motion in coart/io/npz.hpp, which reads `.npz` and `.npy` alike.
 
 #include <coart/io/beat_json.hpp>
 #include <coart/io/blendshape_csv.hpp>
 #include <coart/io/c3d.hpp>
 #include <coart/io/est.hpp>
 #include <coart/io/label_file.hpp>
+#include <coart/io/npy.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/io/trc.hpp>
 
@@ -30,7 +35,7 @@ enum class FileKind { motion, alignment, unknown };
 /// What a file holds, judged by its extension and first bytes.
 inline FileKind file_kind(const std::string& path) {
   const auto ext = detail::extension_of(path);
-  for (const char* e : {"json", "csv", "trc", "c3d", "ema", "est"})
+  for (const char* e : {"json", "csv", "trc", "c3d", "ema", "est", "npy", "npz"})
     if (detail::equals_ci(ext, e)) return FileKind::motion;
   for (const char* e : {"textgrid", "lab", "txt", "phn", "rec", "seg", "segs"})
     if (detail::equals_ci(ext, e)) return FileKind::alignment;
@@ -44,17 +49,24 @@ inline MotionTrack read_motion(const std::string& path) {
   if (detail::equals_ci(ext, "trc")) return read_trc(path);
   if (detail::equals_ci(ext, "c3d")) return read_c3d(path);
   if (detail::equals_ci(ext, "ema") || detail::equals_ci(ext, "est")) return read_est(path);
+  if (detail::equals_ci(ext, "npy")) return read_npy_motion(path);
+  if (detail::equals_ci(ext, "npz"))
+    throw ParseError(Location{path},
+                     ".npz archives need libzip: read them with read_npz_motion "
+                     "(coart/io/npz.hpp)");
   // sniff
   const std::string data = detail::read_file(path);
   if (data.size() >= 512 && static_cast<unsigned char>(data[1]) == 0x50)
     return parse_c3d(data, path);
   if (data.rfind("EST_File", 0) == 0) return parse_est(data, path);
+  if (data.rfind("\x93NUMPY", 0) == 0) return parse_npy_motion(data, path);
   if (data.rfind("PathFileType", 0) == 0) return parse_trc(data, path);
   if (!data.empty() && data.find_first_not_of(" \t\r\n") != std::string::npos &&
       data[data.find_first_not_of(" \t\r\n")] == '{')
     return parse_beat_json(data, path);
-  throw ParseError(Location{path},
-                   "unknown motion format (expected .json, .csv, .trc, .c3d, .ema or .est)");
+  throw ParseError(
+      Location{path},
+      "unknown motion format (expected .json, .csv, .trc, .c3d, .ema, .est, .npy or .npz)");
 }
 
 inline PhoneSequence read_alignment(const std::string& path, const AlignmentOptions& options = {}) {
