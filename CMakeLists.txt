@@ -16,6 +16,7 @@ option(COART_BUILD_EXAMPLES "Build coart's examples and the coart tool" ${PROJEC
 option(COART_BUILD_BENCHMARKS "Build coart's Google Benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(COART_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 option(COART_INSTALL "Generate coart's install rules" ${PROJECT_IS_TOP_LEVEL})
+option(COART_WITH_NPZ "The tool and tests read .npz motion (NumPy zip archives) with libzip" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -30,6 +31,17 @@ target_include_directories(coart INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(coart INTERFACE cxx_std_20)
 target_link_libraries(coart INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+
+# coart/io/npz.hpp needs libzip (Debian: libzip-dev); the library target does not. coart_npz is
+# coart plus libzip, for the tool and tests (and any target that includes npz.hpp).
+if(COART_WITH_NPZ AND (COART_BUILD_TESTS OR COART_BUILD_EXAMPLES))
+  # by pkg-config: Debian's libzip CMake package fails without the zipcmp/zipmerge tools
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+  add_library(coart_npz INTERFACE)
+  target_link_libraries(coart_npz INTERFACE coart PkgConfig::LIBZIP)
+  target_compile_definitions(coart_npz INTERFACE COART_HAVE_NPZ=1)
+endif()
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")

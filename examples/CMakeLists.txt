@@ -25,6 +25,9 @@ add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
+if(TARGET coart_npz)
+  target_link_libraries(coart_tool PRIVATE coart_npz)
+endif()
 if(COART_BUILD_TESTS)
   add_test(NAME tool/version COMMAND coart_tool --version)
   set_tests_properties(tool/version PROPERTIES PASS_REGULAR_EXPRESSION "^coart ${PROJECT_VERSION}\n$"
@@ -43,6 +46,12 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_synth.cmake)
   set_tests_properties(tool/eval_best_and_synth PROPERTIES LABELS tool)
+  if(TARGET coart_npz)
+    add_test(NAME tool/flame_npz_learn_eval
+             COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/flame_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_flame.cmake)
+    set_tests_properties(tool/flame_npz_learn_eval PROPERTIES LABELS tool)
+  endif()
   find_program(COART_NODE node)
   find_program(COART_CHROMIUM NAMES chromium chromium-browser)
   add_test(NAME tool/outputs_glb_say_report

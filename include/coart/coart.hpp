@@ -44,4 +44,5 @@
 #include <coart/synth/stream.hpp>
 #include <coart/synth/synthesize.hpp>
 #include <coart/synth/viterbi.hpp>
-// coart/io/obj_blendshapes.hpp is not included here: it needs tinyobjloader linked.
+// coart/io/obj_blendshapes.hpp and coart/io/npz.hpp are not included here: they need
+// tinyobjloader and libzip linked.
