@@ -32,6 +32,7 @@ struct EvalOptions {
   KeySource keys = KeySource::data;
   double range_start = -std::numeric_limits<double>::infinity();  ///< alignment time
   double range_end = std::numeric_limits<double>::infinity();
+  std::string aperture;  ///< lip aperture expression (Aperture::parse); empty = by channel names
 };
 
 struct EvalResult {
@@ -41,6 +42,7 @@ struct EvalResult {
   std::vector<double> times;                                  ///< the scored frames
   Eigen::MatrixXd truth, pred_learned, pred_linear, pred_cm;  ///< #scored frames by #C
   std::vector<std::string> channels;
+  std::string aperture;  ///< the lip aperture the bilabial score read
 };
 
 template <class M>
@@ -61,6 +63,10 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
   const MotionTrack& m = filled.track;
   EvalResult r;
   r.channels = ks.channels;
+  // the lip aperture first: a bad expression fails before any work
+  const Aperture ap = o.aperture.empty() ? Aperture::for_channels(ks.channels)
+                                         : Aperture::parse(o.aperture, ks.channels);
+  r.aperture = ap.expression;
   // samples: the phone midpoints in motion time
   std::vector<double> st;
   std::vector<PhoneId> ids;
@@ -155,7 +161,6 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     const auto& name = ps[ids[i]];
     if (name == "P" || name == "B" || name == "M") bilabial.push_back(nearest(st[i]));
   }
-  const Aperture ap = Aperture::for_channels(ks.channels);
   r.learned = score(r.pred_learned, r.truth, 0, n - 1, bilabial, ap);
   r.linear = score(r.pred_linear, r.truth, 0, n - 1, bilabial, ap);
   r.cohen_massaro = score(r.pred_cm, r.truth, 0, n - 1, bilabial, ap);

@@ -5,7 +5,9 @@
 /// truth is constant are skipped), and the lip-aperture error at bilabial (P, B, M) sample times.
 ///
 /// Aperture: for ARKit channels `jawOpen - mouthClose`; for markers and EMA the distance between
-/// an upper and a lower lip point (`ul`, `ll`: `ul.x/.y[/.z]`). Configurable by channel names.
+/// an upper and a lower lip point (`ul`, `ll`: `ul.x/.y[/.z]`); for FLAME (BEAT2) the jaw opening
+/// rotation `jaw.x`. Configurable by an expression: Aperture::parse("jawOpen - mouthClose", ...),
+/// "jaw.x", "0.5*jawOpen - mouthClose", "dist(ul, ll)".
 ///
 ///     predicted, truth: #frames by #C (same frames)
 
@@ -13,8 +15,11 @@
 
 #include <Eigen/Core>
 
+#include <charconv>
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace coart {
@@ -26,17 +31,25 @@ struct Scores {
 
 /// How to read lip aperture off a frame.
 struct Aperture {
-  enum Kind { difference, distance } kind = difference;
+  enum Kind { difference, distance, linear } kind = difference;
   std::vector<Eigen::Index> a, b;  ///< difference: a[0] - b[0]; distance: |point a - point b|
+  std::vector<double> weights;     ///< linear: sum of weights[k] * f[a[k]]
+  std::string expression;          ///< what it reads: "jawOpen - mouthClose", "dist(ul, ll)"
 
   double operator()(const Eigen::Ref<const Eigen::RowVectorXd>& f) const {
     if (kind == difference) return f[a[0]] - f[b[0]];
+    if (kind == linear) {
+      double s = 0;
+      for (std::size_t k = 0; k < a.size(); ++k) s += weights[k] * f[a[k]];
+      return s;
+    }
     double s = 0;
     for (std::size_t k = 0; k < a.size(); ++k) s += std::pow(f[a[k]] - f[b[k]], 2);
     return std::sqrt(s);
   }
 
-  /// ARKit (jawOpen - mouthClose) or lip points `ul`/`ll` (EMA, markers); throws when neither.
+  /// ARKit (jawOpen - mouthClose), else lip points `ul`/`ll` (EMA, markers), else FLAME jaw
+  /// opening (`jaw.x`, radians); throws when none.
   static Aperture for_channels(const std::vector<std::string>& channels) {
     auto find = [&](const std::string& n) -> Eigen::Index {
       for (std::size_t i = 0; i < channels.size(); ++i)
@@ -47,9 +60,11 @@ struct Aperture {
     if (find("jawOpen") >= 0 && find("mouthClose") >= 0) {
       ap.a = {find("jawOpen")};
       ap.b = {find("mouthClose")};
+      ap.expression = "jawOpen - mouthClose";
       return ap;
     }
     ap.kind = distance;
+    std::string upper_name, lower_name;
     for (const char* axis : {".x", ".y", ".z"}) {
       for (const char* upper : {"ul", "UL", "ULip", "UpperLip"})
         for (const char* lower : {"ll", "LL", "LLip", "LowerLip"})
@@ -57,10 +72,123 @@ struct Aperture {
               ap.a.size() == static_cast<std::size_t>(axis[1] - 'x')) {
             ap.a.push_back(find(std::string(upper) + axis));
             ap.b.push_back(find(std::string(lower) + axis));
+            upper_name = upper, lower_name = lower;
           }
     }
-    if (ap.a.empty())
-      throw OptionError("lip aperture: no jawOpen/mouthClose and no ul/ll lip channels");
+    if (!ap.a.empty()) {
+      ap.expression = "dist(" + upper_name + ", " + lower_name + ")";
+      return ap;
+    }
+    if (find("jaw.x") >= 0) {
+      ap.kind = linear;
+      ap.a = {find("jaw.x")};
+      ap.weights = {1.0};
+      ap.expression = "jaw.x";
+      return ap;
+    }
+    throw OptionError(
+        "lip aperture: no jawOpen/mouthClose, no ul/ll lip channels and no jaw.x (give an "
+        "expression: Aperture::parse, coart eval --aperture)");
+  }
+
+  /// An aperture from an expression over channel names: a sum or difference of channels with
+  /// optional coefficients (`jawOpen - mouthClose`, `jaw.x`, `0.5*jawOpen - 2 mouthClose`), or
+  /// the distance between two points with `.x/.y/.z` channels (`dist(ul, ll)`). Throws
+  /// OptionError naming an unknown channel or the place of a syntax error.
+  static Aperture parse(std::string_view expr, const std::vector<std::string>& channels) {
+    const std::string text(expr);
+    auto fail = [&](const std::string& why) -> Aperture {
+      throw OptionError("aperture '" + text + "': " + why);
+    };
+    auto find = [&](std::string_view n) -> Eigen::Index {
+      for (std::size_t i = 0; i < channels.size(); ++i)
+        if (channels[i] == n) return static_cast<Eigen::Index>(i);
+      return -1;
+    };
+    auto unknown = [&](std::string_view n) {
+      std::string known;
+      for (std::size_t i = 0; i < channels.size() && i < 12; ++i)
+        known += (i ? ", " : "") + channels[i];
+      if (channels.size() > 12) known += ", ...";
+      fail("no channel '" + std::string(n) + "' (the channels are " + known + ")");
+    };
+    auto is_space = [](char c) { return c == ' ' || c == '\t'; };
+    auto is_name = [&](char c) {
+      return !is_space(c) && c != '+' && c != '-' && c != '*' && c != '(' && c != ')' && c != ',';
+    };
+    std::size_t p = 0;
+    auto skip = [&] {
+      while (p < text.size() && is_space(text[p])) ++p;
+    };
+    auto name = [&]() -> std::string_view {
+      skip();
+      const std::size_t b = p;
+      while (p < text.size() && is_name(text[p])) ++p;
+      if (p == b)
+        fail("expected a channel name at character " + std::to_string(b + 1) +
+             (b < text.size() ? std::string(", found '") + text[b] + "'" : std::string()));
+      return std::string_view(text).substr(b, p - b);
+    };
+    Aperture ap;
+    ap.expression = text;
+    skip();
+    if (text.compare(p, 5, "dist(") == 0) {
+      p += 5;
+      const std::string_view upper = name();
+      skip();
+      if (p >= text.size() || text[p] != ',') fail("expected 'dist(UPPER, LOWER)'");
+      ++p;
+      const std::string_view lower = name();
+      skip();
+      if (p >= text.size() || text[p] != ')') fail("expected ')' after dist(UPPER, LOWER");
+      ++p;
+      skip();
+      if (p != text.size()) fail("unexpected text after dist(...)");
+      ap.kind = distance;
+      for (const char* axis : {".x", ".y", ".z"}) {
+        const Eigen::Index u = find(std::string(upper) + axis), l = find(std::string(lower) + axis);
+        if ((u >= 0) != (l >= 0))
+          unknown(u >= 0 ? std::string(lower) + axis : std::string(upper) + axis);
+        if (u >= 0) ap.a.push_back(u), ap.b.push_back(l);
+      }
+      if (ap.a.empty()) unknown(std::string(upper) + ".x");
+      return ap;
+    }
+    ap.kind = linear;
+    double sign = 1;
+    for (;;) {
+      skip();
+      if (p < text.size() && (text[p] == '+' || text[p] == '-')) {
+        if (text[p] == '-') sign = -sign;
+        ++p;
+        skip();
+      }
+      // an optional coefficient: a number followed by '*' or a space
+      double coef = 1;
+      if (p < text.size() && ((text[p] >= '0' && text[p] <= '9') || text[p] == '.')) {
+        double v = 0;
+        const auto r = std::from_chars(text.data() + p, text.data() + text.size(), v);
+        const std::size_t e = static_cast<std::size_t>(r.ptr - text.data());
+        std::size_t q = e;
+        while (q < text.size() && is_space(text[q])) ++q;
+        if (r.ec == std::errc() && std::isfinite(v) && e < text.size() &&
+            (text[q] == '*' || q > e)) {
+          coef = v;
+          p = q < text.size() && text[q] == '*' ? q + 1 : q;
+        }
+      }
+      const std::string_view n = name();
+      const Eigen::Index i = find(n);
+      if (i < 0) unknown(n);
+      ap.a.push_back(i);
+      ap.weights.push_back(sign * coef);
+      skip();
+      if (p == text.size()) break;
+      if (text[p] != '+' && text[p] != '-')
+        fail("expected '+' or '-' at character " + std::to_string(p + 1) + ", found '" + text[p] +
+             "'");
+      sign = 1;
+    }
     return ap;
   }
 };
