@@ -170,6 +170,7 @@ nlohmann::json eval_order(const EvalJob& job) {
              : (!job.paper && KeySet::has_solved(m.info)) ? KeySource::solved
                                                           : KeySource::data;
     if (job.paper) o.plan = PlanOptions::paper();
+    o.aperture = job.aperture;
     const EvalResult r = evaluate(m, job.motion, job.phones, o);
     auto scores = [](const Scores& s) {
       return nlohmann::json{{"rmse", s.rmse}, {"corr", s.corr}, {"bilabial", s.bilabial}};
@@ -178,6 +179,7 @@ nlohmann::json eval_order(const EvalJob& job) {
     nlohmann::json j{{"frames", r.learned.frames},
                      {"keys", key_names[static_cast<int>(o.keys)]},
                      {"phones", r.phones},
+                     {"aperture", r.aperture},
                      {"methods",
                       {{"learned", scores(r.learned)},
                        {"linear", scores(r.linear)},

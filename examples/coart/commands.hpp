@@ -29,6 +29,9 @@ Action add_rig(CLI::App& app);
 Action add_say(CLI::App& app);
 Action add_report(CLI::App& app);
 
+/// A motion file: coart::read_motion, and `.npz` (NumPy zip) through libzip when the tool has it.
+MotionTrack read_motion_file(const std::string& path);
+
 /// "START:END" seconds (either side may be empty).
 std::pair<double, double> parse_range(const std::string& r);
 
@@ -39,7 +42,7 @@ void progress_done();
 /// Options shared by learn and sweep: the input pairs, channels, lag, PCA.
 struct InputOptions {
   std::vector<std::string> motion, align, range;
-  std::string channels = arkit_mouth_channels;
+  std::string channels = arkit_mouth_channels;  ///< without --channels: by the first motion
   std::string lag = "auto";
   int dims = 0;
   double variance = 0.975;
@@ -94,6 +97,7 @@ struct EvalJob : ModelJob {
   bool paper = false;           ///< paper-faithful planning: no class or pooled back-off
   bool report = false;          ///< add "report": trajectories of report_channels, n-gram curves
   std::vector<std::string> report_channels;
+  std::string aperture;  ///< lip aperture expression; "" = by the channel names
 };
 /// Evaluate with the model file's order: the JSON of coart eval --json.
 nlohmann::json run_eval(const EvalJob& job);

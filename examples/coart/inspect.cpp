@@ -3,6 +3,9 @@
 
 #include <coart/io/obj_blendshapes.hpp>
 #include <coart/io/read.hpp>
+#ifdef COART_HAVE_NPZ
+#include <coart/io/npz.hpp>
+#endif
 
 #include <nlohmann/json.hpp>
 
@@ -12,10 +15,19 @@
 #include <set>
 
 namespace coart::tool {
+
+MotionTrack read_motion_file(const std::string& path) {
+  const auto ext = detail::extension_of(path);
+#ifdef COART_HAVE_NPZ
+  if (detail::equals_ci(ext, "npz") || detail::equals_ci(ext, "npy")) return read_npz_motion(path);
+#endif
+  return read_motion(path);
+}
+
 namespace {
 
 nlohmann::json inspect_motion(const std::string& path) {
-  const MotionTrack t = read_motion(path);
+  const MotionTrack t = read_motion_file(path);
   return {{"file", path},
           {"kind", "motion"},
           {"format", t.format},
@@ -100,9 +112,10 @@ Action add_inspect(CLI::App& app) {
       "inspect", "Report what motion, alignment and mesh files hold (check them before learning)");
   auto files = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option(
-         "files", *files,
-         "Motion (.json .csv .trc .c3d .ema .est), alignment (.TextGrid .lab ...) or .obj files")
+  cmd->add_option("files", *files,
+                  "Motion (.json .csv .trc .c3d .ema .est .npy .npz), alignment (.TextGrid .lab "
+                  "...) or .obj "
+                  "files")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", *json, "Print one JSON array, one object per file");

@@ -42,14 +42,16 @@ void progress_done() {
 void add_input_options(CLI::App* cmd, InputOptions& o) {
   o.cmd = cmd;
   cmd->add_option("--motion", o.motion,
-                  "Motion file (.json .csv .trc .c3d .ema .est); repeat, one per --align")
+                  "Motion file (.json .csv .trc .c3d .ema .est .npy .npz); repeat, one per --align")
       ->required();
   cmd->add_option("--align", o.align, "Alignment of the motion before it (.TextGrid .lab ...)")
       ->required();
   cmd->add_option(
       "--range", o.range,
       "START:END seconds of the input pair before it to use (alignment time), e.g. 0:39.9");
-  cmd->add_option("--channels", o.channels, "Channel name patterns")->capture_default_str();
+  cmd->add_option("--channels", o.channels,
+                  "Channel name patterns (default: ARKit mouth channels; expr*,jaw.* for FLAME)")
+      ->capture_default_str();
   cmd->add_option("--lag", o.lag,
                   "Motion-behind-audio lag in seconds, or 'auto' (search -0.3..0.3 s)")
       ->capture_default_str();
@@ -91,10 +93,11 @@ Dataset load_inputs(InputOptions& o) {
   std::vector<TakeInput> takes;
   for (std::size_t i = 0; i < o.motion.size(); ++i) {
     progress("reading " + o.motion[i]);
-    TakeInput t{read_motion(o.motion[i]), read_alignment(o.align[i]), ranges[i].first,
+    TakeInput t{read_motion_file(o.motion[i]), read_alignment(o.align[i]), ranges[i].first,
                 ranges[i].second};
     takes.push_back(std::move(t));
   }
+  if (o.cmd->count("--channels") == 0) o.channels = default_channels(takes.front().motion);
   DatasetOptions d;
   d.channels = o.channels;
   d.pca.dims = o.dims;
@@ -281,6 +284,7 @@ Action add_eval(CLI::App& app) {
   auto range = std::make_shared<std::string>();
   auto keys = std::make_shared<std::string>("preset");
   auto preset = std::make_shared<std::string>("best");
+  auto aperture = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--motion", *motion, "Held-out motion file")
@@ -299,13 +303,18 @@ Action add_eval(CLI::App& app) {
                   "pooled back-off)")
       ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
+  cmd->add_option("--aperture", *aperture,
+                  "Lip aperture for the bilabial score, over the model's channels: a sum or "
+                  "difference of channels with optional coefficients ('jawOpen - mouthClose', "
+                  "'jaw.x') or dist(UPPER, LOWER) of two points; default by the channel names");
   cmd->add_flag("--json", *json, "Print exactly one JSON object");
   return [=]() {
     if (!cmd->parsed()) return -1;
     EvalJob job;
     job.load_model(*model);
-    job.motion = read_motion(*motion);
+    job.motion = read_motion_file(*motion);
     job.phones = read_alignment(*align);
+    job.aperture = *aperture;
     if (!range->empty()) {
       std::tie(job.range_start, job.range_end) = parse_range(*range);
     }
@@ -316,9 +325,10 @@ Action add_eval(CLI::App& app) {
       std::cout << j.dump() << "\n";
       return 0;
     }
-    std::printf("%zu frames, %zu phones, %s keys, %s planning\n", j["frames"].get<std::size_t>(),
-                j["phones"].get<std::size_t>(), j["keys"].get<std::string>().c_str(),
-                preset->c_str());
+    std::printf("%zu frames, %zu phones, %s keys, %s planning, aperture %s\n",
+                j["frames"].get<std::size_t>(), j["phones"].get<std::size_t>(),
+                j["keys"].get<std::string>().c_str(), preset->c_str(),
+                j["aperture"].get<std::string>().c_str());
     std::printf("  method          RMSE     corr   bilabial\n");
     for (const char* name : {"learned", "linear", "cohen_massaro"}) {
       const auto& s = j["methods"][name];

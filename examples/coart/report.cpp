@@ -192,7 +192,7 @@ Action add_report(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     EvalJob job;
     job.load_model(*model);
-    job.motion = read_motion(*motion);
+    job.motion = read_motion_file(*motion);
     job.phones = read_alignment(*align);
     if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);
     job.report = true;

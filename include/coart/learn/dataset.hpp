@@ -24,6 +24,19 @@ namespace coart {
 
 /// The ARKit mouth channels: the default selection for blendshape data.
 inline constexpr const char* arkit_mouth_channels = "jaw*,mouth*,cheekPuff*";
+/// FLAME face parameters (BEAT2 .npz): every expression coefficient and the jaw rotation.
+inline constexpr const char* flame_channels = "expr*,jaw.*";
+
+/// The default selection for a track: FLAME's when it has `jaw.x` and `expr*` channels and no
+/// ARKit mouth channel, else the ARKit mouth channels.
+inline std::string default_channels(const MotionTrack& t) {
+  bool arkit = false, expr = false;
+  for (const auto& c : t.channels) {
+    arkit = arkit || detail::glob_match_ci("mouth*", c) || c == "jawOpen";
+    expr = expr || detail::glob_match_ci("expr*", c);
+  }
+  return !arkit && expr && t.channel_index("jaw.x") >= 0 ? flame_channels : arkit_mouth_channels;
+}
 
 struct TakeInput {
   MotionTrack motion;
