@@ -26,6 +26,7 @@
 #include <coart/detail/text.hpp>
 #undef COART_DETAIL_INSIDE
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -70,6 +71,18 @@ struct NpyArray {
 
 namespace detail {
 
+/// prefix + index, zero-padded to two digits or more as `count` needs: c00..c99, c000..c100.
+inline std::vector<std::string> numbered_names(const std::string& prefix, std::size_t count) {
+  std::size_t width = 2;
+  for (std::size_t m = 100; m < count; m *= 10) ++width;
+  std::vector<std::string> names;
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::string num = std::to_string(j);
+    names.push_back(prefix + std::string(width - std::min(width, num.size()), '0') + num);
+  }
+  return names;
+}
+
 /// A cursor over the header dict literal; errors name the byte offset in the file.
 class NpyHeader {
  public:
@@ -83,11 +96,11 @@ class NpyHeader {
     while (p_ < t_.size() && (t_[p_] == ' ' || t_[p_] == '\t' || t_[p_] == '\n' || t_[p_] == '\r'))
       ++p_;
   }
-  bool eat(char c) {
+  bool peek(char c) {
     skip_ws();
-    if (p_ < t_.size() && t_[p_] == c) return ++p_, true;
-    return false;
+    return p_ < t_.size() && t_[p_] == c;
   }
+  bool eat(char c) { return peek(c) ? (++p_, true) : false; }
   void expect(char c, const char* what) {
     if (!eat(c)) fail(std::string("expected ") + what + ", found " + found());
   }
@@ -226,8 +239,7 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
     const std::string key = h.string_literal();
     h.expect(':', "':'");
     if (key == "descr") {
-      h.skip_ws();
-      if (h.eat('[')) h.fail("structured dtypes (a field list) are not supported");
+      if (h.peek('[')) h.fail("structured dtypes (a field list) are not supported");
       a.descr = h.string_literal();
       have_descr = true;
     } else if (key == "fortran_order") {
@@ -276,19 +288,18 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
 
   // the data: exactly prod(shape) items, checked before allocating
   std::size_t count = 1;
+  constexpr auto max = std::numeric_limits<std::size_t>::max();
   for (auto dim : a.shape) {
-    if (dim != 0 && count > std::numeric_limits<std::size_t>::max() / dim)
+    if (dim != 0 && count > max / dim)
       throw ParseError(at_descr, "shape " + a.describe() + " overflows");
     count *= dim;
   }
+  if (count > max / a.item_size) throw ParseError(at_descr, "shape " + a.describe() + " overflows");
   const std::size_t offset = start + header_len, have = data.size() - offset;
-  if ((a.item_size && count > have / a.item_size) || count * a.item_size != have)
-    throw ParseError(
-        Location::at_byte(source, offset),
-        "shape " + a.describe() + " needs " +
-            (a.item_size && count > have / a.item_size ? "more than " + std::to_string(have)
-                                                       : std::to_string(count * a.item_size)) +
-            " bytes of data, the file has " + std::to_string(have));
+  if (count * a.item_size != have)
+    throw ParseError(Location::at_byte(source, offset),
+                     "shape " + a.describe() + " needs " + std::to_string(count * a.item_size) +
+                         " bytes of data, the file has " + std::to_string(have));
 
   // file order -> C order: walk the file's items with a multi-index (first index fastest when
   // Fortran), placing each at its C offset
@@ -339,12 +350,7 @@ inline MotionTrack npy_motion(const NpyArray& a, double fps, const std::string& 
   MotionTrack t;
   t.source = source;
   t.rate = fps;
-  std::size_t width = 2;
-  for (std::size_t m = 100; m < c; m *= 10) ++width;
-  for (std::size_t j = 0; j < c; ++j) {
-    std::string num = std::to_string(j);
-    t.channels.push_back(prefix + std::string(width - std::min(width, num.size()), '0') + num);
-  }
+  t.channels = detail::numbered_names(prefix, c);
   t.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(c));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < c; ++j) {

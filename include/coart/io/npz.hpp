@@ -206,12 +206,9 @@ inline MotionTrack npz_motion(const NpzArchive& z, const NpzMotionOptions& o = {
     if (poses)
       for (std::size_t j = 0; j < 3; ++j) all.values[i * nc + ne + j] = poses->at(i, 66 + j);
   }
-  MotionTrack t = npy_motion(all, fps, z.source, "expr");
-  if (poses) {
-    t.channels[ne] = "jaw.x";
-    t.channels[ne + 1] = "jaw.y";
-    t.channels[ne + 2] = "jaw.z";
-  }
+  MotionTrack t = npy_motion(all, fps, z.source);
+  t.channels = detail::numbered_names("expr", ne);
+  if (poses) t.channels.insert(t.channels.end(), {"jaw.x", "jaw.y", "jaw.z"});
   std::string model;
   if (const NpyArray* m = z.find("model"); m && m->is_string() && m->size() == 1)
     model = ", " + m->strings[0];
