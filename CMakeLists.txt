@@ -31,6 +31,22 @@ target_include_directories(coart INTERFACE
 target_compile_features(coart INTERFACE cxx_std_20)
 target_link_libraries(coart INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
 
+# coart::audio: the headers in coart/audio/ (reading speech audio, aligning and recognizing its
+# phones) and the C libraries they call: libsndfile, libsamplerate, PocketSphinx (pkg-config).
+# Not part of coart::coart; coart's tool and tests need it.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(COART_AUDIO_LIBS QUIET IMPORTED_TARGET sndfile samplerate pocketsphinx sphinxbase)
+endif()
+if(COART_AUDIO_LIBS_FOUND)
+  add_library(coart_audio INTERFACE)
+  add_library(coart::audio ALIAS coart_audio)
+  target_link_libraries(coart_audio INTERFACE coart PkgConfig::COART_AUDIO_LIBS)
+elseif(COART_BUILD_TESTS OR COART_BUILD_EXAMPLES)
+  message(FATAL_ERROR "coart's tool and tests need libsndfile, libsamplerate and PocketSphinx "
+                      "(pkg-config modules sndfile samplerate pocketsphinx sphinxbase): run scripts/setup")
+endif()
+
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -5,7 +5,7 @@ find_package(tinyobjloader REQUIRED)
 # linked into one runner; ctest runs each file's cases as its own test.
 file(GLOB_RECURSE COART_UNIT_TESTS CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
      "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp")
-list(FILTER COART_UNIT_TESTS EXCLUDE REGEX "^(consumer|fuzz|data)/|_not_a_")
+list(FILTER COART_UNIT_TESTS EXCLUDE REGEX "^(consumer|fuzz|data|audio)/|_not_a_")
 add_executable(coart_tests main.cpp ${COART_UNIT_TESTS})
 target_link_libraries(coart_tests PRIVATE coart::coart doctest::doctest tinyobjloader::tinyobjloader coart_dev_flags)
 target_compile_definitions(coart_tests PRIVATE COART_ENABLE_ASSERTS
@@ -17,20 +17,44 @@ foreach(test_file IN LISTS COART_UNIT_TESTS)
   set_tests_properties(unit/${test_name} PROPERTIES LABELS unit)
 endforeach()
 
+# --- coart/audio (libsndfile, libsamplerate, PocketSphinx): its own runner, so the rest of the unit
+# tests do not link the C libraries.
+file(GLOB COART_AUDIO_TESTS CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+     "${CMAKE_CURRENT_SOURCE_DIR}/audio/*.cpp")
+add_executable(coart_audio_tests main.cpp ${COART_AUDIO_TESTS})
+target_link_libraries(coart_audio_tests PRIVATE coart::audio doctest::doctest coart_dev_flags)
+target_compile_definitions(coart_audio_tests PRIVATE COART_ENABLE_ASSERTS
+                           COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                           COART_MODEL="${PROJECT_SOURCE_DIR}/examples/assets/default.coart")
+foreach(test_file IN LISTS COART_AUDIO_TESTS)
+  string(REGEX REPLACE "\\.cpp$" "" test_name "${test_file}")
+  add_test(NAME unit/${test_name} COMMAND coart_audio_tests --source-file=*${test_file} --no-intro
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(unit/${test_name} PROPERTIES LABELS "unit;audio")
+endforeach()
+
 # --- Each public header compiles on its own (generated translation units; the build is the check).
 file(GLOB_RECURSE COART_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/include"
      "${PROJECT_SOURCE_DIR}/include/coart/*.hpp")
 list(FILTER COART_PUBLIC_HEADERS EXCLUDE REGEX "/detail/")
 set(COART_HEADER_TUS)
+set(COART_AUDIO_HEADER_TUS)
 foreach(header IN LISTS COART_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER "${header}" tu)
   set(tu_path "${CMAKE_CURRENT_BINARY_DIR}/headers/${tu}.cpp")
   file(CONFIGURE OUTPUT "${tu_path}" CONTENT "#include <${header}>\n#include <${header}>  // include guard\n")
-  list(APPEND COART_HEADER_TUS "${tu_path}")
+  if(header MATCHES "^coart/audio/")
+    list(APPEND COART_AUDIO_HEADER_TUS "${tu_path}")
+  else()
+    list(APPEND COART_HEADER_TUS "${tu_path}")
+  endif()
 endforeach()
 add_library(coart_header_check OBJECT ${COART_HEADER_TUS})
 target_link_libraries(coart_header_check PRIVATE coart::coart coart_dev_flags)
 target_compile_options(coart_header_check PRIVATE -O0)
+add_library(coart_audio_header_check OBJECT ${COART_AUDIO_HEADER_TUS})
+target_link_libraries(coart_audio_header_check PRIVATE coart::audio coart_dev_flags)
+target_compile_options(coart_audio_header_check PRIVATE -O0)
 
 # --- Compile-fail: misuse stops with coart's message.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

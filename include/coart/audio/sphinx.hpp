@@ -1,0 +1,763 @@
+#pragma once
+/// \file sphinx.hpp
+/// Speech audio -> timed phones with PocketSphinx (the Debian packages libpocketsphinx-dev and
+/// pocketsphinx-en-us): forced alignment of a transcript, phone recognition without one, and a
+/// streaming recognizer fed by audio chunks. Needs the coart::audio CMake target; not included by
+/// coart/coart.hpp.
+///
+/// Forced alignment (align_transcript): the transcript's words are looked up in the CMU
+/// dictionary shipped with the acoustic model (every alternative pronunciation, `word(2)`, ...),
+/// and turned into a finite-state grammar whose arcs are single phones: optional silence (or
+/// noise) before, between and after the words, then the phones of one of each word's
+/// pronunciations. PocketSphinx's FSG search decodes the audio against it with context-dependent
+/// (triphone) models; every arc is its own dictionary entry, so the best path's segments give each
+/// phone's frames (10 ms) and the word it belongs to. A path that does not reach the grammar's end
+/// means the transcript does not fit the audio: an Error, never a partial result.
+///
+/// Phone recognition (recognize_phones, PhoneStream): PocketSphinx's allphone search with the
+/// shipped phone language model (en-us-phone.lm.bin); the result is marked `recognized`.
+///
+/// Output: ARPAbet phones (PocketSphinx's SIL and noise fillers become coart's "sil") as a
+/// coart::PhoneSequence, plus a word tier.
+///
+/// Example:
+///     coart::Audio a = coart::read_audio("take.wav");
+///     coart::SpeechAligner aligner;                          // the installed en-us model
+///     coart::AudioAlignment r = aligner.align(a, "this was easy for us");
+///     for (const auto& p : r.phones.phones) std::printf("%s %.2f %.2f\n", ...);
+
+#include <coart/audio/read_audio.hpp>
+#include <coart/phone/alignment.hpp>
+
+#include <pocketsphinx.h>
+#include <sphinxbase/err.h>
+#include <sphinxbase/fsg_model.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace coart {
+
+/// Where the PocketSphinx model files are. Default: $COART_SPHINX_MODEL, else Debian's
+/// pocketsphinx-en-us (/usr/share/pocketsphinx/model/en-us).
+struct SphinxModel {
+  std::string hmm;       ///< acoustic model directory
+  std::string dict;      ///< pronunciation dictionary (CMU format)
+  std::string phone_lm;  ///< phone language model for recognition
+
+  static SphinxModel installed() {
+    const char* env = std::getenv("COART_SPHINX_MODEL");
+    const std::string dir = env && *env ? env : "/usr/share/pocketsphinx/model/en-us";
+    return {dir + "/en-us", dir + "/cmudict-en-us.dict", dir + "/en-us-phone.lm.bin"};
+  }
+  /// Throws IoError naming the first missing file, with how to install it.
+  void check() const {
+    for (const auto* p : {&hmm, &dict, &phone_lm})
+      if (!std::filesystem::exists(*p))
+        throw IoError(Location{*p},
+                      "PocketSphinx model file missing (install the Debian package "
+                      "pocketsphinx-en-us, or set COART_SPHINX_MODEL to a model directory)");
+  }
+};
+
+/// A CMU-format pronunciation dictionary: `word PH ON ES`, alternatives as `word(2) ...`.
+class PronunciationDictionary {
+ public:
+  static PronunciationDictionary load(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw IoError(Location{path}, "cannot open the pronunciation dictionary");
+    PronunciationDictionary d;
+    d.source_ = path;
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#' || line[0] == ';') continue;
+      std::size_t i = line.find_first_of(" \t");
+      if (i == std::string::npos) continue;
+      std::string word = line.substr(0, i);
+      if (auto p = word.find('('); p != std::string::npos && p > 0 && word.back() == ')')
+        word.resize(p);
+      std::vector<std::string> phones;
+      while (i < line.size()) {
+        const auto b = line.find_first_not_of(" \t\r", i);
+        if (b == std::string::npos || line[b] == '#') break;
+        const auto e = line.find_first_of(" \t\r", b);
+        phones.push_back(line.substr(b, e == std::string::npos ? std::string::npos : e - b));
+        i = e == std::string::npos ? line.size() : e;
+      }
+      if (!phones.empty()) d.entries_[lower(word)].push_back(std::move(phones));
+    }
+    return d;
+  }
+  /// Every pronunciation of `word` (lower-cased), or nullptr.
+  const std::vector<std::vector<std::string>>* find(const std::string& word) const {
+    auto it = entries_.find(lower(word));
+    return it == entries_.end() ? nullptr : &it->second;
+  }
+  std::size_t size() const { return entries_.size(); }
+  const std::string& source() const { return source_; }
+
+  static std::string lower(std::string s) {
+    for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  }
+
+ private:
+  std::unordered_map<std::string, std::vector<std::vector<std::string>>> entries_;
+  std::string source_;
+};
+
+/// The words of a transcript: lower-cased, split at white space and punctuation (apostrophes
+/// inside words kept: "don't").
+inline std::vector<std::string> transcript_words(const std::string& text) {
+  std::vector<std::string> words;
+  std::string w;
+  auto flush = [&] {
+    while (!w.empty() && w.back() == '\'') w.pop_back();
+    std::size_t b = 0;
+    while (b < w.size() && w[b] == '\'') ++b;
+    if (b < w.size()) words.push_back(w.substr(b));
+    w.clear();
+  };
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '\'' || u >= 0x80)
+      w += static_cast<char>(std::tolower(u));
+    else
+      flush();
+  }
+  flush();
+  return words;
+}
+
+/// A number as English words ("1984" -> nineteen eighty four is not attempted: "one thousand nine
+/// hundred eighty four"); digits only, below a million; otherwise empty.
+inline std::vector<std::string> number_words(const std::string& token) {
+  if (token.empty() || token.size() > 6 ||
+      token.find_first_not_of("0123456789") != std::string::npos)
+    return {};
+  static const char* ones[] = {"zero",    "one",     "two",       "three",    "four",
+                               "five",    "six",     "seven",     "eight",    "nine",
+                               "ten",     "eleven",  "twelve",    "thirteen", "fourteen",
+                               "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
+  static const char* tens[] = {"",      "",      "twenty",  "thirty", "forty",
+                               "fifty", "sixty", "seventy", "eighty", "ninety"};
+  std::vector<std::string> w;
+  auto below_thousand = [&](int n) {
+    if (n >= 100) {
+      w.push_back(ones[n / 100]);
+      w.push_back("hundred");
+      n %= 100;
+    }
+    if (n >= 20) {
+      w.push_back(tens[n / 10]);
+      if (n % 10) w.push_back(ones[n % 10]);
+    } else if (n > 0) {
+      w.push_back(ones[n]);
+    }
+  };
+  const int n = std::stoi(token);
+  if (n == 0) return {"zero"};
+  if (n >= 1000) {
+    below_thousand(n / 1000);
+    w.push_back("thousand");
+  }
+  below_thousand(n % 1000);
+  return w;
+}
+
+/// Timed phones and words from audio.
+struct AudioAlignment {
+  PhoneSequence phones;              ///< ARPAbet; silences as "sil"
+  std::vector<LabelInterval> words;  ///< the transcript's words (empty when recognized)
+  bool recognized = false;           ///< true: phone recognition without a transcript
+  double duration = 0;               ///< of the audio, seconds
+  double score_per_frame = 0;        ///< acoustic log-likelihood per frame (natural log)
+};
+
+struct SpeechOptions {
+  SphinxModel model = SphinxModel::installed();
+  double beam = 1e-60;           ///< HMM beam (alignment); wider is slower but never loses the path
+  double word_beam = 1e-50;      ///< phone-exit beam (alignment)
+  double silence_penalty = 0.5;  ///< probability of an optional silence between words
+  bool noise = true;             ///< allow PocketSphinx's noise filler where silence may be
+  /// A word not in the dictionary: false = Error naming it; true = recognize its phones (any
+  /// sequence of one or more) and tell `warn`.
+  bool unknown_words_as_phones = false;
+  std::function<void(const std::string&)> warn;  ///< warnings (nullptr: none)
+  /// A silence of 0.3 s or more whose frames are this often as loud as the aligned speech means
+  /// words are missing from the transcript (an Error); 0 = no check. The bundled takes peak at 0.4.
+  double loud_silence_share = 0.6;
+  /// Seconds added to every boundary: PocketSphinx's segments start ~10 ms early against
+  /// hand and Montreal Forced Aligner boundaries (measured on the bundled takes).
+  double boundary_shift = 0.01;
+  // recognition
+  double recognition_beam = 1e-20;
+  double language_weight = 2.0;
+  int recognition_hmms = 3000;  ///< most HMMs active per frame (speed against accuracy)
+};
+
+namespace detail {
+
+/// A PocketSphinx decoder, configured from `-name value` pairs; logging off.
+class SphinxDecoder {
+ public:
+  explicit SphinxDecoder(std::vector<std::string> args) {
+    err_set_logfp(nullptr);
+    args.insert(args.begin(), "coart");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    config_ = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size() - 1),
+                             argv.data() + 1, TRUE);
+    if (!config_) throw Error("PocketSphinx: invalid configuration");
+    ps_ = ps_init(config_);
+    if (!ps_) {
+      cmd_ln_free_r(config_);
+      throw Error("PocketSphinx: cannot load the model (is pocketsphinx-en-us installed?)");
+    }
+  }
+  ~SphinxDecoder() {
+    if (ps_) ps_free(ps_);
+    if (config_) cmd_ln_free_r(config_);
+  }
+  SphinxDecoder(const SphinxDecoder&) = delete;
+  SphinxDecoder& operator=(const SphinxDecoder&) = delete;
+  ps_decoder_t* get() const { return ps_; }
+
+  /// frames per second of the front end
+  int frame_rate() const { return static_cast<int>(cmd_ln_int_r(config_, "-frate")); }
+
+  struct Segment {
+    std::string word;
+    int start = 0, end = 0;  ///< frames, end exclusive
+    int ascr = 0;
+  };
+  /// The best path's segments (call after ps_end_utt, or during an utterance).
+  std::vector<Segment> segments() const {
+    std::vector<Segment> out;
+    for (ps_seg_t* s = ps_seg_iter(ps_); s; s = ps_seg_next(s)) {
+      Segment g;
+      g.word = ps_seg_word(s);
+      ps_seg_frames(s, &g.start, &g.end);
+      g.end += 1;
+      int32 ascr = 0, lscr = 0, lback = 0;
+      ps_seg_prob(s, &ascr, &lscr, &lback);
+      g.ascr = ascr;
+      out.push_back(std::move(g));
+    }
+    return out;
+  }
+  void decode(const Audio& a) {
+    const auto pcm = to_pcm16(a.samples.data(), a.samples.size());
+    if (ps_start_utt(ps_) < 0) throw Error("PocketSphinx: cannot start the utterance");
+    if (ps_process_raw(ps_, pcm.data(), pcm.size(), FALSE, TRUE) < 0)
+      throw Error("PocketSphinx: decoding failed");
+    if (ps_end_utt(ps_) < 0) throw Error("PocketSphinx: decoding failed");
+  }
+  /// The best path's score per frame (natural log), after an utterance.
+  double score_per_frame() const {
+    int32 score = 0;
+    if (!ps_get_hyp(ps_, &score)) return -INFINITY;
+    const int n = ps_get_n_frames(ps_);
+    return n > 0 ? log_of(score) / n : 0;
+  }
+  double log_of(int sphinx_log) const { return logmath_log_to_ln(ps_get_logmath(ps_), sphinx_log); }
+
+ private:
+  cmd_ln_t* config_ = nullptr;
+  ps_decoder_t* ps_ = nullptr;
+};
+
+/// The acoustic model's speech phones (ARPAbet, no stress).
+inline const std::vector<std::string>& sphinx_phones() {
+  static const std::vector<std::string> p = [] {
+    const auto names = PhoneSet::arpabet().names();
+    return std::vector<std::string>(names.begin() + 1, names.end());
+  }();
+  return p;
+}
+
+inline std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+inline void check_rate(const Audio& a) {
+  if (a.rate != 16000)
+    throw OptionError("PocketSphinx needs 16 kHz audio: read it with read_audio (which resamples)");
+}
+
+/// A PocketSphinx phone or filler as a coart label: fillers and SIL -> "sil".
+inline std::string arpabet_label(const std::string& w) {
+  if (w.empty() || w == "SIL" || w == "<sil>" || w == "<s>" || w == "</s>" || w[0] == '+' ||
+      w[0] == '[' || w == "NULL")
+    return "sil";
+  return w;
+}
+
+/// Merge adjacent silences, fill gaps with silence, check times.
+inline PhoneSequence finish_phones(std::vector<LabelInterval> iv, const std::string& source,
+                                   const std::string& format) {
+  std::vector<LabelInterval> merged;
+  for (auto& p : iv) {
+    if (!merged.empty() && p.start > merged.back().end + 1e-9)
+      merged.push_back({merged.back().end, p.start, "sil", 0});
+    if (!merged.empty() && p.label == "sil" && merged.back().label == "sil")
+      merged.back().end = p.end;
+    else
+      merged.push_back(std::move(p));
+  }
+  return to_phone_sequence(merged, source, format);
+}
+
+inline std::vector<std::string> recognizer_args(const SpeechOptions& o, bool live) {
+  static const std::filesystem::path empty = [] {
+    auto p = std::filesystem::temp_directory_path() / "coart-empty.dict";
+    if (!std::filesystem::exists(p)) std::ofstream(p.string()).flush();
+    return p;
+  }();
+  std::vector<std::string> a{"-hmm",
+                             o.model.hmm,
+                             "-dict",
+                             empty.string(),
+                             "-allphone",
+                             o.model.phone_lm,
+                             "-beam",
+                             sci(o.recognition_beam),
+                             "-pbeam",
+                             sci(o.recognition_beam),
+                             "-lw",
+                             sci(o.language_weight),
+                             "-maxhmmpf",
+                             std::to_string(o.recognition_hmms),
+                             "-remove_silence",
+                             "no",
+                             "-logfn",
+                             "/dev/null"};
+  if (live) a.insert(a.end(), {"-cmn", "live"});
+  return a;
+}
+
+/// The recognizer's segments from frame `from` on, as phones (times shifted by `offset` frames).
+inline AudioAlignment recognized_phones(const SphinxDecoder& d, const Audio& audio,
+                                        const SpeechOptions& o, int from, int n_frames) {
+  const double fr = d.frame_rate();
+  std::vector<LabelInterval> phones;
+  AudioAlignment r;
+  r.recognized = true;
+  r.duration = audio.duration();
+  for (const auto& s : d.segments()) {
+    if (s.end <= from) continue;
+    const double t0 = s.start == 0 ? 0.0 : std::min(r.duration, s.start / fr + o.boundary_shift);
+    const double t1 =
+        s.end >= n_frames ? r.duration : std::min(r.duration, s.end / fr + o.boundary_shift);
+    if (t1 > t0) phones.push_back({t0, t1, arpabet_label(s.word), 0});
+  }
+  if (phones.empty()) throw Error("recognize: " + audio.source + ": no phones recognized");
+  if (phones.back().end < r.duration) phones.push_back({phones.back().end, r.duration, "sil", 0});
+  r.phones = finish_phones(std::move(phones), audio.source, "PocketSphinx phone recognition");
+  return r;
+}
+
+/// Speech the alignment calls silence: the longest run of silence whose frames are mostly as loud
+/// as the aligned speech (median level of the frames inside phones, minus 10 dB). A transcript
+/// that leaves words out puts them there. Returns {start, end} seconds, or {0, 0}.
+inline std::pair<double, double> loud_silence(const Audio& a, const PhoneSequence& phones,
+                                              double* loud_share = nullptr) {
+  const std::size_t hop = static_cast<std::size_t>(a.rate / 100), win = hop * 5 / 2;
+  const std::size_t n = a.samples.size() > win ? (a.samples.size() - win) / hop + 1 : 0;
+  std::vector<double> db(n);
+  for (std::size_t f = 0; f < n; ++f) {
+    double e = 1e-10;
+    for (std::size_t i = 0; i < win; ++i)
+      e += double(a.samples[f * hop + i]) * a.samples[f * hop + i];
+    db[f] = 10 * std::log10(e / static_cast<double>(win));
+  }
+  auto frame = [&](double t) {
+    return std::min(n, static_cast<std::size_t>(std::max(0.0, t * 100)));
+  };
+  std::vector<double> speech;
+  for (const auto& p : phones.phones)
+    if (p.id != 0)
+      for (std::size_t f = frame(p.start); f < frame(p.end); ++f) speech.push_back(db[f]);
+  if (speech.empty()) return {0, 0};
+  std::nth_element(speech.begin(), speech.begin() + static_cast<std::ptrdiff_t>(speech.size() / 2),
+                   speech.end());
+  const double level = speech[speech.size() / 2] - 10;
+  std::pair<double, double> worst{0, 0};
+  double worst_share = 0;
+  for (const auto& p : phones.phones) {
+    if (p.id != 0 || p.duration() < 0.3) continue;
+    std::size_t loud = 0, total = 0;
+    for (std::size_t f = frame(p.start); f < frame(p.end); ++f, ++total) loud += db[f] > level;
+    const double share = total ? static_cast<double>(loud) / static_cast<double>(total) : 0;
+    if (share > worst_share) worst_share = share, worst = {p.start, p.end};
+  }
+  if (loud_share) *loud_share = worst_share;
+  return worst;
+}
+
+}  // namespace detail
+
+/// Forced alignment of transcripts with one loaded acoustic model and dictionary.
+class SpeechAligner {
+ public:
+  explicit SpeechAligner(SpeechOptions o = {})
+      : o_(std::move(o)), dict_((o_.model.check(), PronunciationDictionary::load(o_.model.dict))) {
+    empty_dict_ = std::filesystem::temp_directory_path() / "coart-empty.dict";
+    if (!std::filesystem::exists(empty_dict_)) std::ofstream(empty_dict_.string()).flush();
+    decoder_.emplace(std::vector<std::string>{"-hmm",
+                                              o_.model.hmm,
+                                              "-dict",
+                                              empty_dict_.string(),
+                                              "-beam",
+                                              detail::sci(o_.beam),
+                                              "-wbeam",
+                                              detail::sci(o_.word_beam),
+                                              "-pbeam",
+                                              detail::sci(o_.word_beam),
+                                              "-bestpath",
+                                              "no",
+                                              "-fsgusefiller",
+                                              "no",
+                                              "-maxhmmpf",
+                                              "-1",
+                                              "-wip",
+                                              "1.0",
+                                              "-pip",
+                                              "1.0",
+                                              "-remove_silence",
+                                              "no",
+                                              "-logfn",
+                                              "/dev/null"});
+  }
+
+  const PronunciationDictionary& dictionary() const { return dict_; }
+
+  /// Align `text` (words separated by spaces or punctuation) to the audio. Throws Error naming
+  /// an out-of-vocabulary word, or when the transcript does not fit the audio.
+  AudioAlignment align(const Audio& audio, const std::string& text) {
+    detail::check_rate(audio);
+    const auto words = transcript_words(text);
+    if (words.empty()) throw OptionError("align: the transcript has no words");
+    std::vector<const std::vector<std::vector<std::string>>*> prons;
+    for (const auto& w : words) {
+      const auto* p = dict_.find(w);
+      if (!p) p = spelled(w);
+      if (!p && !o_.unknown_words_as_phones)
+        throw Error("align: the word '" + w + "' is not in the pronunciation dictionary (" +
+                    dict_.source() +
+                    "): spell it as it sounds, or add it to a copy of the dictionary");
+      if (!p && o_.warn)
+        o_.warn("'" + w + "' is not in the pronunciation dictionary: its phones are recognized");
+      prons.push_back(p);
+    }
+    ps_decoder_t* ps = decoder_->get();
+    const std::string prefix = "u" + std::to_string(utterance_++) + "_";
+    struct Arc {
+      int word = -1;  ///< -1: a silence
+      std::string label;
+    };
+    std::unordered_map<std::string, Arc> arcs;
+    // states: boundary b_w (before word w's optional silence), b'_w (after it); word chains
+    int n_state = 0;
+    std::vector<std::tuple<int, int, std::string>> trans;      // from, to, dict word ("" = null)
+    std::vector<std::tuple<int, int, std::string>> loop_arcs;  // phone loops of unknown words
+    std::vector<std::pair<int, int>> nulls, skip_nulls;        // skip_nulls: probability 1
+    auto new_state = [&] { return n_state++; };
+    auto add_word = [&](const std::string& phone, int word, bool silence) {
+      const std::string name = prefix + std::to_string(arcs.size());
+      if (ps_add_word(ps, name.c_str(), phone.c_str(), FALSE) < 0)
+        throw Error("align: PocketSphinx does not know the phone '" + phone + "' (word '" +
+                    (word >= 0 ? words[static_cast<std::size_t>(word)] : std::string("sil")) +
+                    "')");
+      arcs[name] = {word, silence ? "sil" : phone};
+      return name;
+    };
+    int b = new_state();
+    const int start = b;
+    for (std::size_t w = 0; w <= words.size(); ++w) {
+      const int after = new_state();
+      nulls.emplace_back(b, after);
+      trans.emplace_back(b, after, add_word("SIL", -1, true));
+      if (o_.noise) trans.emplace_back(b, after, add_word("+NSN+", -1, true));
+      if (w == words.size()) {
+        b = after;
+        break;
+      }
+      const int next = new_state();
+      if (!prons[w]) {  // out of vocabulary: 1 .. n phones, any of them (n from its spelling)
+        const std::size_t n = std::clamp<std::size_t>(words[w].size(), 2, 12);
+        int s = after;
+        for (std::size_t k = 0; k < n; ++k) {
+          const int t = k + 1 == n ? next : new_state();
+          for (const auto& ph : detail::sphinx_phones())
+            loop_arcs.emplace_back(s, t, add_word(ph, static_cast<int>(w), false));
+          if (k > 0) {
+            nulls.emplace_back(s, next);
+            skip_nulls.emplace_back(s, next);
+          }
+          s = t;
+        }
+      } else {
+        for (const auto& pron : *prons[w]) {
+          int s = after;
+          for (std::size_t k = 0; k < pron.size(); ++k) {
+            const int t = k + 1 == pron.size() ? next : new_state();
+            trans.emplace_back(s, t, add_word(pron[k], static_cast<int>(w), false));
+            s = t;
+          }
+        }
+      }
+      b = next;
+    }
+    logmath_t* lmath = ps_get_logmath(ps);
+    fsg_model_t* fsg = fsg_model_init("coart_align", lmath, 1.0f, n_state);
+    fsg->start_state = start;
+    fsg->final_state = b;
+    const int32 sil_logp = logmath_log(lmath, o_.silence_penalty);
+    const int32 skip_logp = logmath_log(lmath, 1 - o_.silence_penalty);
+    for (auto& [from, to, name] : trans) {
+      const bool sil = arcs[name].word < 0;
+      fsg_model_trans_add(fsg, from, to, sil ? sil_logp : 0, fsg_model_word_add(fsg, name.c_str()));
+    }
+    const int32 loop_logp = logmath_log(lmath, 0.02);
+    for (auto& [from, to, name] : loop_arcs)
+      fsg_model_trans_add(fsg, from, to, loop_logp, fsg_model_word_add(fsg, name.c_str()));
+    for (auto [from, to] : nulls) {
+      const bool one =
+          std::find(skip_nulls.begin(), skip_nulls.end(), std::pair{from, to}) != skip_nulls.end();
+      fsg_model_null_trans_add(fsg, from, to, one ? 0 : skip_logp);
+    }
+    glist_free(fsg_model_null_trans_closure(fsg, nullptr));
+    const int set = ps_set_fsg(ps, "coart_align", fsg);
+    fsg_model_free(fsg);
+    if (set < 0 || ps_set_search(ps, "coart_align") < 0)
+      throw Error("align: PocketSphinx cannot build the alignment search");
+    decoder_->decode(audio);
+    const auto segs = decoder_->segments();
+    const double fr = decoder_->frame_rate();
+    const int n_frames = ps_get_n_frames(ps);
+
+    AudioAlignment r;
+    r.duration = audio.duration();
+    std::vector<LabelInterval> phones;
+    int last_word = -1;
+    double ascr = 0;
+    int frames = 0;
+    for (const auto& s : segs) {
+      auto it = arcs.find(s.word);
+      if (it == arcs.end()) continue;  // <s>, </s>
+      ascr += decoder_->log_of(s.ascr);
+      frames += s.end - s.start;
+      // the first frame starts at 0 and the last ends with the audio, shifted or not
+      const double t0 = s.start == 0 ? 0.0 : std::min(r.duration, s.start / fr + o_.boundary_shift);
+      const double t1 =
+          s.end >= n_frames ? r.duration : std::min(r.duration, s.end / fr + o_.boundary_shift);
+      phones.push_back({t0, t1, it->second.label, 0});
+      const int w = it->second.word;
+      if (w >= 0) {
+        if (w != last_word) {
+          if (w != last_word + 1) break;
+          r.words.push_back({t0, t1, words[static_cast<std::size_t>(w)], 0});
+          last_word = w;
+        } else {
+          r.words.back().end = t1;
+        }
+      }
+    }
+    if (last_word + 1 != static_cast<int>(words.size()) || phones.empty())
+      throw Error(
+          "align: " + audio.source + ": the transcript does not fit the audio (" +
+          std::to_string(last_word + 1) + " of " + std::to_string(words.size()) + " words aligned" +
+          (last_word + 1 < static_cast<int>(words.size())
+               ? ", first unaligned: '" + words[static_cast<std::size_t>(last_word + 1)] + "'"
+               : std::string()) +
+          ")");
+    if (phones.back().end < r.duration) phones.push_back({phones.back().end, r.duration, "sil", 0});
+    r.score_per_frame = decoder_->score_per_frame();
+    r.phones = detail::finish_phones(std::move(phones), audio.source, "PocketSphinx alignment");
+    if (o_.loud_silence_share > 0) {
+      double share = 0;
+      const auto [t0, t1] = detail::loud_silence(audio, r.phones, &share);
+      if (share >= o_.loud_silence_share)
+        throw Error("align: " + audio.source + ": the transcript does not fit the audio: " +
+                    detail::sci(t1 - t0) + " s of speech at " + detail::sci(t0) + ".." +
+                    detail::sci(t1) + " s is not in it");
+    }
+    return r;
+  }
+
+ private:
+  /// The pronunciations of a number token, spelled out (cached), or nullptr.
+  const std::vector<std::vector<std::string>>* spelled(const std::string& token) {
+    if (auto it = spelled_.find(token); it != spelled_.end()) return &it->second;
+    const auto ws = number_words(token);
+    if (ws.empty()) return nullptr;
+    std::vector<std::vector<std::string>> prons{{}};
+    for (const auto& w : ws) {
+      const auto* p = dict_.find(w);
+      if (!p) return nullptr;
+      std::vector<std::vector<std::string>> next;
+      for (const auto& head : prons)
+        for (const auto& tail : *p)
+          if (next.size() < 8) {
+            next.push_back(head);
+            next.back().insert(next.back().end(), tail.begin(), tail.end());
+          }
+      prons = std::move(next);
+    }
+    return &(spelled_[token] = std::move(prons));
+  }
+
+  SpeechOptions o_;
+  PronunciationDictionary dict_;
+  std::unordered_map<std::string, std::vector<std::vector<std::string>>> spelled_;
+  std::filesystem::path empty_dict_;
+  std::optional<detail::SphinxDecoder> decoder_;
+  int utterance_ = 0;
+};
+
+/// Phone recognition without a transcript: PocketSphinx's allphone search with the model's phone
+/// language model. The result is marked `recognized`.
+class PhoneRecognizer {
+ public:
+  explicit PhoneRecognizer(SpeechOptions o = {}) : o_(std::move(o)) {
+    o_.model.check();
+    decoder_.emplace(detail::recognizer_args(o_, false));
+  }
+
+  AudioAlignment recognize(const Audio& audio) {
+    detail::check_rate(audio);
+    decoder_->decode(audio);
+    AudioAlignment r =
+        detail::recognized_phones(*decoder_, audio, o_, 0, ps_get_n_frames(decoder_->get()));
+    r.score_per_frame = decoder_->score_per_frame();
+    return r;
+  }
+  /// Total acoustic + phone-LM score per frame of the last recognize() (natural log).
+  detail::SphinxDecoder& decoder() { return *decoder_; }
+
+ private:
+  SpeechOptions o_;
+  std::optional<detail::SphinxDecoder> decoder_;
+};
+
+/// Streaming phone recognition: feed audio chunks as they arrive (16 kHz mono), get each phone
+/// once it is final. A phone is final when it ends at least `lag` seconds before the last audio
+/// fed (the recognizer rarely revises its best path that far back); once given out it is never
+/// revised, and the next phone starts where it ended. Latency per phone (audio fed when it was
+/// given out, minus its end) is at least `lag` plus up to one chunk; latency() reports it.
+/// finish() ends the utterance and gives out the rest. The phones can go straight to
+/// coart::Stream::push (coart/synth/stream.hpp).
+///
+///     coart::PhoneStream ps;
+///     for (auto chunk : chunks) for (const auto& p : ps.feed(chunk)) stream.push(p, sink);
+///     for (const auto& p : ps.finish()) stream.push(p, sink);
+class PhoneStream {
+ public:
+  explicit PhoneStream(SpeechOptions o = {}, double lag = 0.3) : o_(std::move(o)), lag_(lag) {
+    if (!(lag >= 0)) throw OptionError("phone stream: lag must be >= 0 s");
+    o_.model.check();
+    decoder_.emplace(detail::recognizer_args(o_, true));
+    frame_rate_ = decoder_->frame_rate();
+  }
+  PhoneStream(const PhoneStream&) = delete;
+  PhoneStream& operator=(const PhoneStream&) = delete;
+
+  /// Feed `n` samples; returns the phones that became final.
+  std::vector<TimedPhone> feed(const float* samples, std::size_t n) {
+    if (finished_) throw OptionError("phone stream: feed after finish");
+    if (!started_) {
+      if (ps_start_utt(decoder_->get()) < 0) throw Error("PocketSphinx: cannot start");
+      started_ = true;
+    }
+    const auto pcm = to_pcm16(samples, n);
+    if (ps_process_raw(decoder_->get(), pcm.data(), pcm.size(), FALSE, FALSE) < 0)
+      throw Error("PocketSphinx: decoding failed");
+    fed_ += n;
+    const int final_frames =
+        ps_get_n_frames(decoder_->get()) - static_cast<int>(std::lround(lag_ * frame_rate_));
+    return take(final_frames, false);
+  }
+  std::vector<TimedPhone> feed(const std::vector<float>& chunk) {
+    return feed(chunk.data(), chunk.size());
+  }
+
+  /// No more audio: the remaining phones, through the end of what was fed.
+  std::vector<TimedPhone> finish() {
+    if (finished_) return {};
+    finished_ = true;
+    if (!started_) return {};
+    if (ps_end_utt(decoder_->get()) < 0) throw Error("PocketSphinx: decoding failed");
+    return take(std::numeric_limits<int>::max(), true);
+  }
+
+  /// Seconds of audio fed so far.
+  double fed() const { return static_cast<double>(fed_) / 16000.0; }
+  /// Latency of the phones given out so far (seconds): the largest, and the mean.
+  double max_latency() const { return max_latency_; }
+  double mean_latency() const { return count_ ? sum_latency_ / static_cast<double>(count_) : 0; }
+  std::size_t phones() const { return count_; }
+
+ private:
+  std::vector<TimedPhone> take(int final_frames, bool last) {
+    std::vector<TimedPhone> out;
+    const auto segs = decoder_->segments();
+    const int n_frames = ps_get_n_frames(decoder_->get());
+    for (const auto& s : segs) {
+      if (s.end <= emitted_) continue;
+      if (s.end > final_frames) break;
+      const int start = std::max(s.start, emitted_);
+      if (s.end <= start) continue;
+      TimedPhone p;
+      p.label = detail::arpabet_label(s.word);
+      p.id = PhoneSet::arpabet().map(p.label);
+      p.start = start == 0 ? 0.0 : start / frame_rate_ + o_.boundary_shift;
+      p.end = last && s.end >= n_frames ? fed() : s.end / frame_rate_ + o_.boundary_shift;
+      if (!out.empty() && out.back().id == p.id && p.id == PhoneSet::silence()) {
+        out.back().end = p.end;
+      } else {
+        out.push_back(std::move(p));
+      }
+      emitted_ = s.end;
+    }
+    if (last && (out.empty() ? emitted_end_ : out.back().end) < fed()) {
+      TimedPhone p;
+      p.label = "sil";
+      p.start = out.empty() ? emitted_end_ : out.back().end;
+      p.end = fed();
+      out.push_back(std::move(p));
+    }
+    for (const auto& p : out) {
+      const double latency = std::max(0.0, fed() - p.end);
+      max_latency_ = std::max(max_latency_, latency);
+      sum_latency_ += latency;
+      ++count_;
+    }
+    if (!out.empty()) emitted_end_ = out.back().end;
+    return out;
+  }
+
+  SpeechOptions o_;
+  double lag_;
+  std::optional<detail::SphinxDecoder> decoder_;
+  double frame_rate_ = 100;
+  bool started_ = false, finished_ = false;
+  std::size_t fed_ = 0;
+  int emitted_ = 0;  ///< frames given out
+  double emitted_end_ = 0;
+  double max_latency_ = 0, sum_latency_ = 0;
+  std::size_t count_ = 0;
+};
+
+}  // namespace coart

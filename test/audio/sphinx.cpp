@@ -1,0 +1,174 @@
+// coart/audio/sphinx.hpp on real speech: forced alignment against the Montreal Forced Aligner and
+// MOCHA hand labels (thresholds from measured figures, with margin), recognition, streaming into
+// coart::Stream, and the errors.
+#include <coart/audio/sphinx.hpp>
+#include <coart/io/label_file.hpp>
+#include <coart/io/textgrid.hpp>
+#include <coart/model/model_file.hpp>
+#include <coart/phone/compare.hpp>
+#include <coart/synth/stream.hpp>
+
+#include <doctest/doctest.h>
+
+#include <string>
+
+namespace {
+const std::string data = COART_TEST_DATA;
+const std::string mocha_wav = data + "/mocha-fsew0-001/fsew0_001.wav";
+const std::string mocha_lab = data + "/mocha-fsew0-001/fsew0_001.lab";
+const std::string beat = data + "/beat2-scott-2/2_scott_0_2_2_cut";
+
+/// The words tier of a TextGrid as one transcript.
+std::string words_of(const std::string& textgrid) {
+  coart::TextGridOptions o;
+  o.tier = "words";
+  o.alignment.unknown = coart::UnknownLabelPolicy::map_to(0);
+  std::string text;
+  for (const auto& w : coart::read_textgrid(textgrid, o).phones)
+    if (!w.label.empty()) text += w.label + " ";
+  return text;
+}
+
+coart::SpeechAligner& aligner() {
+  static coart::SpeechAligner a;
+  return a;
+}
+
+std::string align_error(const coart::Audio& a, const std::string& text) {
+  try {
+    aligner().align(a, text);
+  } catch (const coart::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("transcript words: lower case, punctuation dropped, apostrophes kept; numbers") {
+  CHECK(coart::transcript_words("This was easy, for 'us'. Don't!") ==
+        std::vector<std::string>{"this", "was", "easy", "for", "us", "don't"});
+  CHECK(coart::number_words("5") == std::vector<std::string>{"five"});
+  CHECK(coart::number_words("1984") ==
+        std::vector<std::string>{"one", "thousand", "nine", "hundred", "eighty", "four"});
+  CHECK(coart::number_words("5a").empty());
+}
+
+TEST_CASE("align: MOCHA fsew0_001 against its hand labels") {
+  const coart::Audio a = coart::read_audio(mocha_wav);
+  const coart::AudioAlignment r = aligner().align(a, "This was easy for us.");
+  CHECK_FALSE(r.recognized);
+  REQUIRE(r.words.size() == 5);
+  CHECK(r.words[2].label == "easy");
+  CHECK(r.phones.phones.front().start == 0);
+  CHECK(r.phones.phones.back().end == doctest::Approx(a.duration()));
+  CHECK(r.phones.phones.front().label == "sil");
+  const auto c = coart::compare_alignments(coart::read_label_file(mocha_lab), r.phones);
+  // measured: 14 of 14 phones, 1 substitution, median 0 ms, 88% within 20 ms, 100% within 50 ms
+  CHECK(c.phone_error_rate() <= 0.15);
+  CHECK(c.median() <= 0.015);
+  CHECK(c.within(0.05) >= 0.95);
+}
+
+TEST_CASE("align: 13.8 s of BEAT2 speech against the Montreal Forced Aligner") {
+  const coart::Audio a = coart::read_audio(beat + ".wav");
+  const coart::AudioAlignment r = aligner().align(a, words_of(beat + ".TextGrid"));
+  const auto c = coart::compare_alignments(coart::read_textgrid(beat + ".TextGrid"), r.phones);
+  // measured: PER 3.6%, median 10 ms, 85.9% within 20 ms, 97.3% within 50 ms, bias +0.5 ms
+  CHECK(c.phone_error_rate() <= 0.08);
+  CHECK(c.median() <= 0.015);
+  CHECK(c.within(0.02) >= 0.78);
+  CHECK(c.within(0.05) >= 0.92);
+  CHECK(std::abs(c.bias()) <= 0.01);
+  // the words tier follows the reference words too
+  CHECK(r.words.size() == 41);
+}
+
+TEST_CASE("align: unknown words, and transcripts that do not fit the audio") {
+  const coart::Audio a = coart::read_audio(mocha_wav);
+  CHECK(align_error(a, "This was eezee for us").find("the word 'eezee' is not in the") !=
+        std::string::npos);
+  CHECK(align_error(a, "   ...  ").find("no words") != std::string::npos);
+  SUBCASE("fallback: the unknown word's phones are recognized, with a warning") {
+    std::vector<std::string> warnings;
+    coart::SpeechOptions o;
+    o.unknown_words_as_phones = true;
+    o.warn = [&](const std::string& m) { warnings.push_back(m); };
+    coart::SpeechAligner lenient(o);
+    const auto r = lenient.align(a, "This was eezee for us");
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0].find("'eezee'") != std::string::npos);
+    REQUIRE(r.words.size() == 5);
+    CHECK(r.words[2].label == "eezee");
+    CHECK(r.words[2].start == doctest::Approx(0.75).epsilon(0.1));
+  }
+  // far more words than 2.2 s can hold: no path reaches the grammar's end
+  CHECK(align_error(a,
+                    "well then I think we need to go home now and get some milk and a cat and "
+                    "then we can watch the news")
+            .find("the transcript does not fit the audio") != std::string::npos);
+  // words missing: their speech would have to be silence
+  CHECK(align_error(a, "this was").find("does not fit the audio") != std::string::npos);
+}
+
+TEST_CASE("recognize: phones without a transcript, marked as recognized") {
+  const coart::Audio a = coart::read_audio(mocha_wav);
+  coart::PhoneRecognizer rec;
+  const coart::AudioAlignment r = rec.recognize(a);
+  CHECK(r.recognized);
+  CHECK(r.words.empty());
+  CHECK(r.phones.phones.back().end == doctest::Approx(a.duration()));
+  const auto c = coart::compare_alignments(coart::read_label_file(mocha_lab), r.phones);
+  // measured: PER 43%, 8 phones matched, median 10 ms, 100% within 50 ms
+  CHECK(c.phone_error_rate() <= 0.6);
+  CHECK(c.matched >= 6);
+  CHECK(c.within(0.05) >= 0.8);
+}
+
+TEST_CASE("PhoneStream: 100 ms chunks of real speech -> final phones -> coart::Stream frames") {
+  const coart::Audio a = coart::read_audio(mocha_wav);
+  const std::string model_path = COART_MODEL;
+  const std::string bytes = coart::detail::read_file(model_path);
+  const auto h = coart::peek_model_file(bytes, model_path);
+  REQUIRE(h.degree == 3);
+  REQUIRE(h.max_order == 3);
+  const auto model = coart::model_from_bytes<coart::TriphoneModel>(bytes, model_path);
+  const auto keys = coart::KeySet::from_model(model.info);
+  coart::Stream<coart::TriphoneModel> stream(model, keys, {.fps = 60});
+  std::size_t frames = 0;
+  double last_t = -1;
+  auto sink = [&](double t, const Eigen::RowVectorXd& f) {
+    CHECK(t > last_t);
+    CHECK(f.allFinite());
+    last_t = t;
+    ++frames;
+  };
+  const double lag = 0.3;
+  coart::PhoneStream ps({}, lag);
+  std::vector<coart::TimedPhone> phones;
+  std::size_t before_end = 0;  // phones final before the audio ended
+  for (std::size_t i = 0; i < a.samples.size(); i += 1600) {
+    for (const auto& p :
+         ps.feed(a.samples.data() + i, std::min<std::size_t>(1600, a.samples.size() - i))) {
+      CHECK(p.end <= ps.fed() - lag + 1e-9 + 0.011);  // final only `lag` behind (+ the shift)
+      if (!phones.empty()) CHECK(p.start == doctest::Approx(phones.back().end));
+      phones.push_back(p);
+      stream.push(p, sink);
+    }
+  }
+  before_end = phones.size();
+  for (const auto& p : ps.finish()) {
+    phones.push_back(p);
+    stream.push(p, sink);
+  }
+  stream.finish(sink);
+  CHECK(before_end >= 8);  // most of the utterance was final while it was still being fed
+  CHECK(phones.back().end == doctest::Approx(a.duration()));
+  // measured: at most 0.48 s, mean 0.36 s (revisions of the best path add to lag + chunk)
+  CHECK(ps.max_latency() <= 0.6);
+  CHECK(ps.mean_latency() <= 0.45);
+  CHECK(frames == coart::detail::frame_count(0, a.duration(), 60));
+  coart::PhoneSequence seq;
+  seq.phones = phones;
+  const auto c = coart::compare_alignments(coart::read_label_file(mocha_lab), seq);
+  CHECK(c.phone_error_rate() <= 0.7);
+}
