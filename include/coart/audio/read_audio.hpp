@@ -145,9 +145,14 @@ inline Audio read_audio(const std::string& path, const AudioOptions& options = {
   std::string log(4096, '\0');
   sf_command(f.get(), SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
   log.resize(log.find('\0'));
-  const bool short_data =
-      log.find("should be") != std::string::npos &&
-      (log.find("data :") != std::string::npos || log.find("data:") != std::string::npos);
+  bool short_data = false;  // a line "data : 70990 (should be 35473)"
+  for (std::size_t at = log.find("data :"); at != std::string::npos;
+       at = log.find("data :", at + 1)) {
+    const auto eol = log.find('\n', at);
+    if (log.substr(at, eol == std::string::npos ? std::string::npos : eol - at).find("should be") !=
+        std::string::npos)
+      short_data = true;
+  }
   if ((info.frames > 0 && info.frames != SF_COUNT_MAX &&
        static_cast<sf_count_t>(mono.size()) < info.frames) ||
       short_data)

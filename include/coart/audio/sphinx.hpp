@@ -722,8 +722,10 @@ class PhoneStream {
       TimedPhone p;
       p.label = detail::arpabet_label(s.word);
       p.id = PhoneSet::arpabet().map(p.label);
-      p.start = start == 0 ? 0.0 : start / frame_rate_ + o_.boundary_shift;
-      p.end = last && s.end >= n_frames ? fed() : s.end / frame_rate_ + o_.boundary_shift;
+      p.start = start == 0 ? 0.0 : std::min(fed(), start / frame_rate_ + o_.boundary_shift);
+      p.end = last && s.end >= n_frames ? fed()
+                                        : std::min(fed(), s.end / frame_rate_ + o_.boundary_shift);
+      if (p.end <= p.start) continue;
       if (!out.empty() && out.back().id == p.id && p.id == PhoneSet::silence()) {
         out.back().end = p.end;
       } else {
