@@ -21,10 +21,10 @@ endif()
 
 # The coart tool.
 add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp coart/learn_order2.cpp
-               coart/learn_order3.cpp coart/learn_order4.cpp)
+               coart/learn_order3.cpp coart/learn_order4.cpp coart/align.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
-target_link_libraries(coart_tool PRIVATE coart::coart CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
+target_link_libraries(coart_tool PRIVATE coart::coart coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(COART_BUILD_TESTS)
   add_test(NAME tool/version COMMAND coart_tool --version)
   set_tests_properties(tool/version PROPERTIES PASS_REGULAR_EXPRESSION "^coart ${PROJECT_VERSION}\n$"
@@ -43,6 +43,10 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/synth_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_synth.cmake)
   set_tests_properties(tool/eval_best_and_synth PROPERTIES LABELS tool)
+  add_test(NAME tool/align_animate_speech
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/align_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_align.cmake)
+  set_tests_properties(tool/align_animate_speech PROPERTIES LABELS tool)
   find_program(COART_NODE node)
   find_program(COART_CHROMIUM NAMES chromium chromium-browser)
   add_test(NAME tool/outputs_glb_say_report

@@ -28,6 +28,8 @@ Action add_synth(CLI::App& app);
 Action add_rig(CLI::App& app);
 Action add_say(CLI::App& app);
 Action add_report(CLI::App& app);
+Action add_align(CLI::App& app);
+Action add_animate(CLI::App& app);
 
 /// "START:END" seconds (either side may be empty).
 std::pair<double, double> parse_range(const std::string& r);

@@ -1,0 +1,83 @@
+# ctest: `coart align` and `coart animate` on real speech: the alignment of a bundled BEAT2 cut lands
+# within the measured tolerance of its Montreal Forced Aligner TextGrid, outputs read back, the
+# animation lasts as long as the audio, and bad input fails with a `coart:` message and no file.
+#   cmake -DCOART=<tool> -DDATA=<test/data> -DOUT=<dir> -P check_align.cmake
+set(beat "${DATA}/beat2-scott-2/2_scott_0_2_2_cut")
+set(mocha "${DATA}/mocha-fsew0-001/fsew0_001")
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+
+# align with the TextGrid's words, compare with its phones (measured: median 10 ms, 97.3% <= 50 ms)
+execute_process(COMMAND ${COART} align ${beat}.wav --transcript ${beat}.TextGrid -o ${OUT}/cut.TextGrid
+                        --compare ${beat}.TextGrid --json
+                OUTPUT_VARIABLE s ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "coart align failed: ${err}")
+endif()
+string(JSON median GET "${s}" compare median_ms)
+string(JSON w50 GET "${s}" compare within_50ms)
+string(JSON per GET "${s}" compare phone_error_rate)
+string(JSON mode GET "${s}" mode)
+if(median GREATER 15 OR w50 LESS 0.92 OR per GREATER 0.08 OR NOT mode STREQUAL "aligned")
+  message(FATAL_ERROR "align vs MFA: median ${median} ms, within 50 ms ${w50}, PER ${per}, ${mode}")
+endif()
+message(STATUS "align vs MFA: median ${median} ms, within 50 ms ${w50}, PER ${per}")
+# the TextGrid written reads back: words and phones tiers
+execute_process(COMMAND ${COART} inspect ${OUT}/cut.TextGrid OUTPUT_VARIABLE insp RESULT_VARIABLE rc)
+if(rc OR NOT insp MATCHES "phones")
+  message(FATAL_ERROR "the written TextGrid does not read back: ${insp}")
+endif()
+
+# .lab and .json from text given on the command line
+execute_process(COMMAND ${COART} align ${mocha}.wav --text "This was easy for us." -o ${OUT}/m.lab
+                OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
+file(STRINGS ${OUT}/m.lab lab)
+list(LENGTH lab n)
+if(rc OR n LESS 14)
+  message(FATAL_ERROR "align -o .lab: rc ${rc}, ${n} lines: ${err}")
+endif()
+execute_process(COMMAND ${COART} align ${mocha}.wav --text "This was easy for us." -o ${OUT}/m.json
+                OUTPUT_QUIET RESULT_VARIABLE rc)
+file(READ ${OUT}/m.json j)
+string(JSON nw LENGTH "${j}" words)
+string(JSON w2 GET "${j}" words 2 label)
+if(rc OR NOT nw EQUAL 5 OR NOT w2 STREQUAL "easy")
+  message(FATAL_ERROR "align -o .json: ${nw} words, third '${w2}'")
+endif()
+
+# animate: CSV frames through the end of the audio (13.8 s at 60 fps: 829 frames), and a .glb
+execute_process(COMMAND ${COART} animate ${beat}.wav --transcript ${beat}.TextGrid -o ${OUT}/cut.csv --json
+                OUTPUT_VARIABLE a ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "coart animate failed: ${err}")
+endif()
+string(JSON frames GET "${a}" frames)
+if(NOT frames EQUAL 829)
+  message(FATAL_ERROR "animate: ${frames} frames for 13.8 s at 60 fps (829 expected)")
+endif()
+execute_process(COMMAND ${COART} animate ${mocha}.wav --text "This was easy for us." -o ${OUT}/m.glb
+                OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc OR NOT EXISTS ${OUT}/m.glb)
+  message(FATAL_ERROR "animate -o .glb failed: ${err}")
+endif()
+
+# bad input: a `coart:` error, exit 1, nothing written
+foreach(bad "notaudio|${mocha}.lab|--text|this|not an audio file"
+            "mismatch|${mocha}.wav|--text|this was|does not fit the audio"
+            "oov|${mocha}.wav|--text|this was eezee for us --strict-words|the word 'eezee' is not in")
+  string(REPLACE "|" ";" f "${bad}")
+  list(GET f 0 name)
+  list(GET f 1 in)
+  list(GET f 3 text)
+  list(GET f 4 expect)
+  set(extra)
+  if(text MATCHES " --strict-words$")
+    string(REPLACE " --strict-words" "" text "${text}")
+    set(extra --strict-words)
+  endif()
+  execute_process(COMMAND ${COART} align ${in} --text "${text}" ${extra} -o ${OUT}/${name}.TextGrid
+                  OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "^coart: " OR NOT err MATCHES "${expect}" OR EXISTS ${OUT}/${name}.TextGrid)
+    message(FATAL_ERROR "${name}: rc ${rc}, stderr '${err}', expected '${expect}' and no output")
+  endif()
+endforeach()
