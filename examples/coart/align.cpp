@@ -150,7 +150,7 @@ Action add_align(CLI::App& app) {
       std::cout << s.dump(2) << "\n";
       return 0;
     }
-    std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.0fx real time)%s%s\n",
+    std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.1fx real time)%s%s\n",
                 r.recognized ? "recognized" : "aligned", in->audio.c_str(), r.phones.size(),
                 r.words.size(), r.duration, seconds, seconds > 0 ? r.duration / seconds : 0,
                 out->empty() ? "" : "; wrote ", out->c_str());
