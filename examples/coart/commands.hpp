@@ -28,6 +28,8 @@ Action add_synth(CLI::App& app);
 Action add_rig(CLI::App& app);
 Action add_say(CLI::App& app);
 Action add_report(CLI::App& app);
+Action add_align(CLI::App& app);
+Action add_animate(CLI::App& app);
 
 /// A motion file: coart::read_motion, and `.npz` (NumPy zip) through libzip when the tool has it.
 MotionTrack read_motion_file(const std::string& path);
