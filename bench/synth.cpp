@@ -7,6 +7,7 @@
 // rendering the same frames from the same keys.
 #include <coart/eval/cohen_massaro.hpp>
 #include <coart/learn/learner.hpp>
+#include <coart/model/dominance.hpp>
 #include <coart/synth/stream.hpp>
 
 #include "../test/learn/synthetic.hpp"
@@ -181,6 +182,44 @@ void BM_RenderRef_CohenMassaro(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * static_cast<long>(s.times.size() * s.frame_bytes()));
 }
 
+/// Cohen-Massaro at full strength (alpha, theta per viseme class) and coart's learned dominance
+/// blend (per-class c, target timing, undershoot): the blend weights and the frames, as
+/// `coart eval` renders them.
+template <class K>
+void BM_RenderRef_Dominance(benchmark::State& state) {
+  const long size = state.range(0);
+  const bool learned = state.range(1) != 0;
+  const RenderSetup<K> s(size > 1000 ? 20 : 2000, size);
+  Eigen::MatrixXd keys(static_cast<Eigen::Index>(s.sample_keys.size()),
+                       coart::KeyShapeTraits<K>::coeffs(s.phone_keys[0]).size());
+  for (std::size_t i = 0; i < s.sample_keys.size(); ++i)
+    keys.row(static_cast<Eigen::Index>(i)) =
+        coart::KeyShapeTraits<K>::coeffs(*s.sample_keys[i]).template cast<double>().transpose();
+  coart::DominanceSamples ds;
+  ds.mids = s.plan.times;
+  for (std::size_t i = 0; i < ds.mids.size(); ++i) {
+    ds.durations.push_back(0.08);
+    ds.classes.push_back(static_cast<coart::VisemeId>(i % 15));
+    ds.vowel.push_back(i % 2 ? 1 : 0);
+  }
+  coart::Dominance d;
+  d.theta.assign(15, 0);
+  d.alpha.assign(15, 0);
+  for (int v = 0; v < 15; ++v)
+    d.theta[static_cast<std::size_t>(v)] = 60 + 3.0 * v,
+    d.alpha[static_cast<std::size_t>(v)] = 1 + 0.1 * v;
+  d.c = {1.5};
+  if (learned) {
+    d.c.assign(15, 1.5);
+    d.timing.assign(15, 0.45);
+    d.undershoot = {0.1, -0.1};
+  }
+  const Eigen::VectorXd origin = Eigen::VectorXd::Zero(keys.cols());
+  for (auto _ : state) benchmark::DoNotOptimize(d.blend(ds, s.times).apply(keys, origin));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(s.times.size()));
+  state.SetBytesProcessed(state.iterations() * static_cast<long>(s.times.size() * s.frame_bytes()));
+}
+
 void BM_StreamPushPhone(benchmark::State& state) {
   const auto& m = model<M3>();
   coart::KeySet keys;
@@ -220,9 +259,11 @@ BENCHMARK(BM_PlanRef_BareDp)
 BENCHMARK(BM_Render<Pca9>)->Arg(9);
 BENCHMARK(BM_RenderRef_Memcpy<Pca9>)->Arg(9);
 BENCHMARK(BM_RenderRef_CohenMassaro<Pca9>)->Arg(9);
+BENCHMARK(BM_RenderRef_Dominance<Pca9>)->Args({9, 0})->Args({9, 1});
 BENCHMARK(BM_Render<Mouth28>)->Arg(28);
 BENCHMARK(BM_RenderRef_Memcpy<Mouth28>)->Arg(28);
 BENCHMARK(BM_RenderRef_CohenMassaro<Mouth28>)->Arg(28);
+BENCHMARK(BM_RenderRef_Dominance<Mouth28>)->Args({28, 0})->Args({28, 1});
 BENCHMARK(BM_Render<Mesh>)->Arg(15639)->Arg(26719)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderRef_Memcpy<Mesh>)->Arg(15639)->Arg(26719)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderRef_CohenMassaro<Mesh>)

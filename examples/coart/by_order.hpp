@@ -6,6 +6,7 @@
 
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/key_set_json.hpp>
+#include <coart/learn/fit_blends.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/learn/solve_key_shapes.hpp>
@@ -57,6 +58,20 @@ nlohmann::json describe(const M& m, std::size_t bytes) {
       {"total_fitting_error", total_fitting_error(m)},
       {"bytes", bytes},
       {"bytes_per_ngram", ngrams ? static_cast<double>(bytes) / static_cast<double>(ngrams) : 0.0}};
+  nlohmann::json blends = nlohmann::json::array();
+  for (const auto& b : m.info.blends)
+    blends.push_back({{"name", b.name},
+                      {"linear", b.linear},
+                      {"alpha", b.dominance.alpha},
+                      {"theta", b.dominance.theta},
+                      {"c", b.dominance.c},
+                      {"timing", b.dominance.timing},
+                      {"undershoot", b.dominance.undershoot},
+                      {"solved_keys", b.keys.size() > 0}});
+  j["blends"] = blends;
+  j["key_ridge"] = m.info.blend_ridge;
+  j["classes"] = m.info.classes;
+  j["cohen_massaro_shared"] = {{"theta", m.info.cm_theta}, {"c", m.info.cm_c}};
   if (m.info.key_shapes) {
     j["channels"] = m.info.key_shapes->channels;
     j["key_shape_bytes"] = 4 * m.info.key_shapes->means.size();
@@ -87,18 +102,37 @@ nlohmann::json learn_order(const LearnJob& job) {
     progress_done();
     m.info.cm_theta = cm.theta;
     m.info.cm_c = cm.c;
-    if (job.key_ridge > 0) {
+    nlohmann::json ridge_search;
+    if (job.key_ridge != 0) {  // > 0 given, < 0 cross-validated; every method gets its own keys
+      BlendFitOptions bo;
+      bo.ridge = std::max(job.key_ridge, 0.0);
+      bo.shrink = job.blend_shrink;
+      const std::string features = "," + job.dominance + ",";
+      for (const auto& f : detail::split(job.dominance, ",", false))
+        if (f != "c" && f != "timing" && f != "undershoot" && f != "none")
+          throw OptionError("--dominance '" + job.dominance + "': '" + std::string(f) +
+                            "' is not one of c, timing, undershoot, none");
+      bo.learned_c = features.find(",c,") != std::string::npos;
+      bo.learned_timing = features.find(",timing,") != std::string::npos;
+      bo.learned_undershoot = features.find(",undershoot,") != std::string::npos;
+      bo.progress = [](const std::string& what) { progress(what); };
+      const BlendFit bf = fit_blends(*job.dataset, job.lag, m.info, bo);
+      m.info.blends = bf.blends;
+      m.info.blend_ridge = bf.ridge;
+      if (!bf.search.ridges.empty())
+        ridge_search = {{"ridges", bf.search.ridges}, {"rmse", bf.search.rmse}};
       progress("solving key shapes for the model's blending");
       SolveKeyOptions so;
-      so.ridge = job.key_ridge;
+      so.ridge = bf.ridge;
       m.info.key_shapes->solved = solve_key_shapes(m, *job.dataset, job.lag, so);
-      m.info.key_shapes->solved_ridge = job.key_ridge;
+      m.info.key_shapes->solved_ridge = bf.ridge;
       progress_done();
     }
     const std::string bytes = model_to_bytes(m);
     if (!job.out.empty()) write_file_atomically(job.out, bytes);
     nlohmann::json j = describe(m, bytes.size());
     j["bytes_without_key_shapes"] = curve_bytes;
+    if (!ridge_search.is_null()) j["key_ridge_search"] = ridge_search;
     return j;
   });
 }
@@ -109,6 +143,7 @@ nlohmann::json info_order(const ModelJob& job) {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
     M bare = m;
     bare.info.key_shapes.reset();
+    for (auto& b : bare.info.blends) b.keys.resize(0, 0);
     nlohmann::json j = describe(m, job.model_bytes.size());
     j["bytes_without_key_shapes"] = model_to_bytes(bare).size();
     j["file"] = job.model_path;
@@ -172,26 +207,23 @@ nlohmann::json eval_order(const EvalJob& job) {
     if (job.paper) o.plan = PlanOptions::paper();
     o.aperture = job.aperture;
     const EvalResult r = evaluate(m, job.motion, job.phones, o);
-    auto scores = [](const Scores& s) {
-      return nlohmann::json{{"rmse", s.rmse}, {"corr", s.corr}, {"bilabial", s.bilabial}};
-    };
-    const char* key_names[] = {"data", "solved", "oracle"};
-    nlohmann::json j{{"frames", r.learned.frames},
-                     {"keys", key_names[static_cast<int>(o.keys)]},
-                     {"phones", r.phones},
-                     {"aperture", r.aperture},
-                     {"methods",
-                      {{"learned", scores(r.learned)},
-                       {"linear", scores(r.linear)},
-                       {"cohen_massaro", scores(r.cohen_massaro)}}},
-                     {"coverage",
-                      {{"exact", r.coverage[0]},
-                       {"class", r.coverage[1]},
-                       {"pooled", r.coverage[2]},
-                       {"linear", r.coverage[3]}}}};
+    nlohmann::json j = eval_json(r, o.keys);
     if (job.report) j["report"] = report_data(m, r, job.report_channels);
     return j;
   });
+}
+
+/// Do all-zero channel values mean the neutral face (blendshape weights, FLAME parameters), so that
+/// silence can hold them? Not for markers or EMA coils (positions).
+inline bool zero_is_rest(const std::vector<std::string>& channels) {
+  for (const auto& c : channels) {
+    const bool blendshape = c.rfind("jaw", 0) == 0 || c.rfind("mouth", 0) == 0 ||
+                            c.rfind("cheek", 0) == 0 || c.rfind("expr", 0) == 0 ||
+                            c.rfind("tongue", 0) == 0;
+    const bool point = c.size() > 2 && c[c.size() - 2] == '.' && c.rfind("jaw.", 0) != 0;
+    if (!blendshape || point) return false;
+  }
+  return !channels.empty();
 }
 
 template <int N>
@@ -199,13 +231,25 @@ SynthResult synth_order(const SynthJob& job) {
   SynthResult out;
   out.summary = with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    const ModelInfo::Blend* dom = job.method == "ngram" || (job.method == "auto" && job.paper)
+                                      ? nullptr
+                                      : m.info.blend("dominance");
+    if (job.method == "dominance" && !dom)
+      throw OptionError(job.model_path +
+                        ": --method dominance, but the model has no learned "
+                        "dominance blend (coart learn --preset best makes one)");
     KeySetFile keys;
     if (job.keys == "model" || job.keys == "solved" || job.keys == "means") {
       const bool solved = job.keys != "means" && !job.paper;
-      keys.keys = KeySet::from_model(m.info, solved ? KeySet::Kind::solved : KeySet::Kind::means);
+      keys.keys = KeySet::from_model(m.info, solved ? KeySet::Kind::solved : KeySet::Kind::means,
+                                     dom ? "dominance" : "");
     } else {
       keys = read_key_set_json(job.keys, m.info);
     }
+    if (job.rest == "zero" ||
+        (job.rest == "auto" && job.keys != "means" && zero_is_rest(keys.keys.channels) &&
+         (job.keys == "model" || job.keys == "solved")))
+      keys.keys.keys.row(0).setZero();  // silence holds the rig's neutral, not the capture's rest
     for (const auto& [name, gain] : job.gains)
       if (!keys.keys.set_gain(name, gain, m.info))
         throw OptionError("--gain " + name + ": neither a phone of the model nor a viseme class");
@@ -213,6 +257,7 @@ SynthResult synth_order(const SynthJob& job) {
     o.fps = job.fps;
     o.lag = job.lag_from_model ? m.info.lag : job.lag;
     if (job.paper) o.plan = PlanOptions::paper();
+    if (dom) o.dominance = dom->dominance;
     out.animation = synthesize(m, job.phones, keys.keys, o, keys.overrides);
     out.phones = m.info.phones;
     return nlohmann::json{{"frames", out.animation.times.size()},
@@ -221,6 +266,8 @@ SynthResult synth_order(const SynthJob& job) {
                           {"samples", out.animation.samples},
                           {"channels", out.animation.channels.size()},
                           {"keys", keys.keys.source},
+                          {"method", dom ? "dominance" : "ngram"},
+                          {"rest", keys.keys.keys.row(0).isZero() ? "zero" : "capture"},
                           {"unresolved_phones", keys.unresolved},
                           {"coverage",
                            {{"exact", out.animation.coverage[0]},

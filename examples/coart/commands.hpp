@@ -13,6 +13,11 @@
 #include <string>
 #include <vector>
 
+namespace coart {
+struct EvalResult;
+enum class KeySource;
+}  // namespace coart
+
 namespace coart::tool {
 
 /// A registered subcommand's action, run after parsing; returns the exit code, or -1 when its
@@ -24,6 +29,7 @@ Action add_learn(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_info(CLI::App& app);
 Action add_eval(CLI::App& app);
+Action add_cv(CLI::App& app);
 Action add_synth(CLI::App& app);
 Action add_rig(CLI::App& app);
 Action add_say(CLI::App& app);
@@ -51,12 +57,17 @@ struct InputOptions {
   int order = 3;
   double shrink = 5;
   std::string preset = "best";
-  double key_ridge = 300;
+  double key_ridge = -1;        ///< < 0: chosen by cross-validation on the training part
+  double blend_shrink = 0.1;    ///< the blends' pull toward the shared dominance (chosen by cv)
+  std::string dominance = "c";  ///< what the learned dominance blend learns (chosen by cv)
   CLI::App* cmd = nullptr;
 };
 void add_input_options(CLI::App* cmd, InputOptions& o);
 /// Read the files and build the PCA dataset (progress on stderr).
 Dataset load_inputs(InputOptions& o);
+/// The two halves of load_inputs: read the input pairs (with their ranges), then build.
+std::vector<TakeInput> read_takes(InputOptions& o);
+Dataset build_inputs(const InputOptions& o, const std::vector<TakeInput>& takes);
 /// The lag: a number, or "auto" (searched on the dataset; returns the search too).
 double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report);
 
@@ -67,7 +78,9 @@ struct LearnJob {
   int order = 3;
   double shrink = 0;
   std::string out;
-  double key_ridge = 0;  ///< > 0: solve key shapes for the model's blending with this ridge
+  double key_ridge = 0;  ///< != 0: key shapes for every method (> 0 this ridge, < 0 by CV)
+  double blend_shrink = 0.1;
+  std::string dominance = "c";
 };
 /// Learn with the compile-time order N and the runtime degree, save, return a summary.
 nlohmann::json learn_order2(const LearnJob&);
@@ -101,6 +114,8 @@ struct EvalJob : ModelJob {
   std::vector<std::string> report_channels;
   std::string aperture;  ///< lip aperture expression; "" = by the channel names
 };
+/// The JSON of `coart eval --json` for an evaluation with the given key source.
+nlohmann::json eval_json(const EvalResult& r, KeySource keys);
 /// Evaluate with the model file's order: the JSON of coart eval --json.
 nlohmann::json run_eval(const EvalJob& job);
 /// Evaluate a model of order N on held-out data: the JSON of `coart eval --json`.
@@ -115,6 +130,8 @@ struct SynthJob : ModelJob {
   double lag = 0;
   bool lag_from_model = false;
   bool paper = false;
+  std::string method = "auto";  ///< ngram, dominance, or auto (dominance under best when present)
+  std::string rest = "auto";  ///< silence key: zero (neutral), capture, auto (zero for blendshapes)
 };
 struct SynthResult {
   Animation animation;

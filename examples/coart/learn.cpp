@@ -2,13 +2,16 @@
 // C(D), and what a model file holds.
 #include "commands.hpp"
 
+#include <coart/eval/evaluate.hpp>
 #include <coart/io/read.hpp>
 #include <coart/learn/lag.hpp>
 #include <coart/model/model_file.hpp>
 
 #include <unistd.h>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <tuple>
 
@@ -73,9 +76,19 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "An explicit --shrink wins")
       ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
+  cmd->add_option("--blend-shrink", o.blend_shrink,
+                  "Pull of the per-class dominance parameters toward the shared ones (strength / "
+                  "class count), for the Cohen-Massaro baseline and the learned dominance blend")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--dominance", o.dominance,
+                  "What the learned dominance blend learns beyond per-class alpha and theta: a "
+                  "comma list of c (exponent per class), timing (target position in the phone), "
+                  "undershoot (short phones reach less of their key); 'none' for neither")
+      ->capture_default_str();
 }
 
-Dataset load_inputs(InputOptions& o) {
+std::vector<TakeInput> read_takes(InputOptions& o) {
   if (o.cmd->count("--shrink") == 0) o.shrink = o.preset == "paper" ? 0.0 : 5.0;
   if (o.motion.size() != o.align.size())
     throw OptionError(std::to_string(o.motion.size()) + " --motion files for " +
@@ -98,6 +111,10 @@ Dataset load_inputs(InputOptions& o) {
     takes.push_back(std::move(t));
   }
   if (o.cmd->count("--channels") == 0) o.channels = default_channels(takes.front().motion);
+  return takes;
+}
+
+Dataset build_inputs(const InputOptions& o, const std::vector<TakeInput>& takes) {
   DatasetOptions d;
   d.channels = o.channels;
   d.pca.dims = o.dims;
@@ -107,6 +124,8 @@ Dataset load_inputs(InputOptions& o) {
   progress_done();
   return ds;
 }
+
+Dataset load_inputs(InputOptions& o) { return build_inputs(o, read_takes(o)); }
 
 double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report) {
   if (o.lag != "auto") {
@@ -153,10 +172,11 @@ Action add_learn(CLI::App& app) {
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
   cmd->add_option("--key-ridge", o->key_ridge,
-                  "Solve key shapes for the model's blending, pulled toward the phone means with "
-                  "this ridge (frames' worth; 0 = do not; the paper preset does not)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+                  "Solve key shapes for each method's own blending (the learned curves, linear, "
+                  "Cohen-Massaro, the learned dominance blend), pulled toward the phone means with "
+                  "this ridge (frames' worth); default: chosen by 4-fold cross-validation over "
+                  "time blocks of the training part; 0 = do not (the paper preset does not)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("-o,--output", *out, "Model file to write")->required();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [cmd, o, degree, out, json]() {
@@ -165,7 +185,8 @@ Action add_learn(CLI::App& app) {
     const Dataset ds = load_inputs(*o);
     nlohmann::json report;
     const double lag = resolve_lag(*o, ds, &report);
-    LearnJob job{&ds, lag, *degree, o->order, o->shrink, *out, o->key_ridge};
+    LearnJob job{&ds,  lag,          *degree,         o->order,    o->shrink,
+                 *out, o->key_ridge, o->blend_shrink, o->dominance};
     nlohmann::json summary = learn_any(job);
     summary["output"] = *out;
     summary["lag_source"] = report["lag"]["source"];
@@ -187,8 +208,20 @@ Action add_learn(CLI::App& app) {
                   ord["order"].get<int>(), ord["ngrams"].get<std::size_t>(),
                   ord["class_ngrams"].get<std::size_t>(), ord["error"].get<double>());
     std::printf("  C(%d)        %.4f\n", *degree, summary["total_fitting_error"].get<double>());
-    if (o->key_ridge > 0)
-      std::printf("  key shapes  phone means, and solved for the model (ridge %g)\n", o->key_ridge);
+    if (o->key_ridge != 0)
+      std::printf("  key shapes  phone means, and solved for each method (ridge %g%s)\n",
+                  summary["key_ridge"].get<double>(),
+                  summary.contains("key_ridge_search") ? ", cross-validated" : "");
+    for (const auto& b : summary["blends"]) {
+      if (b["linear"].get<bool>()) continue;
+      const auto& th = b["theta"];
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& t : th)
+        lo = std::min(lo, t.get<double>()), hi = std::max(hi, t.get<double>());
+      std::printf("  %-20s theta %.1f..%.1f /s over %zu value(s)%s\n",
+                  b["name"].get<std::string>().c_str(), lo, hi, th.size(),
+                  b["timing"].empty() ? "" : ", learned timing and undershoot");
+    }
     std::printf("  size        %zu bytes (%zu without key shapes, %.1f bytes per n-gram)\n",
                 summary["bytes"].get<std::size_t>(),
                 summary["bytes_without_key_shapes"].get<std::size_t>(),
@@ -293,10 +326,10 @@ Action add_eval(CLI::App& app) {
   cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
   cmd->add_option("--range", *range, "START:END seconds to score (alignment time), e.g. 39.9:51");
   cmd->add_option("--keys", *keys,
-                  "Key shapes: data (the model's phone means, every method), solved (the learned "
-                  "method uses the key shapes solved for it, the baselines the means), oracle "
-                  "(each test phone's own sample); default: solved under --preset best when the "
-                  "model has them, else data")
+                  "Key shapes: data (the model's phone means, every method), solved (every "
+                  "method uses key shapes solved for its own blending; one the model has none "
+                  "for keeps the means), oracle (each test phone's own sample); default: solved "
+                  "under --preset best when the model has them, else data")
       ->check(CLI::IsMember({"data", "solved", "oracle"}));
   cmd->add_option("--preset", *preset,
                   "Planning: paper (exact n-grams, unseen diphones linear) or best (class and "
@@ -329,11 +362,35 @@ Action add_eval(CLI::App& app) {
                 j["frames"].get<std::size_t>(), j["phones"].get<std::size_t>(),
                 j["keys"].get<std::string>().c_str(), preset->c_str(),
                 j["aperture"].get<std::string>().c_str());
-    std::printf("  method          RMSE     corr   bilabial\n");
-    for (const char* name : {"learned", "linear", "cohen_massaro"}) {
-      const auto& s = j["methods"][name];
-      std::printf("  %-14s %.4f   %.3f   %.4f\n", name, s["rmse"].get<double>(),
-                  s["corr"].get<double>(), s["bilabial"].get<double>());
+    auto num = [](const nlohmann::json& x) { return x.is_number() ? x.get<double>() : NAN; };
+    auto ci = [&](const nlohmann::json& m, const char* k) {
+      if (!m.contains("intervals") || m["intervals"][k].is_null()) return std::string();
+      char b[64];
+      std::snprintf(b, sizeof b, " [%.4f, %.4f]", num(m["intervals"][k]["lo"]),
+                    num(m["intervals"][k]["hi"]));
+      return std::string(b);
+    };
+    std::printf("  %-21s %-6s %-25s %-23s %-8s %-6s %s\n", "method", "keys", "RMSE [95% CI]",
+                "corr [95% CI]", "bilabial", "range", "closures");
+    for (const auto& [name, m] : j["methods"].items()) {
+      char rm[64], co[64];
+      std::snprintf(rm, sizeof rm, "%.4f%s", m["rmse"].get<double>(), ci(m, "rmse").c_str());
+      std::snprintf(co, sizeof co, "%.3f%s", m["corr"].get<double>(), ci(m, "corr").c_str());
+      std::printf("  %-21s %-6s %-25s %-23s %-8.4f %-6.2f %.0f%%\n", name.c_str(),
+                  m["keys"].get<std::string>().c_str(), rm, co, m["bilabial"].get<double>(),
+                  num(m["range_ratio"]), 100 * num(m["closure_hit_rate"]));
+    }
+    if (j.contains("differences")) {
+      std::printf("  differences (paired bootstrap, %.0f%%, %.1f s blocks):\n",
+                  100 * j["bootstrap"]["level"].get<double>(),
+                  j["bootstrap"]["block_seconds"].get<double>());
+      for (const auto& [name, d] : j["differences"].items()) {
+        if (d["rmse"].is_null()) continue;
+        std::printf("    %-34s RMSE %+.4f [%+.4f, %+.4f]   corr %+.3f [%+.3f, %+.3f]\n",
+                    name.c_str(), num(d["rmse"]["estimate"]), num(d["rmse"]["lo"]),
+                    num(d["rmse"]["hi"]), num(d["corr"]["estimate"]), num(d["corr"]["lo"]),
+                    num(d["corr"]["hi"]));
+      }
     }
     const auto& c = j["coverage"];
     std::printf("  segments: %.0f%% exact, %.0f%% class, %.0f%% pooled, %.0f%% linear\n",
@@ -345,6 +402,217 @@ Action add_eval(CLI::App& app) {
 
 nlohmann::json run_eval(const EvalJob& job) {
   return call_by_order(std::array{eval_order2, eval_order3, eval_order4}, job);
+}
+
+}  // namespace coart::tool
+
+namespace coart::tool {
+
+nlohmann::json eval_json(const EvalResult& r, KeySource keys) {
+  const char* key_names[] = {"data", "solved", "oracle"};
+  auto metrics = [](const Metrics& m) {
+    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+    nlohmann::json per = nlohmann::json::object();
+    for (std::size_t c = 0; c < m.per_channel.size() && c < m.channels.size(); ++c)
+      per[m.channels[c]] = {{"rmse", num(m.per_channel[c].rmse)},
+                            {"corr", num(m.per_channel[c].corr)},
+                            {"range_ratio", num(m.per_channel[c].range_ratio)},
+                            {"jerk_ratio", num(m.per_channel[c].jerk_ratio)}};
+    return nlohmann::json{{"range_ratio", num(m.overall.range_ratio)},
+                          {"jerk", num(m.overall.jerk)},
+                          {"jerk_truth", num(m.overall.jerk_truth)},
+                          {"jerk_ratio", num(m.overall.jerk_ratio)},
+                          {"closure_hit_rate", num(m.closure.hit_rate)},
+                          {"closure_level", num(m.closure.level)},
+                          {"closures", m.closure.rows},
+                          {"per_channel", per}};
+  };
+  auto interval = [](const Interval& i) {
+    if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return nlohmann::json();
+    return nlohmann::json{{"estimate", i.estimate}, {"lo", i.lo}, {"hi", i.hi}};
+  };
+  static constexpr Metric all[] = {Metric::rmse,           Metric::corr,
+                                   Metric::range_ratio,    Metric::closure_hit_rate,
+                                   Metric::aperture_error, Metric::jerk_ratio};
+  nlohmann::json methods = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.methods.size(); ++i) {
+    const auto& mr = r.methods[i];
+    nlohmann::json j = {{"rmse", mr.scores.rmse},
+                        {"corr", mr.scores.corr},
+                        {"bilabial", mr.scores.bilabial},
+                        {"keys", mr.keys}};
+    j.update(metrics(mr.metrics));
+    if (r.bootstrap) {
+      nlohmann::json ci = nlohmann::json::object();
+      for (Metric k : all) ci[metric_name(k)] = interval(r.bootstrap->at(i, k));
+      j["intervals"] = ci;
+    }
+    methods[mr.name] = j;
+  }
+  nlohmann::json j{{"frames", r.learned.frames},
+                   {"keys", key_names[static_cast<int>(keys)]},
+                   {"phones", r.phones},
+                   {"aperture", r.aperture},
+                   {"methods", methods},
+                   {"coverage",
+                    {{"exact", r.coverage[0]},
+                     {"class", r.coverage[1]},
+                     {"pooled", r.coverage[2]},
+                     {"linear", r.coverage[3]}}}};
+  if (r.bootstrap) {
+    const auto& b = *r.bootstrap;
+    j["bootstrap"] = {{"block_seconds", static_cast<double>(b.block_frames) / r.fps},
+                      {"blocks", b.blocks},
+                      {"resamples", b.resamples},
+                      {"level", b.level}};
+    nlohmann::json diffs = nlohmann::json::object();
+    for (const char* a : {"learned", "dominance"}) {
+      if (!r.method(a)) continue;
+      for (const auto& other : r.methods) {
+        if (other.name == a || other.name == "learned" || other.name == "dominance") continue;
+        nlohmann::json d = nlohmann::json::object();
+        for (Metric k : all)
+          d[metric_name(k)] = interval(b.diff(r.method_index(a), r.method_index(other.name), k));
+        diffs[std::string(a) + " - " + other.name] = d;
+      }
+    }
+    if (r.method("dominance"))
+      diffs["dominance - learned"] = [&] {
+        nlohmann::json d = nlohmann::json::object();
+        for (Metric k : all)
+          d[metric_name(k)] =
+              interval(b.diff(r.method_index("dominance"), r.method_index("learned"), k));
+        return d;
+      }();
+    j["differences"] = diffs;
+  }
+  return j;
+}
+
+}  // namespace coart::tool
+
+namespace coart::tool {
+
+Action add_cv(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "cv",
+      "k-fold cross-validation over contiguous time blocks: learn on the other blocks, score "
+      "each held-out block beside the baselines");
+  auto o = std::make_shared<InputOptions>();
+  auto degree = std::make_shared<int>(3);
+  auto folds = std::make_shared<int>(4);
+  auto by_take = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
+  add_input_options(cmd, *o);
+  cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--key-ridge", o->key_ridge, "As for learn (default: cross-validated)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--folds", *folds, "Contiguous time blocks per take")
+      ->check(CLI::Range(2, 50))
+      ->capture_default_str();
+  cmd->add_flag("--by-take", *by_take, "Leave one take out instead (needs two takes or more)");
+  cmd->add_flag("--json", *json, "Print JSON");
+  return [cmd, o, degree, folds, by_take, json]() {
+    if (!cmd->parsed()) return -1;
+    if (cmd->count("--key-ridge") == 0 && o->preset == "paper") o->key_ridge = 0;
+    const std::vector<TakeInput> takes = read_takes(*o);
+    if (*by_take && takes.size() < 2)
+      throw OptionError("--by-take needs two --motion/--align pairs or more");
+    // each take's span: its range, clipped to its phones (alignment time)
+    std::vector<std::pair<double, double>> span;
+    for (const auto& t : takes) {
+      double a = INFINITY, b = -INFINITY;
+      for (const auto& p : t.phones.phones)
+        if (p.start >= t.range_start - 1e-9 && p.end <= t.range_end + 1e-9)
+          a = std::min(a, p.start), b = std::max(b, p.end);
+      if (!(a < b)) throw OptionError(t.phones.source + ": no phones inside the range");
+      span.emplace_back(a, b);
+    }
+    const int k = *by_take ? static_cast<int>(takes.size()) : *folds;
+    const std::string tmp = std::filesystem::temp_directory_path().string() + "/coart-cv-" +
+                            std::to_string(::getpid()) + ".coart";
+    nlohmann::json rows = nlohmann::json::array();
+    std::map<std::string, std::pair<double, double>> sums;  // method -> (sum se, sum corr*frames)
+    double frames = 0;
+    for (int f = 0; f < k; ++f) {
+      progress("fold " + std::to_string(f + 1) + "/" + std::to_string(k));
+      std::vector<TakeInput> train;
+      std::vector<std::tuple<std::size_t, double, double>> test;  // take, start, end
+      for (std::size_t i = 0; i < takes.size(); ++i) {
+        const auto [a, b] = span[i];
+        if (*by_take) {
+          if (static_cast<int>(i) == f)
+            test.emplace_back(i, a, b);
+          else
+            train.push_back(takes[i]);
+          continue;
+        }
+        const double e0 = a + (b - a) * f / k, e1 = a + (b - a) * (f + 1) / k;
+        test.emplace_back(i, e0, e1);
+        if (f > 0) train.push_back({takes[i].motion, takes[i].phones, a, e0});
+        if (f + 1 < k) train.push_back({takes[i].motion, takes[i].phones, e1, b});
+      }
+      const Dataset ds = build_inputs(*o, train);
+      const double lag = resolve_lag(*o, ds, nullptr);
+      LearnJob job{&ds, lag,          *degree,         o->order,    o->shrink,
+                   tmp, o->key_ridge, o->blend_shrink, o->dominance};
+      learn_any(job);
+      for (const auto& [i, e0, e1] : test) {
+        EvalJob ej;
+        ej.load_model(tmp);
+        ej.motion = takes[i].motion;
+        ej.phones = takes[i].phones;
+        ej.range_start = e0;
+        ej.range_end = e1;
+        ej.paper = o->preset == "paper";
+        nlohmann::json r = run_eval(ej);
+        const double n = r["frames"].get<double>();
+        frames += n;
+        nlohmann::json row = {{"fold", f},
+                              {"take", i},
+                              {"start", e0},
+                              {"end", e1},
+                              {"lag", lag},
+                              {"frames", n},
+                              {"methods", nlohmann::json::object()}};
+        for (const auto& [name, m] : r["methods"].items()) {
+          const double rm = m["rmse"].get<double>(), co = m["corr"].get<double>();
+          sums[name].first += rm * rm * n;
+          sums[name].second += co * n;
+          row["methods"][name] = {{"rmse", rm}, {"corr", co}};
+        }
+        rows.push_back(row);
+      }
+    }
+    std::filesystem::remove(tmp);
+    progress_done();
+    nlohmann::json mean = nlohmann::json::object();
+    for (const auto& [name, s] : sums)
+      mean[name] = {{"rmse", std::sqrt(s.first / frames)}, {"corr", s.second / frames}};
+    nlohmann::json j = {
+        {"folds", rows}, {"mean", mean}, {"preset", o->preset}, {"by_take", *by_take}};
+    if (*json) {
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    std::printf("%d folds (%s), %s preset; RMSE / corr per held-out block\n", k,
+                *by_take ? "one take each" : "contiguous time blocks", o->preset.c_str());
+    for (const auto& row : rows) {
+      std::printf("  take %zu %6.1f-%6.1f s:", row["take"].get<std::size_t>(),
+                  row["start"].get<double>(), row["end"].get<double>());
+      for (const auto& [name, m] : row["methods"].items())
+        std::printf("  %s %.4f/%.3f", name.c_str(), m["rmse"].get<double>(),
+                    m["corr"].get<double>());
+      std::printf("\n");
+    }
+    std::printf("  mean (frame-weighted):\n");
+    for (const auto& [name, m] : mean.items())
+      std::printf("    %-21s RMSE %.4f  corr %.3f\n", name.c_str(), m["rmse"].get<double>(),
+                  m["corr"].get<double>());
+    return 0;
+  };
 }
 
 }  // namespace coart::tool

@@ -15,10 +15,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("coart ") + coart::version_string);
   app.require_subcommand(0, 1);
   std::vector<coart::tool::Action> actions{
-      coart::tool::add_inspect(app), coart::tool::add_learn(app),  coart::tool::add_sweep(app),
-      coart::tool::add_info(app),    coart::tool::add_eval(app),   coart::tool::add_synth(app),
-      coart::tool::add_rig(app),     coart::tool::add_say(app),    coart::tool::add_report(app),
-      coart::tool::add_align(app),   coart::tool::add_animate(app)};
+      coart::tool::add_inspect(app), coart::tool::add_learn(app), coart::tool::add_sweep(app),
+      coart::tool::add_info(app),    coart::tool::add_eval(app),  coart::tool::add_cv(app),
+      coart::tool::add_synth(app),   coart::tool::add_rig(app),   coart::tool::add_say(app),
+      coart::tool::add_report(app),  coart::tool::add_align(app), coart::tool::add_animate(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -109,13 +109,23 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     << "</code>: " << ev["frames"].get<std::size_t>() << " frames, "
     << ev["phones"].get<std::size_t>() << " phones, " << esc(ev["keys"].get<std::string>())
     << " key shapes. coart " << version_string << ".</p>";
-  h << "<h2>Held-out scores</h2><table><tr><th>method</th><th>RMSE</th><th>correlation</th>"
-       "<th>bilabial aperture error</th></tr>";
-  for (const char* m : {"learned", "linear", "cohen_massaro"}) {
-    const auto& s = ev["methods"][m];
-    h << "<tr><td>" << m << "</td><td>" << num(s["rmse"].get<double>()) << "</td><td>"
-      << num(s["corr"].get<double>(), 3) << "</td><td>" << num(s["bilabial"].get<double>())
-      << "</td></tr>";
+  h << "<h2>Held-out scores</h2><table><tr><th>method</th><th>keys</th><th>RMSE [95%]</th>"
+       "<th>correlation [95%]</th><th>bilabial aperture error</th><th>range ratio</th>"
+       "<th>closures hit</th><th>jerk ratio</th></tr>";
+  auto ci = [&](const nlohmann::json& m, const char* k, int digits) {
+    if (!m.contains("intervals") || m["intervals"][k].is_null()) return std::string();
+    return " [" + num(m["intervals"][k]["lo"].get<double>(), digits) + ", " +
+           num(m["intervals"][k]["hi"].get<double>(), digits) + "]";
+  };
+  auto opt = [&](const nlohmann::json& x, int digits) {
+    return x.is_number() ? num(x.get<double>(), digits) : std::string("-");
+  };
+  for (const auto& [m, s] : ev["methods"].items()) {
+    h << "<tr><td>" << esc(m) << "</td><td>" << esc(s["keys"].get<std::string>()) << "</td><td>"
+      << num(s["rmse"].get<double>()) << ci(s, "rmse", 4) << "</td><td>"
+      << num(s["corr"].get<double>(), 3) << ci(s, "corr", 3) << "</td><td>"
+      << num(s["bilabial"].get<double>()) << "</td><td>" << opt(s["range_ratio"], 2) << "</td><td>"
+      << opt(s["closure_hit_rate"], 2) << "</td><td>" << opt(s["jerk_ratio"], 2) << "</td></tr>";
   }
   const auto& c = ev["coverage"];
   h << "</table><p>Segments: " << num(100 * c["exact"].get<double>(), 3) << "% exact n-grams, "

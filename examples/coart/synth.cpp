@@ -106,6 +106,18 @@ Action add_synth(CLI::App& app) {
                   "best (class and pooled back-off, solved keys)")
       ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
+  cmd->add_option("--method", job->method,
+                  "How frames blend the keys: ngram (the model's planned n-gram curves), dominance "
+                  "(its learned dominance blend), or auto (dominance under --preset best when the "
+                  "model has it, else ngram)")
+      ->check(CLI::IsMember({"auto", "ngram", "dominance"}))
+      ->capture_default_str();
+  cmd->add_option("--rest", job->rest,
+                  "The silence key of the model's key shapes: zero (the rig's neutral face), "
+                  "capture (the capture's average silent pose), or auto (zero for blendshape and "
+                  "FLAME channels, capture for markers)")
+      ->check(CLI::IsMember({"auto", "zero", "capture"}))
+      ->capture_default_str();
   cmd->add_option("-o,--output", *out,
                   "Animation to write: .csv (time + channels), .json (curves + key weights) or "
                   ".glb (the rig with a glTF animation of its morph weights)")

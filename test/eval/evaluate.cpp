@@ -1,6 +1,7 @@
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/beat_json.hpp>
 #include <coart/io/textgrid.hpp>
+#include <coart/learn/fit_blends.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learner.hpp>
 
@@ -69,4 +70,55 @@ TEST_CASE("oracle keys isolate co-articulation: every method's error drops") {
   CHECK(oracle.linear.rmse < data.linear.rmse);
   CHECK(oracle.cohen_massaro.rmse < data.cohen_massaro.rmse);
   CHECK(oracle.learned.corr > data.learned.corr);
+}
+
+TEST_CASE("every method is scored on its own: no score depends on which other methods ran") {
+  auto s = train(0.15, 5);
+  coart::EvalOptions o;
+  o.range_start = 39.9;
+  o.bootstrap = false;
+  const auto before = coart::evaluate(s.model, s.motion, s.phones, o);
+  CHECK(before.method("dominance") == nullptr);  // a model without blends: the classic rows
+  CHECK(before.method("cohen_massaro")->scores.rmse == before.cohen_massaro.rmse);
+  // add the fitted blends (a few optimizer steps are enough for this check)
+  const auto ds = coart::build_dataset({coart::TakeInput{s.motion, s.phones, -INFINITY, 39.9}});
+  coart::BlendFitOptions bo;
+  bo.iterations = 2;
+  bo.ridge = 300;
+  s.model.info.blends = coart::fit_blends(ds, 0.15, s.model.info, bo).blends;
+  const auto after = coart::evaluate(s.model, s.motion, s.phones, o);
+  REQUIRE(after.methods.size() == 5);
+  CHECK(after.learned.rmse == before.learned.rmse);
+  CHECK(after.linear.rmse == before.linear.rmse);  // data keys: the blends' keys are not used
+  CHECK(after.method("cohen_massaro_shared")->scores.rmse == before.cohen_massaro.rmse);
+  o.keys = coart::KeySource::oracle;
+  const auto oracle = coart::evaluate(s.model, s.motion, s.phones, o);
+  for (const auto& m : oracle.methods) {
+    CAPTURE(m.name);
+    CHECK(m.keys == "oracle");
+    CHECK(m.scores.rmse < after.method(m.name)->scores.rmse);
+  }
+}
+
+TEST_CASE(
+    "eval intervals: each method's interval holds its estimate; identical methods differ by "
+    "exactly zero") {
+  const auto s = train(0.15, 5);
+  coart::EvalOptions o;
+  o.range_start = 39.9;
+  o.boot.resamples = 400;
+  const auto r = coart::evaluate(s.model, s.motion, s.phones, o);
+  REQUIRE(r.bootstrap);
+  CHECK(r.fps == doctest::Approx(60).epsilon(1e-6));
+  for (std::size_t i = 0; i < r.methods.size(); ++i) {
+    CAPTURE(r.methods[i].name);
+    const auto& ci = r.bootstrap->at(i, coart::Metric::rmse);
+    CHECK(ci.lo <= r.methods[i].scores.rmse);
+    CHECK(ci.hi >= r.methods[i].scores.rmse);
+    CHECK(ci.hi - ci.lo > 0);
+    CHECK(r.methods[i].metrics.overall.rmse == doctest::Approx(r.methods[i].scores.rmse));
+    const auto& self = r.bootstrap->diff(i, i, coart::Metric::rmse);
+    CHECK(self.lo == 0);
+    CHECK(self.hi == 0);
+  }
 }

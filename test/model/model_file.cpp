@@ -70,7 +70,7 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
-      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 3"},
+      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 4"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
   };
@@ -100,11 +100,14 @@ TEST_CASE("version-1 model files keep loading") {
 }
 
 TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
-  // A version-2 file is the version-3 layout without the solved-key-shape flag byte.
+  // A version-2 file is the version-3 layout without the solved-key-shape flag byte; version 3
+  // is version 4 without its blends (f64 ridge, u8 count).
   auto m = synthetic_model();
   m.info.key_shapes->solved.resize(0, 0);
   std::string bytes = coart::model_to_bytes(m);
-  REQUIRE(bytes[bytes.size() - 5] == 0);  // the flag
+  REQUIRE(bytes[bytes.size() - 5] == 0);  // no blends
+  bytes.erase(bytes.size() - 13, 9);
+  REQUIRE(bytes[bytes.size() - 5] == 0);  // the solved flag
   bytes.erase(bytes.size() - 5, 1);
   bytes[8] = 2;
   const std::uint32_t crc =
@@ -121,4 +124,44 @@ TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
   std::memcpy(bytes.data() + bytes.size() - 4, &crc3, 4);
   CHECK_THROWS_AS(coart::model_from_bytes<coart::TriphoneModel>(bytes, "v3.coart"),
                   coart::ParseError);
+}
+
+TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters are refused") {
+  auto m = synthetic_model();
+  coart::ModelInfo::Blend lin;
+  lin.name = "linear";
+  lin.linear = true;
+  lin.keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
+  coart::ModelInfo::Blend dom;
+  dom.name = "dominance";
+  dom.dominance.theta.assign(m.info.classes.size(), 30.0);
+  dom.dominance.alpha.assign(m.info.classes.size(), 1.5);
+  dom.dominance.c = {1.25};
+  dom.dominance.timing.assign(m.info.classes.size(), 0.4);
+  dom.dominance.undershoot = {0.1, -0.2};
+  m.info.blends = {lin, dom};
+  m.info.blend_ridge = 100;
+  const std::string bytes = coart::model_to_bytes(m);
+  const auto back = coart::model_from_bytes<coart::TriphoneModel>(bytes, "v4.coart");
+  REQUIRE(back.info.blends.size() == 2);
+  CHECK(back.info.blend_ridge == 100);
+  CHECK(back.info.blend("linear")->linear);
+  CHECK(back.info.blend("linear")->keys.isApprox(lin.keys.cast<float>().cast<double>()));
+  const auto* d = back.info.blend("dominance");
+  REQUIRE(d != nullptr);
+  CHECK(d->dominance.theta == dom.dominance.theta);
+  CHECK(d->dominance.timing == dom.dominance.timing);
+  CHECK(d->dominance.undershoot == dom.dominance.undershoot);
+  CHECK(d->keys.size() == 0);
+  CHECK(back.info.blend("nothing") == nullptr);
+  // a CRC-valid file whose blend has an infinite rate is refused, naming the blend
+  m.info.blends[1].dominance.theta[0] = INFINITY;
+  std::string message;
+  try {
+    coart::model_from_bytes<coart::TriphoneModel>(coart::model_to_bytes(m), "bad.coart");
+  } catch (const coart::ParseError& e) {
+    message = e.what();
+  }
+  CHECK(message.find("bad.coart") != std::string::npos);
+  CHECK(message.find("blend dominance: theta") != std::string::npos);
 }

@@ -59,7 +59,28 @@ string(JSON frames GET "${ev}" frames)
 string(JSON exact GET "${ev}" coverage exact)
 string(JSON lin GET "${ev}" coverage linear)
 string(JSON learned GET "${ev}" methods learned rmse)
-if(frames LESS 600 OR learned GREATER 0.0715 OR learned LESS 0.0673)  # DESIGN.md: 0.0694 +- 3%
+if(frames LESS 600 OR learned GREATER 0.0715 OR learned LESS 0.0673)  # the reference prototype: 0.0694 +- 3%
   message(FATAL_ERROR "eval: ${frames} frames, learned RMSE ${learned}")
 endif()
 message(STATUS "eval (paper): ${frames} frames, learned RMSE ${learned}, coverage exact ${exact}, linear ${lin}")
+
+# cv: 2 contiguous folds of the training part, the paper preset (fast); each fold is learned on
+# the other block only, so every block gets a score for every method
+execute_process(COMMAND ${COART} cv --motion ${beat}.json --align ${beat}.TextGrid --range 0:39.9 --lag 0.15
+                        --preset paper --folds 2 --json OUTPUT_VARIABLE cv RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "coart cv failed: ${cv}")
+endif()
+string(JSON nf LENGTH "${cv}" folds)
+string(JSON start1 GET "${cv}" folds 1 start)
+string(JSON mean_learned GET "${cv}" mean learned rmse)
+string(JSON mean_linear GET "${cv}" mean linear rmse)
+if(NOT nf EQUAL 2 OR start1 LESS 19 OR start1 GREATER 21 OR mean_learned GREATER 0.08 OR mean_linear GREATER 0.08)
+  message(FATAL_ERROR "cv: ${nf} folds, second from ${start1} s, learned ${mean_learned}, linear ${mean_linear}")
+endif()
+message(STATUS "cv (paper, 2 folds): learned ${mean_learned}, linear ${mean_linear}")
+execute_process(COMMAND ${COART} cv --motion ${beat}.json --align ${beat}.TextGrid --by-take
+                ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc EQUAL 0 OR NOT err MATCHES "two --motion/--align pairs")
+  message(FATAL_ERROR "cv --by-take with one take: rc ${rc}, '${err}'")
+endif()

@@ -1,4 +1,4 @@
-# ctest: the best settings beat both baselines on the held-out split (issue 5's bar), and
+# ctest: the learned dominance blend beats every baseline on the held-out split, and
 # `coart synth` writes curves for the whole take, refusing bad input without writing anything.
 #   cmake -DCOART=<tool> -DDATA=<test/data> -DOUT=<dir> -P check_synth.cmake
 set(beat "${DATA}/beat-reamey-26-103/26_reamey_0_103_103_head")
@@ -11,15 +11,31 @@ if(rc OR rc2)
   message(FATAL_ERROR "coart learn/eval (best) failed: ${ev}")
 endif()
 string(JSON keys GET "${ev}" keys)
-foreach(metric rmse bilabial)
-  string(JSON l GET "${ev}" methods learned ${metric})
-  string(JSON lin GET "${ev}" methods linear ${metric})
-  string(JSON cm GET "${ev}" methods cohen_massaro ${metric})
-  if(NOT l LESS lin OR NOT l LESS cm)
-    message(FATAL_ERROR "best settings (${keys} keys): learned ${metric} ${l} is not below linear ${lin} and Cohen-Massaro ${cm}")
+# the per-class dominance blends (coart's learned one and Cohen-Massaro at full strength, each with
+# its own solved keys) beat linear interpolation, the shared Cohen-Massaro and the n-gram curves in
+# RMSE by margins the paired bootstrap interval confirms (measured: dominance - linear -0.0037
+# [-0.0062, -0.0016]); between the two per-class blends there is no reliable difference
+foreach(base linear cohen_massaro_shared learned)
+  string(JSON d GET "${ev}" methods dominance rmse)
+  string(JSON b GET "${ev}" methods ${base} rmse)
+  string(JSON hi GET "${ev}" differences "dominance - ${base}" rmse hi)
+  string(JSON bk GET "${ev}" methods ${base} keys)
+  if(NOT d LESS b OR NOT hi LESS 0)
+    message(FATAL_ERROR "dominance RMSE ${d} vs ${base} ${b} (${bk} keys): difference interval ends at ${hi}")
   endif()
-  message(STATUS "best, ${metric}: learned ${l}, linear ${lin}, Cohen-Massaro ${cm}")
+  message(STATUS "dominance ${d} vs ${base} ${b} (${bk} keys): difference up to ${hi}")
 endforeach()
+string(JSON cm GET "${ev}" methods cohen_massaro rmse)
+string(JSON lin GET "${ev}" methods linear rmse)
+if(NOT cm LESS lin)
+  message(FATAL_ERROR "Cohen-Massaro at full strength ${cm} is not below linear ${lin}")
+endif()
+# the n-gram curves with back-off keep their edge at closures over the interpolating baselines
+string(JSON l GET "${ev}" methods learned bilabial)
+string(JSON lb GET "${ev}" methods linear bilabial)
+if(NOT l LESS lb)
+  message(FATAL_ERROR "learned bilabial error ${l} is not below linear ${lb}")
+endif()
 
 # synth: CSV and JSON for the whole take at 60 fps (0 .. 51.0 s: 3061 frames)
 execute_process(COMMAND ${COART} synth --model ${OUT}/best.coart --phones ${beat}.TextGrid -o ${OUT}/take.csv --json

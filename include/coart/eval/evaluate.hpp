@@ -1,27 +1,42 @@
 #pragma once
 /// \file evaluate.hpp
-/// Held-out evaluation of a learned model beside the baselines, in one code path: the learned
-/// plan, the linear plan (same planner types and renderer) and Cohen-Massaro, all with the same
-/// key shapes, scored over the frames from the first to the last test sample (eval/metrics.hpp).
+/// Held-out evaluation of a learned model beside the baselines, in one code path: every method
+/// is a blend of per-sample key shapes (core/blend_matrix.hpp) scored over the same frames, from
+/// the first to the last test sample, with the same metrics (eval/channel_metrics.hpp) and paired
+/// bootstrap intervals (eval/bootstrap.hpp).
+///
+/// | method                 | what                                                            |
+/// |------------------------|-----------------------------------------------------------------|
+/// | `learned`              | the model's n-gram curves, planned by the DP (the paper)        |
+/// | `dominance`            | the model's learned dominance blend (when the model has it)     |
+/// | `linear`               | linear interpolation between the samples                        |
+/// | `cohen_massaro`        | Cohen-Massaro at full strength (per-class dominance), when the  |
+/// |                        | model has it; else the shared one                               |
+/// | `cohen_massaro_shared` | one dominance for every phone (the classic baseline)            |
 ///
 /// Key shapes: `data` = the model's phone means (training samples), reconstructed through the
 /// training PCA so that truncation counts (a phone never seen in training takes its viseme class's
-/// mean, else the mean of all phones); `solved` = the learned method uses the key shapes solved
-/// for its own blending (learn/solve_key_shapes.hpp) while the baselines keep the phone means;
-/// `oracle` = each test phone's own sample (the truth frame at its midpoint, PCA-reconstructed),
-/// for every method, which isolates the co-articulation part.
+/// mean, else the mean of all phones), for every method; `solved` = every method uses key shapes
+/// solved for its own blending on the training data (the learned curves: learn/
+/// solve_key_shapes.hpp; the others: learn/fit_blends.hpp), and a method the model has no solved
+/// keys for keeps the means (MethodResult::keys says which); `oracle` = each test phone's own
+/// sample (the truth frame at its midpoint, PCA-reconstructed), for every method, which isolates
+/// the co-articulation part. No method's score depends on which others ran.
 ///
-///     auto r = coart::evaluate(model, test_motion, test_phones, {.keys = coart::KeySource::data});
-///     r.learned.rmse, r.linear.rmse, r.cohen_massaro.rmse, r.coverage
+///     auto r = coart::evaluate(model, test_motion, test_phones, {.keys =
+///     coart::KeySource::solved}); r.learned.rmse, r.linear.rmse, r.cohen_massaro.rmse, r.coverage
+///     r.method("dominance")->metrics.overall.corr, r.bootstrap->diff(a, b, coart::Metric::rmse)
 
+#include <coart/eval/bootstrap.hpp>
+#include <coart/eval/channel_metrics.hpp>
 #include <coart/eval/cohen_massaro.hpp>
-#include <coart/eval/metrics.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/synth/render.hpp>
 
 #include <limits>
+#include <optional>
 
 namespace coart {
 
@@ -32,11 +47,36 @@ struct EvalOptions {
   KeySource keys = KeySource::data;
   double range_start = -std::numeric_limits<double>::infinity();  ///< alignment time
   double range_end = std::numeric_limits<double>::infinity();
-  std::string aperture;  ///< lip aperture expression (Aperture::parse); empty = by channel names
+  std::string aperture;   ///< lip aperture expression (Aperture::parse); empty = by channel names
+  bool bootstrap = true;  ///< paired block-bootstrap intervals for every method and difference
+  BootstrapOptions boot{};
+};
+
+/// One method's held-out prediction and scores.
+struct MethodResult {
+  std::string name;
+  std::string keys;      ///< the key shapes it used: "data", "solved" or "oracle"
+  Eigen::MatrixXd pred;  ///< #scored frames by #C
+  Scores scores;
+  Metrics metrics;
 };
 
 struct EvalResult {
-  Scores learned, linear, cohen_massaro;
+  Scores learned, linear, cohen_massaro;     ///< as methods "learned", "linear", "cohen_massaro"
+  std::vector<MethodResult> methods;         ///< every method, in the table's order
+  std::optional<BootstrapResult> bootstrap;  ///< over `methods`, in the same order
+  double fps = 0;                            ///< of the scored frames
+
+  const MethodResult* method(const std::string& name) const {
+    for (const auto& m : methods)
+      if (m.name == name) return &m;
+    return nullptr;
+  }
+  std::size_t method_index(const std::string& name) const {
+    for (std::size_t i = 0; i < methods.size(); ++i)
+      if (methods[i].name == name) return i;
+    throw OptionError("evaluate: no method '" + name + "'");
+  }
   std::array<double, 4> coverage{};  ///< exact, class, pooled, linear
   std::size_t phones = 0;
   std::vector<double> times;                                  ///< the scored frames
@@ -68,7 +108,7 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
                                          : Aperture::parse(o.aperture, ks.channels);
   r.aperture = ap.expression;
   // samples: the phone midpoints in motion time
-  std::vector<double> st;
+  std::vector<double> st, durations;
   std::vector<PhoneId> ids;
   for (const auto& p : phones.phones) {
     if (p.start < o.range_start - 1e-9 || p.end > o.range_end + 1e-9) continue;
@@ -78,6 +118,7 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
       throw DimensionError("evaluate: phone id beyond the model's phone set");
     st.push_back(t);
     ids.push_back(p.id);
+    durations.push_back(p.end - p.start);
   }
   r.phones = st.size();
   if (st.size() < 2) throw OptionError("evaluate: fewer than two test phones inside the motion");
@@ -99,61 +140,84 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     if (it != r.times.begin() && t - *(it - 1) < *it - t) --it;
     return static_cast<Eigen::Index>(it - r.times.begin());
   };
-  // key shapes per sample: `keys` for the baselines, `learned_keys` for the learned method
+  // key shapes per sample
   const auto rows = static_cast<Eigen::Index>(st.size());
   const auto width = static_cast<Eigen::Index>(ks.channels.size());
-  Eigen::MatrixXd keys(rows, width), learned_keys;
   const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
-  if (o.keys == KeySource::oracle) {
-    for (std::size_t i = 0; i < st.size(); ++i) {
-      const Eigen::RowVectorXd f = r.truth.row(nearest(st[i]));
-      keys.row(static_cast<Eigen::Index>(i)) =
-          (f - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
-    }
-  } else {
-    const Eigen::MatrixXd phone_keys = data_key_shapes(model.info);
+  Eigen::MatrixXd oracle(rows, width);
+  if (o.keys == KeySource::oracle)
     for (std::size_t i = 0; i < st.size(); ++i)
-      keys.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
-  }
-  learned_keys = keys;
-  if (o.keys == KeySource::solved) {
-    if (ks.solved.rows() != static_cast<Eigen::Index>(model.info.phones.size()))
-      throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
+      oracle.row(static_cast<Eigen::Index>(i)) =
+          (r.truth.row(nearest(st[i])) - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
+  const Eigen::MatrixXd phone_means = data_key_shapes(model.info);
+  // (keys per sample, key source) for a method whose solved phone keys are `solved` (or empty)
+  auto keys_for = [&](const Eigen::MatrixXd& solved) -> std::pair<Eigen::MatrixXd, std::string> {
+    if (o.keys == KeySource::oracle) return {oracle, "oracle"};
+    const bool use = o.keys == KeySource::solved &&
+                     solved.rows() == static_cast<Eigen::Index>(model.info.phones.size());
+    const Eigen::MatrixXd& phone_keys = use ? solved : phone_means;
+    Eigen::MatrixXd k(rows, width);
     for (std::size_t i = 0; i < st.size(); ++i)
-      learned_keys.row(static_cast<Eigen::Index>(i)) = ks.solved.row(ids[i]);
-  }
+      k.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
+    return {k, use ? "solved" : "data"};
+  };
+  if (o.keys == KeySource::solved &&
+      ks.solved.rows() != static_cast<Eigen::Index>(model.info.phones.size()))
+    throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
   // Blend about the training mean: the curves were learned on centred PCA coefficients, so a
   // weight sum below 1 means "toward the mean face", not toward all-zero channels.
-  const Eigen::VectorXd origin = ks.pca_mean;
-  auto centred = [&](const Eigen::MatrixXd& k) {
-    std::vector<Eigen::VectorXd> v;
-    for (Eigen::Index i = 0; i < k.rows(); ++i) v.push_back(k.row(i).transpose() - origin);
-    return v;
+  const Eigen::VectorXd& origin = ks.pca_mean;
+  auto add = [&](std::string name, const BlendMatrix& w, const Eigen::MatrixXd& solved) {
+    auto [k, source] = keys_for(solved);
+    MethodResult mr;
+    mr.name = std::move(name);
+    mr.keys = source;
+    mr.pred = w.apply(k, origin);
+    r.methods.push_back(std::move(mr));
   };
-  const std::vector<Eigen::VectorXd> base_vectors = centred(keys),
-                                     learned_vectors = centred(learned_keys);
-  auto render_plan = [&](const Plan<M>& plan, const std::vector<Eigen::VectorXd>& vectors) {
-    std::vector<const Eigen::VectorXd*> ptrs;
-    for (const auto& k : vectors) ptrs.push_back(&k);
+  // the samples as blends see them
+  DominanceSamples ds;
+  ds.mids = st;
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    ds.durations.push_back(durations[i]);
+    ds.classes.push_back(model.info.class_of.empty() ? VisemeId{0}
+                                                     : model.info.class_of_phone(ids[i]));
+    ds.vowel.push_back(is_vowel_name(model.info.phones[ids[i]]) ? 1 : 0);
+  }
+  {  // the learned curves
+    Planner<M> planner(model, o.plan);
+    const auto plan = planner.plan(st, ids);
+    r.coverage = plan.coverage();
     Renderer<Plan<M>> rd;
-    Eigen::MatrixXd out(n, width);
-    Eigen::VectorXd frame(width);
-    for (Eigen::Index f = 0; f < n; ++f) {
-      rd.frame(plan, std::span<const Eigen::VectorXd* const>(ptrs), vectors.front(),
-               r.times[static_cast<std::size_t>(f)], frame);
-      out.row(f) = (frame + origin).transpose();
+    BlendMatrix w;
+    for (double t : r.times) {
+      const auto b = rd.weights(plan, t);
+      for (int k = 0; k < b.count; ++k)
+        w.add(static_cast<std::size_t>(b.sample[static_cast<std::size_t>(k)]),
+              b.weight[static_cast<std::size_t>(k)]);
+      w.end_row();
     }
-    return out;
-  };
-  Planner<M> planner(model, o.plan);
-  const auto plan = planner.plan(st, ids);
-  r.coverage = plan.coverage();
-  r.pred_learned = render_plan(plan, learned_vectors);
-  r.pred_linear = render_plan(linear_plan<M>(st, ids), base_vectors);
-  CohenMassaro cm;
-  cm.theta = model.info.cm_theta;
-  cm.c = model.info.cm_c;
-  r.pred_cm = cm.render(st, keys, r.times);
+    add("learned", w, ks.solved);
+  }
+  const Eigen::MatrixXd none;
+  if (const auto* b = model.info.blend("dominance"))
+    add("dominance", b->dominance.blend(ds, r.times), b->keys);
+  {
+    const auto* b = model.info.blend("linear");
+    add("linear", linear_blend(st, r.times), b ? b->keys : none);
+  }
+  Dominance shared;  // the classic baseline: version 2 files' theta and c, fitted on the means
+  shared.theta = {model.info.cm_theta};
+  shared.c = {model.info.cm_c};
+  const auto* full = model.info.blend("cohen_massaro");
+  const auto* sh = model.info.blend("cohen_massaro_shared");
+  // with solved keys the shared baseline uses the parameters fitted with its solved keys
+  const bool shared_solved = sh && o.keys == KeySource::solved;
+  add("cohen_massaro", full ? full->dominance.blend(ds, r.times) : shared.blend(ds, r.times),
+      full ? full->keys : none);
+  if (full)
+    add("cohen_massaro_shared", (shared_solved ? sh->dominance : shared).blend(ds, r.times),
+        sh ? sh->keys : none);
 
   std::vector<Eigen::Index> bilabial;
   const auto& ps = model.info.phones;
@@ -161,9 +225,23 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     const auto& name = ps[ids[i]];
     if (name == "P" || name == "B" || name == "M") bilabial.push_back(nearest(st[i]));
   }
-  r.learned = score(r.pred_learned, r.truth, 0, n - 1, bilabial, ap);
-  r.linear = score(r.pred_linear, r.truth, 0, n - 1, bilabial, ap);
-  r.cohen_massaro = score(r.pred_cm, r.truth, 0, n - 1, bilabial, ap);
+  r.fps = n > 1 ? static_cast<double>(n - 1) / (r.times.back() - r.times.front()) : 60.0;
+  std::vector<Eigen::MatrixXd> preds;
+  for (auto& mr : r.methods) {
+    mr.scores = score(mr.pred, r.truth, 0, n - 1, bilabial, ap);
+    mr.metrics =
+        compute_metrics(mr.pred, r.truth, r.fps, bilabial, ap, o.boot.metrics, ks.channels);
+    preds.push_back(mr.pred);
+  }
+  r.learned = r.method("learned")->scores;
+  r.linear = r.method("linear")->scores;
+  r.cohen_massaro = r.method("cohen_massaro")->scores;
+  r.pred_learned = r.method("learned")->pred;
+  r.pred_linear = r.method("linear")->pred;
+  r.pred_cm = r.method("cohen_massaro")->pred;
+  const double span = r.times.back() - r.times.front();
+  if (o.bootstrap && span >= 2 * o.boot.block_seconds)
+    r.bootstrap = coart::bootstrap(r.truth, preds, r.fps, bilabial, ap, o.boot);
   return r;
 }
 

@@ -16,6 +16,7 @@
 /// hana::range_c<int, 2, N + 1>; nothing Hana appears in the public signatures.
 
 #include <coart/learn/ngram_table.hpp>
+#include <coart/model/dominance.hpp>
 #include <coart/phone/phone_set.hpp>
 #include <coart/phone/viseme_map.hpp>
 
@@ -97,6 +98,25 @@ struct ModelInfo {
     double solved_ridge = 0;  ///< the ridge toward the phone means they were solved with
   };
   std::optional<KeyShapes> key_shapes;
+
+  /// A blending method fitted on the same training data (model file version 4): the baselines
+  /// at full strength and coart's learned dominance blend, each with the key shapes solved for
+  /// its own blending (in the key-shape channel space; empty = use the phone means).
+  struct Blend {
+    std::string name;      ///< "linear", "cohen_massaro", "cohen_massaro_shared", "dominance"
+    bool linear = false;   ///< linear interpolation between samples (else dominance blending)
+    Dominance dominance;   ///< its parameters (unused when linear)
+    Eigen::MatrixXd keys;  ///< #phones by #C, or empty
+  };
+  std::vector<Blend> blends;
+  double blend_ridge = 0;  ///< the ridge the blends' key shapes were solved with
+
+  /// The blend called `name`, or nullptr.
+  const Blend* blend(const std::string& name) const {
+    for (const auto& b : blends)
+      if (b.name == name) return &b;
+    return nullptr;
+  }
 
   VisemeId class_of_phone(PhoneId p) const { return class_of.at(p); }
 };

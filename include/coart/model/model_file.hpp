@@ -2,8 +2,8 @@
 /// \file model_file.hpp
 /// The model file: a compact, versioned, checksummed binary form of a Model, and a JSON export.
 ///
-/// Layout (version 3, little-endian; see docs/model-file.md; version 1 ends before the
-/// Cohen-Massaro f64s, version 2 before the solved key shapes):
+/// Layout (version 4, little-endian; see docs/model-file.md; version 1 ends before the
+/// Cohen-Massaro f64s, version 2 before the solved key shapes, version 3 before the blends):
 ///
 ///     "COARTMDL"  u32 version  u8 degree  u8 max_order  u16 flags(0)
 ///     f64 shrink  f64 lag  u16 pca_dims  f64 pca_covered  u32 training_frames  u32 training_phones
@@ -17,6 +17,9 @@
 ///       means
 ///     f64 Cohen-Massaro theta, f64 exponent c (the baseline fitted on the same training data)
 ///     u8 has_solved (0 without key shapes); if 1: f64 ridge, P x C x f32 solved key shapes
+///     version 4: f64 blend ridge, u8 B blends: str8 name, u8 linear, dominance (alpha, theta, c,
+///       timing, undershoot: each u8 n, n x f64; f64 window, f64 reference duration),
+///       u8 has_keys; if 1: P x C x f32 key shapes
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -39,7 +42,7 @@
 
 namespace coart {
 
-inline constexpr std::uint32_t model_file_version = 3;
+inline constexpr std::uint32_t model_file_version = 4;
 inline constexpr std::uint32_t model_file_oldest_version = 1;
 inline constexpr char model_file_magic[9] = "COARTMDL";
 
@@ -227,6 +230,31 @@ std::string model_to_bytes(const M& m) {
       for (Eigen::Index c = 0; c < ks.solved.cols(); ++c)
         w.put<float>(static_cast<float>(ks.solved(p, c)));
   }
+  w.put<double>(info.blend_ridge);  // version 4
+  if (info.blends.size() > 255) throw Error("model file: more than 255 blends");
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(info.blends.size()));
+  for (const auto& b : info.blends) {
+    w.str8(b.name);
+    w.put<std::uint8_t>(b.linear ? 1 : 0);
+    for (const auto* v : {&b.dominance.alpha, &b.dominance.theta, &b.dominance.c,
+                          &b.dominance.timing, &b.dominance.undershoot}) {
+      if (v->size() > 255) throw Error("model file: a dominance parameter has > 255 values");
+      w.put<std::uint8_t>(static_cast<std::uint8_t>(v->size()));
+      for (double x : *v) w.put<double>(x);
+    }
+    w.put<double>(b.dominance.window);
+    w.put<double>(b.dominance.reference_duration);
+    const bool keys = b.keys.size() > 0;
+    if (keys &&
+        (!info.key_shapes || b.keys.rows() != static_cast<Eigen::Index>(info.phones.size()) ||
+         b.keys.cols() != static_cast<Eigen::Index>(info.key_shapes->channels.size())))
+      throw DimensionError("model file: blend '" + b.name +
+                           "' key shapes are not #phones by #channels");
+    w.put<std::uint8_t>(keys ? 1 : 0);
+    for (Eigen::Index p = 0; keys && p < b.keys.rows(); ++p)
+      for (Eigen::Index c = 0; c < b.keys.cols(); ++c)
+        w.put<float>(static_cast<float>(b.keys(p, c)));
+  }
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
 }
@@ -338,6 +366,45 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
       for (Eigen::Index j = 0; j < ks.solved.cols(); ++j)
         ks.solved(p, j) = r.get<float>("a solved key shape");
   }
+  if (h.version >= 4) {
+    info.blend_ridge = r.get<double>("the blend ridge");
+    const std::size_t nb = r.get<std::uint8_t>("the blend count");
+    for (std::size_t i = 0; i < nb; ++i) {
+      ModelInfo::Blend b;
+      const std::size_t at = r.pos();
+      b.name = r.str8("a blend name");
+      b.linear = r.get<std::uint8_t>("a blend kind") != 0;
+      for (auto* v : {&b.dominance.alpha, &b.dominance.theta, &b.dominance.c, &b.dominance.timing,
+                      &b.dominance.undershoot}) {
+        const std::size_t n = r.count(r.get<std::uint8_t>("a dominance count"), 8, "values");
+        v->clear();
+        for (std::size_t k = 0; k < n; ++k) v->push_back(r.get<double>("a dominance value"));
+      }
+      b.dominance.window = r.get<double>("the dominance window");
+      b.dominance.reference_duration = r.get<double>("the reference duration");
+      try {
+        if (!b.linear) b.dominance.validate(std::max<std::size_t>(classes, 1), "blend " + b.name);
+      } catch (const OptionError& e) {
+        throw ParseError(Location::at_byte(source, at), e.what());
+      }
+      if (r.get<std::uint8_t>("a blend key-shape flag")) {
+        if (!info.key_shapes)
+          throw ParseError(Location::at_byte(source, r.pos() - 1),
+                           "blend key shapes without the key-shape channels");
+        r.count(phones * info.key_shapes->channels.size(), 4, "blend key shapes");
+        b.keys.resize(static_cast<Eigen::Index>(phones),
+                      static_cast<Eigen::Index>(info.key_shapes->channels.size()));
+        for (Eigen::Index p = 0; p < b.keys.rows(); ++p)
+          for (Eigen::Index j = 0; j < b.keys.cols(); ++j) {
+            b.keys(p, j) = r.get<float>("a blend key shape");
+            if (!std::isfinite(b.keys(p, j)))
+              throw ParseError(Location::at_byte(source, r.pos() - 4),
+                               "blend '" + b.name + "': a key shape value is not finite");
+          }
+      }
+      info.blends.push_back(std::move(b));
+    }
+  }
   if (r.pos() != bytes.size() - 4)
     throw ParseError(
         Location::at_byte(source, r.pos()),
@@ -410,6 +477,17 @@ nlohmann::json model_to_json(const M& m) {
                        {"pca_dims", info.key_shapes->pca_basis.cols()},
                        {"solved", info.key_shapes->solved.size() > 0}};
   }
+  nlohmann::json blends = nlohmann::json::array();
+  for (const auto& b : info.blends)
+    blends.push_back({{"name", b.name},
+                      {"linear", b.linear},
+                      {"alpha", b.dominance.alpha},
+                      {"theta", b.dominance.theta},
+                      {"c", b.dominance.c},
+                      {"timing", b.dominance.timing},
+                      {"undershoot", b.dominance.undershoot},
+                      {"keys", b.keys.size() > 0}});
+  j["blends"] = blends;
   return j;
 }
 

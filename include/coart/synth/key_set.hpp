@@ -51,18 +51,25 @@ struct KeySet {
 
   /// The model's key shapes: phone means, or the solved ones (Kind::solved; falls back to the
   /// means when the model has none, see has_solved()).
-  static KeySet from_model(const ModelInfo& info, Kind kind = Kind::solved) {
+  /// With `blend` (a ModelInfo::blends name, e.g. "dominance"), Kind::solved takes the key
+  /// shapes solved for that blending when the model has them.
+  static KeySet from_model(const ModelInfo& info, Kind kind = Kind::solved,
+                           const std::string& blend = "") {
     if (!info.key_shapes)
       throw OptionError("the model has no key shapes: give a key-shape file (--keys FILE)");
     const auto& ks = *info.key_shapes;
     KeySet s;
     s.channels = ks.channels;
     s.phones = info.phones;
-    const bool solved = kind == Kind::solved && has_solved(info);
-    s.keys = solved ? ks.solved : data_key_shapes(info);
+    const auto* b = blend.empty() ? nullptr : info.blend(blend);
+    const bool for_blend = kind == Kind::solved && b && b->keys.size() > 0;
+    const bool solved = kind == Kind::solved && (for_blend || has_solved(info));
+    s.keys = for_blend ? b->keys : solved ? ks.solved : data_key_shapes(info);
     s.origin = ks.pca_mean;
     s.gain.assign(info.phones.size(), 1.0);
-    s.source = solved ? "the model's solved key shapes" : "the model's phone means";
+    s.source = for_blend ? "the model's key shapes solved for " + blend
+               : solved  ? "the model's solved key shapes"
+                         : "the model's phone means";
     return s;
   }
   static bool has_solved(const ModelInfo& info) {

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct SynthOptions {
   PlanOptions plan{};
   double start = 0;                                       ///< first frame time (s)
   double end = std::numeric_limits<double>::quiet_NaN();  ///< last frame time; NaN = last phone end
+  /// Blend by dominance (model/dominance.hpp, e.g. the model's learned "dominance" blend) instead
+  /// of the planned n-gram curves. Offline only (Stream plans n-grams).
+  std::optional<Dominance> dominance{};
 };
 
 /// One blend weight of a frame: the key of `phone` (the key set's row) times `weight` (gains
@@ -103,6 +107,7 @@ class SampleKeys {
       if (o.index == index) ov = &o;
     times.push_back(t);
     phones.push_back(p.id);
+    durations.push_back(p.end - p.start);
     gains.push_back(keys_.gain.empty() ? 1.0 : keys_.gain[p.id] * (ov ? ov->gain : 1.0));
     keys.push_back(keys_.sample_key(p.id, ov));
     ptrs.push_back(&keys.back());
@@ -131,8 +136,31 @@ class SampleKeys {
     }
   }
 
+  /// The frame of sparse sample weights (index, weight) into `out`, absolute values, and its
+  /// per-phone weights appended to `w`.
+  void frame(std::span<const std::uint32_t> sample, std::span<const double> weight,
+             Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out,
+             std::vector<KeyWeight>& w) const {
+    Eigen::RowVectorXd v = keys_.origin.transpose();
+    const std::size_t first = w.size();
+    for (std::size_t k = 0; k < sample.size(); ++k) {
+      v += weight[k] * ptrs[sample[k]]->transpose();
+      const auto x = static_cast<float>(weight[k] * gains[sample[k]]);
+      bool merged = false;
+      for (std::size_t j = first; j < w.size(); ++j)
+        if (w[j].phone == phones[sample[k]]) w[j].weight += x, merged = true;
+      if (!merged) w.push_back({phones[sample[k]], x});
+    }
+    out = v;
+  }
+  /// The silence frame (no weights) into `out`.
+  void silence(Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const {
+    out = (silence_ + keys_.origin).transpose();
+  }
+
   std::vector<double> times;
   std::vector<PhoneId> phones;
+  std::vector<double> durations;
   std::vector<double> gains;
   std::deque<Eigen::VectorXd> keys;  ///< stable addresses as samples are added
   std::vector<const Eigen::VectorXd*> ptrs;
@@ -151,6 +179,46 @@ inline std::size_t frame_count(double start, double end, double fps) {
 
 }  // namespace detail
 
+namespace detail {
+/// synthesize() by dominance blending: inside the samples' span each frame blends every sample
+/// within the dominance window; outside it the silence key is held.
+template <class M>
+Animation synthesize_dominance(const M& model, const SampleKeys<M>& s, const PhoneSequence& phones,
+                               const KeySet& keys, const SynthOptions& o) {
+  const Dominance& d = *o.dominance;
+  d.validate(std::max<std::size_t>(model.info.classes.size(), 1), "synthesis: dominance");
+  DominanceSamples ds;
+  ds.mids = s.times;
+  ds.durations = s.durations;
+  for (auto id : s.phones) {
+    ds.classes.push_back(model.info.class_of.empty() ? VisemeId{0} : model.info.class_of_phone(id));
+    ds.vowel.push_back(is_vowel_name(model.info.phones.at(id)) ? 1 : 0);
+  }
+  Animation a;
+  a.fps = o.fps;
+  a.channels = keys.channels;
+  a.samples = s.times.size();
+  const double end = std::isnan(o.end) ? phones.end() : o.end;
+  const std::size_t n = frame_count(o.start, end, o.fps);
+  a.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(keys.channels.size()));
+  for (std::size_t f = 0; f < n; ++f) a.times.push_back(o.start + static_cast<double>(f) / o.fps);
+  const BlendMatrix w = d.blend(ds, a.times);
+  for (std::size_t f = 0; f < n; ++f) {
+    a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
+    const auto row = a.values.row(static_cast<Eigen::Index>(f));
+    if (a.times[f] < s.times.front() || a.times[f] > s.times.back()) {
+      s.silence(row);
+      continue;
+    }
+    const std::size_t b = w.row_start[f], e = w.row_start[f + 1];
+    s.frame(std::span<const std::uint32_t>(w.sample.data() + b, e - b),
+            std::span<const double>(w.weight.data() + b, e - b), row, a.weights);
+  }
+  a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
+  return a;
+}
+}  // namespace detail
+
 /// The offline synthesis of a whole phone sequence.
 template <class M>
 Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& keys,
@@ -158,6 +226,7 @@ Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& 
   if (phones.empty()) throw OptionError(phones.source + ": no phones to synthesize");
   detail::SampleKeys<M> s(model, keys, o, overrides);
   for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
+  if (o.dominance) return detail::synthesize_dominance(model, s, phones, keys, o);
   Planner<M> planner(model, o.plan);
   const auto plan = planner.plan(s.times, s.phones);
   Animation a;

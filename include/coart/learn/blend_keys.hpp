@@ -1,0 +1,112 @@
+#pragma once
+/// \file blend_keys.hpp
+/// Key shapes solved for any blending method: the phone key shapes K that make a method's blend
+/// of the training samples closest to the training frames. Each frame is
+/// origin + sum_i w_fi (K_p(i) - origin), linear in K, so K minimizes
+///
+///     sum_f |sum_i w_fi (K_p(i) - origin) - (y_f - origin)|^2 + ridge * |K - prior|^2
+///
+/// with one #phones x #phones Cholesky solve for every channel. `prior` (the phone means) keeps a
+/// rarely seen phone near its mean and an unseen one at it. Each method gets keys solved for its
+/// own weights, which is what a fair comparison of methods needs.
+///
+///     auto pieces = coart::blend_pieces(dataset, lag);                 // once
+///     std::vector<coart::BlendMatrix> w = ...;                          // one per piece
+///     Eigen::MatrixXd K = coart::solve_blend_keys(pieces, w, prior, origin, 300);
+///
+/// prior: #phones by #C (channel space); origin: #C; result: #phones by #C.
+
+#include <coart/core/blend_matrix.hpp>
+#include <coart/learn/dataset.hpp>
+
+#define COART_DETAIL_INSIDE
+#include <coart/detail/small_symmetric.hpp>
+#undef COART_DETAIL_INSIDE
+
+#include <vector>
+
+namespace coart {
+
+/// One piece of training data as blending methods see it: samples at the phone midpoints (motion
+/// time) and the frames from the first to the last sample.
+struct BlendPiece {
+  std::vector<double> sample_times;  ///< #S, increasing
+  std::vector<PhoneId> phones;       ///< #S
+  std::vector<double> durations;     ///< #S, phone durations (s)
+  std::vector<double> times;         ///< #F frames between the first and the last sample
+  Eigen::MatrixXd frames;            ///< #F by #C, channel space
+};
+
+/// The pieces of a dataset with phones moved by +lag; pieces with fewer than two samples are
+/// left out.
+inline std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
+  std::vector<BlendPiece> out;
+  for (const auto& piece : ds.pieces) {
+    if (piece.times.empty()) continue;
+    BlendPiece b;
+    for (const auto& p : piece.phones.phones) {
+      const double t = p.mid() + lag;
+      if (t < piece.times.front() || t > piece.times.back()) continue;
+      b.sample_times.push_back(t);
+      b.phones.push_back(p.id);
+      b.durations.push_back(p.end - p.start);
+    }
+    if (b.sample_times.size() < 2) continue;
+    std::vector<Eigen::Index> rows;
+    for (std::size_t f = 0; f < piece.times.size(); ++f)
+      if (piece.times[f] >= b.sample_times.front() && piece.times[f] <= b.sample_times.back()) {
+        rows.push_back(static_cast<Eigen::Index>(f));
+        b.times.push_back(piece.times[f]);
+      }
+    b.frames.resize(static_cast<Eigen::Index>(rows.size()), piece.channels.cols());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      b.frames.row(static_cast<Eigen::Index>(i)) = piece.channels.row(rows[i]);
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+/// Key shapes (#phones by #C) for the blends (one BlendMatrix per piece, #frames rows over the
+/// piece's samples); ridge > 0.
+inline Eigen::MatrixXd solve_blend_keys(const std::vector<BlendPiece>& pieces,
+                                        const std::vector<BlendMatrix>& blends,
+                                        const Eigen::MatrixXd& prior, const Eigen::VectorXd& origin,
+                                        double ridge) {
+  if (!(ridge > 0)) throw OptionError("solving key shapes: the ridge must be > 0");
+  if (pieces.size() != blends.size())
+    throw DimensionError("solving key shapes: one blend per piece is needed");
+  const Eigen::Index P = prior.rows(), C = prior.cols();
+  if (origin.size() != C) throw DimensionError("solving key shapes: origin and prior differ");
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(P, P), rhs = Eigen::MatrixXd::Zero(P, C);
+  std::vector<double> w(static_cast<std::size_t>(P), 0.0);
+  std::vector<Eigen::Index> touched;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const auto& piece = pieces[k];
+    const auto& b = blends[k];
+    if (b.rows() != piece.times.size())
+      throw DimensionError("solving key shapes: a blend's rows differ from its piece's frames");
+    for (std::size_t f = 0; f < b.rows(); ++f) {
+      touched.clear();
+      for (std::size_t e = b.row_start[f]; e < b.row_start[f + 1]; ++e) {
+        const auto p = static_cast<Eigen::Index>(piece.phones.at(b.sample[e]));
+        if (w[static_cast<std::size_t>(p)] == 0.0) touched.push_back(p);
+        w[static_cast<std::size_t>(p)] += b.weight[e];
+      }
+      const Eigen::RowVectorXd y =
+          piece.frames.row(static_cast<Eigen::Index>(f)) - origin.transpose();
+      for (auto p : touched) {
+        const double wp = w[static_cast<std::size_t>(p)];
+        for (auto q : touched) gram(p, q) += wp * w[static_cast<std::size_t>(q)];
+        rhs.row(p) += wp * y;
+      }
+      for (auto p : touched) w[static_cast<std::size_t>(p)] = 0.0;
+    }
+  }
+  gram.diagonal().array() += ridge;
+  Eigen::MatrixXd keys = rhs + ridge * (prior.rowwise() - origin.transpose());
+  if (!detail::spd_solve(gram, keys))
+    throw NumericError("solving key shapes: the normal equations are not positive definite");
+  return keys.rowwise() + origin.transpose();
+}
+
+}  // namespace coart
