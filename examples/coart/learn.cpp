@@ -295,6 +295,32 @@ Action add_info(CLI::App& app) {
                   ord["ngrams"].get<std::size_t>(), ord["class_ngrams"].get<std::size_t>());
     std::printf("  %zu bytes (%zu without key shapes)\n", j["bytes"].get<std::size_t>(),
                 j["bytes_without_key_shapes"].get<std::size_t>());
+    if (!j["blends"].empty())
+      std::printf("  blends fitted beside the curves (key-shape ridge %g):\n",
+                  j["key_ridge"].get<double>());
+    for (const auto& b : j["blends"]) {
+      if (b["linear"].get<bool>()) {
+        std::printf("    %-21s linear interpolation%s\n", b["name"].get<std::string>().c_str(),
+                    b["solved_keys"].get<bool>() ? ", its own solved key shapes" : "");
+        continue;
+      }
+      std::string line;
+      for (const char* k : {"alpha", "theta", "c", "timing", "undershoot"}) {
+        if (b[k].empty()) continue;
+        line += std::string(" ") + k + "=";
+        for (std::size_t i = 0; i < b[k].size(); ++i) {
+          char v[32];
+          std::snprintf(v, sizeof v, "%s%.3g", i ? "," : "", b[k][i].get<double>());
+          line += v;
+        }
+      }
+      std::printf("    %-21s%s\n", b["name"].get<std::string>().c_str(), line.c_str());
+    }
+    if (!j["blends"].empty() && !j["classes"].empty()) {
+      std::string names;
+      for (const auto& c : j["classes"]) names += " " + c.get<std::string>();
+      std::printf("  (per-class values in the order of the viseme classes:%s)\n", names.c_str());
+    }
     if (j.contains("channels")) {
       std::string names;
       for (const auto& c : j["channels"]) names += " " + c.get<std::string>();
