@@ -9,8 +9,10 @@ if(rc OR NOT out MATCHES "BEAT2 FLAME" OR NOT out MATCHES "frames    1200 at 30 
    OR NOT out MATCHES "channels  103: expr00 expr01")
   message(FATAL_ERROR "coart inspect (${rc}):\n${out}")
 endif()
+# --key-ridge 0: no blends here (fitting them on 103 channels is slow under the sanitizers; the
+# blends are fitted and checked on the ARKit take)
 execute_process(COMMAND ${COART} learn --motion ${take}_head.npz --align ${take}.TextGrid --range 0:30
-                        --lag 0 -o ${OUT}/flame.coart
+                        --lag 0 --key-ridge 0 -o ${OUT}/flame.coart
                 OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
 if(rc OR NOT out MATCHES "of 103 channels")
   message(FATAL_ERROR "coart learn (${rc}):\n${out}${err}")
@@ -18,7 +20,7 @@ endif()
 execute_process(COMMAND ${COART} eval --model ${OUT}/flame.coart --motion ${take}_head.npz
                         --align ${take}.TextGrid --range 30:40
                 OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
-if(rc OR NOT out MATCHES "aperture jaw\\.x" OR NOT out MATCHES "learned +solved +[0-9.]+ \\[[0-9.]+, [0-9.]+\\]"
+if(rc OR NOT out MATCHES "aperture jaw\\.x" OR NOT out MATCHES "learned +data +[0-9.]+ \\[[0-9.]+, [0-9.]+\\]"
    OR NOT out MATCHES "linear" OR NOT out MATCHES "cohen_massaro")
   message(FATAL_ERROR "coart eval (${rc}):\n${out}${err}")
 endif()
