@@ -59,15 +59,7 @@ nlohmann::json describe(const M& m, std::size_t bytes) {
       {"bytes", bytes},
       {"bytes_per_ngram", ngrams ? static_cast<double>(bytes) / static_cast<double>(ngrams) : 0.0}};
   nlohmann::json blends = nlohmann::json::array();
-  for (const auto& b : m.info.blends)
-    blends.push_back({{"name", b.name},
-                      {"linear", b.linear},
-                      {"alpha", b.dominance.alpha},
-                      {"theta", b.dominance.theta},
-                      {"c", b.dominance.c},
-                      {"timing", b.dominance.timing},
-                      {"undershoot", b.dominance.undershoot},
-                      {"solved_keys", b.keys.size() > 0}});
+  for (const auto& b : m.info.blends) blends.push_back(blend_to_json(b));
   j["blends"] = blends;
   j["key_ridge"] = m.info.blend_ridge;
   j["classes"] = m.info.classes;

@@ -37,6 +37,20 @@ struct BlendPiece {
   Eigen::MatrixXd frames;            ///< #F by #C, channel space
 };
 
+/// Fill b.times and b.frames with the frames (`times`, #frames by #C `frames`) from b's first to
+/// its last sample.
+inline void take_frames_between_samples(const std::vector<double>& times,
+                                        const Eigen::MatrixXd& frames, BlendPiece& b) {
+  std::vector<Eigen::Index> rows;
+  b.times.clear();
+  for (std::size_t f = 0; f < times.size(); ++f)
+    if (times[f] >= b.sample_times.front() && times[f] <= b.sample_times.back()) {
+      rows.push_back(static_cast<Eigen::Index>(f));
+      b.times.push_back(times[f]);
+    }
+  b.frames = frames(rows, Eigen::all);
+}
+
 /// The pieces of a dataset with phones moved by +lag; pieces with fewer than two samples are
 /// left out.
 inline std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
@@ -52,15 +66,7 @@ inline std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
       b.durations.push_back(p.end - p.start);
     }
     if (b.sample_times.size() < 2) continue;
-    std::vector<Eigen::Index> rows;
-    for (std::size_t f = 0; f < piece.times.size(); ++f)
-      if (piece.times[f] >= b.sample_times.front() && piece.times[f] <= b.sample_times.back()) {
-        rows.push_back(static_cast<Eigen::Index>(f));
-        b.times.push_back(piece.times[f]);
-      }
-    b.frames.resize(static_cast<Eigen::Index>(rows.size()), piece.channels.cols());
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      b.frames.row(static_cast<Eigen::Index>(i)) = piece.channels.row(rows[i]);
+    take_frames_between_samples(piece.times, piece.channels, b);
     out.push_back(std::move(b));
   }
   return out;

@@ -43,16 +43,7 @@ inline PieceSplit split_pieces(const std::vector<BlendPiece>& pieces, double t0,
         q.phones.push_back(p.phones[i]);
         q.durations.push_back(p.durations[i]);
       }
-    if (q.sample_times.size() < 2) return q;
-    std::vector<Eigen::Index> rows;
-    for (std::size_t f = 0; f < p.times.size(); ++f)
-      if (p.times[f] >= q.sample_times.front() && p.times[f] <= q.sample_times.back()) {
-        rows.push_back(static_cast<Eigen::Index>(f));
-        q.times.push_back(p.times[f]);
-      }
-    q.frames.resize(static_cast<Eigen::Index>(rows.size()), p.frames.cols());
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      q.frames.row(static_cast<Eigen::Index>(i)) = p.frames.row(rows[i]);
+    if (q.sample_times.size() >= 2) take_frames_between_samples(p.times, p.frames, q);
     return q;
   };
   auto push = [](std::vector<BlendPiece>& dest, BlendPiece q) {

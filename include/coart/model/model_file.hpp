@@ -422,6 +422,18 @@ M load_model(const std::string& path) {
   return model_from_bytes<M>(detail::read_file(path), path);
 }
 
+/// A fitted blend's parameters as JSON (its key shapes only as a flag).
+inline nlohmann::json blend_to_json(const ModelInfo::Blend& b) {
+  return {{"name", b.name},
+          {"linear", b.linear},
+          {"alpha", b.dominance.alpha},
+          {"theta", b.dominance.theta},
+          {"c", b.dominance.c},
+          {"timing", b.dominance.timing},
+          {"undershoot", b.dominance.undershoot},
+          {"solved_keys", b.keys.size() > 0}};
+}
+
 /// The model as JSON: options, info, every table with its curves (monomial coefficients).
 template <class M>
 nlohmann::json model_to_json(const M& m) {
@@ -478,15 +490,7 @@ nlohmann::json model_to_json(const M& m) {
                        {"solved", info.key_shapes->solved.size() > 0}};
   }
   nlohmann::json blends = nlohmann::json::array();
-  for (const auto& b : info.blends)
-    blends.push_back({{"name", b.name},
-                      {"linear", b.linear},
-                      {"alpha", b.dominance.alpha},
-                      {"theta", b.dominance.theta},
-                      {"c", b.dominance.c},
-                      {"timing", b.dominance.timing},
-                      {"undershoot", b.dominance.undershoot},
-                      {"keys", b.keys.size() > 0}});
+  for (const auto& b : info.blends) blends.push_back(blend_to_json(b));
   j["blends"] = blends;
   return j;
 }
