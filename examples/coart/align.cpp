@@ -194,9 +194,11 @@ Action add_animate(CLI::App& app) {
   cmd->add_option("--rig", *rig, "Rig .glb for -o .glb (default: the bundled ICT mouth rig)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--phones", *phones_out, "Also write the timed phones (.TextGrid, .lab, .json)");
+  const auto articulation = add_articulation_options(cmd, *job);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
+    articulation();
     const std::string ext = lower_ext(*out);
     if (ext != ".csv" && ext != ".json" && ext != ".glb")
       throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");

@@ -99,6 +99,8 @@ nlohmann::json learn_order(const LearnJob& job) {
       BlendFitOptions bo;
       bo.ridge = std::max(job.key_ridge, 0.0);
       bo.shrink = job.blend_shrink;
+      bo.gain = job.gain;
+      bo.range_target = job.range_target;
       const std::string features = "," + job.dominance + ",";
       for (const auto& f : detail::split(job.dominance, ",", false))
         if (f != "c" && f != "timing" && f != "undershoot" && f != "none")
@@ -160,6 +162,8 @@ nlohmann::json report_data(const M& m, const EvalResult& r,
                   {"learned", col(r.pred_learned)},
                   {"linear", col(r.pred_linear)},
                   {"cohen_massaro", col(r.pred_cm)}};
+    for (const char* extra : {"dominance", "dominance_articulated"})
+      if (const auto* mr = r.method(extra)) traj[name][extra] = col(mr->pred);
   }
   nlohmann::json ngrams = nlohmann::json::array();
   M::for_each_order([&](auto order) {
@@ -238,10 +242,26 @@ SynthResult synth_order(const SynthJob& job) {
     } else {
       keys = read_key_set_json(job.keys, m.info);
     }
-    if (job.rest == "zero" ||
-        (job.rest == "auto" && job.keys != "means" && zero_is_rest(keys.keys.channels) &&
-         (job.keys == "model" || job.keys == "solved")))
+    const bool model_keys = job.keys == "model" || job.keys == "solved";
+    // articulation: the model's calibrated default belongs to its dominance blend's keys
+    const double art = job.articulation >= 0             ? job.articulation
+                       : dom && model_keys && !job.paper ? dom->articulation
+                                                         : 1.0;
+    if (art != 1 || job.jaw != 1 || job.lips != 1) {
+      Eigen::VectorXd g(static_cast<Eigen::Index>(keys.keys.channels.size()));
+      for (std::size_t c = 0; c < keys.keys.channels.size(); ++c)
+        g[static_cast<Eigen::Index>(c)] =
+            art * (detail::starts_with_ci(keys.keys.channels[c], "jaw") ? job.jaw : job.lips);
+      keys.keys.articulate(g);
+    }
+    if (job.rest == "zero" || (job.rest == "auto" && job.keys != "means" &&
+                               zero_is_rest(keys.keys.channels) && model_keys)) {
       keys.keys.keys.row(0).setZero();  // silence holds the rig's neutral, not the capture's rest
+      if (keys.keys.lo.size() > 0) {    // and the clamp range keeps it
+        keys.keys.lo = keys.keys.lo.cwiseMin(0.0);
+        keys.keys.hi = keys.keys.hi.cwiseMax(0.0);
+      }
+    }
     for (const auto& [name, gain] : job.gains)
       if (!keys.keys.set_gain(name, gain, m.info))
         throw OptionError("--gain " + name + ": neither a phone of the model nor a viseme class");
@@ -259,6 +279,9 @@ SynthResult synth_order(const SynthJob& job) {
                           {"channels", out.animation.channels.size()},
                           {"keys", keys.keys.source},
                           {"method", dom ? "dominance" : "ngram"},
+                          {"articulation", art},
+                          {"jaw", job.jaw},
+                          {"lips", job.lips},
                           {"rest", keys.keys.keys.row(0).isZero() ? "zero" : "capture"},
                           {"unresolved_phones", keys.unresolved},
                           {"coverage",

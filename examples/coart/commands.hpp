@@ -60,6 +60,8 @@ struct InputOptions {
   double key_ridge = -1;        ///< < 0: chosen by cross-validation on the training part
   double blend_shrink = 0.1;    ///< the blends' pull toward the shared dominance (chosen by cv)
   std::string dominance = "c";  ///< what the learned dominance blend learns (chosen by cv)
+  bool gain = true;             ///< fit each blend's output gain by cross-validation
+  double range_target = 0.9;    ///< the held-out range ratio the articulation aims at
   CLI::App* cmd = nullptr;
 };
 void add_input_options(CLI::App* cmd, InputOptions& o);
@@ -81,6 +83,8 @@ struct LearnJob {
   double key_ridge = 0;  ///< != 0: key shapes for every method (> 0 this ridge, < 0 by CV)
   double blend_shrink = 0.1;
   std::string dominance = "c";
+  bool gain = true;
+  double range_target = 0.9;
 };
 /// Learn with the compile-time order N and the runtime degree, save, return a summary.
 nlohmann::json learn_order2(const LearnJob&);
@@ -132,7 +136,14 @@ struct SynthJob : ModelJob {
   bool paper = false;
   std::string method = "auto";  ///< ngram, dominance, or auto (dominance under best when present)
   std::string rest = "auto";  ///< silence key: zero (neutral), capture, auto (zero for blendshapes)
+  /// Articulation: < 0 = the model's calibrated default for its dominance blend (1 otherwise),
+  /// else this gain about the origin; times `jaw` for channels named jaw*, `lips` for the rest.
+  double articulation = -1;
+  double jaw = 1, lips = 1;
 };
+/// --articulation, --jaw, --lips for a command that synthesizes; call the returned function
+/// after parsing to fill `job`.
+std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job);
 struct SynthResult {
   Animation animation;
   std::vector<std::string> phones;  ///< the model's phone set (weights refer to it)

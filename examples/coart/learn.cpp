@@ -86,6 +86,14 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "comma list of c (exponent per class), timing (target position in the phone), "
                   "undershoot (short phones reach less of their key); 'none' for neither")
       ->capture_default_str();
+  cmd->add_flag("--gain-fit,!--no-gain-fit", o.gain,
+                "Fit each method's output gain per channel by cross-validation (blended keys "
+                "keep only part of the motion)");
+  cmd->add_option("--range-target", o.range_target,
+                  "The cross-validated range ratio (std of prediction / std of capture) that "
+                  "synthesis's default articulation aims at")
+      ->check(CLI::Range(0.1, 2.0))
+      ->capture_default_str();
 }
 
 std::vector<TakeInput> read_takes(InputOptions& o) {
@@ -187,6 +195,8 @@ Action add_learn(CLI::App& app) {
     const double lag = resolve_lag(*o, ds, &report);
     LearnJob job{&ds,  lag,          *degree,         o->order,    o->shrink,
                  *out, o->key_ridge, o->blend_shrink, o->dominance};
+    job.gain = o->gain;
+    job.range_target = o->range_target;
     nlohmann::json summary = learn_any(job);
     summary["output"] = *out;
     summary["lag_source"] = report["lag"]["source"];
@@ -251,6 +261,8 @@ Action add_sweep(CLI::App& app) {
     for (int d = a; d <= b; ++d) {
       progress("degree " + std::to_string(d));
       LearnJob job{&ds, lag, d, o->order, o->shrink, ""};
+      job.gain = o->gain;
+      job.range_target = o->range_target;
       const auto s = learn_any(job);
       rows.push_back({{"degree", d},
                       {"C", s["total_fitting_error"]},
@@ -584,6 +596,8 @@ Action add_cv(CLI::App& app) {
       const double lag = resolve_lag(*o, ds, nullptr);
       LearnJob job{&ds, lag,          *degree,         o->order,    o->shrink,
                    tmp, o->key_ridge, o->blend_shrink, o->dominance};
+      job.gain = o->gain;
+      job.range_target = o->range_target;
       learn_any(job);
       for (const auto& [i, e0, e1] : test) {
         EvalJob ej;

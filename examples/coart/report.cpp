@@ -164,10 +164,12 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
   const auto& times = rep["times"];
   for (const auto& [name, tr] : rep["trajectories"].items()) {
     std::vector<Series> ss;
-    for (const char* m : {"truth", "learned", "linear", "cohen_massaro"}) {
+    for (const char* m : {"truth", "dominance_articulated", "dominance", "learned", "linear",
+                          "cohen_massaro"}) {
+      if (!tr.contains(m)) continue;
       Series s;
       s.name = m;
-      s.dashed = std::string(m) != "truth" && std::string(m) != "learned";
+      s.dashed = std::string(m) != "truth" && std::string(m) != "dominance_articulated";
       for (std::size_t i = 0; i < times.size(); ++i)
         s.x.push_back(times[i].get<double>()), s.y.push_back(tr[m][i].get<double>());
       ss.push_back(std::move(s));

@@ -87,9 +87,11 @@ Action add_say(CLI::App& app) {
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   cmd->add_option("--voice", *voice, "Festival voice function")->capture_default_str();
+  const auto articulation = add_articulation_options(cmd, *job);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
+    articulation();
     if (text->find_first_not_of(" \t\r\n") == std::string::npos)
       throw OptionError("say: the text is empty");
     const fs::path tmp = fs::temp_directory_path() / ("coart-say-" + std::to_string(::getpid()));

@@ -38,6 +38,30 @@ nlohmann::json animation_json(const SynthResult& r) {
 }
 }  // namespace
 
+std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job) {
+  auto art = std::make_shared<std::string>("auto");
+  cmd->add_option("--articulation", *art,
+                  "Motion about the model's mean face: auto (the model's calibrated default: "
+                  "more motion than the best fit, for a small loss in accuracy), fit (the "
+                  "RMSE-optimal fit), or a gain G (1 = fit)")
+      ->capture_default_str();
+  cmd->add_option("--jaw", job.jaw, "Further gain for the jaw channels (jaw*)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  cmd->add_option("--lips", job.lips, "Further gain for every other channel")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  return [art, &job]() {
+    if (*art == "auto")
+      job.articulation = -1;
+    else if (*art == "fit")
+      job.articulation = 1;
+    else if (!detail::try_parse_double(*art, job.articulation) || !(job.articulation >= 0) ||
+             job.articulation > 10)
+      throw OptionError("--articulation '" + *art + "': expected auto, fit or a gain in [0, 10]");
+  };
+}
+
 SynthResult run_synth(const SynthJob& job) {
   return call_by_order(std::array{synth_order2, synth_order3, synth_order4}, job);
 }
@@ -118,6 +142,7 @@ Action add_synth(CLI::App& app) {
                   "FLAME channels, capture for markers)")
       ->check(CLI::IsMember({"auto", "zero", "capture"}))
       ->capture_default_str();
+  const auto articulation = add_articulation_options(cmd, *job);
   cmd->add_option("-o,--output", *out,
                   "Animation to write: .csv (time + channels), .json (curves + key weights) or "
                   ".glb (the rig with a glTF animation of its morph weights)")
@@ -133,6 +158,7 @@ Action add_synth(CLI::App& app) {
     job->load_model(*model);
     job->phones = read_alignment(*phones);
     job->paper = *preset == "paper";
+    articulation();
     if (*lag == "model")
       job->lag_from_model = true;
     else if (!detail::try_parse_double(*lag, job->lag) || std::abs(job->lag) > 5)

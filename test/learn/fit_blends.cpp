@@ -127,3 +127,36 @@ TEST_CASE(
   means.keys = coart::data_key_shapes(info);
   CHECK(training_rmse(pieces, info, *linear, origin) < training_rmse(pieces, info, means, origin));
 }
+
+TEST_CASE("cross_validate_gain finds the scale that keys pulled to a shrunken prior miss") {
+  const auto m = coart::learn<coart::TriphoneModel>({});
+  const auto P = static_cast<Eigen::Index>(m.info.phones.size());
+  const Eigen::MatrixXd truth = random_keys(P, 3, 21);
+  const Eigen::VectorXd origin = Eigen::Vector3d(0.2, -1, 3);
+  std::vector<coart::BlendPiece> pieces{random_piece(m.info, 9, 800)};
+  auto linear = [](const coart::BlendPiece& p) {
+    return coart::linear_blend(p.sample_times, p.times);
+  };
+  for (auto& p : pieces) p.frames = linear(p).apply(coart::detail::sample_keys(p, truth), origin);
+  // a prior at half (channel 0), a quarter (1) and all (2) of each key's motion; a huge ridge
+  // keeps the keys at the prior, so the held-out scale is exactly 2, 4 and 1
+  Eigen::MatrixXd prior = truth.rowwise() - origin.transpose();
+  prior.col(0) *= 0.5;
+  prior.col(1) *= 0.25;
+  prior.rowwise() += origin.transpose();
+  const coart::GainFit g = coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 0.8);
+  CHECK(g.gain[0] == doctest::Approx(2).epsilon(1e-4));
+  CHECK(g.gain[1] == doctest::Approx(4).epsilon(1e-4));
+  CHECK(g.gain[2] == doctest::Approx(1).epsilon(1e-4));
+  CHECK(g.range_ratio == doctest::Approx(1).epsilon(1e-3));  // the gained output is the truth
+  CHECK(g.articulation == 1);                                // already past the 0.8 target
+  // a target above what the fit keeps asks for more motion
+  const coart::GainFit more =
+      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5);
+  CHECK(more.articulation == doctest::Approx(1.5).epsilon(1e-3));
+  // scale_keys applies a gain about the origin
+  const Eigen::MatrixXd scaled = coart::scale_keys(prior, origin, g.gain);
+  CHECK((scaled - truth).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK_THROWS_AS(coart::cross_validate_gain(pieces, linear, prior, origin, 1, 1),
+                  coart::OptionError);
+}

@@ -70,7 +70,7 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
-      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 4"},
+      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 5"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
   };
@@ -101,10 +101,13 @@ TEST_CASE("version-1 model files keep loading") {
 
 TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
   // A version-2 file is the version-3 layout without the solved-key-shape flag byte; version 3
-  // is version 4 without its blends (f64 ridge, u8 count).
+  // is version 4 without its blends (f64 ridge, u8 count); version 4 is version 5 without the
+  // channel-range flag (and without gain flags, which only blends with keys have).
   auto m = synthetic_model();
   m.info.key_shapes->solved.resize(0, 0);
   std::string bytes = coart::model_to_bytes(m);
+  REQUIRE(bytes[bytes.size() - 5] == 0);  // no channel range: version 5 ends with its flag
+  bytes.erase(bytes.size() - 5, 1);
   REQUIRE(bytes[bytes.size() - 5] == 0);  // no blends
   bytes.erase(bytes.size() - 13, 9);
   REQUIRE(bytes[bytes.size() - 5] == 0);  // the solved flag
@@ -164,4 +167,45 @@ TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters a
   }
   CHECK(message.find("bad.coart") != std::string::npos);
   CHECK(message.find("blend dominance: theta") != std::string::npos);
+}
+
+TEST_CASE("version-5 model files carry gains, the articulation and the channel range") {
+  auto m = synthetic_model();
+  coart::ModelInfo::Blend lin;
+  lin.name = "linear";
+  lin.linear = true;
+  lin.keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
+  lin.gain = Eigen::Vector3d(1.5, 2, 0.75);
+  lin.articulation = 1.25;
+  m.info.blends = {lin};
+  m.info.key_shapes->lo = Eigen::Vector3d(0, -1, 2);
+  m.info.key_shapes->hi = Eigen::Vector3d(1, 1, 2.5);
+  const auto back = coart::model_from_bytes<coart::TriphoneModel>(coart::model_to_bytes(m), "v5");
+  const auto* b = back.info.blend("linear");
+  REQUIRE(b != nullptr);
+  CHECK(b->gain == lin.gain);
+  CHECK(b->articulation == 1.25);
+  CHECK(back.info.key_shapes->lo == m.info.key_shapes->lo);
+  CHECK(back.info.key_shapes->hi == m.info.key_shapes->hi);
+  // CRC-valid files with a bad gain, articulation or range are refused, naming the field
+  auto refused = [](coart::TriphoneModel bad) {
+    try {
+      coart::model_from_bytes<coart::TriphoneModel>(coart::model_to_bytes(bad), "bad.coart");
+    } catch (const coart::ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto bad = m;
+  bad.info.blends[0].gain[1] = NAN;
+  CHECK(refused(bad).find("blend 'linear': a gain is not finite") != std::string::npos);
+  bad = m;
+  bad.info.blends[0].articulation = 0;
+  CHECK(refused(bad).find("the articulation must be > 0") != std::string::npos);
+  bad = m;
+  bad.info.key_shapes->lo[2] = 3;
+  CHECK(refused(bad).find("channel range of 'c' is empty") != std::string::npos);
+  bad = m;
+  bad.info.key_shapes->hi.resize(2);
+  CHECK_THROWS_AS(coart::model_to_bytes(bad), coart::DimensionError);
 }

@@ -200,8 +200,21 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     add("learned", w, ks.solved);
   }
   const Eigen::MatrixXd none;
-  if (const auto* b = model.info.blend("dominance"))
+  if (const auto* b = model.info.blend("dominance")) {
     add("dominance", b->dominance.blend(ds, r.times), b->keys);
+    // the articulated default of synthesis: more motion than the RMSE-optimal fit, clamped to
+    // the training range
+    if (o.keys == KeySource::solved && r.methods.back().keys == "solved" && b->articulation != 1) {
+      MethodResult mr = r.methods.back();
+      mr.name = "dominance_articulated";
+      mr.pred = ((mr.pred.rowwise() - origin.transpose()) * b->articulation).rowwise() +
+                origin.transpose();
+      if (ks.lo.size() == mr.pred.cols())
+        for (Eigen::Index f = 0; f < mr.pred.rows(); ++f)
+          mr.pred.row(f) = mr.pred.row(f).cwiseMax(ks.lo.transpose()).cwiseMin(ks.hi.transpose());
+      r.methods.push_back(std::move(mr));
+    }
+  }
   {
     const auto* b = model.info.blend("linear");
     add("linear", linear_blend(st, r.times), b ? b->keys : none);

@@ -22,6 +22,7 @@
 #include <coart/learn/fit_dominance.hpp>
 #include <coart/learn/key_shapes.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -71,6 +72,18 @@ inline std::vector<double> fold_edges(const std::vector<BlendPiece>& pieces, int
   return e;
 }
 
+/// Call `fold(outside, inside)` for each of `folds` contiguous time blocks of the pieces:
+/// `inside` the block's pieces, `outside` the rest (blocks with either empty are skipped).
+template <class Fold>
+void for_each_fold(const std::vector<BlendPiece>& pieces, int folds, Fold&& fold) {
+  const auto edges = fold_edges(pieces, folds);
+  for (int k = 0; k < folds; ++k) {
+    const PieceSplit sp = split_pieces(pieces, edges[static_cast<std::size_t>(k)],
+                                       edges[static_cast<std::size_t>(k) + 1]);
+    if (!sp.inside.empty() && !sp.outside.empty()) fold(sp.outside, sp.inside);
+  }
+}
+
 struct KeyRidgeSearch {
   double best = 0;
   std::vector<double> ridges, rmse;  ///< cross-validated RMSE per ridge
@@ -86,25 +99,21 @@ inline KeyRidgeSearch choose_key_ridge(const std::vector<BlendPiece>& pieces,
   if (folds < 2) throw OptionError("choosing the key ridge: at least 2 folds");
   KeyRidgeSearch s;
   s.ridges = ridges;
-  const auto edges = fold_edges(pieces, folds);
   std::vector<double> se(ridges.size(), 0.0);
   double cells = 0;
-  for (int k = 0; k < folds; ++k) {
-    const PieceSplit sp = split_pieces(pieces, edges[static_cast<std::size_t>(k)],
-                                       edges[static_cast<std::size_t>(k) + 1]);
-    if (sp.inside.empty() || sp.outside.empty()) continue;
+  for_each_fold(pieces, folds, [&](const auto& outside, const auto& inside) {
     std::vector<BlendMatrix> train;
-    for (const auto& p : sp.outside) train.push_back(linear_blend(p.sample_times, p.times));
+    for (const auto& p : outside) train.push_back(linear_blend(p.sample_times, p.times));
     for (std::size_t r = 0; r < ridges.size(); ++r) {
-      const Eigen::MatrixXd keys = solve_blend_keys(sp.outside, train, prior, origin, ridges[r]);
-      for (const auto& p : sp.inside) {
+      const Eigen::MatrixXd keys = solve_blend_keys(outside, train, prior, origin, ridges[r]);
+      for (const auto& p : inside) {
         const Eigen::MatrixXd pred =
             linear_blend(p.sample_times, p.times).apply(detail::sample_keys(p, keys), origin);
         se[r] += (pred - p.frames).squaredNorm();
         if (r == 0) cells += static_cast<double>(p.frames.size());
       }
     }
-  }
+  });
   if (!(cells > 0)) throw OptionError("choosing the key ridge: too little training data to fold");
   std::size_t best = 0;
   for (std::size_t r = 0; r < ridges.size(); ++r) {
@@ -113,6 +122,71 @@ inline KeyRidgeSearch choose_key_ridge(const std::vector<BlendPiece>& pieces,
   }
   s.best = ridges[best];
   return s;
+}
+
+/// Output gains chosen by cross-validation (cross_validate_gain).
+struct GainFit {
+  Eigen::VectorXd gain;     ///< #C: the least-squares scale about the origin, per channel
+  double range_ratio = 0;   ///< cross-validated range ratio with `gain`, mean over moving channels
+  double articulation = 1;  ///< the further gain (>= 1) that brings range_ratio to the target
+};
+
+/// Blended keys solved on the training folds keep only part of the motion on the held-out one:
+/// the blend averages neighbouring keys, and the keys are pulled toward the phone means. This
+/// measures it. Keys are solved for `blend_of(piece)` (a BlendMatrix over the piece's samples and
+/// frames) on the other folds and the held-out frames predicted; per channel, `gain` is the scale
+/// of the prediction about the origin that fits those frames best (least squares, in [0, 5]), so
+/// origin + gain (pred - origin) is the RMSE-optimal output. `articulation` is the further
+/// uniform gain that makes the held-out range ratio (std of prediction / std of capture) reach
+/// `range_target`: more motion for a small loss in RMSE.
+template <class BlendOf>
+GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& blend_of,
+                            const Eigen::MatrixXd& prior, const Eigen::VectorXd& origin,
+                            double ridge, int folds = 4, double range_target = 0.9) {
+  if (folds < 2) throw OptionError("cross-validating the gain: at least 2 folds");
+  const Eigen::Index C = origin.size();
+  Eigen::ArrayXd sdy = Eigen::ArrayXd::Zero(C), sdd = sdy, sd = sdy, sy = sdy, syy = sdy;
+  double n = 0;
+  for_each_fold(pieces, folds, [&](const auto& outside, const auto& inside) {
+    std::vector<BlendMatrix> train;
+    for (const auto& p : outside) train.push_back(blend_of(p));
+    const Eigen::MatrixXd keys = solve_blend_keys(outside, train, prior, origin, ridge);
+    for (const auto& p : inside) {
+      const Eigen::ArrayXXd d =
+          (blend_of(p).apply(detail::sample_keys(p, keys), origin).rowwise() - origin.transpose())
+              .array();
+      const Eigen::ArrayXXd y = (p.frames.rowwise() - origin.transpose()).array();
+      sdy += (d * y).colwise().sum().transpose();
+      sdd += d.square().colwise().sum().transpose();
+      sd += d.colwise().sum().transpose();
+      sy += y.colwise().sum().transpose();
+      syy += y.square().colwise().sum().transpose();
+      n += static_cast<double>(d.rows());
+    }
+  });
+  if (!(n > 1)) throw OptionError("cross-validating the gain: too little training data to fold");
+  GainFit g;
+  g.gain = Eigen::VectorXd::Ones(C);
+  double rr = 0;
+  int moving = 0;
+  for (Eigen::Index c = 0; c < C; ++c) {
+    const double var_d = std::max(sdd[c] / n - (sd[c] / n) * (sd[c] / n), 0.0);
+    const double var_y = std::max(syy[c] / n - (sy[c] / n) * (sy[c] / n), 0.0);
+    if (sdd[c] > 1e-12 * n) g.gain[c] = std::clamp(sdy[c] / sdd[c], 0.0, 5.0);
+    if (var_y > 1e-12) {
+      rr += g.gain[c] * std::sqrt(var_d / var_y);
+      ++moving;
+    }
+  }
+  g.range_ratio = moving ? rr / moving : 0;
+  if (g.range_ratio > 0) g.articulation = std::clamp(range_target / g.range_ratio, 1.0, 5.0);
+  return g;
+}
+
+/// Scale key shapes about the origin, per channel: origin + gain (keys - origin).
+inline Eigen::MatrixXd scale_keys(const Eigen::MatrixXd& keys, const Eigen::VectorXd& origin,
+                                  const Eigen::VectorXd& gain) {
+  return ((keys.rowwise() - origin.transpose()) * gain.asDiagonal()).rowwise() + origin.transpose();
 }
 
 struct BlendFitOptions {
@@ -124,6 +198,8 @@ struct BlendFitOptions {
   bool learned_undershoot = false;  ///<   duration undershoot
   double shrink = 0.1;              ///< toward the shared dominance (fit_dominance)
   int iterations = 10;              ///< optimizer iterations per fit
+  bool gain = true;                 ///< fit each method's output gain (cross_validate_gain)
+  double range_target = 0.9;        ///< the held-out range ratio the articulation aims at
   std::function<void(const std::string&)> progress;  ///< called before each fit
 };
 
@@ -160,6 +236,16 @@ inline BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   auto through_pca = [&](const Eigen::MatrixXd& k) -> Eigen::MatrixXd {
     return (((k.rowwise() - mu) * b) * b.transpose()).rowwise() + mu;
   };
+  // each method's output gain, by cross-validation with the method's own blending
+  auto fit_gain = [&](ModelInfo::Blend& bl, auto&& blend_of) {
+    if (!o.gain) return;
+    say("cross-validating the output gain of " + bl.name);
+    const GainFit g =
+        cross_validate_gain(pieces, blend_of, means, origin, fit.ridge, o.folds, o.range_target);
+    bl.gain = g.gain;
+    bl.articulation = g.articulation;
+    bl.keys = scale_keys(bl.keys, origin, g.gain);
+  };
   {
     say("solving key shapes for linear blending");
     std::vector<BlendMatrix> w;
@@ -168,6 +254,7 @@ inline BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
     lin.name = "linear";
     lin.linear = true;
     lin.keys = through_pca(solve_blend_keys(pieces, w, means, origin, fit.ridge));
+    fit_gain(lin, [](const BlendPiece& p) { return linear_blend(p.sample_times, p.times); });
     fit.blends.push_back(std::move(lin));
   }
   auto dominance = [&](const char* name, DominanceFitOptions d) {
@@ -180,6 +267,9 @@ inline BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
     bl.name = name;
     bl.dominance = r.dominance;
     bl.keys = through_pca(r.keys);
+    fit_gain(bl, [&](const BlendPiece& p) {
+      return r.dominance.blend(dominance_samples(p, info), p.times);
+    });
     fit.blends.push_back(std::move(bl));
   };
   DominanceFitOptions shared;

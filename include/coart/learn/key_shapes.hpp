@@ -32,6 +32,14 @@ inline ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag,
   }
   ks.pca_mean = ds.pca.mean;
   ks.pca_basis = ds.pca.basis;
+  ks.lo = Eigen::VectorXd::Constant(c, INFINITY);
+  ks.hi = Eigen::VectorXd::Constant(c, -INFINITY);
+  for (const auto& piece : ds.pieces)
+    if (piece.channels.rows() > 0) {
+      ks.lo = ks.lo.cwiseMin(piece.channels.colwise().minCoeff().transpose());
+      ks.hi = ks.hi.cwiseMax(piece.channels.colwise().maxCoeff().transpose());
+    }
+  if (!ks.lo.allFinite()) ks.lo.resize(0), ks.hi.resize(0);
   return ks;
 }
 

@@ -96,6 +96,9 @@ struct ModelInfo {
     /// (learn/solve_key_shapes.hpp): #phones by #C, or empty. Model file version 3.
     Eigen::MatrixXd solved;
     double solved_ridge = 0;  ///< the ridge toward the phone means they were solved with
+    /// The range of each channel over the training frames (#C each, or empty): output that is
+    /// articulated beyond the fit is clamped to it. Model file version 5.
+    Eigen::VectorXd lo, hi;
   };
   std::optional<KeyShapes> key_shapes;
 
@@ -107,6 +110,12 @@ struct ModelInfo {
     bool linear = false;   ///< linear interpolation between samples (else dominance blending)
     Dominance dominance;   ///< its parameters (unused when linear)
     Eigen::MatrixXd keys;  ///< #phones by #C, or empty
+    /// Model file version 5, with `keys`: the per-channel output gain about the origin that
+    /// cross-validation chose (already applied to `keys`; #C, or empty = none), and the
+    /// articulation: the further gain that brings the cross-validated range ratio up to the
+    /// target (applied at synthesis by default, not to `keys`; 1 = none).
+    Eigen::VectorXd gain;
+    double articulation = 1;
   };
   std::vector<Blend> blends;
   double blend_ridge = 0;  ///< the ridge the blends' key shapes were solved with

@@ -2,8 +2,9 @@
 /// \file model_file.hpp
 /// The model file: a compact, versioned, checksummed binary form of a Model, and a JSON export.
 ///
-/// Layout (version 4, little-endian; see docs/model-file.md; version 1 ends before the
-/// Cohen-Massaro f64s, version 2 before the solved key shapes, version 3 before the blends):
+/// Layout (version 5, little-endian; see docs/model-file.md; version 1 ends before the
+/// Cohen-Massaro f64s, version 2 before the solved key shapes, version 3 before the blends,
+/// version 4 has no gains and ranges):
 ///
 ///     "COARTMDL"  u32 version  u8 degree  u8 max_order  u16 flags(0)
 ///     f64 shrink  f64 lag  u16 pca_dims  f64 pca_covered  u32 training_frames  u32 training_phones
@@ -19,7 +20,9 @@
 ///     u8 has_solved (0 without key shapes); if 1: f64 ridge, P x C x f32 solved key shapes
 ///     version 4: f64 blend ridge, u8 B blends: str8 name, u8 linear, dominance (alpha, theta, c,
 ///       timing, undershoot: each u8 n, n x f64; f64 window, f64 reference duration),
-///       u8 has_keys; if 1: P x C x f32 key shapes
+///       u8 has_keys; if 1: P x C x f32 key shapes; version 5, with keys: u8 has_gain; if 1:
+///       C x f32 gain, f64 articulation
+///     version 5: u8 has_range (0 without key shapes); if 1: C x f32 lo, C x f32 hi
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -42,7 +45,7 @@
 
 namespace coart {
 
-inline constexpr std::uint32_t model_file_version = 4;
+inline constexpr std::uint32_t model_file_version = 5;
 inline constexpr std::uint32_t model_file_oldest_version = 1;
 inline constexpr char model_file_magic[9] = "COARTMDL";
 
@@ -113,6 +116,14 @@ class ByteReader {
     if (n > d_.size() - pos_)
       throw ParseError(Location::at_byte(src_, pos_),
                        std::string("file ends inside ") + what + " (truncated?)");
+  }
+  /// get<T>, refused naming `what` when the value is not finite.
+  template <class T>
+  T finite(const std::string& what) {
+    const T v = get<T>(what.c_str());
+    if (!std::isfinite(v))
+      throw ParseError(Location::at_byte(src_, pos_ - sizeof(T)), what + " is not finite");
+    return v;
   }
   std::size_t pos() const { return pos_; }
   const std::string& source() const { return src_; }
@@ -254,7 +265,22 @@ std::string model_to_bytes(const M& m) {
     for (Eigen::Index p = 0; keys && p < b.keys.rows(); ++p)
       for (Eigen::Index c = 0; c < b.keys.cols(); ++c)
         w.put<float>(static_cast<float>(b.keys(p, c)));
+    if (!keys) continue;
+    const bool gain = b.gain.size() > 0;  // version 5
+    if (gain && b.gain.size() != b.keys.cols())
+      throw DimensionError("model file: blend '" + b.name + "' gain is not #channels");
+    w.put<std::uint8_t>(gain ? 1 : 0);
+    for (Eigen::Index c = 0; c < b.gain.size(); ++c) w.put<float>(static_cast<float>(b.gain[c]));
+    if (gain) w.put<double>(b.articulation);
   }
+  const bool range = info.key_shapes && info.key_shapes->lo.size() > 0;  // version 5
+  if (range &&
+      (info.key_shapes->lo.size() != static_cast<Eigen::Index>(info.key_shapes->channels.size()) ||
+       info.key_shapes->hi.size() != info.key_shapes->lo.size()))
+    throw DimensionError("model file: the channel range is not #channels");
+  w.put<std::uint8_t>(range ? 1 : 0);
+  for (const auto* v : {&info.key_shapes->lo, &info.key_shapes->hi})
+    for (Eigen::Index c = 0; range && c < v->size(); ++c) w.put<float>(static_cast<float>((*v)[c]));
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
 }
@@ -401,9 +427,36 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
               throw ParseError(Location::at_byte(source, r.pos() - 4),
                                "blend '" + b.name + "': a key shape value is not finite");
           }
+        if (h.version >= 5 && r.get<std::uint8_t>("a blend gain flag")) {
+          r.count(static_cast<std::size_t>(b.keys.cols()), 4, "blend gains");
+          b.gain.resize(b.keys.cols());
+          for (Eigen::Index c = 0; c < b.gain.size(); ++c)
+            b.gain[c] = r.finite<float>("blend '" + b.name + "': a gain");
+          b.articulation = r.finite<double>("blend '" + b.name + "': the articulation");
+          if (!(b.articulation > 0))
+            throw ParseError(Location::at_byte(source, r.pos() - 8),
+                             "blend '" + b.name + "': the articulation must be > 0");
+        }
       }
       info.blends.push_back(std::move(b));
     }
+  }
+  if (h.version >= 5 && r.get<std::uint8_t>("the channel-range flag")) {
+    if (!info.key_shapes)
+      throw ParseError(Location::at_byte(source, r.pos() - 1),
+                       "a channel range without the key-shape channels");
+    auto& ks = *info.key_shapes;
+    const auto c = static_cast<Eigen::Index>(ks.channels.size());
+    r.count(2 * ks.channels.size(), 4, "the channel range");
+    ks.lo.resize(c);
+    ks.hi.resize(c);
+    for (auto* v : {&ks.lo, &ks.hi})
+      for (Eigen::Index i = 0; i < c; ++i) (*v)[i] = r.finite<float>("the channel range");
+    for (Eigen::Index i = 0; i < c; ++i)
+      if (!(ks.lo[i] <= ks.hi[i]))
+        throw ParseError(Location::at_byte(source, r.pos()),
+                         "the channel range of '" + ks.channels[static_cast<std::size_t>(i)] +
+                             "' is empty (lo > hi)");
   }
   if (r.pos() != bytes.size() - 4)
     throw ParseError(
@@ -431,7 +484,9 @@ inline nlohmann::json blend_to_json(const ModelInfo::Blend& b) {
           {"c", b.dominance.c},
           {"timing", b.dominance.timing},
           {"undershoot", b.dominance.undershoot},
-          {"solved_keys", b.keys.size() > 0}};
+          {"solved_keys", b.keys.size() > 0},
+          {"gain", std::vector<double>(b.gain.data(), b.gain.data() + b.gain.size())},
+          {"articulation", b.articulation}};
 }
 
 /// The model as JSON: options, info, every table with its curves (monomial coefficients).

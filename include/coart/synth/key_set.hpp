@@ -48,6 +48,9 @@ struct KeySet {
   Eigen::VectorXd origin;             ///< #C, the face a zero weight sum means
   std::vector<double> gain;           ///< #phones emphasis, 1 = as given
   std::string source;                 ///< where the keys came from, for messages
+  /// The range every frame is clamped to, per channel (#C each, or empty = none): the model's
+  /// training range, so that articulated motion does not leave what the capture ever showed.
+  Eigen::VectorXd lo, hi;
 
   /// The model's key shapes: phone means, or the solved ones (Kind::solved; falls back to the
   /// means when the model has none, see has_solved()).
@@ -66,6 +69,8 @@ struct KeySet {
     const bool solved = kind == Kind::solved && (for_blend || has_solved(info));
     s.keys = for_blend ? b->keys : solved ? ks.solved : data_key_shapes(info);
     s.origin = ks.pca_mean;
+    s.lo = ks.lo;
+    s.hi = ks.hi;
     s.gain.assign(info.phones.size(), 1.0);
     s.source = for_blend ? "the model's key shapes solved for " + blend
                : solved  ? "the model's solved key shapes"
@@ -75,6 +80,27 @@ struct KeySet {
   static bool has_solved(const ModelInfo& info) {
     return info.key_shapes &&
            info.key_shapes->solved.rows() == static_cast<Eigen::Index>(info.phones.size());
+  }
+
+  /// Articulation: scale every key's motion about the origin, per channel (#C gains; 1 = as
+  /// given). Rendering is linear about the origin, so the frames scale the same way: a jaw gain
+  /// of 1.3 opens the open vowels and closes the closures 30% further from the origin pose.
+  void articulate(const Eigen::VectorXd& channel_gain) {
+    if (channel_gain.size() != static_cast<Eigen::Index>(channels.size()))
+      throw DimensionError(source + ": " + std::to_string(channel_gain.size()) +
+                           " articulation gains for " + std::to_string(channels.size()) +
+                           " channels");
+    if (!channel_gain.allFinite() || (channel_gain.array() < 0).any())
+      throw OptionError(source + ": articulation gains must be finite and >= 0");
+    keys = ((keys.rowwise() - origin.transpose()) * channel_gain.asDiagonal()).rowwise() +
+           origin.transpose();
+  }
+
+  /// Clamp a frame (absolute values) to [lo, hi] when the key set has a range.
+  template <class Row>
+  void clamp(Row&& frame) const {
+    if (lo.size() == frame.size() && hi.size() == frame.size())
+      frame = frame.cwiseMax(lo.transpose()).cwiseMin(hi.transpose());
   }
 
   /// The row of a phone name (case-insensitive), or nullopt.

@@ -120,6 +120,7 @@ class SampleKeys {
              Eigen::VectorXd& scratch) const {
     R::blend_weights(b, std::span<const Eigen::VectorXd* const>(ptrs), silence_, scratch);
     out = (scratch + keys_.origin).transpose();
+    keys_.clamp(out);
   }
 
   /// The sparse weights of `b`, merged per phone, gains included, appended to `out`.
@@ -151,11 +152,13 @@ class SampleKeys {
         if (w[j].phone == phones[sample[k]]) w[j].weight += x, merged = true;
       if (!merged) w.push_back({phones[sample[k]], x});
     }
+    keys_.clamp(v);
     out = v;
   }
   /// The silence frame (no weights) into `out`.
   void silence(Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> out) const {
     out = (silence_ + keys_.origin).transpose();
+    keys_.clamp(out);
   }
 
   std::vector<double> times;
