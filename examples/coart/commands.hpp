@@ -60,7 +60,7 @@ struct InputOptions {
   double key_ridge = -1;        ///< < 0: chosen by cross-validation on the training part
   double blend_shrink = 0.1;    ///< the blends' pull toward the shared dominance (chosen by cv)
   std::string dominance = "c";  ///< what the learned dominance blend learns (chosen by cv)
-  bool gain = true;             ///< fit each blend's output gain by cross-validation
+  bool gain = false;            ///< apply each blend's output gain fitted by cross-validation
   double range_target = 0.9;    ///< the held-out range ratio the articulation aims at
   CLI::App* cmd = nullptr;
 };
@@ -83,7 +83,7 @@ struct LearnJob {
   double key_ridge = 0;  ///< != 0: key shapes for every method (> 0 this ridge, < 0 by CV)
   double blend_shrink = 0.1;
   std::string dominance = "c";
-  bool gain = true;
+  bool gain = false;
   double range_target = 0.9;
 };
 /// Learn with the compile-time order N and the runtime degree, save, return a summary.

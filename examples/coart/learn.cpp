@@ -87,8 +87,9 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "undershoot (short phones reach less of their key); 'none' for neither")
       ->capture_default_str();
   cmd->add_flag("--gain-fit,!--no-gain-fit", o.gain,
-                "Fit each method's output gain per channel by cross-validation (blended keys "
-                "keep only part of the motion)");
+                "Scale each method's keys per channel by the gain cross-validation fits (blended "
+                "keys keep only part of the motion); off by default: it did not carry to "
+                "held-out blocks under coart cv");
   cmd->add_option("--range-target", o.range_target,
                   "The cross-validated range ratio (std of prediction / std of capture) that "
                   "synthesis's default articulation aims at")

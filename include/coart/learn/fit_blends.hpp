@@ -126,9 +126,10 @@ inline KeyRidgeSearch choose_key_ridge(const std::vector<BlendPiece>& pieces,
 
 /// Output gains chosen by cross-validation (cross_validate_gain).
 struct GainFit {
-  Eigen::VectorXd gain;     ///< #C: the least-squares scale about the origin, per channel
-  double range_ratio = 0;   ///< cross-validated range ratio with `gain`, mean over moving channels
-  double articulation = 1;  ///< the further gain (>= 1) that brings range_ratio to the target
+  Eigen::VectorXd gain;    ///< #C: the least-squares scale about the origin, per channel
+  double range_ratio = 0;  ///< cross-validated range ratio with `gain`, mean over moving channels
+  double solved_range_ratio = 0;  ///< the same without `gain` (the keys as solved)
+  double articulation = 1;        ///< the further gain (>= 1) that brings range_ratio to the target
 };
 
 /// Blended keys solved on the training folds keep only part of the motion on the held-out one:
@@ -167,7 +168,7 @@ GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& ble
   if (!(n > 1)) throw OptionError("cross-validating the gain: too little training data to fold");
   GainFit g;
   g.gain = Eigen::VectorXd::Ones(C);
-  double rr = 0;
+  double rr = 0, rr_solved = 0;
   int moving = 0;
   for (Eigen::Index c = 0; c < C; ++c) {
     const double var_d = std::max(sdd[c] / n - (sd[c] / n) * (sd[c] / n), 0.0);
@@ -175,10 +176,12 @@ GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& ble
     if (sdd[c] > 1e-12 * n) g.gain[c] = std::clamp(sdy[c] / sdd[c], 0.0, 5.0);
     if (var_y > 1e-12) {
       rr += g.gain[c] * std::sqrt(var_d / var_y);
+      rr_solved += std::sqrt(var_d / var_y);
       ++moving;
     }
   }
   g.range_ratio = moving ? rr / moving : 0;
+  g.solved_range_ratio = moving ? rr_solved / moving : 0;
   if (g.range_ratio > 0) g.articulation = std::clamp(range_target / g.range_ratio, 1.0, 5.0);
   return g;
 }
@@ -198,7 +201,7 @@ struct BlendFitOptions {
   bool learned_undershoot = false;  ///<   duration undershoot
   double shrink = 0.1;              ///< toward the shared dominance (fit_dominance)
   int iterations = 10;              ///< optimizer iterations per fit
-  bool gain = true;                 ///< fit each method's output gain (cross_validate_gain)
+  bool gain = false;                ///< apply each method's output gain (cross_validate_gain)
   double range_target = 0.9;        ///< the held-out range ratio the articulation aims at
   std::function<void(const std::string&)> progress;  ///< called before each fit
 };
@@ -238,10 +241,15 @@ inline BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   };
   // each method's output gain, by cross-validation with the method's own blending
   auto fit_gain = [&](ModelInfo::Blend& bl, auto&& blend_of) {
-    if (!o.gain) return;
     say("cross-validating the output gain of " + bl.name);
-    const GainFit g =
+    GainFit g =
         cross_validate_gain(pieces, blend_of, means, origin, fit.ridge, o.folds, o.range_target);
+    if (!o.gain) {  // the keys as solved, articulated from the range ratio they keep
+      g.gain.setOnes();
+      g.range_ratio = g.solved_range_ratio;
+      g.articulation =
+          g.range_ratio > 0 ? std::clamp(o.range_target / g.range_ratio, 1.0, 5.0) : 1.0;
+    }
     bl.gain = g.gain;
     bl.articulation = g.articulation;
     bl.keys = scale_keys(bl.keys, origin, g.gain);
