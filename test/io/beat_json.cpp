@@ -50,6 +50,13 @@ TEST_CASE("BEAT JSON: malformed inputs") {
        "does not come after"},
       {"no names", R"({"frames": []})", "before \"names\""},
       {"no frames", R"({"names": ["a"]})", "no \"frames\""},
+      // a second "names" after the frames once made the weights too few for the matrix
+      {"second names",
+       R"({"names": ["a", "b"], "frames": [{"weights": [0.1, 0.2], "time": 0.1}], "names": ["a", "b", "c", "d", "e", "f", "g", "h", "i"]})",
+       "a second \"names\" array"},
+      {"second frames",
+       R"({"names": ["a"], "frames": [{"weights": [0.1], "time": 0.1}], "frames": []})",
+       "a second \"frames\" array"},
   };
   coart_test::check_malformed(cases, "bad.json", [](const std::string& in, const std::string& src) {
     coart::parse_beat_json(in, src);

@@ -74,10 +74,12 @@ class BeatSax : public nlohmann::json_sax<nlohmann::json> {
   bool start_array(std::size_t) override {
     ++depth_;
     if (depth_ == 2 && key_ == "names") {
+      if (saw_names) return fail("a second \"names\" array");
       state_ = in_names;
       saw_names = true;
     } else if (depth_ == 2 && key_ == "frames") {
       if (!saw_names) return fail("\"frames\" comes before \"names\"");
+      if (saw_frames) return fail("a second \"frames\" array");
       state_ = in_frames;
       saw_frames = true;
     } else if (state_ == in_frames && depth_ == 4 && key_ == "weights") {
@@ -163,6 +165,10 @@ MotionTrack beat_json_from(Input&& input, const std::string& source) {
   t.times = std::move(sax.times);
   const auto n = static_cast<Eigen::Index>(sax.frames),
              c = static_cast<Eigen::Index>(t.channels.size());
+  if (sax.values.size() != sax.frames * t.channels.size())
+    throw ParseError(Location{source}, std::to_string(sax.values.size()) + " weights for " +
+                                           std::to_string(sax.frames) + " frames of " +
+                                           std::to_string(t.channels.size()) + " names");
   t.values =
       Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
           sax.values.data(), n, c);
