@@ -56,6 +56,10 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/align_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_align.cmake)
   set_tests_properties(tool/align_animate_speech PROPERTIES LABELS tool)
+  add_test(NAME tool/hostile_input
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hostile_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_hostile.cmake)
+  set_tests_properties(tool/hostile_input PROPERTIES LABELS tool)
   find_program(COART_NODE node)
   find_program(COART_CHROMIUM NAMES chromium chromium-browser)
   add_test(NAME tool/outputs_glb_say_report

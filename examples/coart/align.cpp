@@ -2,6 +2,10 @@
 // (PocketSphinx) -> a TextGrid / label file / JSON, or straight on to animation as coart synth.
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/audio/sphinx.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write_alignment.hpp>
@@ -83,17 +87,17 @@ AlignmentTiers tiers_of(const AudioAlignment& r) {
           r.recognized ? "phones recognized without a transcript" : ""};
 }
 
-void write_phones(const std::string& path, const AudioAlignment& r) {
+void write_phones(OutputSet& out, const std::string& path, const AudioAlignment& r) {
   const std::string ext = lower_ext(path);
   const AlignmentTiers t = tiers_of(r);
   if (ext == ".textgrid")
-    write_file_atomically(path, textgrid_text(t));
+    out.add(path, textgrid_text(t));
   else if (ext == ".lab")
-    write_file_atomically(path, label_file_text(t.phones));
+    out.add(path, label_file_text(t.phones));
   else if (ext == ".json") {
     nlohmann::json j = alignment_json(t);
     j["recognized"] = r.recognized;
-    write_file_atomically(path, j.dump(1) + "\n");
+    out.add(path, detail::dump_json(j, 1) + "\n");
   } else
     throw OptionError("-o " + path + ": unknown phone format (use .TextGrid, .lab or .json)");
 }
@@ -126,9 +130,12 @@ Action add_align(CLI::App& app) {
       if (ext != ".textgrid" && ext != ".lab" && ext != ".json")
         throw OptionError("-o " + *out + ": unknown phone format (use .TextGrid, .lab or .json)");
     }
+    check_outputs_distinct({in->audio, in->transcript, *compare}, {*out});
     double seconds = 0;
     const AudioAlignment r = in->run(&seconds);
-    if (!out->empty()) write_phones(*out, r);
+    OutputSet outputs;
+    if (!out->empty()) write_phones(outputs, *out, r);
+    outputs.commit();
     nlohmann::json s{{"speech", in->audio},
                      {"mode", r.recognized ? "recognized" : "aligned"},
                      {"duration", r.duration},
@@ -147,7 +154,7 @@ Action add_align(CLI::App& app) {
                       {"within_50ms", c.within(0.05)}, {"bias_ms", 1e3 * c.bias()}};
     }
     if (*json) {
-      std::cout << s.dump(2) << "\n";
+      std::cout << detail::dump_json(s, 2) << "\n";
       return 0;
     }
     std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.1fx real time)%s%s\n",
@@ -188,6 +195,7 @@ Action add_animate(CLI::App& app) {
   cmd->add_option("--fps", job->fps, "Frames per second")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
+  add_max_frames(cmd, *job);
   cmd->add_option("-o,--output", *out,
                   "Animation: .glb (the rig, animated; starts with the audio), .json or .csv")
       ->required();
@@ -200,19 +208,23 @@ Action add_animate(CLI::App& app) {
     const std::string ext = lower_ext(*out);
     if (ext != ".csv" && ext != ".json" && ext != ".glb")
       throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
+    check_outputs_distinct({in->audio, in->transcript, *model, job->keys, *rig},
+                           {*out, *phones_out});
     job->load_model(*model);
     const AudioAlignment r = in->run();
     job->phones = r.phones;
     const SynthResult sr = run_synth(*job);
-    write_animation(*out, sr, *rig);
-    if (!phones_out->empty()) write_phones(*phones_out, r);
+    OutputSet outputs;  // both or neither
+    write_animation(outputs, *out, sr, *rig);
+    if (!phones_out->empty()) write_phones(outputs, *phones_out, r);
+    outputs.commit();
     nlohmann::json s = sr.summary;
     s["output"] = *out;
     s["speech"] = in->audio;
     s["mode"] = r.recognized ? "recognized" : "aligned";
     s["duration"] = r.duration;
     if (*json) {
-      std::cout << s.dump(2) << "\n";
+      std::cout << detail::dump_json(s, 2) << "\n";
       return 0;
     }
     std::printf("%s %s: %zu phones, %.2f s; wrote %s (%zu frames at %g fps)\n",

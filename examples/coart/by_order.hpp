@@ -133,6 +133,7 @@ template <int N>
 nlohmann::json info_order(const ModelJob& job) {
   return with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    check_model_phones(m.info, job.model_path);
     M bare = m;
     bare.info.key_shapes.reset();
     for (auto& b : bare.info.blends) b.keys.resize(0, 0);
@@ -188,6 +189,7 @@ template <int N>
 nlohmann::json eval_order(const EvalJob& job) {
   return with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    check_model_phones(m.info, job.model_path);
     EvalOptions o;
     o.range_start = job.range_start;
     o.range_end = job.range_end;
@@ -223,6 +225,7 @@ SynthResult synth_order(const SynthJob& job) {
   SynthResult out;
   out.summary = with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    check_model_phones(m.info, job.model_path);
     const ModelInfo::Blend* dom = job.method == "ngram" || (job.method == "auto" && job.paper)
                                       ? nullptr
                                       : m.info.blend("dominance");
@@ -242,11 +245,14 @@ SynthResult synth_order(const SynthJob& job) {
         (job.rest == "auto" && job.keys != "means" && zero_is_rest(keys.keys.channels) &&
          (job.keys == "model" || job.keys == "solved")))
       keys.keys.keys.row(0).setZero();  // silence holds the rig's neutral, not the capture's rest
-    for (const auto& [name, gain] : job.gains)
-      if (!keys.keys.set_gain(name, gain, m.info))
-        throw OptionError("--gain " + name + ": neither a phone of the model nor a viseme class");
+    for (const auto& [name, gain] : job.gains) try {
+        keys.keys.set_gain(name, gain, m.info);
+      } catch (const OptionError& e) {
+        throw OptionError("--gain " + std::string(e.what()).substr(7));
+      }
     SynthOptions o;
     o.fps = job.fps;
+    o.max_frames = job.max_frames;
     o.lag = job.lag_from_model ? m.info.lag : job.lag;
     if (job.paper) o.plan = PlanOptions::paper();
     if (dom) o.dominance = dom->dominance;

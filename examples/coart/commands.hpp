@@ -1,6 +1,7 @@
 // The coart tool's subcommands: each file adds one to the CLI11 app and returns its action.
 #pragma once
 
+#include <coart/io/write.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/synth/synthesize.hpp>
 
@@ -127,6 +128,7 @@ struct SynthJob : ModelJob {
   std::string keys = "model";  ///< model (solved if present), means, or a key-set JSON file
   std::vector<std::pair<std::string, double>> gains;  ///< emphasis per phone or viseme
   double fps = 60;
+  std::size_t max_frames = default_max_frames;  ///< --max-frames
   double lag = 0;
   bool lag_from_model = false;
   bool paper = false;
@@ -138,10 +140,18 @@ struct SynthResult {
   std::vector<std::string> phones;  ///< the model's phone set (weights refer to it)
   nlohmann::json summary;
 };
+/// Add --max-frames (the longest animation synthesized) to a command that synthesizes.
+void add_max_frames(CLI::App* cmd, SynthJob& job);
+/// The tool reads alignments with the ARPAbet phone set: a model of another (or renamed) phone
+/// set would silently take every phone for another. ParseError naming the phone.
+void check_model_phones(const ModelInfo& info, const std::string& path);
 /// Dispatch on the model file's order and degree; write .csv or .json.
 SynthResult run_synth(const SynthJob& job);
 /// .csv, .json, or .glb (the rig with the animation; "" = the bundled rig).
 void write_animation(const std::string& path, const SynthResult& r, const std::string& rig);
+/// The same, as one of several outputs written together.
+void write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
+                     const std::string& rig);
 /// A file of the bundled default assets (examples/assets).
 std::string default_asset(const std::string& name);
 SynthResult synth_order2(const SynthJob&);

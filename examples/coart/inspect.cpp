@@ -1,6 +1,10 @@
 // coart inspect FILE... [--json]: what a file holds, before learning from it.
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/io/obj_blendshapes.hpp>
 #include <coart/io/read.hpp>
 #ifdef COART_HAVE_NPZ
@@ -143,7 +147,7 @@ Action add_inspect(CLI::App& app) {
         status = 1;
       }
     }
-    if (*json) std::cout << all.dump(2) << "\n";
+    if (*json) std::cout << detail::dump_json(all, 2) << "\n";
     return status;
   };
 }

@@ -2,6 +2,10 @@
 // C(D), and what a model file holds.
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/read.hpp>
 #include <coart/learn/lag.hpp>
@@ -88,6 +92,27 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
       ->capture_default_str();
 }
 
+namespace {
+/// A take whose motion and alignment do not overlap in time gives no samples: refused. One whose
+/// overlap is less than half the alignment (within its --range) gets a warning.
+void check_overlap(const TakeInput& t, const std::string& motion, const std::string& align) {
+  if (t.motion.times.empty() || t.phones.empty()) return;
+  const double a0 = std::max(t.phones.start(), t.range_start),
+               a1 = std::min(t.phones.end(), t.range_end);
+  const double m0 = t.motion.times.front(), m1 = t.motion.times.back();
+  const double overlap = std::min(a1, m1) - std::max(a0, m0);
+  auto span = [](double a, double b) {
+    return detail::format_number(a) + "-" + detail::format_number(b) + " s";
+  };
+  if (!(overlap > 0))
+    throw OptionError(motion + " (" + span(m0, m1) + ") and " + align + " (" + span(a0, a1) +
+                      ") do not overlap in time: no samples to learn from");
+  if (overlap < 0.5 * (a1 - a0))
+    std::fprintf(stderr, "coart: warning: %s covers only %.0f%% of %s (%s)\n", motion.c_str(),
+                 100 * overlap / (a1 - a0), align.c_str(), span(a0, a1).c_str());
+}
+}  // namespace
+
 std::vector<TakeInput> read_takes(InputOptions& o) {
   if (o.cmd->count("--shrink") == 0) o.shrink = o.preset == "paper" ? 0.0 : 5.0;
   if (o.motion.size() != o.align.size())
@@ -108,6 +133,7 @@ std::vector<TakeInput> read_takes(InputOptions& o) {
     progress("reading " + o.motion[i]);
     TakeInput t{read_motion_file(o.motion[i]), read_alignment(o.align[i]), ranges[i].first,
                 ranges[i].second};
+    check_overlap(t, o.motion[i], o.align[i]);
     takes.push_back(std::move(t));
   }
   if (o.cmd->count("--channels") == 0) o.channels = default_channels(takes.front().motion);
@@ -182,6 +208,9 @@ Action add_learn(CLI::App& app) {
   return [cmd, o, degree, out, json]() {
     if (!cmd->parsed()) return -1;
     if (cmd->count("--key-ridge") == 0 && o->preset == "paper") o->key_ridge = 0;
+    std::vector<std::string> inputs = o->motion;
+    inputs.insert(inputs.end(), o->align.begin(), o->align.end());
+    check_outputs_distinct(inputs, {*out});
     const Dataset ds = load_inputs(*o);
     nlohmann::json report;
     const double lag = resolve_lag(*o, ds, &report);
@@ -191,7 +220,7 @@ Action add_learn(CLI::App& app) {
     summary["output"] = *out;
     summary["lag_source"] = report["lag"]["source"];
     if (*json) {
-      std::cout << summary.dump(2) << "\n";
+      std::cout << detail::dump_json(summary, 2) << "\n";
       return 0;
     }
     std::printf("wrote %s\n", out->c_str());
@@ -283,7 +312,7 @@ Action add_info(CLI::App& app) {
     job.load_model(*path);
     const nlohmann::json j = call_by_order(std::array{info_order2, info_order3, info_order4}, job);
     if (*json) {
-      std::cout << j.dump(2) << "\n";
+      std::cout << detail::dump_json(j, 2) << "\n";
       return 0;
     }
     std::printf("%s\n  degree %d, orders 2..%d, lambda %g, lag %.2f s, PCA %d dims (%.1f%%)\n",
@@ -381,7 +410,7 @@ Action add_eval(CLI::App& app) {
     job.paper = *preset == "paper";
     const nlohmann::json j = run_eval(job);
     if (*json) {
-      std::cout << j.dump() << "\n";
+      std::cout << detail::dump_json(j) << "\n";
       return 0;
     }
     std::printf("%zu frames, %zu phones, %s keys, %s planning, aperture %s\n",
@@ -620,7 +649,7 @@ Action add_cv(CLI::App& app) {
     nlohmann::json j = {
         {"folds", rows}, {"mean", mean}, {"preset", o->preset}, {"by_take", *by_take}};
     if (*json) {
-      std::cout << j.dump(2) << "\n";
+      std::cout << detail::dump_json(j, 2) << "\n";
       return 0;
     }
     std::printf("%d folds (%s), %s preset; RMSE / corr per held-out block\n", k,

@@ -2,13 +2,26 @@
 #include "commands.hpp"
 
 #include <coart/core/error.hpp>
+#include <coart/io/write.hpp>
 #include <coart/version.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <vector>
 
+namespace {
+/// A signal that ends the tool (Ctrl-C, kill, a file-size limit) first removes the temporaries
+/// of the outputs being written, then ends it as the signal would.
+extern "C" void remove_temporaries_and_die(int sig) {
+  coart::remove_output_temporaries();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) std::signal(sig, remove_temporaries_and_die);
   CLI::App app{
       "coart: learn compact speech co-articulation models from motion capture, and "
       "synthesize speech animation from timed phones and key shapes"};
@@ -21,8 +34,13 @@ int main(int argc, char** argv) {
       coart::tool::add_report(app),  coart::tool::add_align(app), coart::tool::add_animate(app)};
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // the tool's own form: "coart: ..." and exit 1, as for every other error
+    std::fprintf(stderr, "coart: %s\nRun with --help for more information.\n",
+                 coart::detail::printable_message(e.what()).c_str());
+    return 1;
   }
   try {
     for (auto& action : actions)

@@ -5,7 +5,12 @@
 #include <coart/io/write.hpp>
 #include <coart/version.hpp>
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
@@ -200,6 +205,15 @@ Action add_report(CLI::App& app) {
   cmd->add_option("-o,--output", *out, "The .html to write")->required();
   return [=]() {
     if (!cmd->parsed()) return -1;
+    if (std::filesystem::path(*out).extension() != ".html")
+      throw OptionError("-o " + *out + ": the report is written as .html");
+    check_outputs_distinct({*model, *motion, *align, *sweep}, {*out});
+    nlohmann::json sw;  // read first: a bad sweep file fails before the evaluation
+    if (!sweep->empty()) {
+      sw = detail::parse_json(detail::read_file(*sweep), *sweep);
+      const auto rows = detail::JsonAt(sw, *sweep)["sweep"];  // what report_html reads
+      for (std::size_t i = 0; i < rows.size(); ++i) rows[i]["degree"].number(), rows[i]["C"].number();
+    }
     EvalJob job;
     job.load_model(*model);
     job.motion = read_motion_file(*motion);
@@ -209,15 +223,6 @@ Action add_report(CLI::App& app) {
     for (auto c : detail::split(*channels, ",", false))
       job.report_channels.emplace_back(detail::trim(c));
     const nlohmann::json ev = run_eval(job);
-    nlohmann::json sw;
-    if (!sweep->empty()) {
-      try {
-        sw = nlohmann::json::parse(detail::read_file(*sweep));
-      } catch (const nlohmann::json::exception& e) {
-        throw ParseError(Location{*sweep}, std::string("not a coart sweep JSON: ") + e.what());
-      }
-      if (!sw.contains("sweep")) throw ParseError(Location{*sweep}, "no \"sweep\" array");
-    }
     write_file_atomically(*out, report_html(ev, sweep->empty() ? nullptr : &sw, *model, *motion));
     std::printf("wrote %s\n", out->c_str());
     return 0;

@@ -36,6 +36,9 @@ Action add_rig(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     if (std::filesystem::path(*out).extension() != ".glb")
       throw OptionError("-o " + *out + ": the rig is written as .glb");
+    std::vector<std::string> inputs = *shapes;
+    inputs.push_back(*neutral);
+    check_outputs_distinct(inputs, {*out});
     std::vector<std::string> paths;
     for (std::size_t i = 0; i < shapes->size(); ++i) {
       progress("reading shape " + std::to_string(i + 1) + "/" + std::to_string(shapes->size()));

@@ -1,11 +1,18 @@
 // coart say: text -> Festival speech + segment times -> mouth animation beside the .wav.
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,31 +38,65 @@ bool have_command(const char* name) {
   return std::system(("command -v " + std::string(name) + " >/dev/null 2>&1").c_str()) == 0;
 }
 
+/// Run a Festival script (Festival's init file first: --script mode skips it); its output goes to
+/// `log`. Returns the exit status.
+int run_festival(const std::string& body, const fs::path& dir, const std::string& name,
+                 const fs::path& log) {
+  const fs::path scm = dir / (name + ".scm");
+  write_file_atomically(scm.string(), "(load (path-append datadir \"init.scm\"))\n" + body);
+  const std::string cmd = "festival --script '" + scm.string() + "' >'" + log.string() + "' 2>&1";
+  return std::system(cmd.c_str());
+}
+
+/// The voice Festival has installed that `wanted` names ("kal_diphone" or "voice_kal_diphone"),
+/// taken from Festival's own list, so no text of the user's reaches its Scheme.
+std::string installed_voice(const std::string& wanted, const fs::path& dir) {
+  const fs::path log = dir / "voices.txt";
+  run_festival("(format t \"%l\\n\" (voice.list))\n", dir, "voices", log);
+  std::string list = fs::exists(log) ? detail::read_file(log.string()) : "";
+  const auto open = list.rfind('('), close = list.rfind(')');
+  std::vector<std::string> voices;
+  if (open != std::string::npos && close != std::string::npos && open < close)
+    for (auto v : detail::split_ws(std::string_view(list).substr(open + 1, close - open - 1))) {
+      const std::string name(detail::trim(v));
+      const bool symbol = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+      });
+      if (symbol) voices.push_back(name);
+    }
+  const std::string bare = wanted.rfind("voice_", 0) == 0 ? wanted.substr(6) : wanted;
+  for (const auto& v : voices)
+    if (v == bare) return v;
+  std::string known;
+  for (const auto& v : voices) known += (known.empty() ? "" : ", ") + v;
+  throw OptionError("--voice '" + wanted + "': not an installed Festival voice (installed: " +
+                    (known.empty() ? std::string("none") : known) + ")");
+}
+
 /// Festival speaks `text` into dir/speech.wav and its segments into dir/speech.segs.
 void festival_say(const std::string& text, const fs::path& dir, const std::string& voice) {
   if (!have_command("festival"))
     throw OptionError(
         "coart say needs Festival: install the Debian packages festival and festvox-kallpc16k "
         "(scripts/setup does)");
-  const fs::path scm = dir / "say.scm", wav = dir / "speech.wav", segs = dir / "speech.segs",
-                 log = dir / "festival.log";
-  // --script mode skips Festival's init file: load it first. The text goes in as a string
-  // literal, evaluated by `eval` since Utterance does not evaluate its argument.
-  std::string script = "(load (path-append datadir \"init.scm\"))\n";
-  script += "(" + voice + ")\n";
+  const std::string name = installed_voice(voice, dir);
+  const fs::path wav = dir / "speech.wav", segs = dir / "speech.segs", log = dir / "festival.log";
+  // The text goes in as a string literal, evaluated by `eval` since Utterance does not evaluate
+  // its argument.
+  std::string script = "(voice_" + name + ")\n";
   script += "(set! utt (eval (list 'Utterance 'Text " + scheme_string(text) + ")))\n";
   script += "(utt.synth utt)\n";
   script += "(utt.save.wave utt " + scheme_string(wav.string()) + " 'riff)\n";
   script += "(utt.save.segs utt " + scheme_string(segs.string()) + ")\n";
-  write_file_atomically(scm.string(), script);
-  const std::string cmd = "festival --script '" + scm.string() + "' >'" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
+  const int rc = run_festival(script, dir, "say", log);
   if (rc != 0 || !fs::exists(wav) || !fs::exists(segs)) {
     std::string why = fs::exists(log) ? detail::read_file(log.string()) : "";
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
-    throw IoError(Location{scm.string()},
-                  "Festival failed (exit " + std::to_string(rc) + "): " + why +
-                      (voice == "voice_kal_diphone" ? " (is festvox-kallpc16k installed?)" : ""));
+    const std::string status = WIFSIGNALED(rc) ? "killed by signal " + std::to_string(WTERMSIG(rc))
+                               : WIFEXITED(rc) ? "exit " + std::to_string(WEXITSTATUS(rc))
+                                               : "status " + std::to_string(rc);
+    throw IoError(Location{(dir / "say.scm").string()},
+                  "Festival failed (" + status + ")" + (why.empty() ? "" : ": " + why));
   }
 }
 }  // namespace
@@ -86,7 +127,9 @@ Action add_say(CLI::App& app) {
   cmd->add_option("--fps", job->fps, "Frames per second")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
-  cmd->add_option("--voice", *voice, "Festival voice function")->capture_default_str();
+  add_max_frames(cmd, *job);
+  cmd->add_option("--voice", *voice, "Festival voice, one of those installed")
+      ->capture_default_str();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
@@ -101,22 +144,24 @@ Action add_say(CLI::App& app) {
         fs::remove_all(p, ec);
       }
     } cleanup{tmp};
+    check_outputs_distinct({*model, job->keys, *rig}, {*out, *csv, *wav});
     progress("Festival: speaking");
     festival_say(*text, tmp, *voice);
     progress_done();
     job->load_model(*model);
     job->phones = read_alignment((tmp / "speech.segs").string());
     const SynthResult r = run_synth(*job);
-    write_animation(*out, r, *rig);
-    if (!csv->empty()) write_animation(*csv, r, *rig);
-    if (!wav->empty())
-      write_file_atomically(*wav, detail::read_file((tmp / "speech.wav").string()));
+    OutputSet outputs;  // all three or none
+    write_animation(outputs, *out, r, *rig);
+    if (!csv->empty()) write_animation(outputs, *csv, r, *rig);
+    if (!wav->empty()) outputs.add(*wav, detail::read_file((tmp / "speech.wav").string()));
+    outputs.commit();
     nlohmann::json s = r.summary;
     s["output"] = *out;
     s["phones"] = job->phones.size();
     s["duration"] = job->phones.end();
     if (*json) {
-      std::cout << s.dump(2) << "\n";
+      std::cout << detail::dump_json(s, 2) << "\n";
       return 0;
     }
     std::printf("said \"%s\": %zu phones, %.2f s; wrote %s (%zu frames at %g fps)%s%s%s%s\n",

@@ -1,6 +1,10 @@
 // coart synth: timed phones + a model + key shapes -> an animation (CSV or JSON curves).
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/io/gltf.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
@@ -54,7 +58,28 @@ void ModelJob::load_model(const std::string& path) {
   max_order = h.max_order;
 }
 
-void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
+void add_max_frames(CLI::App* cmd, SynthJob& job) {
+  cmd->add_option("--max-frames", job.max_frames,
+                  "Refuse an animation of more frames (a guard against absurd phone times)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+void check_model_phones(const ModelInfo& info, const std::string& path) {
+  const auto& names = PhoneSet::arpabet().names();
+  if (info.phones.size() != names.size())
+    throw ParseError(Location{path}, std::to_string(info.phones.size()) + " phones; the tool reads " +
+                                         "alignments with the " + std::to_string(names.size()) +
+                                         " ARPAbet phones");
+  for (std::size_t p = 0; p < names.size(); ++p)
+    if (info.phones[p] != names[p])
+      throw ParseError(Location{path}, "phones[" + std::to_string(p) + "] is '" + info.phones[p] +
+                                           "', the ARPAbet phone set has '" +
+                                           std::string(names[p]) + "' there");
+}
+
+void write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
+                     const std::string& rig) {
   const std::string ext = lower_extension(path);
   if (ext == ".glb") {
     const std::string rig_path = rig.empty() ? default_asset("ict-mouth.glb") : rig;
@@ -62,13 +87,19 @@ void write_animation(const std::string& path, const SynthResult& r, const std::s
     a.names = r.animation.channels;
     a.weights = r.animation.values.cast<float>();
     for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
-    write_file_atomically(path, add_weight_animation(detail::read_file(rig_path), rig_path, a));
+    out.add(path, add_weight_animation(detail::read_file(rig_path), rig_path, a));
   } else if (ext == ".json")
-    write_file_atomically(path, animation_json(r).dump() + "\n");
+    out.add(path, detail::dump_json(animation_json(r)) + "\n");
   else if (ext == ".csv")
-    write_motion(path, r.animation.track());
+    out.add(path, motion_text(path, r.animation.track()));
   else
     throw OptionError("-o " + path + ": unknown output format (use .csv, .json or .glb)");
+}
+
+void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
+  OutputSet out;
+  write_animation(out, path, r, rig);
+  out.commit();
 }
 
 Action add_synth(CLI::App& app) {
@@ -98,6 +129,7 @@ Action add_synth(CLI::App& app) {
   cmd->add_option("--fps", job->fps, "Frames per second")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
+  add_max_frames(cmd, *job);
   cmd->add_option("--lag", *lag,
                   "Seconds added to the phone midpoints, or 'model' for the model's training lag")
       ->capture_default_str();
@@ -130,6 +162,7 @@ Action add_synth(CLI::App& app) {
     const std::string ext = lower_extension(*out);
     if (ext != ".csv" && ext != ".json" && ext != ".glb")
       throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
+    check_outputs_distinct({*model, *phones, job->keys, *rig}, {*out});
     job->load_model(*model);
     job->phones = read_alignment(*phones);
     job->paper = *preset == "paper";
@@ -141,8 +174,8 @@ Action add_synth(CLI::App& app) {
       const auto eq = g.find('=');
       double v = 0;
       if (eq == std::string::npos || eq == 0 || !detail::try_parse_double(g.substr(eq + 1), v) ||
-          !(v >= 0))
-        throw OptionError("--gain '" + g + "': expected NAME=GAIN with GAIN >= 0");
+          !(v >= 0) || v > 100)
+        throw OptionError("--gain '" + g + "': expected NAME=GAIN with 0 <= GAIN <= 100");
       job->gains.emplace_back(g.substr(0, eq), v);
     }
     const SynthResult r = run_synth(*job);
@@ -150,7 +183,7 @@ Action add_synth(CLI::App& app) {
     nlohmann::json s = r.summary;
     s["output"] = *out;
     if (*json) {
-      std::cout << s.dump(2) << "\n";
+      std::cout << detail::dump_json(s, 2) << "\n";
       return 0;
     }
     const auto& c = s["coverage"];

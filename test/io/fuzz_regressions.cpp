@@ -1,12 +1,27 @@
 // Every input a fuzzer ever crashed on is kept in test/fuzz/crashes/<reader>-<name> and replayed
 // here: each must now parse or throw coart::Error, nothing else.
+#include <coart/io/beat_json.hpp>
 #include <coart/io/c3d.hpp>
 #include <coart/io/est.hpp>
 #include <coart/io/textgrid.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <doctest/doctest.h>
 
+#include <cstring>
 #include <filesystem>
+
+namespace {
+std::string with_valid_checksum(std::string bytes) {
+  if (bytes.size() >= 14) bytes[12] = 3, bytes[13] = 3;
+  if (bytes.size() >= 20) {
+    const std::uint32_t crc =
+        coart::detail::crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
+    std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  }
+  return bytes;
+}
+}  // namespace
 
 TEST_CASE("fuzzer crash inputs stay fixed") {
   const auto dir = std::filesystem::path(COART_TEST_DATA) / ".." / "fuzz" / "crashes";
@@ -24,8 +39,12 @@ TEST_CASE("fuzzer crash inputs stay fixed") {
         coart::parse_est(bytes, name);
       else if (name.rfind("textgrid-", 0) == 0)
         coart::parse_textgrid(bytes, name);
+      else if (name.rfind("beat_json-", 0) == 0)
+        coart::parse_beat_json(bytes, name);
+      else if (name.rfind("model-", 0) == 0)  // as fuzz_model.cpp: checksum made valid
+        coart::model_from_bytes<coart::TriphoneModel>(with_valid_checksum(bytes), name);
       else
-        FAIL("crash file without a reader prefix (c3d-, est-, textgrid-)");
+        FAIL("crash file without a reader prefix (c3d-, est-, textgrid-, beat_json-, model-)");
     } catch (const coart::Error&) {
     }
     ++replayed;

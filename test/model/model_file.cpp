@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <functional>
 
 namespace {
 coart::TriphoneModel synthetic_model() {
@@ -164,4 +165,69 @@ TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters a
   }
   CHECK(message.find("bad.coart") != std::string::npos);
   CHECK(message.find("blend dominance: theta") != std::string::npos);
+}
+
+TEST_CASE("CRC-valid model files with bad fields are refused, naming the field") {
+  using M = coart::TriphoneModel;
+  struct Case {
+    const char* what;
+    std::function<void(M&)> spoil;
+    const char* expect;
+  };
+  const std::vector<Case> cases = {
+      {"lag NaN", [](M& m) { m.info.lag = std::nan(""); }, "lag: must be a finite number"},
+      {"lag 1e300", [](M& m) { m.info.lag = 1e300; }, "lag: must be a finite number in [-5, 5], not 1e+300"},
+      {"shrink inf", [](M& m) { m.info.shrink = INFINITY; }, "lambda (shrink)"},
+      {"coverage 2", [](M& m) { m.info.pca_covered = 2; }, "PCA coverage"},
+      {"theta 0", [](M& m) { m.info.cm_theta = 0; }, "Cohen-Massaro theta"},
+      {"NaN curve",
+       [](M& m) { m.table<3>().begin()->second.curves[1].coeffs()[2] = std::nan(""); },
+       "a curve coefficient is not finite"},
+      {"inf pooled curve", [](M& m) { m.pooled<2>().curves[0].coeffs()[0] = INFINITY; },
+       "the pooled 2-gram: a curve coefficient is not finite"},
+      {"NaN class curve",
+       [](M& m) { m.class_table<2>().begin()->second.curves[0].coeffs()[1] = std::nan(""); },
+       "the class 2-gram"},
+      {"NaN key shape", [](M& m) { m.info.key_shapes->means(1, 2) = std::nan(""); },
+       "key shape of phone 'AA'[0][2]: not a finite number"},
+      {"inf PCA mean", [](M& m) { m.info.key_shapes->pca_mean[1] = INFINITY; },
+       "PCA mean[1][0]: not a finite number"},
+      {"NaN solved key", [](M& m) { m.info.key_shapes->solved(0, 0) = std::nan(""); },
+       "solved key shapes[0][0]"},
+      {"0 channels",
+       [](M& m) {
+         auto& ks = *m.info.key_shapes;
+         ks.channels.clear();
+         ks.means.resize(ks.means.rows(), 0);
+         ks.solved.resize(0, 0);
+         ks.pca_mean.resize(0);
+         ks.pca_basis.resize(0, 0);
+       },
+       "key shapes: 0 channels"},
+      {"repeated channel", [](M& m) { m.info.key_shapes->channels[2] = "A"; },
+       "key-shape channels[2]: 'A' repeats key-shape channels[0]"},
+      {"renamed phone", [](M& m) { m.info.phones[3] = m.info.phones[1]; }, "phones[3]: 'AA' repeats"},
+      {"empty phone", [](M& m) { m.info.phones[2] = ""; }, "phones[2]: empty name"},
+      {"phone with a space", [](M& m) { m.info.phones[2] = "A A"; }, "phones[2]: not a printable"},
+      {"class id out of range",
+       [](M& m) {
+         auto e = m.class_table<2>().begin()->second;
+         m.class_table<2>()[{200, 0}] = e;
+       },
+       "class id 200 out of range"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.what);
+    auto m = synthetic_model();
+    c.spoil(m);
+    std::string message = "no error";
+    try {
+      coart::model_from_bytes<M>(coart::model_to_bytes(m), "bad.coart");
+    } catch (const coart::ParseError& e) {
+      message = e.what();
+    }
+    CAPTURE(message);
+    CHECK(message.rfind("coart: bad.coart: ", 0) == 0);
+    CHECK(message.find(c.expect) != std::string::npos);
+  }
 }

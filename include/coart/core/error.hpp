@@ -67,10 +67,38 @@ struct Location {
   }
 };
 
-/// The base of everything coart throws. what() starts with "coart: ".
+namespace detail {
+/// A message as it is shown: control bytes (a NUL, an escape) as \xNN, and at most
+/// `max_message_bytes`, the middle elided, so a 10 MB label read from a file is not repeated whole.
+inline constexpr std::size_t max_message_bytes = 1000;
+inline std::string printable_message(std::string_view m) {
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string s;
+  for (char c : m) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 32 && c != '\n' && c != '\t') {
+      s += "\\x";
+      s += hex[u >> 4];
+      s += hex[u & 15];
+    } else {
+      s += c;
+    }
+  }
+  if (s.size() > max_message_bytes) {
+    const std::size_t keep = max_message_bytes / 2;
+    s = s.substr(0, keep) + " [... " + std::to_string(s.size() - 2 * keep) + " bytes ...] " +
+        s.substr(s.size() - keep);
+  }
+  return s;
+}
+}  // namespace detail
+
+/// The base of everything coart throws. what() starts with "coart: "; control bytes are shown
+/// as \xNN and a very long message is elided in the middle (detail::printable_message).
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& message) : std::runtime_error("coart: " + message) {}
+  explicit Error(const std::string& message)
+      : std::runtime_error("coart: " + detail::printable_message(message)) {}
 };
 
 /// Input that is not what coart expected: a file, a label, a number. Knows where.

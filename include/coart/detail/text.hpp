@@ -10,6 +10,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -21,6 +23,9 @@ namespace coart::detail {
 
 /// The whole file as bytes. IoError names the file when it cannot be read.
 inline std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw IoError(Location{path}, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(Location{path}, "cannot open for reading");
   std::string data;
@@ -32,6 +37,13 @@ inline std::string read_file(const std::string& path) {
   if (!data.empty() && !in.read(data.data(), static_cast<std::streamsize>(data.size())))
     throw IoError(Location{path}, "read failed");
   return data;
+}
+
+/// A number for a message: 6 significant digits ("1.79769e+308", not 309 digits), "nan", "inf".
+inline std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 inline std::string_view trim(std::string_view s) {

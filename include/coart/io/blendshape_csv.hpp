@@ -19,6 +19,7 @@
 #undef COART_DETAIL_INSIDE
 
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace coart {
@@ -59,6 +60,7 @@ inline MotionTrack parse_blendshape_csv(std::string_view text, const std::string
   MotionTrack t;
   t.source = source;
   t.format = llf ? "Live Link Face CSV" : "blendshape CSV";
+  std::unordered_set<std::string> seen;  // a header of 100k columns stays linear
   for (std::size_t k = 1; k < header.size(); ++k) {
     std::string name(detail::trim(header[k]));
     if (llf && detail::equals_ci(name, "BlendShapeCount")) continue;
@@ -66,9 +68,8 @@ inline MotionTrack parse_blendshape_csv(std::string_view text, const std::string
       throw ParseError(Location::at_line(source, 1),
                        "column " + std::to_string(k + 1) + " has no name");
     if (llf) name[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
-    for (const auto& c : t.channels)
-      if (c == name)
-        throw ParseError(Location::at_line(source, 1), "channel '" + name + "' appears twice");
+    if (!seen.insert(name).second)
+      throw ParseError(Location::at_line(source, 1), "channel '" + name + "' appears twice");
     t.channels.push_back(name);
     cols.push_back(k);
   }

@@ -55,6 +55,9 @@ struct WeightAnimation {
 /// Keep the vertices some shape moves by more than `threshold` (any coordinate) and the
 /// triangles among them; returns the number of vertices kept.
 inline std::size_t crop_to_moving(Rig& rig, float threshold) {
+  if (!std::isfinite(threshold) || threshold < 0)
+    throw OptionError("crop threshold " + detail::format_number(threshold) +
+                      ": expected a finite distance >= 0");
   const auto nv = rig.neutral.rows();
   std::vector<int> keep(static_cast<std::size_t>(nv), 0);
   for (const auto& s : rig.shapes)
@@ -134,7 +137,7 @@ struct GltfBuilder {
   std::string glb() {
     while (bin.size() % 4) bin.push_back('\0');
     doc["buffers"] = nlohmann::json::array({{{"byteLength", bin.size()}}});
-    std::string json = doc.dump();
+    std::string json = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     while (json.size() % 4) json.push_back(' ');
     std::string out;
     auto u32 = [&](std::uint32_t x) { out.append(reinterpret_cast<const char*>(&x), 4); };
@@ -227,6 +230,13 @@ inline std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation =
     throw DimensionError("glTF rig: names and shapes differ in number");
   if (rig.triangles.minCoeff() < 0 || rig.triangles.maxCoeff() >= nv)
     throw DimensionError("glTF rig: a triangle refers to a vertex out of range");
+  if (!rig.neutral.allFinite())
+    throw NumericError("glTF rig: a neutral vertex is not a finite number");
+  for (std::size_t s = 0; s < rig.shapes.size(); ++s)
+    if (!rig.shapes[s].allFinite())
+      throw NumericError("glTF rig: shape '" + rig.names[s] + "' has a vertex that is not finite");
+  if (!std::isfinite(drop_below) || drop_below < 0)
+    throw OptionError("glTF rig: the drop threshold must be a finite number >= 0");
   detail::GltfBuilder b;
   b.doc = {{"asset", {{"version", "2.0"}, {"generator", "coart"}}},
            {"scene", 0},
@@ -360,6 +370,12 @@ inline Glb parse_glb(std::string_view bytes, const std::string& source) {
                      std::string("bad glTF JSON: ") + e.what());
   }
   const std::size_t at = 20 + json_len;
+  bool embedded = false;  // a buffer without a uri is the BIN chunk
+  if (g.doc.contains("buffers") && g.doc["buffers"].is_array())
+    for (const auto& b : g.doc["buffers"]) embedded = embedded || !b.contains("uri");
+  if (at + 8 > bytes.size() && embedded)
+    throw ParseError(Location::at_byte(source, at),
+                     "the JSON names buffers but the file has no BIN chunk");
   if (at + 8 <= bytes.size()) {
     const std::size_t bin_len = u32(at);
     if (bytes.substr(at + 4, 4) != std::string_view("BIN\0", 4) || at + 8 + bin_len > bytes.size())

@@ -10,14 +10,22 @@
 ///       "overrides": [{"index": 12, "values": {"jawOpen": 0.8}, "gain": 1.5}]   // optional
 ///     }
 ///
-/// A key name is a phone of the model (case-insensitive, e.g. "AA", "sil") or a viseme class
-/// ("PP", "aa"); a phone takes its own key, else its class's, else the neutral face. Channels a key
+/// A key name is a phone of the model ("AA", "sil") or a viseme class ("PP", "aa"), matched
+/// exactly, then ignoring case; `phone:TH` and `class:TH` say which when a name is both (see
+/// resolve_key_name in synth/key_set.hpp). A phone takes its own key, else its class's, else the
+/// neutral face. Channels a key
 /// leaves out take the neutral value. The channels are the model's when it has key shapes (a name
-/// outside them is an error), else every name the file uses, in order of appearance. Errors name
-/// the file and the JSON path (`keys.AA.jawOpen`) or byte.
+/// outside them is an error), else every name the file uses, in order of appearance. Values and
+/// gains are finite and at most max_key_value in magnitude. Errors name the file and the JSON
+/// pointer (`/keys/AA/jawOpen`) or byte. An override's index must be within the phones it is
+/// applied to (checked by synthesize).
 
 #include <coart/model/model.hpp>
 #include <coart/synth/key_set.hpp>
+
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
 
 #include <nlohmann/json.hpp>
 
@@ -32,75 +40,72 @@ struct KeySetFile {
   std::vector<std::string> unresolved;  ///< phones that fell back to the neutral face
 };
 
+/// The largest key value and gain magnitude a file may give: larger ones would overflow the
+/// blending to infinity and be written as empty cells.
+inline constexpr double max_key_value = 1e6;
+
 inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
                                      const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(Location::at_byte(source, e.byte > 0 ? e.byte - 1 : 0),
-                     std::string("not valid JSON: ") + e.what());
-  }
-  auto fail = [&](const std::string& path, const std::string& what) -> void {
-    throw ParseError(Location{source}, path + ": " + what);
-  };
-  if (!j.is_object()) fail("top level", "expected an object with \"keys\"");
-  if (!j.contains("keys") || !j["keys"].is_object()) fail("keys", "expected an object");
+  const nlohmann::json doc = detail::parse_json(text, source);
+  const detail::JsonAt j(doc, source);
+  j.expect_object();
   KeySetFile out;
   KeySet& s = out.keys;
   s.source = source;
   s.phones = info.phones;
   const bool fixed_channels = info.key_shapes.has_value();
   if (fixed_channels) s.channels = info.key_shapes->channels;
-  auto channel = [&](const std::string& name, const std::string& path) -> Eigen::Index {
+  auto channel = [&](const std::string& name, const detail::JsonAt& at) -> Eigen::Index {
     for (std::size_t c = 0; c < s.channels.size(); ++c)
       if (s.channels[c] == name) return static_cast<Eigen::Index>(c);
-    if (fixed_channels) fail(path, "no channel '" + name + "' in the model");
+    if (fixed_channels) at.fail("no channel '" + name + "' in the model");
     s.channels.push_back(name);
     return static_cast<Eigen::Index>(s.channels.size() - 1);
   };
-  auto number = [&](const nlohmann::json& v, const std::string& path) {
-    if (!v.is_number()) fail(path, "expected a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(path, "not a finite number");
+  auto number = [&](const detail::JsonAt& at) {
+    const double x = at.number();
+    if (std::abs(x) > max_key_value)
+      at.fail(detail::format_number(x) + " is out of range (at most " +
+              detail::format_number(max_key_value) + " in magnitude)");
     return x;
   };
   // first pass: the channel names
-  auto values_of = [&](const nlohmann::json& obj, const std::string& path) {
-    if (!obj.is_object()) fail(path, "expected an object of channel values");
+  auto values_of = [&](const detail::JsonAt& obj) {
     std::vector<std::pair<Eigen::Index, double>> v;
-    for (const auto& [name, x] : obj.items())
-      v.emplace_back(channel(name, path + "." + name), number(x, path + "." + name));
+    obj.for_each_member([&](const std::string& name, const detail::JsonAt& x) {
+      v.emplace_back(channel(name, x), number(x));
+    });
     return v;
   };
   std::vector<std::pair<Eigen::Index, double>> neutral;
-  if (j.contains("neutral")) neutral = values_of(j["neutral"], "neutral");
+  if (j.has("neutral")) neutral = values_of(j["neutral"]);
   struct Named {
     std::string name;
     std::vector<std::pair<Eigen::Index, double>> values;
+    detail::JsonAt at;
   };
   std::vector<Named> named;
-  for (const auto& [name, obj] : j["keys"].items())
-    named.push_back({name, values_of(obj, "keys." + name)});
+  j["keys"].for_each_member([&](const std::string& name, const detail::JsonAt& obj) {
+    named.push_back({name, values_of(obj), obj});
+  });
   const auto C = static_cast<Eigen::Index>(s.channels.size());
-  if (C == 0) fail("keys", "no channel values anywhere");
+  if (C == 0) j["keys"].fail("no channel values anywhere");
   s.origin = Eigen::VectorXd::Zero(C);
   for (auto [c, x] : neutral) s.origin[c] = x;
-  // resolve names: a phone of the model, else a viseme class
+  // resolve names: a phone of the model or a viseme class (synth/key_set.hpp)
+  auto resolve = [&](const std::string& name, const detail::JsonAt& at) {
+    try {
+      return resolve_key_name(name, info);
+    } catch (const OptionError& e) {
+      at.fail(std::string(e.what()).substr(7));
+    }
+  };
   const auto P = static_cast<Eigen::Index>(info.phones.size());
   std::vector<int> phone_key(static_cast<std::size_t>(P), -1), class_key(info.classes.size(), -1);
-  auto resolve = [&](const std::string& name, const std::string& path, auto&& on_phone,
-                     auto&& on_class) {
-    if (auto p = s.phone(name)) return on_phone(*p);
-    for (std::size_t c = 0; c < info.classes.size(); ++c)
-      if (detail::equals_ci(info.classes[c], name)) return on_class(c);
-    fail(path, "'" + name + "' is neither a phone of the model nor a viseme class");
-  };
-  for (std::size_t k = 0; k < named.size(); ++k)
-    resolve(
-        named[k].name, "keys." + named[k].name,
-        [&](PhoneId p) { phone_key[p] = static_cast<int>(k); },
-        [&](std::size_t c) { class_key[c] = static_cast<int>(k); });
+  for (std::size_t k = 0; k < named.size(); ++k) {
+    const KeyName n = resolve(named[k].name, named[k].at);
+    (n.phone ? phone_key[*n.phone] : class_key[*n.viseme]) = static_cast<int>(k);
+  }
   s.keys.resize(P, C);
   for (Eigen::Index p = 0; p < P; ++p) {
     int k = phone_key[static_cast<std::size_t>(p)];
@@ -115,27 +120,22 @@ inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& inf
     for (auto [c, x] : named[static_cast<std::size_t>(k)].values) s.keys(p, c) = x;
   }
   s.gain.assign(static_cast<std::size_t>(P), 1.0);
-  if (j.contains("gain")) {
-    if (!j["gain"].is_object()) fail("gain", "expected an object of key name -> gain");
-    for (const auto& [name, x] : j["gain"].items()) {
-      if (!s.set_gain(name, number(x, "gain." + name), info))
-        fail("gain." + name, "'" + name + "' is neither a phone of the model nor a viseme class");
-    }
-  }
-  if (j.contains("overrides")) {
-    if (!j["overrides"].is_array()) fail("overrides", "expected an array");
-    for (std::size_t i = 0; i < j["overrides"].size(); ++i) {
-      const auto& o = j["overrides"][i];
-      const std::string path = "overrides[" + std::to_string(i) + "]";
-      if (!o.is_object() || !o.contains("index") || !o["index"].is_number_unsigned())
-        fail(path, "expected {\"index\": phone index >= 0, \"values\": {...}, \"gain\": g}");
+  if (j.has("gain"))
+    j["gain"].for_each_member([&](const std::string& name, const detail::JsonAt& x) {
+      resolve(name, x);
+      s.set_gain(name, number(x), info);
+    });
+  if (j.has("overrides")) {
+    const auto overrides = j["overrides"];
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+      const auto o = overrides[i];
       KeyOverride ko;
-      ko.index = o["index"].get<std::size_t>();
-      if (o.contains("gain")) ko.gain = number(o["gain"], path + ".gain");
-      if (o.contains("values")) {
+      ko.index = o["index"].index();
+      if (o.has("gain")) ko.gain = number(o["gain"]);
+      if (o.has("values")) {
         ko.values = Eigen::VectorXd::Constant(C, std::nan(""));
-        for (auto [c, x] : values_of(o["values"], path + ".values")) {
-          if (c >= C) fail(path + ".values", "a channel no key uses");
+        for (auto [c, x] : values_of(o["values"])) {
+          if (c >= C) o["values"].fail("a channel no key uses");
           ko.values[c] = x;
         }
       }

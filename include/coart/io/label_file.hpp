@@ -44,6 +44,8 @@ inline PhoneSequence parse_label_file(std::string_view text, const std::string& 
     while (lines.next(line)) {
       const auto t = detail::trim(line);
       if (t == "#") {
+        if (esps)  // would drop every interval before it
+          throw ParseError(Location::at_line(source, lines.line()), "a second '#' header line");
         esps = true;
         header_rows.clear();
         rows.clear();

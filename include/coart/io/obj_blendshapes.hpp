@@ -58,8 +58,30 @@ inline std::string arkit_shape_name(std::string_view name) {
   return n;
 }
 
+namespace detail {
+/// tinyobjloader reads `v abc` and `v nan` as 0 and `v 1e39` as infinity: check every vertex
+/// line first (three finite numbers within float range), naming the line.
+inline void check_obj_vertices(std::string_view text, const std::string& path) {
+  LineCursor lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    const auto f = split_ws(line);
+    if (f.empty() || f[0] != "v") continue;
+    if (f.size() < 4)
+      throw ParseError(Location::at_line(path, lines.line()), "a vertex needs x y z");
+    for (std::size_t k = 1; k < 4; ++k) {
+      const double x = parse_double(f[k], Location::at_line(path, lines.line()), "a coordinate");
+      if (std::abs(x) > std::numeric_limits<float>::max())
+        throw ParseError(Location::at_line(path, lines.line()),
+                         "coordinate " + format_number(x) + " is beyond float range");
+    }
+  }
+}
+}  // namespace detail
+
 /// The mesh of one OBJ file.
 inline ObjMesh read_obj_mesh(const std::string& path) {
+  detail::check_obj_vertices(detail::read_file(path), path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

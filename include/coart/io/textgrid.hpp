@@ -203,6 +203,10 @@ inline PhoneSequence parse_textgrid(std::string data, const std::string& source,
     }
     found.push_back(std::move(tier));
   }
+  if (!r.done())
+    throw ParseError(Location::at_line(source, r.line()),
+                     "more after the " + std::to_string(tiers) +
+                         " declared tiers: a tier or interval count lower than the file holds");
 
   const Tier* chosen = nullptr;
   std::string names;

@@ -23,7 +23,8 @@
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
-/// so another version, a truncated file or a flipped byte gives a clear coart::ParseError.
+/// so another version, a truncated file or a flipped byte gives a clear coart::ParseError; then
+/// every field (finite numbers in range, unique names, consistent counts), naming the field.
 
 #include <coart/io/write.hpp>
 #include <coart/model/model.hpp>
@@ -154,6 +155,116 @@ inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string
   h.max_order = r.get<std::uint8_t>("the max order");
   return h;
 }
+
+/// Checks of a loaded model's fields, each refusing with the field named: every number finite and
+/// in its range, names unique and printable, counts consistent. model_from_bytes runs them after
+/// reading, so a file whose checksum holds but whose content does not (crafted, or written by a
+/// broken writer) is refused instead of yielding NaN scores, empty cells or silence.
+namespace detail {
+inline void model_field_check(bool ok, const std::string& source, const std::string& field,
+                              const std::string& what) {
+  if (!ok) throw ParseError(Location{source}, field + ": " + what);
+}
+
+inline void validate_model_number(double v, double lo, double hi, const std::string& source,
+                                  const std::string& field) {
+  model_field_check(std::isfinite(v) && v >= lo && v <= hi, source, field,
+                    "must be a finite number in [" + detail::format_number(lo) + ", " +
+                        detail::format_number(hi) + "], not " + detail::format_number(v));
+}
+
+/// Names: non-empty, printable ASCII without spaces, unique (ignoring case).
+inline void validate_model_names(const std::vector<std::string>& names, const std::string& source,
+                                 const std::string& field) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    model_field_check(!names[i].empty(), source, f, "empty name");
+    for (unsigned char ch : names[i])
+      model_field_check(ch > 32 && ch < 127, source, f, "not a printable name without spaces");
+    for (std::size_t k = 0; k < i; ++k)
+      model_field_check(!equals_ci(names[k], names[i]), source, f,
+                        "'" + names[i] + "' repeats " + field + "[" + std::to_string(k) + "]");
+  }
+}
+
+template <class Derived>
+void validate_model_matrix(const Eigen::DenseBase<Derived>& m, const std::string& source,
+                           const std::string& field) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      model_field_check(std::isfinite(m(r, c)), source,
+                        field + "[" + std::to_string(r) + "][" + std::to_string(c) + "]",
+                        "not a finite number");
+}
+
+inline void validate_model_info(const ModelInfo& info, const std::string& source) {
+  validate_model_number(info.shrink, 0, 1e9, source, "lambda (shrink)");
+  validate_model_number(info.lag, -5, 5, source, "lag");
+  validate_model_number(info.pca_covered, 0, 1, source, "PCA coverage");
+  validate_model_number(info.cm_theta, 1e-3, 1e4, source, "Cohen-Massaro theta");
+  validate_model_number(info.cm_c, 0.05, 10, source, "Cohen-Massaro exponent");
+  validate_model_number(info.blend_ridge, 0, 1e9, source, "blend ridge");
+  model_field_check(!info.phones.empty(), source, "phones", "no phones");
+  validate_model_names(info.phones, source, "phones");
+  validate_model_names(info.classes, source, "classes");
+  if (info.key_shapes) {
+    const auto& ks = *info.key_shapes;
+    model_field_check(!ks.channels.empty(), source, "key shapes", "0 channels");
+    validate_model_names(ks.channels, source, "key-shape channels");
+    model_field_check(ks.pca_basis.cols() <= ks.pca_basis.rows(), source, "PCA dimensions",
+                      std::to_string(ks.pca_basis.cols()) + " for " +
+                          std::to_string(ks.pca_basis.rows()) + " channels");
+    validate_model_matrix(ks.pca_mean, source, "PCA mean");
+    validate_model_matrix(ks.pca_basis, source, "PCA basis");
+    // a phone never seen in training has a row of NaN; any other row is finite
+    for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
+      if (!ks.means.row(p).array().isNaN().all())
+        validate_model_matrix(ks.means.row(p), source,
+                              "key shape of phone '" + info.phones[static_cast<std::size_t>(p)] +
+                                  "'");
+    if (ks.solved.size() > 0) {
+      validate_model_number(ks.solved_ridge, 0, 1e9, source, "key-shape ridge");
+      validate_model_matrix(ks.solved, source, "solved key shapes");
+    }
+  }
+  std::vector<std::string> blends;
+  for (const auto& b : info.blends) blends.push_back(b.name);
+  validate_model_names(blends, source, "blends");
+}
+
+/// Every curve coefficient and fitting error finite; class n-gram keys within the classes.
+template <class M>
+void validate_model_curves(const M& m, const std::string& source) {
+  constexpr int D = M::degree;
+  M::for_each_order([&](auto order) {
+    constexpr int N = decltype(order)::value;
+    auto entry = [&](const NgramEntry<N, D>& e, const std::string& field) {
+      model_field_check(std::isfinite(e.error) && e.error >= 0, source, field,
+                        "the fitting error is not a finite number >= 0");
+      for (const auto& c : e.curves)
+        for (int k = 0; k <= D; ++k)
+          model_field_check(std::isfinite(c.coeffs()[k]), source, field,
+                            "a curve coefficient is not finite");
+    };
+    const std::string order_name = std::to_string(N) + "-gram";
+    entry(m.template pooled<N>(), "the pooled " + order_name);
+    for (const auto& [k, e] : m.template table<N>()) {
+      std::string key;
+      for (auto p : k) key += (key.empty() ? "" : " ") + m.info.phones[p];
+      entry(e, "the " + order_name + " (" + key + ")");
+    }
+    for (const auto& [k, e] : m.template class_table<N>()) {
+      std::string key;
+      for (auto c : k) {
+        model_field_check(c < m.info.classes.size(), source, "a class " + order_name,
+                          "class id " + std::to_string(c) + " out of range");
+        key += (key.empty() ? "" : " ") + m.info.classes[c];
+      }
+      entry(e, "the class " + order_name + " (" + key + ")");
+    }
+  });
+}
+}  // namespace detail
 
 template <class M>
 std::string model_to_bytes(const M& m) {
@@ -409,6 +520,8 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
     throw ParseError(
         Location::at_byte(source, r.pos()),
         std::to_string(bytes.size() - 4 - r.pos()) + " unexpected bytes after the model");
+  detail::validate_model_info(m.info, source);
+  detail::validate_model_curves(m, source);
   return m;
 }
 

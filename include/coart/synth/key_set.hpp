@@ -39,6 +39,54 @@ struct KeyOverride {
   double gain = 1;
 };
 
+/// What a key name (in a key-shape file, or `--gain NAME=G`) means: a phone of the model or one
+/// of its viseme classes. `phone:AA` and `class:aa` say which. A bare name is matched exactly
+/// first, then ignoring case; a bare name that is both a phone and a class ("TH", "CH") is
+/// refused as ambiguous, unless the class holds only that phone ("sil").
+struct KeyName {
+  std::optional<PhoneId> phone;
+  std::optional<std::size_t> viseme;
+  std::string describe(const ModelInfo& info) const {
+    return phone ? "the phone " + info.phones[*phone] : "the viseme class " + info.classes[*viseme];
+  }
+};
+
+inline KeyName resolve_key_name(std::string_view name, const ModelInfo& info) {
+  auto find = [&](const std::vector<std::string>& names, std::string_view n,
+                  bool exact) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (exact ? names[i] == n : detail::equals_ci(names[i], n)) return i;
+    return std::nullopt;
+  };
+  auto lookup = [&](const std::vector<std::string>& names, std::string_view n) {
+    auto i = find(names, n, true);
+    return i ? i : find(names, n, false);
+  };
+  const std::string shown(name);
+  if (detail::starts_with_ci(name, "phone:")) {
+    if (auto p = lookup(info.phones, name.substr(6))) return {static_cast<PhoneId>(*p), {}};
+    throw OptionError("'" + shown + "': the model has no such phone");
+  }
+  if (detail::starts_with_ci(name, "class:")) {
+    if (auto c = lookup(info.classes, name.substr(6))) return {{}, *c};
+    throw OptionError("'" + shown + "': the model has no such viseme class");
+  }
+  auto p = find(info.phones, name, true), c = find(info.classes, name, true);
+  if (!p && !c) p = find(info.phones, name, false), c = find(info.classes, name, false);
+  if (p && c) {
+    std::size_t members = 0;
+    for (auto k : info.class_of) members += k == *c;
+    const bool same = members == 1 && *p < info.class_of.size() && info.class_of[*p] == *c;
+    if (!same)
+      throw OptionError("'" + shown + "' is both the phone " + info.phones[*p] +
+                        " and the viseme class " + info.classes[*c] + ": write 'phone:" +
+                        info.phones[*p] + "' or 'class:" + info.classes[*c] + "'");
+  }
+  if (p) return {static_cast<PhoneId>(*p), {}};
+  if (c) return {{}, *c};
+  throw OptionError("'" + shown + "' is neither a phone of the model nor a viseme class");
+}
+
 struct KeySet {
   enum class Kind { means, solved };
 
@@ -84,21 +132,18 @@ struct KeySet {
     return std::nullopt;
   }
 
-  /// Emphasis for a phone (by name) or for every phone of a viseme class of `info` (the model
-  /// the keys are for); false when `name` is neither.
-  bool set_gain(std::string_view name, double g, const ModelInfo& info) {
+  /// Emphasis for a phone or for every phone of a viseme class of `info` (the model the keys are
+  /// for), named as resolve_key_name() reads names. Throws OptionError when the name is neither
+  /// or is ambiguous.
+  void set_gain(std::string_view name, double g, const ModelInfo& info) {
     if (gain.size() != phones.size()) gain.assign(phones.size(), 1.0);
-    if (auto p = phone(name)) {
-      gain[*p] = g;
-      return true;
+    const KeyName k = resolve_key_name(name, info);
+    if (k.phone) {
+      gain[*k.phone] = g;
+      return;
     }
-    for (std::size_t c = 0; c < info.classes.size(); ++c)
-      if (detail::equals_ci(info.classes[c], name)) {
-        for (std::size_t p = 0; p < info.class_of.size() && p < gain.size(); ++p)
-          if (info.class_of[p] == c) gain[p] = g;
-        return true;
-      }
-    return false;
+    for (std::size_t p = 0; p < info.class_of.size() && p < gain.size(); ++p)
+      if (info.class_of[p] == *k.viseme) gain[p] = g;
   }
 
   /// Phone p's key at one occurrence, about the origin: the key (or the override's values), times

@@ -28,8 +28,13 @@
 
 namespace coart {
 
+/// The most frames synthesize() makes unless SynthOptions::max_frames says otherwise: 4.6 hours
+/// at 60 fps. A longer input is refused before anything is allocated.
+inline constexpr std::size_t default_max_frames = 1'000'000;
+
 struct SynthOptions {
   double fps = 60;
+  std::size_t max_frames = default_max_frames;  ///< refuse a longer animation (OptionError)
   /// Seconds added to every sample time. The model's own lag (ModelInfo::lag) is how far its
   /// training motion trailed its alignment; 0 keeps the mouth on the phone midpoints.
   double lag = 0;
@@ -172,9 +177,16 @@ class SampleKeys {
   Eigen::VectorXd silence_;
 };
 
-inline std::size_t frame_count(double start, double end, double fps) {
+/// Frames from start to end at fps; OptionError past `max` (checked in double, before the cast).
+inline std::size_t frame_count(double start, double end, double fps,
+                               std::size_t max = std::numeric_limits<std::uint32_t>::max()) {
   if (!(end >= start)) return 0;
-  return static_cast<std::size_t>(std::floor((end - start) * fps + 1e-9)) + 1;
+  const double n = std::floor((end - start) * fps + 1e-9) + 1;
+  if (!(n <= static_cast<double>(max)))
+    throw OptionError("the animation would have " + format_number(n) + " frames (" +
+                      format_number(end - start) + " s at " + format_number(fps) +
+                      " fps), more than the limit of " + std::to_string(max));
+  return static_cast<std::size_t>(n);
 }
 
 }  // namespace detail
@@ -199,7 +211,7 @@ Animation synthesize_dominance(const M& model, const SampleKeys<M>& s, const Pho
   a.channels = keys.channels;
   a.samples = s.times.size();
   const double end = std::isnan(o.end) ? phones.end() : o.end;
-  const std::size_t n = frame_count(o.start, end, o.fps);
+  const std::size_t n = frame_count(o.start, end, o.fps, o.max_frames);
   a.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(keys.channels.size()));
   for (std::size_t f = 0; f < n; ++f) a.times.push_back(o.start + static_cast<double>(f) / o.fps);
   const BlendMatrix w = d.blend(ds, a.times);
@@ -224,6 +236,11 @@ template <class M>
 Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& keys,
                      const SynthOptions& o = {}, std::span<const KeyOverride> overrides = {}) {
   if (phones.empty()) throw OptionError(phones.source + ": no phones to synthesize");
+  for (const auto& ov : overrides)
+    if (ov.index >= phones.phones.size())
+      throw OptionError(keys.source + ": a key override for phone index " +
+                        std::to_string(ov.index) + ", but " + phones.source + " has " +
+                        std::to_string(phones.phones.size()) + " phones");
   detail::SampleKeys<M> s(model, keys, o, overrides);
   for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
   if (o.dominance) return detail::synthesize_dominance(model, s, phones, keys, o);
@@ -235,7 +252,7 @@ Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& 
   a.samples = s.times.size();
   a.coverage = plan.coverage();
   const double end = std::isnan(o.end) ? phones.end() : o.end;
-  const std::size_t n = detail::frame_count(o.start, end, o.fps);
+  const std::size_t n = detail::frame_count(o.start, end, o.fps, o.max_frames);
   a.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(keys.channels.size()));
   Renderer<Plan<M>> renderer;
   Eigen::VectorXd scratch(static_cast<Eigen::Index>(keys.channels.size()));
