@@ -193,7 +193,7 @@ Action add_animate(CLI::App& app) {
   cmd->add_option("--keys", job->keys, "Key shapes: model, means, or a key-set JSON file")
       ->capture_default_str();
   cmd->add_option("--fps", job->fps, "Frames per second")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(finite_range(1.0, 1000.0))
       ->capture_default_str();
   add_max_frames(cmd, *job);
   cmd->add_option("-o,--output", *out,

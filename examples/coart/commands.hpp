@@ -41,6 +41,12 @@ Action add_animate(CLI::App& app);
 /// A motion file: coart::read_motion, and `.npz` (NumPy zip) through libzip when the tool has it.
 MotionTrack read_motion_file(const std::string& path);
 
+/// A numeric option within [lo, hi]. Unlike CLI::Range it refuses NaN, and its message prints the
+/// limits short ("1.79769e+308", not 309 digits).
+CLI::Validator finite_range(double lo, double hi);
+/// A finite number >= 0.
+CLI::Validator finite_non_negative();
+
 /// "START:END" seconds (either side may be empty).
 std::pair<double, double> parse_range(const std::string& r);
 

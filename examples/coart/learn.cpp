@@ -63,16 +63,16 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "Motion-behind-audio lag in seconds, or 'auto' (search -0.3..0.3 s)")
       ->capture_default_str();
   cmd->add_option("--dims", o.dims, "PCA dimensions K (default: by --variance)")
-      ->check(CLI::Range(1, 4096));
+      ->check(finite_range(1, 4096));
   cmd->add_option("--variance", o.variance, "PCA variance fraction to cover")
-      ->check(CLI::Range(0.01, 1.0))
+      ->check(finite_range(0.01, 1.0))
       ->capture_default_str();
   cmd->add_option("--order", o.order, "Highest n-gram order, 2..4")
-      ->check(CLI::Range(2, 4))
+      ->check(finite_range(2, 4))
       ->capture_default_str();
   cmd->add_option("--shrink", o.shrink,
                   "Shrinkage lambda toward parent curves (0 = the paper; default by --preset)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   cmd->add_option("--preset", o.preset,
                   "paper: lambda 0 (the paper's curves); best: lambda 5, the best measured "
@@ -83,7 +83,7 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--blend-shrink", o.blend_shrink,
                   "Pull of the per-class dominance parameters toward the shared ones (strength / "
                   "class count), for the Cohen-Massaro baseline and the learned dominance blend")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   cmd->add_option("--dominance", o.dominance,
                   "What the learned dominance blend learns beyond per-class alpha and theta: a "
@@ -195,14 +195,14 @@ Action add_learn(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   add_input_options(cmd, *o);
   cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
-      ->check(CLI::Range(1, 8))
+      ->check(finite_range(1, 8))
       ->capture_default_str();
   cmd->add_option("--key-ridge", o->key_ridge,
                   "Solve key shapes for each method's own blending (the learned curves, linear, "
                   "Cohen-Massaro, the learned dominance blend), pulled toward the phone means with "
                   "this ridge (frames' worth); default: chosen by 4-fold cross-validation over "
                   "time blocks of the training part; 0 = do not (the paper preset does not)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->add_option("-o,--output", *out, "Model file to write")->required();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [cmd, o, degree, out, json]() {
@@ -560,12 +560,12 @@ Action add_cv(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   add_input_options(cmd, *o);
   cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
-      ->check(CLI::Range(1, 8))
+      ->check(finite_range(1, 8))
       ->capture_default_str();
   cmd->add_option("--key-ridge", o->key_ridge, "As for learn (default: cross-validated)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->add_option("--folds", *folds, "Contiguous time blocks per take")
-      ->check(CLI::Range(2, 50))
+      ->check(finite_range(2, 50))
       ->capture_default_str();
   cmd->add_flag("--by-take", *by_take, "Leave one take out instead (needs two takes or more)");
   cmd->add_flag("--json", *json, "Print JSON");

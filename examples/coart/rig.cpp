@@ -29,7 +29,7 @@ Action add_rig(CLI::App& app) {
   cmd->add_option("--crop", *crop,
                   "Keep only the vertices some shape moves by more than this, and store smaller "
                   "offsets as zero (mesh units; 0 = keep the whole mesh)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   cmd->add_option("-o,--output", *out, "The .glb to write")->required();
   return [=]() {

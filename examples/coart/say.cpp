@@ -125,7 +125,7 @@ Action add_say(CLI::App& app) {
   cmd->add_option("--rig", *rig, "Rig .glb (default: the bundled ICT mouth rig)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--fps", job->fps, "Frames per second")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(finite_range(1.0, 1000.0))
       ->capture_default_str();
   add_max_frames(cmd, *job);
   cmd->add_option("--voice", *voice, "Festival voice, one of those installed")

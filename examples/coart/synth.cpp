@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace coart::tool {
@@ -58,10 +59,27 @@ void ModelJob::load_model(const std::string& path) {
   max_order = h.max_order;
 }
 
+CLI::Validator finite_range(double lo, double hi) {
+  const std::string range =
+      "[" + detail::format_number(lo) + ", " + detail::format_number(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& s) -> std::string {
+        double v = 0;
+        if (!detail::try_parse_double(s, v) || !(v >= lo && v <= hi))
+          return "expected a number in " + range + ", not '" + s + "'";
+        return {};
+      },
+      range);
+}
+
+CLI::Validator finite_non_negative() {
+  return finite_range(0, std::numeric_limits<double>::max()).description(">= 0");
+}
+
 void add_max_frames(CLI::App* cmd, SynthJob& job) {
   cmd->add_option("--max-frames", job.max_frames,
                   "Refuse an animation of more frames (a guard against absurd phone times)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_range(1, 1e12))
       ->capture_default_str();
 }
 
@@ -127,7 +145,7 @@ Action add_synth(CLI::App& app) {
   cmd->add_option("--gain", *gains,
                   "Emphasis NAME=G for a phone or viseme class (1 = as given; repeat)");
   cmd->add_option("--fps", job->fps, "Frames per second")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(finite_range(1.0, 1000.0))
       ->capture_default_str();
   add_max_frames(cmd, *job);
   cmd->add_option("--lag", *lag,

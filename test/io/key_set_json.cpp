@@ -46,16 +46,29 @@ TEST_CASE("key-shape files: malformed input names the file and the place") {
   auto info = arpabet_info();
   const std::vector<coart_test::Malformed> cases = {
       {"not JSON", "{\"keys\": {\"AA\": ", "byte"},
-      {"no keys", "{\"neutral\": {}}", "keys: expected an object"},
+      {"no keys", "{\"neutral\": {}}", "/: no \"keys\""},
+      {"keys not an object", R"({"keys": [1]})", "/keys: expected an object, found an array"},
       {"unknown phone", R"({"keys": {"QQ": {"jawOpen": 1}}})",
-       "keys.QQ: 'QQ' is neither a phone of the model nor a viseme class"},
+       "/keys/QQ: 'QQ' is neither a phone of the model nor a viseme class"},
       {"a string value", R"({"keys": {"AA": {"jawOpen": "wide"}}})",
-       "keys.AA.jawOpen: expected a number"},
+       "/keys/AA/jawOpen: expected a number, found a string"},
       {"no channels", R"({"keys": {"AA": {}}})", "no channel values anywhere"},
       {"bad override", R"({"keys": {"AA": {"jawOpen": 1}}, "overrides": [{"index": -1}]})",
-       "overrides[0]: expected"},
+       "/overrides/0/index: expected a whole number >= 0"},
+      {"override without index", R"({"keys": {"AA": {"jawOpen": 1}}, "overrides": [{}]})",
+       "/overrides/0: no \"index\""},
       {"bad gain", R"({"keys": {"AA": {"jawOpen": 1}}, "gain": {"AA": null}})",
-       "gain.AA: expected a number"},
+       "/gain/AA: expected a number, found null"},
+      // nlohmann throws out_of_range, not parse_error, for these: the checked layer takes both
+      {"number beyond double", R"({"keys": {"AA": {"jawOpen": 1e999}}})", "invalid JSON"},
+      {"not UTF-8", "{\"keys\": {\"A\xff\": {\"jawOpen\": 1}}}", "invalid JSON"},
+      {"huge value", R"({"keys": {"AA": {"jawOpen": 1e308}}})",
+       "/keys/AA/jawOpen: 1e+308 is out of range"},
+      {"ambiguous name", R"({"keys": {"TH": {"jawOpen": 1}}})",
+       "/keys/TH: 'TH' is both the phone TH and the viseme class TH: write 'phone:TH' or "
+       "'class:TH'"},
+      {"ambiguous ignoring case", R"({"keys": {"Aa": {"jawOpen": 1}}})", "is both the phone AA"},
+      {"no such class", R"({"keys": {"class:QQ": {"jawOpen": 1}}})", "no such viseme class"},
   };
   coart_test::check_malformed(cases, "keys.json", [&](const std::string& in, const std::string& s) {
     coart::parse_key_set_json(in, info, s);
@@ -64,8 +77,29 @@ TEST_CASE("key-shape files: malformed input names the file and the place") {
   info.key_shapes.emplace();
   info.key_shapes->channels = {"jawOpen"};
   coart_test::check_malformed({{"unknown channel", R"({"keys": {"AA": {"jawWide": 1}}})",
-                                "keys.AA.jawWide: no channel 'jawWide' in the model"}},
+                                "/keys/AA/jawWide: no channel 'jawWide' in the model"}},
                               "keys.json", [&](const std::string& in, const std::string& s) {
                                 coart::parse_key_set_json(in, info, s);
                               });
+}
+
+TEST_CASE("key names: exact before case-insensitive, prefixes say phone or class") {
+  const auto info = arpabet_info();
+  const std::string text = R"({
+    "keys": {"aa": {"jawOpen": 0.3}, "AA": {"jawOpen": 0.6}, "class:TH": {"jawOpen": 0.1},
+             "phone:CH": {"jawOpen": 0.2}, "sil": {}}
+  })";
+  const auto f = coart::parse_key_set_json(text, info, "keys.json");
+  const auto& k = f.keys;
+  const auto aa = *k.phone("AA"), ae = *k.phone("AE"), th = *k.phone("TH"), dh = *k.phone("DH");
+  CHECK(k.keys(aa, 0) == 0.6);  // the phone AA, not the class aa
+  CHECK(k.keys(ae, 0) == 0.3);  // AE takes the class aa's key
+  CHECK(k.keys(th, 0) == 0.1);  // the class TH
+  CHECK(k.keys(dh, 0) == 0.1);
+  CHECK(k.keys(*k.phone("CH"), 0) == 0.2);
+  CHECK(coart::resolve_key_name("aa", info).viseme.has_value());
+  CHECK(coart::resolve_key_name("AA", info).phone == aa);
+  CHECK(coart::resolve_key_name("phone:aa", info).phone == aa);
+  CHECK(coart::resolve_key_name("sil", info).phone == 0);  // the class sil is only the phone sil
+  CHECK_THROWS_AS(coart::resolve_key_name("CH", info), coart::OptionError);
 }
