@@ -34,3 +34,13 @@ TEST_CASE("every coart error is a coart::Error and a std::exception") {
   CHECK(throws(coart::OptionError("degree 9")));
   CHECK(throws(coart::UnknownLabelError({}, "Q")));
 }
+
+TEST_CASE("messages show control bytes and elide the middle of a huge one") {
+  const coart::ParseError nul(coart::Location{"a.lab"}, std::string("label 'A\0B\x1b'", 15));
+  CHECK(std::string(nul.what()) == "coart: a.lab: label 'A\\x00B\\x1b'");
+  const coart::ParseError big(coart::Location{"b.lab"}, std::string(10'000'000, 'x'));
+  const std::string m = big.what();
+  CHECK(m.size() < 1100);
+  CHECK(m.find("bytes ...]") != std::string::npos);
+  CHECK(m.rfind("coart: b.lab: xxx", 0) == 0);
+}

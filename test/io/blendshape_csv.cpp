@@ -48,3 +48,15 @@ TEST_CASE("blendshape CSV: malformed inputs") {
     coart::parse_blendshape_csv(in, src);
   });
 }
+
+TEST_CASE("blendshape CSV: a header of 100k columns is read in linear time") {
+  std::string header = "time", row = "0";
+  for (int c = 0; c < 100000; ++c) {
+    header += ",c" + std::to_string(c);
+    row += ",0";
+  }
+  const auto t = coart::parse_blendshape_csv(header + "\n" + row + "\n", "wide.csv");
+  CHECK(t.channel_count() == 100000);
+  CHECK_THROWS_WITH_AS(coart::parse_blendshape_csv(header + ",c5\n", "wide.csv"),
+                       doctest::Contains("channel 'c5' appears twice"), coart::ParseError);
+}

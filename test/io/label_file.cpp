@@ -57,6 +57,9 @@ TEST_CASE("label files: malformed inputs") {
       {"backwards", "0.0 1.0 sil\n1.0 2.0 AA\n0.2 0.3 B\n", ":3: interval starts"},
       {"negative time", "-1 1.0 sil\n", ":1: interval starts before 0 s"},
       {"unknown label", "0 1 sil\n1 2 QQ\n", ":2: unknown phone label 'QQ'"},
+      // a second '#' once dropped every interval before it
+      {"second ESPS header", "separator ;\n#\n0.5 26 sil\n#\n1.0 26 AA\n",
+       ":4: a second '#' header line"},
   };
   coart_test::check_malformed(cases, "bad.lab", [](const std::string& in, const std::string& src) {
     coart::parse_label_file(in, src);

@@ -112,6 +112,9 @@ TEST_CASE("TextGrid: malformed inputs give errors naming the file and line") {
       {"unterminated string", short_form + std::string("\"IntervalTier\n"), "unterminated string"},
       {"unknown tier class", replace("class = \"IntervalTier\"", "class = \"Bogus\""),
        ":10: unknown tier class"},
+      // once the intervals past the declared count were silently ignored
+      {"declared interval count too low", replace("intervals: size = 522", "intervals: size = 521"),
+       "more after the 2 declared tiers: a tier or interval count lower than the file holds"},
   };
   coart_test::check_malformed(
       cases, "bad.TextGrid",

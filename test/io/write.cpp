@@ -44,3 +44,56 @@ TEST_CASE("outputs are written atomically: a failure leaves no file") {
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
   CHECK(files == 1);  // no temporaries, no partial outputs
 }
+
+TEST_CASE("outputs written together: all or none, short temporaries, never an input") {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / "coart_output_set_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto count = [&] {
+    std::size_t n = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+    return n;
+  };
+  const auto a = (dir / "a.csv").string(), b = (dir / "b.csv").string();
+  {
+    coart::OutputSet out;
+    out.add(a, "a");
+    CHECK_THROWS_AS(out.add((dir / "missing" / "c.csv").string(), "c"), coart::IoError);
+  }  // not committed: nothing stays
+  CHECK(count() == 0);
+  {
+    coart::OutputSet out;
+    out.add(a, "a");
+    out.add(b, "b");
+    CHECK_THROWS_WITH_AS(out.add(a, "again"), doctest::Contains("is given as two outputs"),
+                         coart::IoError);
+    out.commit();
+  }
+  CHECK(count() == 2);
+  CHECK(coart::detail::read_file(b) == "b");
+  // a name as long as the file system allows still works: the temporary's name is short
+  const auto long_name = (dir / (std::string(250, 'n') + ".csv")).string();
+  coart::write_file_atomically(long_name, "x");
+  CHECK(fs::exists(long_name));
+  // signal cleanup: every pending temporary is removed
+  {
+    coart::OutputSet out;
+    out.add((dir / "pending.csv").string(), "p");
+    CHECK(count() == 4);
+    coart::remove_output_temporaries();
+    CHECK(count() == 3);
+  }
+  // an output that is an input, by name, by another path or through a link; or two outputs
+  fs::create_symlink(a, dir / "link.csv");
+  const auto link = (dir / "link.csv").string(), dotted = (dir / "." / "a.csv").string();
+  CHECK_THROWS_WITH_AS(coart::check_outputs_distinct({b, a}, {link}),
+                       doctest::Contains("the output is the input"), coart::IoError);
+  CHECK_THROWS_AS(coart::check_outputs_distinct({a}, {dotted}), coart::IoError);
+  const auto n1 = (dir / "new.csv").string(), n2 = (dir / "." / "new.csv").string();
+  CHECK_THROWS_WITH_AS(coart::check_outputs_distinct({a}, {n1, n2}),
+                       doctest::Contains("is also the output"), coart::IoError);
+  coart::check_outputs_distinct({a, ""}, {b, "", n1});
+  CHECK_THROWS_WITH_AS(coart::write_file_atomically(dir.string(), "x"),
+                       doctest::Contains("is a directory"), coart::IoError);
+}

@@ -66,12 +66,15 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   const std::string bytes = coart::model_to_bytes(synthetic_model());
   std::string v2 = bytes;
   v2[8] = 9;
+  std::string degree0 = bytes;
+  degree0[12] = 0;
   std::string flipped = bytes;
   flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
       {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 4"},
+      {"degree byte 0", degree0, "byte 12: the degree byte is 0; a model's degree is 1 to 8"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
   };

@@ -96,6 +96,30 @@ TEST_CASE("emphasis gains and per-occurrence overrides") {
   CHECK_THROWS_AS(coart::synthesize(m, phones, keys, o, wrong), coart::DimensionError);
   o.fps = 0;
   CHECK_THROWS_AS(coart::synthesize(m, phones, keys, o), coart::OptionError);
+  // an override past the phones, once ignored silently
+  std::vector<coart::KeyOverride> beyond{ov};
+  beyond[0].index = 3;
+  o.fps = 100;
+  CHECK_THROWS_WITH_AS(coart::synthesize(m, phones, keys, o, beyond),
+                       doctest::Contains("a key override for phone index 3, but"),
+                       coart::OptionError);
+}
+
+TEST_CASE("an animation longer than max_frames is refused before anything is allocated") {
+  const auto m = linear_model();
+  const auto keys = two_channel_keys(m);
+  auto phones = three_phones(m);
+  coart::SynthOptions o;
+  o.max_frames = 40;
+  CHECK_THROWS_WITH_AS(coart::synthesize(m, phones, keys, o),
+                       doctest::Contains("49 frames (0.8 s at 60 fps), more than the limit of 40"),
+                       coart::OptionError);
+  o.max_frames = coart::default_max_frames;
+  for (double end : {1e5, 1e300}) {  // 6 million frames; a count no size_t holds
+    phones.phones.back().end = end;
+    CHECK_THROWS_WITH_AS(coart::synthesize(m, phones, keys, o),
+                         doctest::Contains("more than the limit of 1000000"), coart::OptionError);
+  }
 }
 
 TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays close") {

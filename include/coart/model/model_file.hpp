@@ -153,6 +153,14 @@ inline ModelFileHeader peek_model_file(std::string_view bytes, const std::string
                                                        " to " + std::to_string(model_file_version));
   h.degree = r.get<std::uint8_t>("the degree");
   h.max_order = r.get<std::uint8_t>("the max order");
+  if (h.degree < 1 || h.degree > 8)
+    throw ParseError(Location::at_byte(source, 12), "the degree byte is " +
+                                                        std::to_string(h.degree) +
+                                                        "; a model's degree is 1 to 8 (damaged?)");
+  if (h.max_order < 2 || h.max_order > 6)
+    throw ParseError(Location::at_byte(source, 13),
+                     "the max order byte is " + std::to_string(h.max_order) +
+                         "; a model's max order is 2 to 6 (damaged?)");
   return h;
 }
 

@@ -1,0 +1,45 @@
+#include <coart/io/gltf.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace {
+coart::Rig triangle_rig() {
+  coart::Rig r;
+  r.neutral.resize(3, 3);
+  r.neutral << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  r.triangles.resize(1, 3);
+  r.triangles << 0, 1, 2;
+  r.names = {"jawOpen"};
+  r.shapes = {r.neutral};
+  r.shapes[0](2, 1) = 0.5f;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("glTF rigs: non-finite vertices and thresholds are refused, not written as null") {
+  auto r = triangle_rig();
+  CHECK(coart::rig_to_glb(r).substr(0, 4) == "glTF");
+  CHECK_THROWS_AS(coart::rig_to_glb(r, nullptr, std::nanf("")), coart::OptionError);
+  CHECK_THROWS_AS(coart::crop_to_moving(r, std::nanf("")), coart::OptionError);
+  r.shapes[0](1, 0) = INFINITY;
+  CHECK_THROWS_WITH_AS(coart::rig_to_glb(r), doctest::Contains("shape 'jawOpen'"),
+                       coart::NumericError);
+  r = triangle_rig();
+  r.neutral(0, 0) = std::nanf("");
+  CHECK_THROWS_AS(coart::rig_to_glb(r), coart::NumericError);
+}
+
+TEST_CASE("a .glb whose JSON names its buffer but has no BIN chunk is refused") {
+  std::string glb = coart::rig_to_glb(triangle_rig());
+  std::uint32_t json_len;
+  std::memcpy(&json_len, glb.data() + 12, 4);
+  glb.resize(20 + json_len);  // drop the BIN chunk
+  const auto size = static_cast<std::uint32_t>(glb.size());
+  std::memcpy(glb.data() + 8, &size, 4);
+  CHECK_THROWS_WITH_AS(coart::parse_glb(glb, "rig.glb"),
+                       doctest::Contains("names buffers but the file has no BIN chunk"),
+                       coart::ParseError);
+}
