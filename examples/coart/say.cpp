@@ -94,11 +94,10 @@ void festival_say(const std::string& text, const fs::path& dir, const std::strin
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
     // the shell reports a crash of Festival as exit 128 + the signal
     const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    const std::string status =
-        WIFSIGNALED(rc) ? "killed by signal " + std::to_string(WTERMSIG(rc))
-        : code > 128    ? "it crashed: signal " + std::to_string(code - 128)
-        : code >= 0     ? "exit " + std::to_string(code)
-                        : "status " + std::to_string(rc);
+    const std::string status = WIFSIGNALED(rc) ? "killed by signal " + std::to_string(WTERMSIG(rc))
+                               : code > 128    ? "it crashed: signal " + std::to_string(code - 128)
+                               : code >= 0     ? "exit " + std::to_string(code)
+                                               : "status " + std::to_string(rc);
     throw IoError(Location{(dir / "say.scm").string()},
                   "Festival failed (" + status + ")" + (why.empty() ? "" : ": " + why));
   }

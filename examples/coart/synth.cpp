@@ -86,9 +86,9 @@ void add_max_frames(CLI::App* cmd, SynthJob& job) {
 void check_model_phones(const ModelInfo& info, const std::string& path) {
   const auto& names = PhoneSet::arpabet().names();
   if (info.phones.size() != names.size())
-    throw ParseError(Location{path}, std::to_string(info.phones.size()) + " phones; the tool reads " +
-                                         "alignments with the " + std::to_string(names.size()) +
-                                         " ARPAbet phones");
+    throw ParseError(Location{path}, std::to_string(info.phones.size()) +
+                                         " phones; the tool reads " + "alignments with the " +
+                                         std::to_string(names.size()) + " ARPAbet phones");
   for (std::size_t p = 0; p < names.size(); ++p)
     if (info.phones[p] != names[p])
       throw ParseError(Location{path}, "phones[" + std::to_string(p) + "] is '" + info.phones[p] +

@@ -47,11 +47,11 @@ TEST_CASE("OBJ: a shape of another topology, and files that are not meshes") {
   const auto bad_face = temp_file("badface.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
   CHECK_THROWS_AS(coart::read_obj_mesh(bad_face), coart::Error);
   // tinyobjloader reads these as 0 or infinity: refused, naming the line
-  for (const auto& [text, expect] :
-       std::vector<std::pair<std::string, std::string>>{
+  for (const auto& [text, expect] : std::vector<std::pair<std::string, std::string>>{
            {"v 0 0 0\nv abc 0 0\nv 0 1 0\nf 1 2 3\n", ":2: expected a coordinate, found 'abc'"},
            {"v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n", ":3: expected a coordinate, found 'nan'"},
-           {"v 0 0 1e39\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ":1: coordinate 1e+39 is beyond float range"},
+           {"v 0 0 1e39\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+            ":1: coordinate 1e+39 is beyond float range"},
            {"v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ":1: a vertex needs x y z"}}) {
     CAPTURE(text);
     CHECK_THROWS_WITH_AS(coart::read_obj_mesh(temp_file("badv.obj", text)),

@@ -123,7 +123,8 @@ class JsonAt {
   }
   static std::string escape(const std::string& key) {
     std::string s;
-    for (char c : key) s += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    for (char c : key)
+      s += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
     return s;
   }
 };

@@ -152,7 +152,8 @@ inline void check_outputs_distinct(const std::vector<std::string>& inputs,
     if (outputs[i].empty()) continue;
     for (const auto& in : inputs)
       if (!in.empty() && same(outputs[i], in))
-        throw IoError(Location{outputs[i]}, "the output is the input " + in + ": refusing to overwrite it");
+        throw IoError(Location{outputs[i]},
+                      "the output is the input " + in + ": refusing to overwrite it");
     for (std::size_t k = 0; k < i; ++k)
       if (!outputs[k].empty() && same(outputs[i], outputs[k]))
         throw IoError(Location{outputs[i]}, "is also the output " + outputs[k]);

@@ -227,9 +227,9 @@ inline void validate_model_info(const ModelInfo& info, const std::string& source
     // a phone never seen in training has a row of NaN; any other row is finite
     for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
       if (!ks.means.row(p).array().isNaN().all())
-        validate_model_matrix(ks.means.row(p), source,
-                              "key shape of phone '" + info.phones[static_cast<std::size_t>(p)] +
-                                  "'");
+        validate_model_matrix(
+            ks.means.row(p), source,
+            "key shape of phone '" + info.phones[static_cast<std::size_t>(p)] + "'");
     if (ks.solved.size() > 0) {
       validate_model_number(ks.solved_ridge, 0, 1e9, source, "key-shape ridge");
       validate_model_matrix(ks.solved, source, "solved key shapes");
