@@ -43,3 +43,32 @@ TEST_CASE("a .glb whose JSON names its buffer but has no BIN chunk is refused") 
                        doctest::Contains("names buffers but the file has no BIN chunk"),
                        coart::ParseError);
 }
+
+TEST_CASE("a rig whose JSON fields have other types: errors name the JSON pointer") {
+  const std::string glb = coart::rig_to_glb(triangle_rig());
+  auto spoiled = [&](const auto& spoil) {
+    coart::Glb g = coart::parse_glb(glb, "rig.glb");
+    coart::detail::GltfBuilder b;
+    b.doc = g.doc;
+    b.bin = g.bin;
+    spoil(b.doc);
+    return b.glb();
+  };
+  coart::WeightAnimation a;
+  a.names = {"jawOpen"};
+  a.times = {0, 1};
+  a.weights = Eigen::MatrixXf::Zero(2, 1);
+  CHECK(coart::add_weight_animation(spoiled([](auto&) {}), "rig.glb", a).substr(0, 4) == "glTF");
+  CHECK_THROWS_WITH_AS(
+      coart::add_weight_animation(
+          spoiled([](auto& d) { d["meshes"][0]["extras"]["targetNames"][0] = 5; }), "rig.glb", a),
+      "coart: rig.glb: /meshes/0/extras/targetNames/0: expected a string, found a number",
+      coart::ParseError);
+  CHECK_THROWS_WITH_AS(
+      coart::add_weight_animation(spoiled([](auto& d) { d["nodes"][0]["mesh"] = "face"; }),
+                                  "rig.glb", a),
+      doctest::Contains("/nodes/0/mesh: expected a whole number"), coart::ParseError);
+  CHECK_THROWS_WITH_AS(
+      coart::add_weight_animation(spoiled([](auto& d) { d["accessors"] = 3; }), "rig.glb", a),
+      doctest::Contains("/accessors: expected an array"), coart::ParseError);
+}

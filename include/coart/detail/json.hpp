@@ -20,14 +20,16 @@
 
 namespace coart::detail {
 
-/// JSON text -> value; any defect is a ParseError naming `source` and the byte.
-inline nlohmann::json parse_json(std::string_view text, const std::string& source) {
+/// JSON text -> value; any defect is a ParseError naming `source` and the byte (counted from
+/// `offset`, where the text starts in the file).
+inline nlohmann::json parse_json(std::string_view text, const std::string& source,
+                                 std::size_t offset = 0) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw ParseError(Location::at_byte(source, e.byte > 0 ? e.byte - 1 : 0),
+    throw ParseError(Location::at_byte(source, offset + (e.byte > 0 ? e.byte - 1 : 0)),
                      "invalid JSON: " + what);
   } catch (const nlohmann::json::exception&) {
     throw ParseError(Location{source}, "invalid JSON: a number out of range");
@@ -88,8 +90,7 @@ class JsonAt {
   }
   /// A whole number in [0, max].
   std::size_t index(std::size_t max = std::numeric_limits<std::size_t>::max() / 2) const {
-    if (!j_->is_number_integer() || (j_->is_number_integer() && !j_->is_number_unsigned()))
-      fail("expected a whole number >= 0, found " + type());
+    if (!j_->is_number_unsigned()) fail("expected a whole number >= 0, found " + type());
     const auto v = j_->get<std::uint64_t>();
     if (v > max) fail(std::to_string(v) + " is out of range (at most " + std::to_string(max) + ")");
     return static_cast<std::size_t>(v);

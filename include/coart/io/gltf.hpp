@@ -22,6 +22,7 @@
 #include <coart/io/write.hpp>
 
 #define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
 #include <coart/detail/text.hpp>
 #undef COART_DETAIL_INSIDE
 
@@ -334,12 +335,18 @@ inline std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation =
 struct Glb {
   nlohmann::json doc;
   std::string bin;
-  /// The morph target names of mesh 0 (mesh.extras.targetNames), in target order.
+  std::string source;  ///< for messages
+  /// The morph target names of mesh 0 (mesh.extras.targetNames), in target order. A field of
+  /// another type is a ParseError naming its JSON pointer.
   std::vector<std::string> target_names() const {
-    if (doc.contains("meshes") && !doc["meshes"].empty() && doc["meshes"][0].contains("extras") &&
-        doc["meshes"][0]["extras"].contains("targetNames"))
-      return doc["meshes"][0]["extras"]["targetNames"].get<std::vector<std::string>>();
-    return {};
+    const detail::JsonAt j(doc, source);
+    if (!j.has("meshes") || j["meshes"].size() == 0 || !j["meshes"][0].has("extras") ||
+        !j["meshes"][0]["extras"].has("targetNames"))
+      return {};
+    const auto names = j["meshes"][0]["extras"]["targetNames"];
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < names.size(); ++i) out.push_back(names[i].string());
+    return out;
   }
 };
 
@@ -363,12 +370,10 @@ inline Glb parse_glb(std::string_view bytes, const std::string& source) {
     throw ParseError(Location::at_byte(source, 12),
                      "the first chunk is not a JSON chunk that fits");
   Glb g;
-  try {
-    g.doc = nlohmann::json::parse(bytes.substr(20, json_len));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ParseError(Location::at_byte(source, 20 + e.byte),
-                     std::string("bad glTF JSON: ") + e.what());
-  }
+  g.source = source;
+  g.doc = detail::parse_json(bytes.substr(20, json_len), source, 20);
+  if (!g.doc.is_object())
+    throw ParseError(Location::at_byte(source, 20), "the JSON is not an object");
   const std::size_t at = 20 + json_len;
   bool embedded = false;  // a buffer without a uri is the BIN chunk
   if (g.doc.contains("buffers") && g.doc["buffers"].is_array())
@@ -394,16 +399,22 @@ inline std::string add_weight_animation(std::string_view rig_glb, const std::str
   if (targets.empty())
     throw ParseError(Location{source},
                      "the rig has no named morph targets (mesh.extras.targetNames)");
+  int node = -1;
+  {
+    const detail::JsonAt j(g.doc, source);
+    for (const char* key : {"bufferViews", "accessors", "nodes"})
+      if (j.has(key)) j[key].expect_array();
+    for (std::size_t n = 0; j.has("nodes") && n < j["nodes"].size(); ++n)
+      if (j["nodes"][n].has("mesh") && j["nodes"][n]["mesh"].index() == 0)
+        node = static_cast<int>(n);
+  }
+  if (node < 0) throw ParseError(Location{source}, "no node carries the rig's mesh");
   detail::GltfBuilder b;
   b.doc = std::move(g.doc);
   b.bin = std::move(g.bin);
   b.doc.erase("animations");
   if (!b.doc.contains("bufferViews")) b.doc["bufferViews"] = nlohmann::json::array();
   if (!b.doc.contains("accessors")) b.doc["accessors"] = nlohmann::json::array();
-  int node = -1;
-  for (std::size_t n = 0; b.doc.contains("nodes") && n < b.doc["nodes"].size(); ++n)
-    if (b.doc["nodes"][n].value("mesh", -1) == 0) node = static_cast<int>(n);
-  if (node < 0) throw ParseError(Location{source}, "no node carries the rig's mesh");
   detail::add_animation(b, a, targets, node);
   return b.glb();
 }
