@@ -34,6 +34,13 @@ std::string scheme_string(const std::string& s) {
   return q + "\"";
 }
 
+/// A shell word: `s` in single quotes (TMPDIR may hold any character).
+std::string shell_word(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 bool have_command(const char* name) {
   return std::system(("command -v " + std::string(name) + " >/dev/null 2>&1").c_str()) == 0;
 }
@@ -44,7 +51,8 @@ int run_festival(const std::string& body, const fs::path& dir, const std::string
                  const fs::path& log) {
   const fs::path scm = dir / (name + ".scm");
   write_file_atomically(scm.string(), "(load (path-append datadir \"init.scm\"))\n" + body);
-  const std::string cmd = "festival --script '" + scm.string() + "' >'" + log.string() + "' 2>&1";
+  const std::string cmd =
+      "festival --script " + shell_word(scm.string()) + " >" + shell_word(log.string()) + " 2>&1";
   return std::system(cmd.c_str());
 }
 

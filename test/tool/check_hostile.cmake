@@ -45,7 +45,7 @@ endfunction()
 
 # --- arguments: the tool's own form, exit 1
 refuse("--fps" ${COART} synth --phones ${beat}.TextGrid --fps abc -o ${OUT}/a.csv)
-refuse("Range|range" ${COART} synth --phones ${beat}.TextGrid --fps 1e308 -o ${OUT}/a.csv)
+refuse("--fps: expected a number in \\[1, 1000\\], not .1e308." ${COART} synth --phones ${beat}.TextGrid --fps 1e308 -o ${OUT}/a.csv)
 
 # --- injection: a voice is one Festival has installed, never Scheme
 refuse("not an installed Festival voice"
