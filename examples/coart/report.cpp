@@ -212,8 +212,10 @@ Action add_report(CLI::App& app) {
     if (!sweep->empty()) {
       sw = detail::parse_json(detail::read_file(*sweep), *sweep);
       const auto rows = detail::JsonAt(sw, *sweep)["sweep"];  // what report_html reads
-      for (std::size_t i = 0; i < rows.size(); ++i)
-        rows[i]["degree"].number(), rows[i]["C"].number();
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        rows[i]["degree"].number();
+        rows[i]["C"].number();
+      }
     }
     EvalJob job;
     job.load_model(*model);
