@@ -207,8 +207,8 @@ TEST_CASE("CRC-valid model files with bad fields are refused, naming the field")
          ks.pca_basis.resize(0, 0);
        },
        "key shapes: 0 channels"},
-      {"repeated channel", [](M& m) { m.info.key_shapes->channels[2] = "A"; },
-       "key-shape channels[2]: 'A' repeats key-shape channels[0]"},
+      {"repeated channel", [](M& m) { m.info.key_shapes->channels[2] = "a"; },
+       "key-shape channels[2]: 'a' repeats key-shape channels[0]"},
       {"renamed phone", [](M& m) { m.info.phones[3] = m.info.phones[1]; },
        "phones[3]: 'AA' repeats"},
       {"empty phone", [](M& m) { m.info.phones[2] = ""; }, "phones[2]: empty name"},

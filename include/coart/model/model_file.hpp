@@ -181,17 +181,18 @@ inline void validate_model_number(double v, double lo, double hi, const std::str
                         detail::format_number(hi) + "], not " + detail::format_number(v));
 }
 
-/// Names: non-empty, printable ASCII without spaces, unique (ignoring case).
+/// Names: non-empty, printable ASCII without spaces, unique (ignoring case with `ignore_case`:
+/// phones and classes are looked up so).
 inline void validate_model_names(const std::vector<std::string>& names, const std::string& source,
-                                 const std::string& field) {
+                                 const std::string& field, bool ignore_case) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string f = field + "[" + std::to_string(i) + "]";
     model_field_check(!names[i].empty(), source, f, "empty name");
     for (unsigned char ch : names[i])
       model_field_check(ch > 32 && ch < 127, source, f, "not a printable name without spaces");
     for (std::size_t k = 0; k < i; ++k)
-      model_field_check(!equals_ci(names[k], names[i]), source, f,
-                        "'" + names[i] + "' repeats " + field + "[" + std::to_string(k) + "]");
+      model_field_check(ignore_case ? !equals_ci(names[k], names[i]) : names[k] != names[i], source,
+                        f, "'" + names[i] + "' repeats " + field + "[" + std::to_string(k) + "]");
   }
 }
 
@@ -213,12 +214,12 @@ inline void validate_model_info(const ModelInfo& info, const std::string& source
   validate_model_number(info.cm_c, 0.05, 10, source, "Cohen-Massaro exponent");
   validate_model_number(info.blend_ridge, 0, 1e9, source, "blend ridge");
   model_field_check(!info.phones.empty(), source, "phones", "no phones");
-  validate_model_names(info.phones, source, "phones");
-  validate_model_names(info.classes, source, "classes");
+  validate_model_names(info.phones, source, "phones", true);
+  validate_model_names(info.classes, source, "classes", true);
   if (info.key_shapes) {
     const auto& ks = *info.key_shapes;
     model_field_check(!ks.channels.empty(), source, "key shapes", "0 channels");
-    validate_model_names(ks.channels, source, "key-shape channels");
+    validate_model_names(ks.channels, source, "key-shape channels", false);
     model_field_check(ks.pca_basis.cols() <= ks.pca_basis.rows(), source, "PCA dimensions",
                       std::to_string(ks.pca_basis.cols()) + " for " +
                           std::to_string(ks.pca_basis.rows()) + " channels");
@@ -237,7 +238,7 @@ inline void validate_model_info(const ModelInfo& info, const std::string& source
   }
   std::vector<std::string> blends;
   for (const auto& b : info.blends) blends.push_back(b.name);
-  validate_model_names(blends, source, "blends");
+  validate_model_names(blends, source, "blends", false);
 }
 
 /// Every curve coefficient and fitting error finite; class n-gram keys within the classes.
