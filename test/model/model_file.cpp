@@ -184,12 +184,21 @@ TEST_CASE("CRC-valid model files with bad fields are refused, naming the field")
       {"shrink inf", [](M& m) { m.info.shrink = INFINITY; }, "lambda (shrink)"},
       {"coverage 2", [](M& m) { m.info.pca_covered = 2; }, "PCA coverage"},
       {"theta 0", [](M& m) { m.info.cm_theta = 0; }, "Cohen-Massaro theta"},
-      {"NaN curve", [](M& m) { m.table<3>().begin()->second.curves[1].coeffs()[2] = std::nan(""); },
+      {"NaN curve",
+       [](M& m) {
+         auto [k, e] = *m.table<3>().begin();
+         e.curves[1].coeffs()[2] = std::nan("");
+         m.table<3>()[k] = e;
+       },
        "a curve coefficient is not finite"},
       {"inf pooled curve", [](M& m) { m.pooled<2>().curves[0].coeffs()[0] = INFINITY; },
        "the pooled 2-gram: a curve coefficient is not finite"},
       {"NaN class curve",
-       [](M& m) { m.class_table<2>().begin()->second.curves[0].coeffs()[1] = std::nan(""); },
+       [](M& m) {
+         auto [k, e] = *m.class_table<2>().begin();
+         e.curves[0].coeffs()[1] = std::nan("");
+         m.class_table<2>()[k] = e;
+       },
        "the class 2-gram"},
       {"NaN key shape", [](M& m) { m.info.key_shapes->means(1, 2) = std::nan(""); },
        "key shape of phone 'AA'[0][2]: not a finite number"},
