@@ -90,12 +90,12 @@ endif()
 must_not_exist(${OUT}/big.csv)
 
 # --- bounded resources: absurd phone times are refused before allocating
-textgrid(${OUT}/long.TextGrid 100000 0 0.5 "" 0.5 100000 "AA")
+textgrid(${OUT}/long.TextGrid 100000 0 0.5 sil 0.5 100000 "AA")
 refuse("frames .*more than the limit" ${COART} synth --phones ${OUT}/long.TextGrid -o ${OUT}/long.csv)
-textgrid(${OUT}/huge.TextGrid 1e300 0 0.5 "" 0.5 1e300 "AA")
+textgrid(${OUT}/huge.TextGrid 1e300 0 0.5 sil 0.5 1e300 "AA")
 refuse("frames .*more than the limit" ${COART} synth --phones ${OUT}/huge.TextGrid -o ${OUT}/huge.csv)
 must_not_exist(${OUT}/long.csv ${OUT}/huge.csv)
-textgrid(${OUT}/short.TextGrid 2 0 0.5 "" 0.5 1.5 "AA" 1.5 2 "")
+textgrid(${OUT}/short.TextGrid 2 0 0.5 sil 0.5 1.5 "AA" 1.5 2 sil)
 refuse("--max-frames" ${COART} synth --phones ${OUT}/short.TextGrid --max-frames 0 -o ${OUT}/s.csv)
 refuse("more than the limit of 100" ${COART} synth --phones ${OUT}/short.TextGrid --max-frames 100 -o ${OUT}/s.csv)
 # a declared count lower than the intervals present
@@ -125,7 +125,7 @@ refuse("sweep.json: /sweep/1: no \"degree\"" ${COART} report --model ${OUT}/defa
        --align ${grid} --sweep ${OUT}/sweep.json -o ${OUT}/r.html)
 must_not_exist(${OUT}/r.html)
 # a label that is not UTF-8: inspect --json still prints every file's report
-textgrid(${OUT}/latin1.TextGrid 1 0 0.5 "" 0.5 1 "AA")
+textgrid(${OUT}/latin1.TextGrid 1 0 0.5 sil 0.5 1 "AA")
 file(READ ${OUT}/latin1.TextGrid text)
 string(ASCII 255 ff)
 string(REPLACE "\"AA\"" "\"A${ff}\"" text "${text}")
@@ -154,7 +154,7 @@ foreach(i RANGE 0 600)
   string(APPEND csv "${ms}e-3,0.${i},0.5\n")
 endforeach()
 file(WRITE ${OUT}/late.csv "${csv}")
-textgrid(${OUT}/early.TextGrid 10 0 5 "" 5 10 "AA")
+textgrid(${OUT}/early.TextGrid 10 0 5 sil 5 10 "AA")
 refuse("do not overlap in time" ${COART} learn --motion ${OUT}/late.csv --align ${OUT}/early.TextGrid
        --channels jawOpen,mouthClose -o ${OUT}/late.coart)
 must_not_exist(${OUT}/late.coart)
