@@ -65,7 +65,7 @@ file(WRITE ${OUT}/bad-keys.json "{\"keys\": {\"QQ\": {\"jawOpen\": 1}}}")
 file(REMOVE ${OUT}/never.csv)
 execute_process(COMMAND ${COART} synth --model ${OUT}/best.coart --phones ${beat}.TextGrid --keys ${OUT}/bad-keys.json
                         -o ${OUT}/never.csv ERROR_VARIABLE err RESULT_VARIABLE rc)
-if(rc EQUAL 0 OR NOT err MATCHES "bad-keys.json: keys.QQ" OR EXISTS ${OUT}/never.csv)
+if(rc EQUAL 0 OR NOT err MATCHES "bad-keys.json: /keys/QQ" OR EXISTS ${OUT}/never.csv)
   message(FATAL_ERROR "bad key file: rc ${rc}, message '${err}'")
 endif()
 execute_process(COMMAND ${COART} synth --model ${OUT}/best.coart --phones ${beat}.TextGrid -o ${OUT}/never.fbx

@@ -27,6 +27,7 @@
 #undef COART_DETAIL_INSIDE
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross() for the normals
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
