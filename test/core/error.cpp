@@ -36,7 +36,7 @@ TEST_CASE("every coart error is a coart::Error and a std::exception") {
 }
 
 TEST_CASE("messages show control bytes and elide the middle of a huge one") {
-  const coart::ParseError nul(coart::Location{"a.lab"}, std::string("label 'A\0B\x1b'", 15));
+  const coart::ParseError nul(coart::Location{"a.lab"}, std::string("label 'A\0B\x1b'", 12));
   CHECK(std::string(nul.what()) == "coart: a.lab: label 'A\\x00B\\x1b'");
   const coart::ParseError big(coart::Location{"b.lab"}, std::string(10'000'000, 'x'));
   const std::string m = big.what();

@@ -43,7 +43,7 @@ TEST_CASE("OBJ: a shape of another topology, and files that are not meshes") {
   const auto empty = temp_file("empty.obj", "# nothing\n");
   CHECK_THROWS_WITH_AS(coart::read_obj_mesh(empty), doctest::Contains("OBJ has no vertices"),
                        coart::ParseError);
-  CHECK_THROWS_AS(coart::read_obj_mesh("/nonexistent/x.obj"), coart::ParseError);
+  CHECK_THROWS_AS(coart::read_obj_mesh("/nonexistent/x.obj"), coart::IoError);
   const auto bad_face = temp_file("badface.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
   CHECK_THROWS_AS(coart::read_obj_mesh(bad_face), coart::Error);
   // tinyobjloader reads these as 0 or infinity: refused, naming the line
