@@ -64,10 +64,10 @@ TEST_CASE("a rig whose JSON fields have other types: errors name the JSON pointe
           spoiled([](auto& d) { d["meshes"][0]["extras"]["targetNames"][0] = 5; }), "rig.glb", a),
       "coart: rig.glb: /meshes/0/extras/targetNames/0: expected a string, found a number",
       coart::ParseError);
-  CHECK_THROWS_WITH_AS(
-      coart::add_weight_animation(spoiled([](auto& d) { d["nodes"][0]["mesh"] = "face"; }),
-                                  "rig.glb", a),
-      doctest::Contains("/nodes/0/mesh: expected a whole number"), coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::add_weight_animation(
+                           spoiled([](auto& d) { d["nodes"][0]["mesh"] = "face"; }), "rig.glb", a),
+                       doctest::Contains("/nodes/0/mesh: expected a whole number"),
+                       coart::ParseError);
   CHECK_THROWS_WITH_AS(
       coart::add_weight_animation(spoiled([](auto& d) { d["accessors"] = 3; }), "rig.glb", a),
       doctest::Contains("/accessors: expected an array"), coart::ParseError);
