@@ -135,6 +135,7 @@ template <int N>
 nlohmann::json info_order(const ModelJob& job) {
   return with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    check_model_phones(m.info, job.model_path);
     M bare = m;
     bare.info.key_shapes.reset();
     for (auto& b : bare.info.blends) b.keys.resize(0, 0);
@@ -192,6 +193,7 @@ template <int N>
 nlohmann::json eval_order(const EvalJob& job) {
   return with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    check_model_phones(m.info, job.model_path);
     EvalOptions o;
     o.range_start = job.range_start;
     o.range_end = job.range_end;
@@ -227,6 +229,7 @@ SynthResult synth_order(const SynthJob& job) {
   SynthResult out;
   out.summary = with_degree<N>(job.degree, [&]<class M>() {
     const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+    check_model_phones(m.info, job.model_path);
     const ModelInfo::Blend* dom = job.method == "ngram" || (job.method == "auto" && job.paper)
                                       ? nullptr
                                       : m.info.blend("dominance");
@@ -262,11 +265,14 @@ SynthResult synth_order(const SynthJob& job) {
         keys.keys.hi = keys.keys.hi.cwiseMax(0.0);
       }
     }
-    for (const auto& [name, gain] : job.gains)
-      if (!keys.keys.set_gain(name, gain, m.info))
-        throw OptionError("--gain " + name + ": neither a phone of the model nor a viseme class");
+    for (const auto& [name, gain] : job.gains) try {
+        keys.keys.set_gain(name, gain, m.info);
+      } catch (const OptionError& e) {
+        throw OptionError("--gain " + std::string(e.what()).substr(7));
+      }
     SynthOptions o;
     o.fps = job.fps;
+    o.max_frames = job.max_frames;
     o.lag = job.lag_from_model ? m.info.lag : job.lag;
     if (job.paper) o.plan = PlanOptions::paper();
     if (dom) o.dominance = dom->dominance;

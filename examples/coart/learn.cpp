@@ -2,6 +2,10 @@
 // C(D), and what a model file holds.
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/read.hpp>
 #include <coart/learn/lag.hpp>
@@ -59,16 +63,16 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "Motion-behind-audio lag in seconds, or 'auto' (search -0.3..0.3 s)")
       ->capture_default_str();
   cmd->add_option("--dims", o.dims, "PCA dimensions K (default: by --variance)")
-      ->check(CLI::Range(1, 4096));
+      ->check(finite_range(1, 4096));
   cmd->add_option("--variance", o.variance, "PCA variance fraction to cover")
-      ->check(CLI::Range(0.01, 1.0))
+      ->check(finite_range(0.01, 1.0))
       ->capture_default_str();
   cmd->add_option("--order", o.order, "Highest n-gram order, 2..4")
-      ->check(CLI::Range(2, 4))
+      ->check(finite_range(2, 4))
       ->capture_default_str();
   cmd->add_option("--shrink", o.shrink,
                   "Shrinkage lambda toward parent curves (0 = the paper; default by --preset)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   cmd->add_option("--preset", o.preset,
                   "paper: lambda 0 (the paper's curves); best: lambda 5, the best measured "
@@ -79,7 +83,7 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--blend-shrink", o.blend_shrink,
                   "Pull of the per-class dominance parameters toward the shared ones (strength / "
                   "class count), for the Cohen-Massaro baseline and the learned dominance blend")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   cmd->add_option("--dominance", o.dominance,
                   "What the learned dominance blend learns beyond per-class alpha and theta: a "
@@ -93,9 +97,30 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--range-target", o.range_target,
                   "The cross-validated range ratio (std of prediction / std of capture) that "
                   "synthesis's default articulation aims at")
-      ->check(CLI::Range(0.1, 2.0))
+      ->check(finite_range(0.1, 2.0))
       ->capture_default_str();
 }
+
+namespace {
+/// A take whose motion and alignment do not overlap in time gives no samples: refused. One whose
+/// overlap is less than half the alignment (within its --range) gets a warning.
+void check_overlap(const TakeInput& t, const std::string& motion, const std::string& align) {
+  if (t.motion.times.empty() || t.phones.empty()) return;
+  const double a0 = std::max(t.phones.start(), t.range_start),
+               a1 = std::min(t.phones.end(), t.range_end);
+  const double m0 = t.motion.times.front(), m1 = t.motion.times.back();
+  const double overlap = std::min(a1, m1) - std::max(a0, m0);
+  auto span = [](double a, double b) {
+    return detail::format_number(a) + "-" + detail::format_number(b) + " s";
+  };
+  if (!(overlap > 0))
+    throw OptionError(motion + " (" + span(m0, m1) + ") and " + align + " (" + span(a0, a1) +
+                      ") do not overlap in time: no samples to learn from");
+  if (overlap < 0.5 * (a1 - a0))
+    std::fprintf(stderr, "coart: warning: %s covers only %.0f%% of %s (%s)\n", motion.c_str(),
+                 100 * overlap / (a1 - a0), align.c_str(), span(a0, a1).c_str());
+}
+}  // namespace
 
 std::vector<TakeInput> read_takes(InputOptions& o) {
   if (o.cmd->count("--shrink") == 0) o.shrink = o.preset == "paper" ? 0.0 : 5.0;
@@ -117,6 +142,7 @@ std::vector<TakeInput> read_takes(InputOptions& o) {
     progress("reading " + o.motion[i]);
     TakeInput t{read_motion_file(o.motion[i]), read_alignment(o.align[i]), ranges[i].first,
                 ranges[i].second};
+    check_overlap(t, o.motion[i], o.align[i]);
     takes.push_back(std::move(t));
   }
   if (o.cmd->count("--channels") == 0) o.channels = default_channels(takes.front().motion);
@@ -178,19 +204,22 @@ Action add_learn(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   add_input_options(cmd, *o);
   cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
-      ->check(CLI::Range(1, 8))
+      ->check(finite_range(1, 8))
       ->capture_default_str();
   cmd->add_option("--key-ridge", o->key_ridge,
                   "Solve key shapes for each method's own blending (the learned curves, linear, "
                   "Cohen-Massaro, the learned dominance blend), pulled toward the phone means with "
                   "this ridge (frames' worth); default: chosen by 4-fold cross-validation over "
                   "time blocks of the training part; 0 = do not (the paper preset does not)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->add_option("-o,--output", *out, "Model file to write")->required();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [cmd, o, degree, out, json]() {
     if (!cmd->parsed()) return -1;
     if (cmd->count("--key-ridge") == 0 && o->preset == "paper") o->key_ridge = 0;
+    std::vector<std::string> inputs = o->motion;
+    inputs.insert(inputs.end(), o->align.begin(), o->align.end());
+    check_outputs_distinct(inputs, {*out});
     const Dataset ds = load_inputs(*o);
     nlohmann::json report;
     const double lag = resolve_lag(*o, ds, &report);
@@ -202,7 +231,7 @@ Action add_learn(CLI::App& app) {
     summary["output"] = *out;
     summary["lag_source"] = report["lag"]["source"];
     if (*json) {
-      std::cout << summary.dump(2) << "\n";
+      std::cout << detail::dump_json(summary, 2) << "\n";
       return 0;
     }
     std::printf("wrote %s\n", out->c_str());
@@ -296,7 +325,7 @@ Action add_info(CLI::App& app) {
     job.load_model(*path);
     const nlohmann::json j = call_by_order(std::array{info_order2, info_order3, info_order4}, job);
     if (*json) {
-      std::cout << j.dump(2) << "\n";
+      std::cout << detail::dump_json(j, 2) << "\n";
       return 0;
     }
     std::printf("%s\n  degree %d, orders 2..%d, lambda %g, lag %.2f s, PCA %d dims (%.1f%%)\n",
@@ -394,7 +423,7 @@ Action add_eval(CLI::App& app) {
     job.paper = *preset == "paper";
     const nlohmann::json j = run_eval(job);
     if (*json) {
-      std::cout << j.dump() << "\n";
+      std::cout << detail::dump_json(j) << "\n";
       return 0;
     }
     std::printf("%zu frames, %zu phones, %s keys, %s planning, aperture %s\n",
@@ -544,12 +573,12 @@ Action add_cv(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   add_input_options(cmd, *o);
   cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
-      ->check(CLI::Range(1, 8))
+      ->check(finite_range(1, 8))
       ->capture_default_str();
   cmd->add_option("--key-ridge", o->key_ridge, "As for learn (default: cross-validated)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->add_option("--folds", *folds, "Contiguous time blocks per take")
-      ->check(CLI::Range(2, 50))
+      ->check(finite_range(2, 50))
       ->capture_default_str();
   cmd->add_flag("--by-take", *by_take, "Leave one take out instead (needs two takes or more)");
   cmd->add_flag("--json", *json, "Print JSON");
@@ -635,7 +664,7 @@ Action add_cv(CLI::App& app) {
     nlohmann::json j = {
         {"folds", rows}, {"mean", mean}, {"preset", o->preset}, {"by_take", *by_take}};
     if (*json) {
-      std::cout << j.dump(2) << "\n";
+      std::cout << detail::dump_json(j, 2) << "\n";
       return 0;
     }
     std::printf("%d folds (%s), %s preset; RMSE / corr per held-out block\n", k,

@@ -29,13 +29,16 @@ Action add_rig(CLI::App& app) {
   cmd->add_option("--crop", *crop,
                   "Keep only the vertices some shape moves by more than this, and store smaller "
                   "offsets as zero (mesh units; 0 = keep the whole mesh)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_non_negative())
       ->capture_default_str();
   cmd->add_option("-o,--output", *out, "The .glb to write")->required();
   return [=]() {
     if (!cmd->parsed()) return -1;
     if (std::filesystem::path(*out).extension() != ".glb")
       throw OptionError("-o " + *out + ": the rig is written as .glb");
+    std::vector<std::string> inputs = *shapes;
+    inputs.push_back(*neutral);
+    check_outputs_distinct(inputs, {*out});
     std::vector<std::string> paths;
     for (std::size_t i = 0; i < shapes->size(); ++i) {
       progress("reading shape " + std::to_string(i + 1) + "/" + std::to_string(shapes->size()));

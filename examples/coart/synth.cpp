@@ -1,6 +1,10 @@
 // coart synth: timed phones + a model + key shapes -> an animation (CSV or JSON curves).
 #include "commands.hpp"
 
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
+
 #include <coart/io/gltf.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
@@ -9,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace coart::tool {
@@ -46,10 +51,10 @@ std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job) {
                   "RMSE-optimal fit), or a gain G (1 = fit)")
       ->capture_default_str();
   cmd->add_option("--jaw", job.jaw, "Further gain for the jaw channels (jaw*)")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(finite_range(0.0, 10.0))
       ->capture_default_str();
   cmd->add_option("--lips", job.lips, "Further gain for every other channel")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(finite_range(0.0, 10.0))
       ->capture_default_str();
   return [art, &job]() {
     if (*art == "auto")
@@ -78,7 +83,45 @@ void ModelJob::load_model(const std::string& path) {
   max_order = h.max_order;
 }
 
-void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
+CLI::Validator finite_range(double lo, double hi) {
+  const std::string range =
+      "[" + detail::format_number(lo) + ", " + detail::format_number(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& s) -> std::string {
+        double v = 0;
+        if (!detail::try_parse_double(s, v) || !(v >= lo && v <= hi))
+          return "expected a number in " + range + ", not '" + s + "'";
+        return {};
+      },
+      range);
+}
+
+CLI::Validator finite_non_negative() {
+  return finite_range(0, std::numeric_limits<double>::max()).description(">= 0");
+}
+
+void add_max_frames(CLI::App* cmd, SynthJob& job) {
+  cmd->add_option("--max-frames", job.max_frames,
+                  "Refuse an animation of more frames (a guard against absurd phone times)")
+      ->check(finite_range(1, 1e12))
+      ->capture_default_str();
+}
+
+void check_model_phones(const ModelInfo& info, const std::string& path) {
+  const auto& names = PhoneSet::arpabet().names();
+  if (info.phones.size() != names.size())
+    throw ParseError(Location{path}, std::to_string(info.phones.size()) +
+                                         " phones; the tool reads " + "alignments with the " +
+                                         std::to_string(names.size()) + " ARPAbet phones");
+  for (std::size_t p = 0; p < names.size(); ++p)
+    if (info.phones[p] != names[p])
+      throw ParseError(Location{path}, "phones[" + std::to_string(p) + "] is '" + info.phones[p] +
+                                           "', the ARPAbet phone set has '" +
+                                           std::string(names[p]) + "' there");
+}
+
+void write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
+                     const std::string& rig) {
   const std::string ext = lower_extension(path);
   if (ext == ".glb") {
     const std::string rig_path = rig.empty() ? default_asset("ict-mouth.glb") : rig;
@@ -86,13 +129,19 @@ void write_animation(const std::string& path, const SynthResult& r, const std::s
     a.names = r.animation.channels;
     a.weights = r.animation.values.cast<float>();
     for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
-    write_file_atomically(path, add_weight_animation(detail::read_file(rig_path), rig_path, a));
+    out.add(path, add_weight_animation(detail::read_file(rig_path), rig_path, a));
   } else if (ext == ".json")
-    write_file_atomically(path, animation_json(r).dump() + "\n");
+    out.add(path, detail::dump_json(animation_json(r)) + "\n");
   else if (ext == ".csv")
-    write_motion(path, r.animation.track());
+    out.add(path, motion_text(path, r.animation.track()));
   else
     throw OptionError("-o " + path + ": unknown output format (use .csv, .json or .glb)");
+}
+
+void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
+  OutputSet out;
+  write_animation(out, path, r, rig);
+  out.commit();
 }
 
 Action add_synth(CLI::App& app) {
@@ -120,8 +169,9 @@ Action add_synth(CLI::App& app) {
   cmd->add_option("--gain", *gains,
                   "Emphasis NAME=G for a phone or viseme class (1 = as given; repeat)");
   cmd->add_option("--fps", job->fps, "Frames per second")
-      ->check(CLI::Range(1.0, 1000.0))
+      ->check(finite_range(1.0, 1000.0))
       ->capture_default_str();
+  add_max_frames(cmd, *job);
   cmd->add_option("--lag", *lag,
                   "Seconds added to the phone midpoints, or 'model' for the model's training lag")
       ->capture_default_str();
@@ -155,6 +205,7 @@ Action add_synth(CLI::App& app) {
     const std::string ext = lower_extension(*out);
     if (ext != ".csv" && ext != ".json" && ext != ".glb")
       throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
+    check_outputs_distinct({*model, *phones, job->keys, *rig}, {*out});
     job->load_model(*model);
     job->phones = read_alignment(*phones);
     job->paper = *preset == "paper";
@@ -167,8 +218,8 @@ Action add_synth(CLI::App& app) {
       const auto eq = g.find('=');
       double v = 0;
       if (eq == std::string::npos || eq == 0 || !detail::try_parse_double(g.substr(eq + 1), v) ||
-          !(v >= 0))
-        throw OptionError("--gain '" + g + "': expected NAME=GAIN with GAIN >= 0");
+          !(v >= 0) || v > 100)
+        throw OptionError("--gain '" + g + "': expected NAME=GAIN with 0 <= GAIN <= 100");
       job->gains.emplace_back(g.substr(0, eq), v);
     }
     const SynthResult r = run_synth(*job);
@@ -176,7 +227,7 @@ Action add_synth(CLI::App& app) {
     nlohmann::json s = r.summary;
     s["output"] = *out;
     if (*json) {
-      std::cout << s.dump(2) << "\n";
+      std::cout << detail::dump_json(s, 2) << "\n";
       return 0;
     }
     const auto& c = s["coverage"];
