@@ -148,10 +148,11 @@ inline void percentile_interval(std::vector<double>& values, double level, Inter
 }  // namespace detail
 
 /// The paired block bootstrap of every prediction against `truth` (see the file comment).
-inline BootstrapResult bootstrap(const Eigen::MatrixXd& truth,
-                                 const std::vector<Eigen::MatrixXd>& predictions, double fps,
-                                 const std::vector<Eigen::Index>& bilabial_rows,
-                                 const Aperture& aperture, const BootstrapOptions& o = {}) {
+template <class = void>
+BootstrapResult bootstrap(const Eigen::MatrixXd& truth,
+                          const std::vector<Eigen::MatrixXd>& predictions, double fps,
+                          const std::vector<Eigen::Index>& bilabial_rows, const Aperture& aperture,
+                          const BootstrapOptions& o = {}) {
   using std::size_t;
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -165,10 +165,10 @@ inline void check_metric_inputs(const char* what, const Eigen::MatrixXd& predict
 
 /// All metrics of `predicted` vs `truth` (#F by #C, frames at `fps`); `bilabial_rows` are the
 /// frames nearest the P/B/M sample times; `channels` (optional) names the columns.
-inline Metrics compute_metrics(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth,
-                               double fps, const std::vector<Eigen::Index>& bilabial_rows,
-                               const Aperture& aperture, const MetricOptions& o = {},
-                               std::vector<std::string> channels = {}) {
+template <class = void>
+Metrics compute_metrics(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth, double fps,
+                        const std::vector<Eigen::Index>& bilabial_rows, const Aperture& aperture,
+                        const MetricOptions& o = {}, std::vector<std::string> channels = {}) {
   detail::check_metric_inputs("compute_metrics", predicted, truth, fps, bilabial_rows, o);
   if (!channels.empty() && channels.size() != static_cast<std::size_t>(truth.cols()))
     throw DimensionError("compute_metrics: " + std::to_string(channels.size()) +

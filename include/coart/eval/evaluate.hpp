@@ -247,9 +247,10 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
 
 /// Fit Cohen-Massaro's theta and c on training utterances (lag applied) with the given phone
 /// key shapes (#phones by #C, channel space): grid search minimizing the training RMSE.
-inline CohenMassaro fit_cohen_massaro(const std::vector<Eigen::MatrixXd>& channels,
-                                      const std::vector<Utterance>& us,
-                                      const Eigen::MatrixXd& phone_keys) {
+template <class = void>
+CohenMassaro fit_cohen_massaro(const std::vector<Eigen::MatrixXd>& channels,
+                               const std::vector<Utterance>& us,
+                               const Eigen::MatrixXd& phone_keys) {
   CohenMassaro best;
   double best_err = INFINITY;
   for (double c : {0.5, 0.75, 1.0, 1.25, 1.5, 2.0})

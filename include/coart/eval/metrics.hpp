@@ -195,9 +195,10 @@ struct Aperture {
 
 /// Scores over rows [first, last] of predicted vs truth; `bilabial_rows` are the frames nearest
 /// the P/B/M sample times.
-inline Scores score(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth,
-                    Eigen::Index first, Eigen::Index last,
-                    const std::vector<Eigen::Index>& bilabial_rows, const Aperture& aperture) {
+template <class = void>
+Scores score(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth, Eigen::Index first,
+             Eigen::Index last, const std::vector<Eigen::Index>& bilabial_rows,
+             const Aperture& aperture) {
   if (predicted.rows() != truth.rows() || predicted.cols() != truth.cols())
     throw DimensionError("score: predicted and truth differ in shape");
   Scores s;

@@ -32,8 +32,9 @@ struct KeySetFile {
   std::vector<std::string> unresolved;  ///< phones that fell back to the neutral face
 };
 
-inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
-                                     const std::string& source) {
+template <class = void>
+KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
+                              const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -145,7 +146,8 @@ inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& inf
   return out;
 }
 
-inline KeySetFile read_key_set_json(const std::string& path, const ModelInfo& info) {
+template <class = void>
+KeySetFile read_key_set_json(const std::string& path, const ModelInfo& info) {
   return parse_key_set_json(detail::read_file(path), info, path);
 }
 

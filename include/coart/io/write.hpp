@@ -53,7 +53,8 @@ inline void append_number(std::string& s, double v) {
 }  // namespace detail
 
 /// A track as CSV text.
-inline std::string motion_to_csv(const MotionTrack& t) {
+template <class = void>
+std::string motion_to_csv(const MotionTrack& t) {
   std::string s = "time";
   for (const auto& c : t.channels) s += "," + c;
   s += "\n";
@@ -69,7 +70,8 @@ inline std::string motion_to_csv(const MotionTrack& t) {
 }
 
 /// A track as JSON.
-inline nlohmann::json motion_to_json(const MotionTrack& t) {
+template <class = void>
+nlohmann::json motion_to_json(const MotionTrack& t) {
   nlohmann::json frames = nlohmann::json::array();
   for (Eigen::Index i = 0; i < t.frames(); ++i) {
     nlohmann::json row = nlohmann::json::array();
@@ -86,7 +88,8 @@ inline nlohmann::json motion_to_json(const MotionTrack& t) {
 }
 
 /// Write a track as CSV or JSON, chosen by the extension (.csv, .json); atomically.
-inline void write_motion(const std::string& path, const MotionTrack& t) {
+template <class = void>
+void write_motion(const std::string& path, const MotionTrack& t) {
   std::string ext(path.size() >= 5 ? path.substr(path.size() - 5) : path);
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".json")

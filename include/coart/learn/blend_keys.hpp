@@ -53,7 +53,8 @@ inline void take_frames_between_samples(const std::vector<double>& times,
 
 /// The pieces of a dataset with phones moved by +lag; pieces with fewer than two samples are
 /// left out.
-inline std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
+template <class = void>
+std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
   std::vector<BlendPiece> out;
   for (const auto& piece : ds.pieces) {
     if (piece.times.empty()) continue;
@@ -74,10 +75,11 @@ inline std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
 
 /// Key shapes (#phones by #C) for the blends (one BlendMatrix per piece, #frames rows over the
 /// piece's samples); ridge > 0.
-inline Eigen::MatrixXd solve_blend_keys(const std::vector<BlendPiece>& pieces,
-                                        const std::vector<BlendMatrix>& blends,
-                                        const Eigen::MatrixXd& prior, const Eigen::VectorXd& origin,
-                                        double ridge) {
+template <class = void>
+Eigen::MatrixXd solve_blend_keys(const std::vector<BlendPiece>& pieces,
+                                 const std::vector<BlendMatrix>& blends,
+                                 const Eigen::MatrixXd& prior, const Eigen::VectorXd& origin,
+                                 double ridge) {
   if (!(ridge > 0)) throw OptionError("solving key shapes: the ridge must be > 0");
   if (pieces.size() != blends.size())
     throw DimensionError("solving key shapes: one blend per piece is needed");

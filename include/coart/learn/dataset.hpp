@@ -85,7 +85,8 @@ struct Dataset {
   }
 };
 
-inline Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetOptions& o = {}) {
+template <class = void>
+Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetOptions& o = {}) {
   if (takes.empty()) throw OptionError("learn: no input takes");
   Dataset ds;
   std::vector<MotionTrack> selected;

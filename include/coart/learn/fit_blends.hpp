@@ -33,7 +33,8 @@ struct PieceSplit {
   std::vector<BlendPiece> inside, outside;
 };
 
-inline PieceSplit split_pieces(const std::vector<BlendPiece>& pieces, double t0, double t1) {
+template <class = void>
+PieceSplit split_pieces(const std::vector<BlendPiece>& pieces, double t0, double t1) {
   PieceSplit s;
   auto cut = [](const BlendPiece& p, auto&& keep) {
     BlendPiece q;
@@ -78,11 +79,10 @@ struct KeyRidgeSearch {
 
 /// The key-shape ridge by k-fold cross-validation over contiguous time blocks, with keys solved
 /// for linear blending on the other folds and scored on the held-out fold.
-inline KeyRidgeSearch choose_key_ridge(const std::vector<BlendPiece>& pieces,
-                                       const Eigen::MatrixXd& prior, const Eigen::VectorXd& origin,
-                                       int folds = 4,
-                                       std::vector<double> ridges = {3, 10, 30, 100, 300, 1000,
-                                                                     3000}) {
+template <class = void>
+KeyRidgeSearch choose_key_ridge(const std::vector<BlendPiece>& pieces, const Eigen::MatrixXd& prior,
+                                const Eigen::VectorXd& origin, int folds = 4,
+                                std::vector<double> ridges = {3, 10, 30, 100, 300, 1000, 3000}) {
   if (folds < 2) throw OptionError("choosing the key ridge: at least 2 folds");
   KeyRidgeSearch s;
   s.ridges = ridges;
@@ -136,8 +136,9 @@ struct BlendFit {
 /// Fit every blending method of the table above on the dataset (phones moved by +lag); `info`
 /// needs the phone-mean key shapes (phone_mean_key_shapes). Key shapes go through the training
 /// PCA, like the phone means.
-inline BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
-                           const BlendFitOptions& o = {}) {
+template <class = void>
+BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
+                    const BlendFitOptions& o = {}) {
   if (!info.key_shapes) throw OptionError("fitting blends: the model has no phone-mean keys");
   const auto& ks = *info.key_shapes;
   const std::vector<BlendPiece> pieces = blend_pieces(ds, lag);

@@ -74,10 +74,10 @@ inline Eigen::MatrixXd sample_keys(const BlendPiece& p, const Eigen::MatrixXd& k
 }  // namespace detail
 
 namespace detail {
-inline DominanceFitResult fit_dominance_thin(const std::vector<BlendPiece>& pieces,
-                                             const ModelInfo& info, const Eigen::MatrixXd& keys,
-                                             const Eigen::VectorXd& origin,
-                                             const DominanceFitOptions& o) {
+template <class = void>
+DominanceFitResult fit_dominance_thin(const std::vector<BlendPiece>& pieces, const ModelInfo& info,
+                                      const Eigen::MatrixXd& keys, const Eigen::VectorXd& origin,
+                                      const DominanceFitOptions& o) {
   const std::size_t V = std::max<std::size_t>(info.classes.size(), 1);
   std::vector<DominanceSamples> samples;
   std::vector<double> count(V, 0.0);
@@ -237,10 +237,10 @@ inline DominanceFitResult fit_dominance_thin(const std::vector<BlendPiece>& piec
 }  // namespace detail
 
 /// Fit on `pieces` (#phones by #C `keys` in channel space, about `origin`).
-inline DominanceFitResult fit_dominance(const std::vector<BlendPiece>& pieces,
-                                        const ModelInfo& info, const Eigen::MatrixXd& keys,
-                                        const Eigen::VectorXd& origin,
-                                        const DominanceFitOptions& o = {}) {
+template <class = void>
+DominanceFitResult fit_dominance(const std::vector<BlendPiece>& pieces, const ModelInfo& info,
+                                 const Eigen::MatrixXd& keys, const Eigen::VectorXd& origin,
+                                 const DominanceFitOptions& o = {}) {
   if (pieces.empty()) throw OptionError("fitting dominance: no training pieces");
   // dominance is smooth: fit on about fit_rate frames per second (the keys on every frame)
   std::vector<BlendPiece> thin;

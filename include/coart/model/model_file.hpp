@@ -423,7 +423,8 @@ M load_model(const std::string& path) {
 }
 
 /// A fitted blend's parameters as JSON (its key shapes only as a flag).
-inline nlohmann::json blend_to_json(const ModelInfo::Blend& b) {
+template <class = void>
+nlohmann::json blend_to_json(const ModelInfo::Blend& b) {
   return {{"name", b.name},
           {"linear", b.linear},
           {"alpha", b.dominance.alpha},

@@ -57,8 +57,9 @@ struct Pca {
 };
 
 /// The subspace found by EM, K components. `centered` is #frames by d with zero column means.
-inline Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::Index k,
-                                       const PcaOptions& o, int& iterations) {
+template <class = void>
+Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::Index k,
+                                const PcaOptions& o, int& iterations) {
   const Eigen::Index d = centered.cols();
   std::mt19937 rng(o.seed);
   std::normal_distribution<double> g(0, 1);
@@ -86,7 +87,8 @@ inline Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::I
 }
 
 /// PCA of #frames by d data by EM. Throws NumericError for NaN, OptionError for a bad K.
-inline Pca em_pca(const Eigen::MatrixXd& data, const PcaOptions& o = {}) {
+template <class = void>
+Pca em_pca(const Eigen::MatrixXd& data, const PcaOptions& o = {}) {
   if (!data.allFinite())
     throw NumericError("PCA: the data contains NaN or infinity (fill gaps first)");
   const Eigen::Index n = data.rows(), d = data.cols();

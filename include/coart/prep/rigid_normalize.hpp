@@ -44,7 +44,8 @@ inline Eigen::Index marker_column(const MotionTrack& t, const std::string& name)
 }
 }  // namespace detail
 
-inline RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o) {
+template <class = void>
+RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o) {
   if (in.channel_count() % 3 != 0)
     throw DimensionError("rigid normalization: the channels are not x/y/z triples");
   if (o.rigid.size() < 3) throw OptionError("rigid normalization needs at least 3 rigid markers");

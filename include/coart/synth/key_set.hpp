@@ -16,7 +16,7 @@
 ///     Eigen::VectorXd k = keys.sample_key(phone_id, occurrence, overrides);   // about the origin
 
 #include <coart/core/error.hpp>
-#include <coart/learn/key_shapes.hpp>
+#include <coart/model/data_key_shapes.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>
@@ -53,6 +53,7 @@ struct KeySet {
   /// means when the model has none, see has_solved()).
   /// With `blend` (a ModelInfo::blends name, e.g. "dominance"), Kind::solved takes the key
   /// shapes solved for that blending when the model has them.
+  template <class = void>
   static KeySet from_model(const ModelInfo& info, Kind kind = Kind::solved,
                            const std::string& blend = "") {
     if (!info.key_shapes)

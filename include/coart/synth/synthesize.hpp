@@ -13,6 +13,7 @@
 ///     coart::Animation a = coart::synthesize(model, phones, keys, {.fps = 60});
 ///     coart::write_motion("out.csv", a.track());
 
+#include <coart/phone/alignment.hpp>
 #include <coart/prep/motion_track.hpp>
 #include <coart/synth/key_set.hpp>
 #include <coart/synth/render.hpp>
