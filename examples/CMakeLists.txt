@@ -21,7 +21,8 @@ endif()
 
 # The coart tool.
 add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp coart/learn_order2.cpp
-               coart/learn_order3.cpp coart/learn_order4.cpp coart/align.cpp)
+               coart/learn_order3.cpp coart/learn_order4.cpp coart/eval_order2.cpp coart/eval_order3.cpp
+               coart/eval_order4.cpp coart/compiled.cpp coart/align.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 target_link_libraries(coart_tool PRIVATE coart::coart coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)

@@ -1,13 +1,12 @@
-// Learning and describing models of one compile-time order N, for every degree 1..8: included by
-// learn_order2.cpp .. learn_order4.cpp so that the 24 instantiations build in parallel.
+// Learning, describing, evaluating and synthesizing with models of one compile-time order N, for
+// every degree 1..8: included by learn_order2.cpp .. learn_order4.cpp (learn, info) and
+// eval_order2.cpp .. eval_order4.cpp (eval, synth), so that the instantiations build in parallel.
+// What does not depend on the degree is compiled once (compiled.hpp).
 #pragma once
 
 #include "commands.hpp"
+#include "compiled.hpp"
 
-#include <coart/eval/evaluate.hpp>
-#include <coart/io/key_set_json.hpp>
-#include <coart/learn/fit_blends.hpp>
-#include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/learn/solve_key_shapes.hpp>
 #include <coart/model/model_file.hpp>

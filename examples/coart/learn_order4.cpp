@@ -1,9 +1,7 @@
-// Instantiations for models of max order 4 (see by_order.hpp).
+// Instantiations for models of max order 4 (see by_order.hpp): learn and info.
 #include "by_order.hpp"
 
 namespace coart::tool {
 nlohmann::json learn_order4(const LearnJob& job) { return learn_order<4>(job); }
 nlohmann::json info_order4(const ModelJob& job) { return info_order<4>(job); }
-nlohmann::json eval_order4(const EvalJob& job) { return eval_order<4>(job); }
-SynthResult synth_order4(const SynthJob& job) { return synth_order<4>(job); }
 }  // namespace coart::tool

@@ -35,6 +35,8 @@
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/synth/render.hpp>
 
+#include <array>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -85,12 +87,21 @@ struct EvalResult {
   std::string aperture;  ///< the lip aperture the bilabial score read
 };
 
-template <class M>
-EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequence& phones,
-                    const EvalOptions& o = {}) {
-  if (!model.info.key_shapes)
+namespace detail {
+/// The learned curves as a blend: the samples at `st` (phones `ids`) planned by the model, their
+/// weights at the frames `times`, and the plan's coverage. What evaluate() needs of the model's
+/// type; the rest does not depend on it and is compiled once.
+using LearnedBlend =
+    std::function<BlendMatrix(const std::vector<double>& st, const std::vector<PhoneId>& ids,
+                              const std::vector<double>& times, std::array<double, 4>& coverage)>;
+
+template <class = void>
+EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
+                         const PhoneSequence& phones, const EvalOptions& o,
+                         const LearnedBlend& learned) {
+  if (!info.key_shapes)
     throw OptionError("evaluate: the model has no key shapes (learn it with coart learn)");
-  const auto& ks = *model.info.key_shapes;
+  const auto& ks = *info.key_shapes;
   std::vector<Eigen::Index> cols;
   for (const auto& c : ks.channels) {
     const Eigen::Index i = motion.channel_index(c);
@@ -112,9 +123,9 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
   std::vector<PhoneId> ids;
   for (const auto& p : phones.phones) {
     if (p.start < o.range_start - 1e-9 || p.end > o.range_end + 1e-9) continue;
-    const double t = p.mid() + model.info.lag;
+    const double t = p.mid() + info.lag;
     if (m.times.empty() || t < m.times.front() || t > m.times.back()) continue;
-    if (p.id >= model.info.phones.size())
+    if (p.id >= info.phones.size())
       throw DimensionError("evaluate: phone id beyond the model's phone set");
     st.push_back(t);
     ids.push_back(p.id);
@@ -149,12 +160,12 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     for (std::size_t i = 0; i < st.size(); ++i)
       oracle.row(static_cast<Eigen::Index>(i)) =
           (r.truth.row(nearest(st[i])) - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
-  const Eigen::MatrixXd phone_means = data_key_shapes(model.info);
+  const Eigen::MatrixXd phone_means = data_key_shapes(info);
   // (keys per sample, key source) for a method whose solved phone keys are `solved` (or empty)
   auto keys_for = [&](const Eigen::MatrixXd& solved) -> std::pair<Eigen::MatrixXd, std::string> {
     if (o.keys == KeySource::oracle) return {oracle, "oracle"};
     const bool use = o.keys == KeySource::solved &&
-                     solved.rows() == static_cast<Eigen::Index>(model.info.phones.size());
+                     solved.rows() == static_cast<Eigen::Index>(info.phones.size());
     const Eigen::MatrixXd& phone_keys = use ? solved : phone_means;
     Eigen::MatrixXd k(rows, width);
     for (std::size_t i = 0; i < st.size(); ++i)
@@ -162,7 +173,7 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
     return {k, use ? "solved" : "data"};
   };
   if (o.keys == KeySource::solved &&
-      ks.solved.rows() != static_cast<Eigen::Index>(model.info.phones.size()))
+      ks.solved.rows() != static_cast<Eigen::Index>(info.phones.size()))
     throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
   // Blend about the training mean: the curves were learned on centred PCA coefficients, so a
   // weight sum below 1 means "toward the mean face", not toward all-zero channels.
@@ -180,37 +191,22 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
   ds.mids = st;
   for (std::size_t i = 0; i < st.size(); ++i) {
     ds.durations.push_back(durations[i]);
-    ds.classes.push_back(model.info.class_of.empty() ? VisemeId{0}
-                                                     : model.info.class_of_phone(ids[i]));
-    ds.vowel.push_back(is_vowel_name(model.info.phones[ids[i]]) ? 1 : 0);
+    ds.classes.push_back(info.class_of.empty() ? VisemeId{0} : info.class_of_phone(ids[i]));
+    ds.vowel.push_back(is_vowel_name(info.phones[ids[i]]) ? 1 : 0);
   }
-  {  // the learned curves
-    Planner<M> planner(model, o.plan);
-    const auto plan = planner.plan(st, ids);
-    r.coverage = plan.coverage();
-    Renderer<Plan<M>> rd;
-    BlendMatrix w;
-    for (double t : r.times) {
-      const auto b = rd.weights(plan, t);
-      for (int k = 0; k < b.count; ++k)
-        w.add(static_cast<std::size_t>(b.sample[static_cast<std::size_t>(k)]),
-              b.weight[static_cast<std::size_t>(k)]);
-      w.end_row();
-    }
-    add("learned", w, ks.solved);
-  }
+  add("learned", learned(st, ids, r.times, r.coverage), ks.solved);  // the learned curves
   const Eigen::MatrixXd none;
-  if (const auto* b = model.info.blend("dominance"))
+  if (const auto* b = info.blend("dominance"))
     add("dominance", b->dominance.blend(ds, r.times), b->keys);
   {
-    const auto* b = model.info.blend("linear");
+    const auto* b = info.blend("linear");
     add("linear", linear_blend(st, r.times), b ? b->keys : none);
   }
   Dominance shared;  // the classic baseline: version 2 files' theta and c, fitted on the means
-  shared.theta = {model.info.cm_theta};
-  shared.c = {model.info.cm_c};
-  const auto* full = model.info.blend("cohen_massaro");
-  const auto* sh = model.info.blend("cohen_massaro_shared");
+  shared.theta = {info.cm_theta};
+  shared.c = {info.cm_c};
+  const auto* full = info.blend("cohen_massaro");
+  const auto* sh = info.blend("cohen_massaro_shared");
   // with solved keys the shared baseline uses the parameters fitted with its solved keys
   const bool shared_solved = sh && o.keys == KeySource::solved;
   add("cohen_massaro", full ? full->dominance.blend(ds, r.times) : shared.blend(ds, r.times),
@@ -220,7 +216,7 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
         sh ? sh->keys : none);
 
   std::vector<Eigen::Index> bilabial;
-  const auto& ps = model.info.phones;
+  const auto& ps = info.phones;
   for (std::size_t i = 0; i < st.size(); ++i) {
     const auto& name = ps[ids[i]];
     if (name == "P" || name == "B" || name == "M") bilabial.push_back(nearest(st[i]));
@@ -243,6 +239,30 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
   if (o.bootstrap && span >= 2 * o.boot.block_seconds)
     r.bootstrap = coart::bootstrap(r.truth, preds, r.fps, bilabial, ap, o.boot);
   return r;
+}
+}  // namespace detail
+
+template <class M>
+EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequence& phones,
+                    const EvalOptions& o = {}) {
+  return detail::evaluate_with(
+      model.info, motion, phones, o,
+      [&](const std::vector<double>& st, const std::vector<PhoneId>& ids,
+          const std::vector<double>& times, std::array<double, 4>& coverage) {
+        Planner<M> planner(model, o.plan);
+        const auto plan = planner.plan(st, ids);
+        coverage = plan.coverage();
+        Renderer<Plan<M>> rd;
+        BlendMatrix w;
+        for (double t : times) {
+          const auto b = rd.weights(plan, t);
+          for (int k = 0; k < b.count; ++k)
+            w.add(static_cast<std::size_t>(b.sample[static_cast<std::size_t>(k)]),
+                  b.weight[static_cast<std::size_t>(k)]);
+          w.end_row();
+        }
+        return w;
+      });
 }
 
 /// Fit Cohen-Massaro's theta and c on training utterances (lag applied) with the given phone
