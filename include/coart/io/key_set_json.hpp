@@ -44,8 +44,9 @@ struct KeySetFile {
 /// blending to infinity and be written as empty cells.
 inline constexpr double max_key_value = 1e6;
 
-inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
-                                     const std::string& source) {
+template <class = void>
+KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
+                              const std::string& source) {
   const nlohmann::json doc = detail::parse_json(text, source);
   const detail::JsonAt j(doc, source);
   j.expect_object();
@@ -145,7 +146,8 @@ inline KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& inf
   return out;
 }
 
-inline KeySetFile read_key_set_json(const std::string& path, const ModelInfo& info) {
+template <class = void>
+KeySetFile read_key_set_json(const std::string& path, const ModelInfo& info) {
   return parse_key_set_json(detail::read_file(path), info, path);
 }
 
