@@ -356,6 +356,11 @@ Action add_info(CLI::App& app) {
           line += v;
         }
       }
+      if (b.contains("articulation") && b["articulation"].get<double>() != 1) {
+        char v[48];
+        std::snprintf(v, sizeof v, " articulation=%.3g", b["articulation"].get<double>());
+        line += v;
+      }
       std::printf("    %-21s%s\n", b["name"].get<std::string>().c_str(), line.c_str());
     }
     if (!j["blends"].empty() && !j["classes"].empty()) {

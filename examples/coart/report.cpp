@@ -169,8 +169,8 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
   const auto& times = rep["times"];
   for (const auto& [name, tr] : rep["trajectories"].items()) {
     std::vector<Series> ss;
-    for (const char* m : {"truth", "dominance_articulated", "dominance", "learned", "linear",
-                          "cohen_massaro"}) {
+    for (const char* m :
+         {"truth", "dominance_articulated", "dominance", "learned", "linear", "cohen_massaro"}) {
       if (!tr.contains(m)) continue;
       Series s;
       s.name = m;

@@ -150,7 +150,7 @@ TEST_CASE("cross_validate_gain finds the scale that keys pulled to a shrunken pr
   CHECK(g.gain[2] == doctest::Approx(1).epsilon(1e-4));
   CHECK(g.range_ratio == doctest::Approx(1).epsilon(1e-3));  // the gained output is the truth
   CHECK(g.solved_range_ratio == doctest::Approx((0.5 + 0.25 + 1) / 3).epsilon(1e-3));
-  CHECK(g.articulation == 1);                                // already past the 0.8 target
+  CHECK(g.articulation == 1);  // already past the 0.8 target
   // a target above what the fit keeps asks for more motion
   const coart::GainFit more =
       coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5);

@@ -212,6 +212,8 @@ TEST_CASE("version-5 model files carry gains, the articulation and the channel r
   bad = m;
   bad.info.key_shapes->hi.resize(2);
   CHECK_THROWS_AS(coart::model_to_bytes(bad), coart::DimensionError);
+}
+
 TEST_CASE("CRC-valid model files with bad fields are refused, naming the field") {
   using M = coart::TriphoneModel;
   struct Case {
