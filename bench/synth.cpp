@@ -228,6 +228,10 @@ void BM_StreamPushPhone(benchmark::State& state) {
   keys.keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 9);
   keys.origin = Eigen::VectorXd::Zero(9);
   keys.gain.assign(m.info.phones.size(), 1.0);
+  if (state.range(0)) {  // every frame clamped to the training range (articulated synthesis)
+    keys.lo = Eigen::VectorXd::Constant(9, -0.5);
+    keys.hi = Eigen::VectorXd::Constant(9, 0.5);
+  }
   const auto& p = phones(1000000);
   coart::Stream<M3> stream(m, keys, {});
   double sum = 0;
@@ -271,4 +275,4 @@ BENCHMARK(BM_RenderRef_CohenMassaro<Mesh>)
     ->Arg(26719)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK(BM_StreamPushPhone);
+BENCHMARK(BM_StreamPushPhone)->ArgName("clamped")->Arg(0)->Arg(1);

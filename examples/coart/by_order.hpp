@@ -258,11 +258,8 @@ SynthResult synth_order(const SynthJob& job) {
     }
     if (job.rest == "zero" || (job.rest == "auto" && job.keys != "means" &&
                                zero_is_rest(keys.keys.channels) && model_keys)) {
-      keys.keys.keys.row(0).setZero();  // silence holds the rig's neutral, not the capture's rest
-      if (keys.keys.lo.size() > 0) {    // and the clamp range keeps it
-        keys.keys.lo = keys.keys.lo.cwiseMin(0.0);
-        keys.keys.hi = keys.keys.hi.cwiseMax(0.0);
-      }
+      // silence holds the rig's neutral, not the capture's rest
+      keys.keys.set_rest(Eigen::VectorXd::Zero(keys.keys.keys.cols()));
     }
     for (const auto& [name, gain] : job.gains) try {
         keys.keys.set_gain(name, gain, m.info);

@@ -37,3 +37,25 @@ TEST_CASE("a blend whose weights do not sum to 1 moves toward the origin, not to
   bad.end_row();
   CHECK_THROWS_AS(bad.apply(keys, origin), coart::DimensionError);
 }
+
+TEST_CASE("scale_about scales about the origin per column; clamp_rows bounds each column") {
+  Eigen::MatrixXd m(2, 2);
+  m << 3, 5, -1, 1;
+  const Eigen::VectorXd origin = Eigen::Vector2d(1, 1);
+  const Eigen::MatrixXd s = coart::scale_about(m, origin, Eigen::Vector2d(2, 0.5));
+  CHECK(s(0, 0) == doctest::Approx(5));   // 1 + 2 (3 - 1)
+  CHECK(s(0, 1) == doctest::Approx(3));   // 1 + 0.5 (5 - 1)
+  CHECK(s(1, 0) == doctest::Approx(-3));  // 1 + 2 (-1 - 1)
+  CHECK(s(1, 1) == doctest::Approx(1));
+  CHECK_THROWS_AS(coart::scale_about(m, origin, Eigen::VectorXd::Ones(3)), coart::DimensionError);
+  Eigen::MatrixXd c = s;
+  coart::clamp_rows(c, Eigen::Vector2d(-2, 0), Eigen::Vector2d(4, 2));
+  CHECK(c(0, 0) == 4);
+  CHECK(c(0, 1) == 2);
+  CHECK(c(1, 0) == -2);
+  CHECK(c(1, 1) == 1);
+  coart::clamp_rows(c, Eigen::VectorXd(), Eigen::VectorXd());  // no range: unchanged
+  CHECK(c(0, 0) == 4);
+  CHECK_THROWS_AS(coart::clamp_rows(c, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)),
+                  coart::DimensionError);
+}

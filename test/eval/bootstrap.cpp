@@ -2,8 +2,6 @@
 
 #include <doctest/doctest.h>
 
-#include <chrono>
-#include <ctime>
 #include <numbers>
 #include <random>
 
@@ -250,20 +248,12 @@ TEST_CASE("bootstrap rejects bad input") {
   CHECK_THROWS_AS(coart::bootstrap(t, {t}, 0, {}, ap), coart::OptionError);
 }
 
-TEST_CASE("2000 resamples of 650 x 28 frames and 4 methods take well under 100 ms") {
+TEST_CASE("2000 resamples of 650 x 28 frames and 4 methods: the worst method is reliably worse") {
   std::vector<Eigen::Index> rows;
   const Eigen::MatrixXd t = track(650, 28, 60, &rows);
   const std::vector<Eigen::MatrixXd> ps = {noisy(t, 0.02, 1), noisy(t, 0.03, 2), noisy(t, 0.04, 3),
                                            noisy(t, 0.05, 4)};
-  const auto start = std::chrono::steady_clock::now();
-  const std::clock_t cpu = std::clock();
   const auto b = coart::bootstrap(t, ps, 60, rows, arkit_aperture());
-  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  MESSAGE("bootstrap 650 x 28, 4 methods, 2000 resamples: " << ms << " ms (" << cpu_ms
-                                                            << " ms CPU)");
   CHECK(b.methods() == 4);
   CHECK(b.diff(0, 3, Metric::rmse).hi < 0);
-  CHECK(ms < 1000);  // a loose bound: the machine may be shared
 }

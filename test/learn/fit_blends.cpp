@@ -151,12 +151,13 @@ TEST_CASE("cross_validate_gain finds the scale that keys pulled to a shrunken pr
   CHECK(g.range_ratio == doctest::Approx(1).epsilon(1e-3));  // the gained output is the truth
   CHECK(g.solved_range_ratio == doctest::Approx((0.5 + 0.25 + 1) / 3).epsilon(1e-3));
   CHECK(g.articulation == 1);  // already past the 0.8 target
+  CHECK(g.solved_articulation == doctest::Approx(0.8 / ((0.5 + 0.25 + 1) / 3)).epsilon(1e-3));
   // a target above what the fit keeps asks for more motion
   const coart::GainFit more =
       coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5);
   CHECK(more.articulation == doctest::Approx(1.5).epsilon(1e-3));
-  // scale_keys applies a gain about the origin
-  const Eigen::MatrixXd scaled = coart::scale_keys(prior, origin, g.gain);
+  // scale_about applies a gain about the origin
+  const Eigen::MatrixXd scaled = coart::scale_about(prior, origin, g.gain);
   CHECK((scaled - truth).cwiseAbs().maxCoeff() < 1e-6);
   CHECK_THROWS_AS(coart::cross_validate_gain(pieces, linear, prior, origin, 1, 1),
                   coart::OptionError);

@@ -221,6 +221,12 @@ TEST_CASE("CRC-valid model files with bad fields are refused, naming the field")
     std::function<void(M&)> spoil;
     const char* expect;
   };
+  // one coefficient of the first entry of an n-gram table (entries are copied out and back)
+  auto spoil_first = [](auto& table, int curve, int coeff, double v) {
+    auto [k, e] = *table.begin();
+    e.curves[static_cast<std::size_t>(curve)].coeffs()[coeff] = v;
+    table[k] = e;
+  };
   const std::vector<Case> cases = {
       {"lag NaN", [](M& m) { m.info.lag = std::nan(""); }, "lag: must be a finite number"},
       {"lag 1e300", [](M& m) { m.info.lag = 1e300; },
@@ -228,21 +234,11 @@ TEST_CASE("CRC-valid model files with bad fields are refused, naming the field")
       {"shrink inf", [](M& m) { m.info.shrink = INFINITY; }, "lambda (shrink)"},
       {"coverage 2", [](M& m) { m.info.pca_covered = 2; }, "PCA coverage"},
       {"theta 0", [](M& m) { m.info.cm_theta = 0; }, "Cohen-Massaro theta"},
-      {"NaN curve",
-       [](M& m) {
-         auto [k, e] = *m.table<3>().begin();
-         e.curves[1].coeffs()[2] = std::nan("");
-         m.table<3>()[k] = e;
-       },
+      {"NaN curve", [=](M& m) { spoil_first(m.table<3>(), 1, 2, std::nan("")); },
        "a curve coefficient is not finite"},
       {"inf pooled curve", [](M& m) { m.pooled<2>().curves[0].coeffs()[0] = INFINITY; },
        "the pooled 2-gram: a curve coefficient is not finite"},
-      {"NaN class curve",
-       [](M& m) {
-         auto [k, e] = *m.class_table<2>().begin();
-         e.curves[0].coeffs()[1] = std::nan("");
-         m.class_table<2>()[k] = e;
-       },
+      {"NaN class curve", [=](M& m) { spoil_first(m.class_table<2>(), 0, 1, std::nan("")); },
        "the class 2-gram"},
       {"NaN key shape", [](M& m) { m.info.key_shapes->means(1, 2) = std::nan(""); },
        "key shape of phone 'AA'[0][2]: not a finite number"},

@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace {
@@ -24,6 +25,14 @@ coart::KeySet two_channel_keys(const coart::TriphoneModel& m) {
   return k;
 }
 
+// Paper planning at 100 frames per second: frame 30 is AA's midpoint in three_phones.
+coart::SynthOptions paper_100fps() {
+  coart::SynthOptions o;
+  o.fps = 100;
+  o.plan = coart::PlanOptions::paper();
+  return o;
+}
+
 coart::PhoneSequence three_phones(const coart::TriphoneModel& m) {
   coart::PhoneSequence s;
   auto id = [&](const char* n) {
@@ -40,9 +49,7 @@ TEST_CASE("synthesis with linear segments: keys at the sample times, straight li
   const auto m = linear_model();
   const auto keys = two_channel_keys(m);
   const auto phones = three_phones(m);
-  coart::SynthOptions o;
-  o.fps = 100;
-  o.plan = coart::PlanOptions::paper();
+  coart::SynthOptions o = paper_100fps();
   const auto a = coart::synthesize(m, phones, keys, o);
   REQUIRE(a.times.size() == 81);  // 0 .. 0.8 s at 100 fps
   CHECK(a.coverage[3] == 1.0);
@@ -71,9 +78,7 @@ TEST_CASE("emphasis gains and per-occurrence overrides") {
   const auto m = linear_model();
   auto keys = two_channel_keys(m);
   const auto phones = three_phones(m);
-  coart::SynthOptions o;
-  o.fps = 100;
-  o.plan = coart::PlanOptions::paper();
+  coart::SynthOptions o = paper_100fps();
   const coart::PhoneId aa = phones.phones[1].id, mm = phones.phones[2].id;
   keys.gain[aa] = 2;  // exaggerate AA about the origin
   coart::KeyOverride ov;
@@ -103,6 +108,33 @@ TEST_CASE("emphasis gains and per-occurrence overrides") {
   CHECK_THROWS_WITH_AS(coart::synthesize(m, phones, keys, o, beyond),
                        doctest::Contains("a key override for phone index 3, but"),
                        coart::OptionError);
+}
+
+TEST_CASE("articulation scales about the origin, frames stay in the key set's range, rest holds") {
+  const auto m = linear_model();
+  auto keys = two_channel_keys(m);
+  const auto phones = three_phones(m);
+  coart::SynthOptions o = paper_100fps();
+  const coart::PhoneId aa = phones.phones[1].id;
+  const Eigen::Vector2d g(3, 1);
+  keys.articulate(g);
+  keys.lo = Eigen::Vector2d(0.3, -1);
+  keys.hi = Eigen::Vector2d(1, 1);
+  const auto a = coart::synthesize(m, phones, keys, o);
+  const Eigen::RowVectorXd expect = keys.keys.row(aa);  // already articulated
+  const Eigen::RowVectorXd origin = keys.origin.transpose();
+  CHECK(expect[0] == doctest::Approx(0.5 + 3 * (0.1 * aa - 0.5)));
+  CHECK(a.values(30, 0) == doctest::Approx(std::clamp(expect[0], 0.3, 1.0)));
+  CHECK(a.values(30, 1) == doctest::Approx(expect[1]));
+  for (Eigen::Index f = 0; f < a.values.rows(); ++f) CHECK(a.values(f, 0) >= 0.3);
+  // the rig's neutral at rest, kept by the range though it lies outside it
+  keys.set_rest(Eigen::Vector2d::Zero());
+  CHECK(keys.lo[0] == 0);
+  const auto r = coart::synthesize(m, phones, keys, o);
+  CHECK(r.values.row(10).norm() < 1e-12);
+  CHECK(r.values(30, 0) == doctest::Approx(std::clamp(expect[0], 0.0, 1.0)));  // the wider range
+  CHECK_THROWS_AS(keys.set_rest(Eigen::Vector3d::Zero()), coart::DimensionError);
+  CHECK_THROWS_AS(keys.articulate(Eigen::Vector2d(-1, 1)), coart::OptionError);
 }
 
 TEST_CASE("an animation longer than max_frames is refused before anything is allocated") {

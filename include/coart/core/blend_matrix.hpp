@@ -80,4 +80,23 @@ inline BlendMatrix linear_blend(std::span<const double> sample_times,
   return w;
 }
 
+/// origin + gain (m - origin), row by row, per column: m #rows by #C, origin and gain #C. How
+/// key shapes (and frames, since blending is linear about the origin) are scaled.
+inline Eigen::MatrixXd scale_about(const Eigen::MatrixXd& m, const Eigen::VectorXd& origin,
+                                   const Eigen::VectorXd& gain) {
+  if (origin.size() != m.cols() || gain.size() != m.cols())
+    throw DimensionError("scale: the origin, the gains and the rows differ in width");
+  return ((m.rowwise() - origin.transpose()) * gain.asDiagonal()).rowwise() + origin.transpose();
+}
+
+/// Clamp every row of m to [lo, hi] per column; no-op when lo or hi is empty.
+template <class Derived>
+void clamp_rows(Eigen::DenseBase<Derived>& m, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  if (lo.size() == 0 || hi.size() == 0) return;
+  if (lo.size() != m.cols() || hi.size() != m.cols())
+    throw DimensionError("clamp: the range and the rows differ in width");
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    m.row(r) = m.row(r).cwiseMax(lo.transpose()).cwiseMin(hi.transpose());
+}
+
 }  // namespace coart

@@ -203,11 +203,8 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
     if (o.keys == KeySource::solved && r.methods.back().keys == "solved" && b->articulation != 1) {
       MethodResult mr = r.methods.back();
       mr.name = "dominance_articulated";
-      mr.pred = ((mr.pred.rowwise() - origin.transpose()) * b->articulation).rowwise() +
-                origin.transpose();
-      if (ks.lo.size() == mr.pred.cols())
-        for (Eigen::Index f = 0; f < mr.pred.rows(); ++f)
-          mr.pred.row(f) = mr.pred.row(f).cwiseMax(ks.lo.transpose()).cwiseMin(ks.hi.transpose());
+      mr.pred = scale_about(mr.pred, origin, Eigen::VectorXd::Constant(origin.size(), b->articulation));
+      clamp_rows(mr.pred, ks.lo, ks.hi);
       r.methods.push_back(std::move(mr));
     }
   }

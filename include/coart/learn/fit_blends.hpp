@@ -130,6 +130,7 @@ struct GainFit {
   double range_ratio = 0;  ///< cross-validated range ratio with `gain`, mean over moving channels
   double solved_range_ratio = 0;  ///< the same without `gain` (the keys as solved)
   double articulation = 1;        ///< the further gain (>= 1) that brings range_ratio to the target
+  double solved_articulation = 1;  ///< the same for solved_range_ratio
 };
 
 /// Blended keys solved on the training folds keep only part of the motion on the held-out one:
@@ -182,15 +183,14 @@ GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& ble
   }
   g.range_ratio = moving ? rr / moving : 0;
   g.solved_range_ratio = moving ? rr_solved / moving : 0;
-  if (g.range_ratio > 0) g.articulation = std::clamp(range_target / g.range_ratio, 1.0, 5.0);
+  auto articulation = [&](double ratio) {
+    return ratio > 0 ? std::clamp(range_target / ratio, 1.0, 5.0) : 1.0;
+  };
+  g.articulation = articulation(g.range_ratio);
+  g.solved_articulation = articulation(g.solved_range_ratio);
   return g;
 }
 
-/// Scale key shapes about the origin, per channel: origin + gain (keys - origin).
-inline Eigen::MatrixXd scale_keys(const Eigen::MatrixXd& keys, const Eigen::VectorXd& origin,
-                                  const Eigen::VectorXd& gain) {
-  return ((keys.rowwise() - origin.transpose()) * gain.asDiagonal()).rowwise() + origin.transpose();
-}
 
 struct BlendFitOptions {
   double ridge = 0;                 ///< key-shape ridge; 0 = chosen by choose_key_ridge
@@ -248,12 +248,11 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
     if (!o.gain) {  // the keys as solved, articulated from the range ratio they keep
       g.gain.setOnes();
       g.range_ratio = g.solved_range_ratio;
-      g.articulation =
-          g.range_ratio > 0 ? std::clamp(o.range_target / g.range_ratio, 1.0, 5.0) : 1.0;
+      g.articulation = g.solved_articulation;
     }
     bl.gain = g.gain;
     bl.articulation = g.articulation;
-    bl.keys = scale_keys(bl.keys, origin, g.gain);
+    bl.keys = scale_about(bl.keys, origin, g.gain);
   };
   {
     say("solving key shapes for linear blending");

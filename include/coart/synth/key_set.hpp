@@ -15,6 +15,7 @@
 ///     keys.gain[keys.phone("AA")] = 1.2;
 ///     Eigen::VectorXd k = keys.sample_key(phone_id, occurrence, overrides);   // about the origin
 
+#include <coart/core/blend_matrix.hpp>
 #include <coart/core/error.hpp>
 #include <coart/model/data_key_shapes.hpp>
 
@@ -141,16 +142,29 @@ struct KeySet {
                            " channels");
     if (!channel_gain.allFinite() || (channel_gain.array() < 0).any())
       throw OptionError(source + ": articulation gains must be finite and >= 0");
-    keys = ((keys.rowwise() - origin.transpose()) * channel_gain.asDiagonal()).rowwise() +
-           origin.transpose();
+    keys = scale_about(keys, origin, channel_gain);
   }
 
-  /// Clamp a frame (absolute values) to [lo, hi] when the key set has a range.
-  template <class Row>
-  void clamp(Row&& frame) const {
-    if (lo.size() == frame.size() && hi.size() == frame.size())
-      frame = frame.cwiseMax(lo.transpose()).cwiseMin(hi.transpose());
+  /// Clamp frames (absolute values, one per row) to [lo, hi] when the key set has a range.
+  template <class Rows>
+  void clamp(Rows&& frames) const {
+    if (lo.size() == frames.cols()) clamp_rows(frames, lo, hi);
   }
+
+  /// The silence key (phone 0) becomes `pose` (absolute values, #C), e.g. all zeros for the
+  /// rig's neutral, and the clamp range grows to keep it.
+  void set_rest(const Eigen::VectorXd& pose) {
+    if (pose.size() != keys.cols())
+      throw DimensionError(source + ": a rest pose of " + std::to_string(pose.size()) +
+                           " values for " + std::to_string(keys.cols()) + " channels");
+    if (keys.rows() == 0) throw DimensionError(source + ": no silence key to set");
+    keys.row(0) = pose.transpose();
+    if (lo.size() == pose.size() && hi.size() == pose.size()) {
+      lo = lo.cwiseMin(pose);
+      hi = hi.cwiseMax(pose);
+    }
+  }
+
 
   /// The row of a phone name (case-insensitive), or nullopt.
   std::optional<PhoneId> phone(std::string_view name) const {
