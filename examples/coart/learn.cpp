@@ -67,6 +67,17 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--variance", o.variance, "PCA variance fraction to cover")
       ->check(finite_range(0.01, 1.0))
       ->capture_default_str();
+  cmd->add_option("--normalize", o.normalize,
+                  "Per-recording normalization: centre each recording on its mean or its rest "
+                  "pose (the mean over its silences) before learning; auto = mean for marker and "
+                  "EMA positions (TRC, C3D, MOCHA), none for blendshape weights and face parameters")
+      ->check(CLI::IsMember({"auto", "none", "mean", "rest"}))
+      ->capture_default_str();
+  cmd->add_flag("--normalize-scale", o.normalize_scale,
+                "With --normalize: also scale each channel to the recording's standard deviation");
+  cmd->add_flag("--raw-pca", o.raw_pca,
+                "Choose the PCA subspace on the raw channels (default: channels of different "
+                "units, FLAME's jaw radians and expression coefficients, weigh the same)");
   cmd->add_option("--order", o.order, "Highest n-gram order, 2..4")
       ->check(finite_range(2, 4))
       ->capture_default_str();
@@ -154,6 +165,9 @@ Dataset build_inputs(const InputOptions& o, const std::vector<TakeInput>& takes)
   d.channels = o.channels;
   d.pca.dims = o.dims;
   d.pca.variance = o.variance;
+  d.balance_units = !o.raw_pca;
+  d.normalize.centre = parse_centre(o.normalize);
+  d.normalize.scale = o.normalize_scale;
   progress("PCA");
   Dataset ds = build_dataset(takes, d);
   progress_done();
@@ -332,6 +346,9 @@ Action add_info(CLI::App& app) {
                 path->c_str(), job.degree, job.max_order, j["shrink"].get<double>(),
                 j["lag"].get<double>(), j["pca_dims"].get<int>(),
                 100 * j["pca_covered"].get<double>());
+    if (j.contains("key_shapes") && j["key_shapes"]["normalized"] != "none")
+      std::printf("  each recording centred on its %s (per-recording normalization)\n",
+                  j["key_shapes"]["normalized"] == "rest" ? "rest pose" : "mean");
     for (const auto& ord : j["orders"])
       std::printf("  order %d: %zu n-grams, %zu class n-grams\n", ord["order"].get<int>(),
                   ord["ngrams"].get<std::size_t>(), ord["class_ngrams"].get<std::size_t>());

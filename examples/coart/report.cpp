@@ -9,10 +9,12 @@
 #include <coart/detail/json.hpp>
 #undef COART_DETAIL_INSIDE
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 namespace coart::tool {
 
@@ -48,8 +50,26 @@ struct Series {
   bool dashed = false;
 };
 
-/// A line plot as inline SVG: axes with ticks, a legend, one polyline per series.
-std::string svg_plot(const std::string& title, const std::string& xlabel,
+/// Round tick positions covering [lo, hi]: steps of 1, 2 or 5 times a power of ten, about
+/// `target` of them; the range widens to the outer ticks.
+std::vector<double> round_ticks(double& lo, double& hi, int target = 5) {
+  if (!(hi > lo)) hi = lo + 1;
+  const double raw = (hi - lo) / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * mag;
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  lo = std::floor(lo / step + 1e-9) * step;
+  hi = std::ceil(hi / step - 1e-9) * step;
+  std::vector<double> t;
+  for (double v = lo; v <= hi + step * 1e-6; v += step) t.push_back(std::abs(v) < step * 1e-9 ? 0 : v);
+  return t;
+}
+
+/// A line plot as inline SVG: labelled axes with round ticks, a legend, one polyline per series.
+std::string svg_plot(const std::string& title, const std::string& xlabel, const std::string& ylabel,
                      const std::vector<Series>& series, double w = 560, double h = 300) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (const auto& s : series)
@@ -57,11 +77,9 @@ std::string svg_plot(const std::string& title, const std::string& xlabel,
       x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
       y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
     }
-  if (!(x1 > x0)) x1 = x0 + 1;
-  if (!(y1 > y0)) y1 = y0 + 1;
-  const double pad = 0.05 * (y1 - y0);
-  y0 -= pad, y1 += pad;
-  const double l = 56, r = 12, t = 28, b = 40, pw = w - l - r, ph = h - t - b;
+  if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  const std::vector<double> xt = round_ticks(x0, x1, 8), yt = round_ticks(y0, y1, 5);
+  const double l = 64, r = 12, t = 28, b = 40, pw = w - l - r, ph = h - t - b;
   auto X = [&](double x) { return l + (x - x0) / (x1 - x0) * pw; };
   auto Y = [&](double y) { return t + (1 - (y - y0) / (y1 - y0)) * ph; };
   std::ostringstream o;
@@ -70,17 +88,16 @@ std::string svg_plot(const std::string& title, const std::string& xlabel,
   o << "<text x='" << l << "' y='16' font-size='13' font-weight='bold'>" << esc(title) << "</text>";
   o << "<rect x='" << l << "' y='" << t << "' width='" << pw << "' height='" << ph
     << "' fill='none' stroke='#999'/>";
-  for (int k = 0; k <= 4; ++k) {
-    const double xv = x0 + (x1 - x0) * k / 4, yv = y0 + (y1 - y0) * k / 4;
+  for (double xv : xt)
     o << "<text x='" << X(xv) << "' y='" << (t + ph + 14) << "' text-anchor='middle'>" << num(xv, 3)
       << "</text>";
+  for (double yv : yt)
     o << "<text x='" << (l - 4) << "' y='" << (Y(yv) + 4) << "' text-anchor='end'>" << num(yv, 3)
-      << "</text>";
-    o << "<line x1='" << l << "' x2='" << (l + pw) << "' y1='" << Y(yv) << "' y2='" << Y(yv)
-      << "' stroke='#eee'/>";
-  }
+      << "</text><line x1='" << l << "' x2='" << (l + pw) << "' y1='" << Y(yv) << "' y2='"
+      << Y(yv) << "' stroke='#eee'/>";
   o << "<text x='" << (l + pw / 2) << "' y='" << (h - 6) << "' text-anchor='middle'>" << esc(xlabel)
-    << "</text>";
+    << "</text><text transform='translate(12," << (t + ph / 2)
+    << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel) << "</text>";
   for (std::size_t s = 0; s < series.size(); ++s) {
     const char* colour = palette[s % 6];
     o << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.6'"
@@ -88,13 +105,63 @@ std::string svg_plot(const std::string& title, const std::string& xlabel,
     for (std::size_t i = 0; i < series[s].x.size(); ++i)
       o << num(X(series[s].x[i]), 6) << ',' << num(Y(series[s].y[i]), 6) << ' ';
     o << "'/>";
-    const double lx = l + 8 + 110 * static_cast<double>(s % 4),
+    const double lx = l + 8 + 150 * static_cast<double>(s % 4),
                  ly = t + 12 + 14 * static_cast<double>(s / 4);
     o << "<line x1='" << lx << "' x2='" << (lx + 16) << "' y1='" << (ly - 4) << "' y2='" << (ly - 4)
       << "' stroke='" << colour << "' stroke-width='2'/><text x='" << (lx + 20) << "' y='" << ly
       << "'>" << esc(series[s].name) << "</text>";
   }
   o << "</svg>";
+  return o.str();
+}
+
+/// One metric per method as horizontal bars with their 95% interval as whiskers, and an optional
+/// reference line (the capture's own value, e.g. a range ratio of 1).
+struct Bar {
+  std::string name;
+  double value = 0, lo = NAN, hi = NAN;
+};
+std::string svg_bars(const std::string& title, const std::string& xlabel,
+                     const std::vector<Bar>& bars, double reference = NAN) {
+  double x0 = 0, x1 = std::isfinite(reference) ? reference : 0;
+  for (const auto& b : bars) {
+    for (double v : {b.value, b.hi, b.lo})
+      if (std::isfinite(v)) x0 = std::min(x0, v), x1 = std::max(x1, v);
+  }
+  const std::vector<double> xt = round_ticks(x0, x1, 5);
+  const double w = 380, l = 150, r = 16, t = 28, row = 18, b = 36;
+  const double pw = w - l - r, ph = row * static_cast<double>(bars.size()), h = t + ph + b;
+  auto X = [&](double x) { return l + (x - x0) / (x1 - x0) * pw; };
+  std::ostringstream o;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
+    << "' font-family='sans-serif' font-size='11'>";
+  o << "<text x='8' y='16' font-size='13' font-weight='bold'>" << esc(title) << "</text>";
+  for (double xv : xt)
+    o << "<line x1='" << X(xv) << "' x2='" << X(xv) << "' y1='" << t << "' y2='" << (t + ph)
+      << "' stroke='#eee'/><text x='" << X(xv) << "' y='" << (t + ph + 14)
+      << "' text-anchor='middle'>" << num(xv, 3) << "</text>";
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const auto& bar = bars[i];
+    const double y = t + row * static_cast<double>(i);
+    o << "<text x='" << (l - 6) << "' y='" << (y + 13) << "' text-anchor='end'>" << esc(bar.name)
+      << "</text>";
+    if (!std::isfinite(bar.value)) continue;
+    const double a = X(std::min(0.0, bar.value)), z = X(std::max(0.0, bar.value));
+    o << "<rect x='" << a << "' y='" << (y + 3) << "' width='" << std::max(z - a, 0.5)
+      << "' height='" << (row - 6) << "' fill='" << palette[i % 6] << "'/>";
+    if (std::isfinite(bar.lo) && std::isfinite(bar.hi))
+      o << "<line x1='" << X(bar.lo) << "' x2='" << X(bar.hi) << "' y1='" << (y + row / 2)
+        << "' y2='" << (y + row / 2) << "' stroke='#000'/><line x1='" << X(bar.lo) << "' x2='"
+        << X(bar.lo) << "' y1='" << (y + 5) << "' y2='" << (y + row - 5)
+        << "' stroke='#000'/><line x1='" << X(bar.hi) << "' x2='" << X(bar.hi) << "' y1='"
+        << (y + 5) << "' y2='" << (y + row - 5) << "' stroke='#000'/>";
+  }
+  if (std::isfinite(reference))
+    o << "<line x1='" << X(reference) << "' x2='" << X(reference) << "' y1='" << t << "' y2='"
+      << (t + ph) << "' stroke='#000' stroke-dasharray='4,3'/>";
+  o << "<rect x='" << l << "' y='" << t << "' width='" << pw << "' height='" << ph
+    << "' fill='none' stroke='#999'/><text x='" << (l + pw / 2) << "' y='" << (h - 6)
+    << "' text-anchor='middle'>" << esc(xlabel) << "</text></svg>";
   return o.str();
 }
 }  // namespace
@@ -132,8 +199,32 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
       << num(s["bilabial"].get<double>()) << "</td><td>" << opt(s["range_ratio"], 2) << "</td><td>"
       << opt(s["closure_hit_rate"], 2) << "</td><td>" << opt(s["jerk_ratio"], 2) << "</td></tr>";
   }
+  h << "</table><div class='plots'>";
+  struct Plot {
+    const char* key;
+    const char* title;
+    const char* axis;
+    double reference;
+  };
+  for (const Plot& p : {Plot{"rmse", "RMSE", "RMSE (channel units; lower is better)", NAN},
+                        Plot{"corr", "Correlation", "mean correlation per channel", 1.0},
+                        Plot{"range_ratio", "Range ratio", "std of prediction / std of capture", 1.0},
+                        Plot{"closure_hit_rate", "Closures at P/B/M", "share of bilabials closed", 1.0},
+                        Plot{"jerk_ratio", "Smoothness", "mean squared jerk / the capture's", 1.0}}) {
+    std::vector<Bar> bars;
+    for (const auto& [m, s] : ev["methods"].items()) {
+      Bar bar{m, s[p.key].is_number() ? s[p.key].get<double>() : NAN};
+      if (s.contains("intervals") && s["intervals"].contains(p.key) &&
+          s["intervals"][p.key].is_object())
+        bar.lo = s["intervals"][p.key]["lo"].get<double>(),
+        bar.hi = s["intervals"][p.key]["hi"].get<double>();
+      bars.push_back(bar);
+    }
+    h << svg_bars(p.title, p.axis, bars, p.reference);
+  }
+  h << "</div>";
   const auto& c = ev["coverage"];
-  h << "</table><p>Segments: " << num(100 * c["exact"].get<double>(), 3) << "% exact n-grams, "
+  h << "<p>Segments: " << num(100 * c["exact"].get<double>(), 3) << "% exact n-grams, "
     << num(100 * c["class"].get<double>(), 3) << "% viseme-class, "
     << num(100 * c["pooled"].get<double>(), 3) << "% pooled, "
     << num(100 * c["linear"].get<double>(), 3) << "% linear.</p>";
@@ -153,7 +244,8 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
       ss.push_back(std::move(s));
       ++k;
     }
-    h << svg_plot(name + " (" + std::to_string(g["count"].get<int>()) + " in training)", "t", ss,
+    h << svg_plot(name + " (" + std::to_string(g["count"].get<int>()) + " in training)",
+                  "position in the n-gram (0 = first phone's sample, 1 = last's)", "weight", ss,
                   380, 260);
   }
   h << "</div>";
@@ -163,7 +255,7 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     for (const auto& row : (*sweep)["sweep"])
       s.x.push_back(row["degree"].get<double>()), s.y.push_back(row["C"].get<double>());
     h << "<h2>Total fitting error by polynomial degree (as the paper's Figure 6)</h2>"
-      << svg_plot("C(D)", "degree D", {s});
+      << svg_plot("C(D)", "polynomial degree D", "total fitting error C(D)", {s});
   }
   h << "<h2>Held-out trajectories</h2><div class='plots'>";
   const auto& times = rep["times"];
@@ -179,7 +271,7 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
         s.x.push_back(times[i].get<double>()), s.y.push_back(tr[m][i].get<double>());
       ss.push_back(std::move(s));
     }
-    h << svg_plot(name, "time (s)", ss, 1150, 280);
+    h << svg_plot(name, "time (s)", name + " (channel units)", ss, 1150, 280);
   }
   h << "</div></body></html>\n";
   return h.str();

@@ -1,5 +1,7 @@
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/beat_json.hpp>
+#include <coart/io/est.hpp>
+#include <coart/io/label_file.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/learn/fit_blends.hpp>
 #include <coart/learn/key_shapes.hpp>
@@ -121,4 +123,40 @@ TEST_CASE(
     CHECK(self.lo == 0);
     CHECK(self.hi == 0);
   }
+}
+
+TEST_CASE("a recording with other sensor offsets scores like the training one (real EMA)") {
+  const std::string b = coart_test::data_path("mocha-fsew0-001/fsew0_001");
+  const coart::MotionTrack a = coart::read_est(b + ".ema");
+  const coart::PhoneSequence ph = coart::read_label_file(b + ".lab");
+  coart::MotionTrack other = a;  // another session: every sensor elsewhere, by 1-3 of its std
+  for (Eigen::Index c = 0; c < other.channel_count(); ++c) {
+    const Eigen::ArrayXd v = a.values.col(c).array();
+    const double sd = std::sqrt((v - v.mean()).square().mean());
+    other.values.col(c).array() += (1 + static_cast<double>(c % 3)) * sd;
+  }
+  auto model_for = [&](coart::Centre centre) {
+    coart::DatasetOptions o;
+    o.channels = "";
+    o.normalize.centre = centre;
+    const auto ds = coart::build_dataset({coart::TakeInput{a, ph}}, o);
+    auto m = coart::learn<coart::TriphoneModel>(ds.utterances(0));
+    m.info.key_shapes = coart::phone_mean_key_shapes(ds, 0, m.info.phones.size());
+    return m;
+  };
+  auto rmse = [](const coart::EvalResult& r) { return r.methods.front().scores.rmse; };
+  coart::EvalOptions eo;
+  eo.keys = coart::KeySource::data;
+  eo.bootstrap = false;
+  const auto centred = model_for(coart::Centre::automatic);  // EMA: the mean
+  REQUIRE(centred.info.key_shapes->frame.centre == coart::Centre::mean);
+  const double same = rmse(coart::evaluate(centred, a, ph, eo));
+  const double moved = rmse(coart::evaluate(centred, other, ph, eo));
+  MESSAGE("EMA RMSE: the training session " << same << ", another session " << moved);
+  CHECK(moved == doctest::Approx(same).epsilon(1e-9));
+  // without normalization the offsets are what gets scored
+  const auto raw = model_for(coart::Centre::none);
+  CHECK(raw.info.key_shapes->frame.empty());
+  CHECK(rmse(coart::evaluate(raw, a, ph, eo)) == doctest::Approx(same).epsilon(1e-6));
+  CHECK(rmse(coart::evaluate(raw, other, ph, eo)) > 1.5 * same);
 }

@@ -1,5 +1,6 @@
 #include <coart/io/npz.hpp>
 #include <coart/io/read.hpp>
+#include <coart/prep/em_pca.hpp>
 
 #include "malformed.hpp"
 
@@ -159,4 +160,26 @@ TEST_CASE("npz: errors name the archive and the entry") {
                        coart::ParseError);
   CHECK_THROWS_WITH_AS(coart::read_motion(take), doctest::Contains("read_npz_motion"),
                        coart::ParseError);
+}
+
+TEST_CASE("npz: the FLAME jaw (radians) survives the PCA beside the expressions (real data)") {
+  const auto t = coart::read_npz_motion(take);
+  REQUIRE(t.units.size() == t.channels.size());
+  CHECK(t.units[0].empty());
+  CHECK(t.units[100] == "rad");
+  const Eigen::Index jx = t.channel_index("jaw.x");
+  const Eigen::MatrixXd x = t.values.topRows(900);  // the first 30 s
+  const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
+  auto kept = [&](const coart::Pca& p) {
+    const Eigen::MatrixXd r = c * p.basis * p.basis.transpose();
+    return 1 - (c.col(jx) - r.col(jx)).squaredNorm() / c.col(jx).squaredNorm();
+  };
+  const coart::Pca raw = coart::em_pca(x), balanced =
+      coart::weighted_pca(x, coart::channel_weights(x, t.units));
+  MESSAGE("jaw.x variance kept: raw " << kept(raw) << " (" << raw.dims() << " dims), balanced "
+                                      << kept(balanced) << " (" << balanced.dims() << " dims)");
+  CHECK(kept(raw) > 0.95);
+  CHECK(kept(balanced) > 0.99);
+  CHECK(raw.covered() >= 0.975);
+  CHECK(raw.covered() <= 1);
 }

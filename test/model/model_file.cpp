@@ -73,7 +73,7 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
-      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 5"},
+      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 6"},
       {"degree byte 0", degree0, "byte 12: the degree byte is 0; a model's degree is 1 to 8"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
@@ -106,10 +106,13 @@ TEST_CASE("version-1 model files keep loading") {
 TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
   // A version-2 file is the version-3 layout without the solved-key-shape flag byte; version 3
   // is version 4 without its blends (f64 ridge, u8 count); version 4 is version 5 without the
-  // channel-range flag (and without gain flags, which only blends with keys have).
+  // channel-range flag (and without gain flags, which only blends with keys have); version 5 is
+  // version 6 without the normalization byte.
   auto m = synthetic_model();
   m.info.key_shapes->solved.resize(0, 0);
   std::string bytes = coart::model_to_bytes(m);
+  REQUIRE(bytes[bytes.size() - 5] == 0);  // not normalized: version 6 ends with that byte
+  bytes.erase(bytes.size() - 5, 1);
   REQUIRE(bytes[bytes.size() - 5] == 0);  // no channel range: version 5 ends with its flag
   bytes.erase(bytes.size() - 5, 1);
   REQUIRE(bytes[bytes.size() - 5] == 0);  // no blends
@@ -173,7 +176,7 @@ TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters a
   CHECK(message.find("blend dominance: theta") != std::string::npos);
 }
 
-TEST_CASE("version-5 model files carry gains, the articulation and the channel range") {
+TEST_CASE("version-5/6 model files carry gains, the articulation, the channel range, the frame") {
   auto m = synthetic_model();
   coart::ModelInfo::Blend lin;
   lin.name = "linear";
@@ -184,6 +187,8 @@ TEST_CASE("version-5 model files carry gains, the articulation and the channel r
   m.info.blends = {lin};
   m.info.key_shapes->lo = Eigen::Vector3d(0, -1, 2);
   m.info.key_shapes->hi = Eigen::Vector3d(1, 1, 2.5);
+  m.info.key_shapes->frame = {coart::Centre::rest, Eigen::Vector3d(10, -20, 0.5),
+                              Eigen::Vector3d(1, 2, 0.25)};
   const auto back = coart::model_from_bytes<coart::TriphoneModel>(coart::model_to_bytes(m), "v5");
   const auto* b = back.info.blend("linear");
   REQUIRE(b != nullptr);
@@ -191,6 +196,9 @@ TEST_CASE("version-5 model files carry gains, the articulation and the channel r
   CHECK(b->articulation == 1.25);
   CHECK(back.info.key_shapes->lo == m.info.key_shapes->lo);
   CHECK(back.info.key_shapes->hi == m.info.key_shapes->hi);
+  CHECK(back.info.key_shapes->frame.centre == coart::Centre::rest);
+  CHECK(back.info.key_shapes->frame.offset == m.info.key_shapes->frame.offset);
+  CHECK(back.info.key_shapes->frame.scale == m.info.key_shapes->frame.scale);
   // CRC-valid files with a bad gain, articulation or range are refused, naming the field
   auto refused = [](coart::TriphoneModel bad) {
     try {
@@ -210,7 +218,16 @@ TEST_CASE("version-5 model files carry gains, the articulation and the channel r
   bad.info.key_shapes->lo[2] = 3;
   CHECK(refused(bad).find("channel range of 'c' is empty") != std::string::npos);
   bad = m;
+  bad.info.key_shapes->frame.scale[1] = 0;
+  CHECK(refused(bad).find("the recording scale of 'b' must be > 0") != std::string::npos);
+  bad = m;
+  bad.info.key_shapes->frame.centre = coart::Centre::none;
+  CHECK(refused(bad).find("normalization 1: expected 0, 2 or 3") != std::string::npos);
+  bad = m;
   bad.info.key_shapes->hi.resize(2);
+  CHECK_THROWS_AS(coart::model_to_bytes(bad), coart::DimensionError);
+  bad = m;
+  bad.info.key_shapes->frame.offset.resize(2);
   CHECK_THROWS_AS(coart::model_to_bytes(bad), coart::DimensionError);
 }
 

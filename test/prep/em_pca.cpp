@@ -1,4 +1,5 @@
 #include <coart/prep/em_pca.hpp>
+#include <coart/prep/motion_track.hpp>
 
 #include <doctest/doctest.h>
 #include <Eigen/SVD>
@@ -22,15 +23,29 @@ Eigen::MatrixXd spectral_data(int n, int d, const std::vector<double>& sd, doubl
   return (z * q.transpose()).rowwise() + Eigen::RowVectorXd::LinSpaced(d, 1, 2);
 }
 
+// doctest has no generators: each test runs for both routes through a subcase
+coart::PcaOptions::Method method_of(int i) {
+  return i == 0 ? coart::PcaOptions::Method::em : coart::PcaOptions::Method::covariance;
+}
+#define GENERATE_METHOD()                                           \
+  [] {                                                              \
+    coart::PcaOptions::Method m = coart::PcaOptions::Method::em;    \
+    SUBCASE("EM") { m = method_of(0); }                             \
+    SUBCASE("covariance") { m = method_of(1); }                     \
+    return m;                                                       \
+  }()
+
 double max_principal_angle(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(a.transpose() * b).singularValues();
   return std::acos(std::min(1.0, s.minCoeff()));
 }
 }  // namespace
 
-TEST_CASE("EM-PCA finds the dense eigen-solver's subspace (principal angles < 1e-6)") {
+TEST_CASE("EM and covariance PCA find the dense eigen-solver's subspace (principal angles < 1e-6)") {
+  const auto method = GENERATE_METHOD();
   const Eigen::MatrixXd x = spectral_data(2000, 30, {10, 7, 5, 3, 2}, 0.05, 1);
   coart::PcaOptions o;
+  o.method = method;
   o.dims = 5;
   const auto pca = coart::em_pca(x, o);
   const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
@@ -46,9 +61,11 @@ TEST_CASE("EM-PCA finds the dense eigen-solver's subspace (principal angles < 1e
         doctest::Approx(pca.total_variance - pca.variances.sum()).epsilon(1e-6));
 }
 
-TEST_CASE("EM-PCA: the least K covering a variance fraction") {
+TEST_CASE("PCA: the least K covering a variance fraction") {
+  const auto method = GENERATE_METHOD();
   const Eigen::MatrixXd x = spectral_data(1500, 20, {10, 5, 2, 1}, 0.01, 2);
   coart::PcaOptions o;
+  o.method = method;
   o.variance = 0.975;
   const auto pca = coart::em_pca(x, o);
   CHECK(pca.dims() == 3);  // 100 + 25 + 4 = 129 of about 130.0: 3 components reach 97.5%
@@ -57,9 +74,11 @@ TEST_CASE("EM-PCA: the least K covering a variance fraction") {
   CHECK(coart::em_pca(x, o).dims() == 20);
 }
 
-TEST_CASE("EM-PCA with more channels than frames") {
+TEST_CASE("PCA with more channels than frames") {
+  const auto method = GENERATE_METHOD();
   const Eigen::MatrixXd x = spectral_data(50, 200, {8, 4, 2}, 0.001, 3);
   coart::PcaOptions o;
+  o.method = method;
   o.dims = 3;
   const auto pca = coart::em_pca(x, o);
   CHECK(pca.dims() == 3);
@@ -79,4 +98,37 @@ TEST_CASE("EM-PCA refuses NaN and impossible K") {
   CHECK_THROWS_AS(coart::em_pca(x, o), coart::OptionError);
   x(3, 2) = std::nan("");
   CHECK_THROWS_AS(coart::em_pca(x), coart::NumericError);
+}
+
+TEST_CASE("weighted PCA keeps a channel group in small units that raw PCA drops") {
+  // 20 channels near 1 and 3 in radians (std 0.01), independent: by variance, 97.5% is reached
+  // without the small ones; weighting each group to the same mean variance keeps them.
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  Eigen::MatrixXd x(3000, 23);
+  for (Eigen::Index f = 0; f < x.rows(); ++f)
+    for (Eigen::Index c = 0; c < 23; ++c) x(f, c) = g(rng) * (c < 20 ? 1.0 / (1 + 0.1 * static_cast<double>(c)) : 0.01);
+  std::vector<std::string> units(20, "");
+  units.insert(units.end(), 3, "rad");
+  const Eigen::VectorXd w = coart::channel_weights(x, units);
+  CHECK(w[0] == doctest::Approx(w[19]));
+  CHECK(w[20] / w[0] > 50);
+  coart::PcaOptions o;
+  o.variance = 0.975;
+  auto kept = [&](const coart::Pca& p) {  // the small group's variance the subspace keeps
+    const Eigen::MatrixXd c = x.rowwise() - x.colwise().mean();
+    const Eigen::MatrixXd r = c * p.basis * p.basis.transpose();
+    return r.rightCols(3).squaredNorm() / c.rightCols(3).squaredNorm();
+  };
+  const coart::Pca raw = coart::em_pca(x, o), balanced = coart::weighted_pca(x, w, o);
+  CHECK(kept(raw) < 0.1);
+  CHECK(kept(balanced) > 0.95);
+  CHECK((balanced.basis.transpose() * balanced.basis - Eigen::MatrixXd::Identity(
+                                                           balanced.dims(), balanced.dims()))
+            .norm() < 1e-10);
+  CHECK(balanced.covered() <= 1);
+  // one unit for all: the weights are ones and change nothing
+  CHECK(coart::channel_weights(x, std::vector<std::string>(23, "mm")).isOnes());
+  CHECK(coart::channel_weights(x, {}).isOnes());
+  CHECK_THROWS_AS(coart::weighted_pca(x, Eigen::VectorXd::Ones(3), o), coart::DimensionError);
 }

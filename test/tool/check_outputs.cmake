@@ -42,9 +42,16 @@ run(${COART} report --model ${OUT}/m.coart --motion ${beat}.json --align ${beat}
 file(READ ${OUT}/report.html html)
 string(REGEX MATCHALL "<svg " svgs "${html}")
 list(LENGTH svgs nsvg)
-if(nsvg LESS 6 OR NOT html MATCHES "cohen_massaro" OR NOT html MATCHES "C\\(D\\)")
+if(nsvg LESS 11 OR NOT html MATCHES "cohen_massaro" OR NOT html MATCHES "C\\(D\\)")
   message(FATAL_ERROR "report: ${nsvg} plots")
 endif()
+# the metric plots: one per metric, each axis labelled
+foreach(label "RMSE \\(channel units" "std of prediction / std of capture" "share of bilabials closed"
+              "mean squared jerk / the capture's" "total fitting error C\\(D\\)")
+  if(NOT html MATCHES "${label}")
+    message(FATAL_ERROR "report: no plot labelled '${label}'")
+  endif()
+endforeach()
 execute_process(COMMAND ${CHROMIUM} --headless --no-sandbox --disable-gpu --disable-background-networking
                         --disable-component-update --disable-sync --no-first-run
                         --user-data-dir=${OUT}/chromium-profile --window-size=1240,1900

@@ -33,6 +33,7 @@
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/prep/fill_gaps.hpp>
+#include <coart/prep/normalize.hpp>
 #include <coart/synth/render.hpp>
 
 #include <array>
@@ -110,7 +111,15 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
                            "', which the model was trained on");
     cols.push_back(i);
   }
-  const FilledTrack filled = fill_gaps(select_channels(motion, cols), 0.1);
+  MotionTrack selected = select_channels(motion, cols);
+  if (!ks.frame.empty()) {  // a recording of its own: moved where the training recordings were
+    NormalizeOptions no;
+    no.centre = ks.frame.centre;
+    no.scale = !ks.frame.scale.isOnes();
+    const RecordingFrame own = recording_frame(selected, phones, no);
+    selected = normalize(std::move(selected), own, ks.frame);
+  }
+  const FilledTrack filled = fill_gaps(selected, 0.1);
   const MotionTrack& m = filled.track;
   EvalResult r;
   r.channels = ks.channels;

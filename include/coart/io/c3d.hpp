@@ -196,6 +196,7 @@ inline MotionTrack parse_c3d(std::string_view data, const std::string& source) {
                                   : "MIPS") +
              ")";
   t.rate = rate;
+  t.per_recording_origin = true;
   for (std::size_t k = 0; k < points; ++k) {
     const std::string name =
         k < labels.size() && !labels[k].empty() ? labels[k] : "P" + std::to_string(k + 1);

@@ -44,6 +44,7 @@ inline MotionTrack est_finish(std::string source, std::string format,
   MotionTrack t;
   t.source = std::move(source);
   t.format = std::move(format);
+  t.per_recording_origin = true;
   std::vector<std::size_t> keep;
   for (std::size_t k = 0; k < raw_names.size(); ++k)
     if (trim(raw_names[k]).find_first_not_of('*') != std::string_view::npos) {

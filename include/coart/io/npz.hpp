@@ -209,6 +209,10 @@ inline MotionTrack npz_motion(const NpzArchive& z, const NpzMotionOptions& o = {
   MotionTrack t = npy_motion(all, fps, z.source);
   t.channels = detail::numbered_names("expr", ne);
   if (poses) t.channels.insert(t.channels.end(), {"jaw.x", "jaw.y", "jaw.z"});
+  if (expr && poses) {  // radians beside unitless coefficients
+    t.units.assign(ne, "");
+    t.units.insert(t.units.end(), 3, "rad");
+  }
   std::string model;
   if (const NpyArray* m = z.find("model"); m && m->is_string() && m->size() == 1)
     model = ", " + m->strings[0];

@@ -67,6 +67,7 @@ inline MotionTrack parse_trc(std::string_view text, const std::string& source) {
   MotionTrack t;
   t.source = source;
   t.format = "TRC";
+  t.per_recording_origin = true;
   t.rate = rate;
   for (const auto& n : names)
     for (const char* axis : {".x", ".y", ".z"}) t.channels.push_back(n + axis);

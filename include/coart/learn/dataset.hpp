@@ -13,6 +13,7 @@
 
 #include <coart/learn/relations.hpp>
 #include <coart/prep/em_pca.hpp>
+#include <coart/prep/normalize.hpp>
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/prep/motion_track.hpp>
 
@@ -49,6 +50,13 @@ struct DatasetOptions {
   std::string channels = arkit_mouth_channels;  ///< glob patterns; empty = all channels
   double max_gap = 0.1;                         ///< s of missing data filled by interpolation
   PcaOptions pca{};
+  /// Choose the PCA subspace with every unit group (MotionTrack::units, e.g. FLAME's jaw
+  /// radians and expression coefficients) weighted to the same mean variance (weighted_pca);
+  /// false: on the raw channels. No effect when the channels share one unit.
+  bool balance_units = true;
+  /// Per-recording normalization (prep/normalize.hpp): automatic centres marker and EMA
+  /// recordings on their own mean and leaves blendshape weights and face parameters alone.
+  NormalizeOptions normalize{};
 };
 
 /// One complete piece of a take: its frames in PCA space and its phones (alignment time).
@@ -63,6 +71,8 @@ struct Dataset {
   std::vector<DatasetPiece> pieces;
   std::vector<std::string> channels;
   Pca pca;
+  /// Where the takes were moved to: the average of their own frames (empty: not normalized).
+  RecordingFrame frame;
 
   /// Utterances with phones moved by +lag into motion time (phones outside a piece are dropped
   /// by the sampler).
@@ -89,14 +99,26 @@ template <class = void>
 Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetOptions& o = {}) {
   if (takes.empty()) throw OptionError("learn: no input takes");
   Dataset ds;
+  std::vector<std::string> units;  // the first take's
   std::vector<MotionTrack> selected;
+  std::vector<RecordingFrame> frames;
   for (const auto& take : takes) {
-    MotionTrack m = o.channels.empty() ? take.motion : select_channels(take.motion, o.channels);
-    if (ds.channels.empty())
+    selected.push_back(o.channels.empty() ? take.motion
+                                          : select_channels(take.motion, o.channels));
+    const MotionTrack& m = selected.back();
+    if (ds.channels.empty()) {
       ds.channels = m.channels;
-    else if (m.channels != ds.channels)
+      units = m.units;
+    } else if (m.channels != ds.channels) {
       throw DimensionError(take.motion.source +
                            ": its selected channels differ from the first take's");
+    }
+    frames.push_back(recording_frame(m, take.phones, o.normalize));
+  }
+  ds.frame = average_frame(frames);
+  for (std::size_t k = 0; k < takes.size(); ++k) {
+    const TakeInput& take = takes[k];
+    const MotionTrack m = normalize(std::move(selected[k]), frames[k], ds.frame);
     const FilledTrack filled = fill_gaps(m, o.max_gap);
     for (auto [a, b] : filled.pieces) {
       DatasetPiece piece;
@@ -129,7 +151,9 @@ Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetOptions&
     all.middleRows(n, p.channels.rows()) = p.channels;
     n += p.channels.rows();
   }
-  ds.pca = em_pca(all, o.pca);
+  const Eigen::VectorXd w =
+      o.balance_units ? channel_weights(all, units) : Eigen::VectorXd::Ones(all.cols());
+  ds.pca = (w.array() == 1).all() ? em_pca(all, o.pca) : weighted_pca(all, w, o.pca);
   for (auto& p : ds.pieces) p.coeffs = ds.pca.project(p.channels);
   return ds;
 }

@@ -16,6 +16,7 @@ template <class = void>
 ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag, std::size_t phone_count) {
   ModelInfo::KeyShapes ks;
   ks.channels = ds.channels;
+  ks.frame = ds.frame;
   const auto c = static_cast<Eigen::Index>(ds.channels.size());
   ks.means = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(phone_count), c);
   ks.counts.assign(phone_count, 0);

@@ -19,6 +19,7 @@
 #include <coart/model/dominance.hpp>
 #include <coart/phone/phone_set.hpp>
 #include <coart/phone/viseme_map.hpp>
+#include <coart/prep/normalize.hpp>
 
 #include <Eigen/Core>
 #include <boost/hana/at.hpp>
@@ -99,6 +100,9 @@ struct ModelInfo {
     /// The range of each channel over the training frames (#C each, or empty): output that is
     /// articulated beyond the fit is clamped to it. Model file version 5.
     Eigen::VectorXd lo, hi;
+    /// Where the training recordings were moved to (prep/normalize.hpp; empty: not normalized):
+    /// held-out recordings are moved there too before they are scored. Model file version 6.
+    RecordingFrame frame;
   };
   std::optional<KeyShapes> key_shapes;
 

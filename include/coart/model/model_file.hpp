@@ -23,6 +23,8 @@
 ///       u8 has_keys; if 1: P x C x f32 key shapes; version 5, with keys: u8 has_gain; if 1:
 ///       C x f32 gain, f64 articulation
 ///     version 5: u8 has_range (0 without key shapes); if 1: C x f32 lo, C x f32 hi
+///     version 6: u8 centre (0 not normalized or no key shapes, 2 mean, 3 rest); if not 0:
+///       C x f64 offset, C x f64 scale (the training recordings' frame, prep/normalize.hpp)
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -46,7 +48,7 @@
 
 namespace coart {
 
-inline constexpr std::uint32_t model_file_version = 5;
+inline constexpr std::uint32_t model_file_version = 6;
 inline constexpr std::uint32_t model_file_oldest_version = 1;
 inline constexpr char model_file_magic[9] = "COARTMDL";
 
@@ -401,6 +403,16 @@ std::string model_to_bytes(const M& m) {
   w.put<std::uint8_t>(range ? 1 : 0);
   for (const auto* v : {&info.key_shapes->lo, &info.key_shapes->hi})
     for (Eigen::Index c = 0; range && c < v->size(); ++c) w.put<float>(static_cast<float>((*v)[c]));
+  const bool framed = info.key_shapes && !info.key_shapes->frame.empty();  // version 6
+  if (framed) {
+    const auto& f = info.key_shapes->frame;
+    const auto c = static_cast<Eigen::Index>(info.key_shapes->channels.size());
+    if (f.offset.size() != c || f.scale.size() != c)
+      throw DimensionError("model file: the recording frame is not #channels");
+  }
+  w.put<std::uint8_t>(framed ? static_cast<std::uint8_t>(info.key_shapes->frame.centre) : 0);
+  for (const auto* v : {&info.key_shapes->frame.offset, &info.key_shapes->frame.scale})
+    for (Eigen::Index c = 0; framed && c < v->size(); ++c) w.put<double>((*v)[c]);
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
 }
@@ -432,6 +444,8 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
   info.lag = r.get<double>("the lag");
   info.pca_dims = r.get<std::uint16_t>("the PCA dimensions");
   info.pca_covered = r.get<double>("the PCA coverage");
+  // files written before coverage was clamped may hold 1 plus a few ulps
+  if (info.pca_covered > 1 && info.pca_covered < 1 + 1e-9) info.pca_covered = 1;
   info.training_frames = r.get<std::uint32_t>("the frame count");
   info.training_phones = r.get<std::uint32_t>("the phone count");
   const std::size_t phones = r.count(r.get<std::uint16_t>("the phone count"), 1, "phones");
@@ -578,6 +592,33 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
                          "the channel range of '" + ks.channels[static_cast<std::size_t>(i)] +
                              "' is empty (lo > hi)");
   }
+  if (h.version >= 6) {
+    const auto centre = r.get<std::uint8_t>("the normalization");
+    if (centre != 0) {
+      if (centre != static_cast<std::uint8_t>(Centre::mean) &&
+          centre != static_cast<std::uint8_t>(Centre::rest))
+        throw ParseError(Location::at_byte(source, r.pos() - 1),
+                         "normalization " + std::to_string(centre) + ": expected 0, 2 or 3");
+      if (!info.key_shapes)
+        throw ParseError(Location::at_byte(source, r.pos() - 1),
+                         "a recording frame without the key-shape channels");
+      auto& f = info.key_shapes->frame;
+      const auto c = static_cast<Eigen::Index>(info.key_shapes->channels.size());
+      r.count(2 * info.key_shapes->channels.size(), 8, "the recording frame");
+      f.centre = static_cast<Centre>(centre);
+      f.offset.resize(c);
+      f.scale.resize(c);
+      for (Eigen::Index i = 0; i < c; ++i) f.offset[i] = r.finite<double>("the recording offset");
+      for (Eigen::Index i = 0; i < c; ++i) {
+        f.scale[i] = r.finite<double>("the recording scale");
+        if (!(f.scale[i] > 0))
+          throw ParseError(Location::at_byte(source, r.pos() - 8),
+                           "the recording scale of '" +
+                               info.key_shapes->channels[static_cast<std::size_t>(i)] +
+                               "' must be > 0");
+      }
+    }
+  }
   if (r.pos() != bytes.size() - 4)
     throw ParseError(
         Location::at_byte(source, r.pos()),
@@ -665,7 +706,10 @@ nlohmann::json model_to_json(const M& m) {
   if (info.key_shapes) {
     j["key_shapes"] = {{"channels", info.key_shapes->channels},
                        {"pca_dims", info.key_shapes->pca_basis.cols()},
-                       {"solved", info.key_shapes->solved.size() > 0}};
+                       {"solved", info.key_shapes->solved.size() > 0},
+                       {"normalized", info.key_shapes->frame.empty()
+                                          ? "none"
+                                          : std::string(centre_name(info.key_shapes->frame.centre))}};
   }
   nlohmann::json blends = nlohmann::json::array();
   for (const auto& b : info.blends) blends.push_back(blend_to_json(b));

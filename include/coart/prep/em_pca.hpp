@@ -12,6 +12,12 @@
 /// (a K x K eigen-problem). K is fixed, or the least K whose components cover a variance fraction:
 /// then EM runs with K_max = min(d, n - 1, 64) components and the leading ones are kept.
 ///
+/// Up to PcaOptions::covariance_max_channels channels (2000) em_pca takes the exact route
+/// instead: the d x d covariance and its eigenvectors, 10-27x faster at the sizes bench/pca.cpp
+/// measures and exact where EM converges slowly (components of nearly equal or tiny variance:
+/// on BEAT2's 103 FLAME channels EM with 64 components stopped far from the principal subspace
+/// and lost the jaw). EM remains for dense meshes, where the covariance does not fit.
+///
 /// Example:
 ///     auto pca = coart::em_pca(frames, coart::PcaOptions{.variance = 0.975});
 ///     Eigen::MatrixXd coeffs = pca.project(frames);     // #frames by K
@@ -31,6 +37,11 @@ namespace coart {
 struct PcaOptions {
   int dims = 0;             ///< K; 0 = choose by `variance`
   double variance = 0.975;  ///< the fraction to cover when dims == 0
+  /// How the subspace is found: the d by d covariance and its eigenvectors (exact; fast up to a
+  /// few thousand channels), or EM (the paper's route: no d by d matrix, for dense meshes);
+  /// automatic = covariance up to `covariance_max_channels` channels, EM above.
+  enum class Method { automatic, covariance, em } method = Method::automatic;
+  int covariance_max_channels = 2000;
   int max_iterations = 500;
   double tolerance =
       1e-12;  ///< stop when the subspace moves less than this (1 - cos of principal angles)
@@ -45,7 +56,11 @@ struct Pca {
   int iterations = 0;
 
   Eigen::Index dims() const { return basis.cols(); }
-  double covered() const { return total_variance > 0 ? variances.sum() / total_variance : 1.0; }
+  /// The fraction of the variance the K components cover, in [0, 1] (rounding can put the sum
+  /// of all d variances a few ulps past the total).
+  double covered() const {
+    return total_variance > 0 ? std::min(1.0, variances.sum() / total_variance) : 1.0;
+  }
   /// #frames by K coefficients of #frames by d data.
   Eigen::MatrixXd project(const Eigen::MatrixXd& data) const {
     return (data.rowwise() - mean.transpose()) * basis;
@@ -86,6 +101,29 @@ Eigen::MatrixXd em_pca_subspace(const Eigen::MatrixXd& centered, Eigen::Index k,
   return c;
 }
 
+namespace detail {
+/// The principal axes inside the subspace spanned by the orthonormal columns of c (d by k):
+/// d by k, ordered by decreasing variance (into `var`), each with its largest entry positive.
+template <class = void>
+Eigen::MatrixXd principal_axes(const Eigen::MatrixXd& centered, const Eigen::MatrixXd& c,
+                               Eigen::VectorXd& var) {
+  const double denom = static_cast<double>(std::max<Eigen::Index>(centered.rows() - 1, 1));
+  const Eigen::MatrixXd proj = centered * c;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(proj.transpose() * proj / denom);
+  const Eigen::Index kk = c.cols();
+  Eigen::MatrixXd basis(c.rows(), kk);
+  var.resize(kk);
+  for (Eigen::Index i = 0; i < kk; ++i) {
+    basis.col(i) = c * es.eigenvectors().col(kk - 1 - i);
+    var[i] = std::max(0.0, es.eigenvalues()[kk - 1 - i]);
+    Eigen::Index arg;
+    basis.col(i).cwiseAbs().maxCoeff(&arg);
+    if (basis(arg, i) < 0) basis.col(i) *= -1;
+  }
+  return basis;
+}
+}  // namespace detail
+
 /// PCA of #frames by d data by EM. Throws NumericError for NaN, OptionError for a bad K.
 template <class = void>
 Pca em_pca(const Eigen::MatrixXd& data, const PcaOptions& o = {}) {
@@ -106,21 +144,21 @@ Pca em_pca(const Eigen::MatrixXd& data, const PcaOptions& o = {}) {
   const Eigen::Index rank_cap = std::min<Eigen::Index>(d, n - 1);
   const Eigen::Index k_run =
       o.dims > 0 ? std::min<Eigen::Index>(o.dims, rank_cap) : std::min<Eigen::Index>(rank_cap, 64);
-  Eigen::MatrixXd c = em_pca_subspace(centered, std::max<Eigen::Index>(k_run, 1), o, p.iterations);
-  // rotate to the principal axes inside the subspace
-  const Eigen::MatrixXd proj = centered * c;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(proj.transpose() * proj / denom);
-  const Eigen::Index kk = c.cols();
-  Eigen::MatrixXd basis(d, kk);
-  Eigen::VectorXd var(kk);
-  for (Eigen::Index i = 0; i < kk; ++i) {
-    basis.col(i) = c * es.eigenvectors().col(kk - 1 - i);
-    var[i] = std::max(0.0, es.eigenvalues()[kk - 1 - i]);
-    // a deterministic sign: the largest entry positive
-    Eigen::Index arg;
-    basis.col(i).cwiseAbs().maxCoeff(&arg);
-    if (basis(arg, i) < 0) basis.col(i) *= -1;
+  const bool covariance =
+      o.method == PcaOptions::Method::covariance ||
+      (o.method == PcaOptions::Method::automatic && d <= o.covariance_max_channels);
+  Eigen::MatrixXd c;
+  if (covariance) {  // every component, exactly; the variance criterion below picks K
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(centered.transpose() * centered / denom);
+    const Eigen::Index k = o.dims > 0 ? std::min<Eigen::Index>(o.dims, rank_cap) : rank_cap;
+    c = es.eigenvectors().rightCols(std::max<Eigen::Index>(k, 1)).rowwise().reverse();
+    p.iterations = 0;
+  } else {
+    c = em_pca_subspace(centered, std::max<Eigen::Index>(k_run, 1), o, p.iterations);
   }
+  Eigen::VectorXd var;
+  Eigen::MatrixXd basis = detail::principal_axes(centered, c, var);
+  const Eigen::Index kk = basis.cols();
   Eigen::Index keep = kk;
   if (o.dims == 0) {
     double acc = 0;
@@ -131,6 +169,32 @@ Pca em_pca(const Eigen::MatrixXd& data, const PcaOptions& o = {}) {
   }
   p.basis = basis.leftCols(keep);
   p.variances = var.head(keep);
+  return p;
+}
+
+/// PCA whose subspace is chosen on weighted channels (column c times weights[c]), so that
+/// channels in small units (a jaw rotation in radians beside expression coefficients near 1) are
+/// not lost; K is chosen by the weighted variance. The result is an ordinary Pca of the
+/// unweighted data: the same subspace, orthonormal in the data's own units, its axes and
+/// variances those of the data inside it. Equal weights give em_pca(data, o).
+template <class = void>
+Pca weighted_pca(const Eigen::MatrixXd& data, const Eigen::VectorXd& weights,
+                 const PcaOptions& o = {}) {
+  if (weights.size() != data.cols())
+    throw DimensionError("PCA: " + std::to_string(weights.size()) + " channel weights for " +
+                         std::to_string(data.cols()) + " channels");
+  if (!weights.allFinite() || (weights.array() <= 0).any())
+    throw OptionError("PCA: channel weights must be finite and > 0");
+  const Pca w = em_pca(data * weights.asDiagonal(), o);
+  const Eigen::MatrixXd span = weights.cwiseInverse().asDiagonal() * w.basis;
+  const Eigen::MatrixXd c = Eigen::HouseholderQR<Eigen::MatrixXd>(span).householderQ() *
+                            Eigen::MatrixXd::Identity(span.rows(), span.cols());
+  Pca p;
+  p.mean = data.colwise().mean();
+  const Eigen::MatrixXd centered = data.rowwise() - p.mean.transpose();
+  p.total_variance = centered.squaredNorm() / static_cast<double>(data.rows() - 1);
+  p.iterations = w.iterations;
+  p.basis = detail::principal_axes(centered, c, p.variances);
   return p;
 }
 

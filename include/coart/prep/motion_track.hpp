@@ -31,6 +31,14 @@ struct MotionTrack {
   double rate = 0;                    ///< nominal frames per second
   std::string source;                 ///< the file it came from
   std::string format;                 ///< "BEAT JSON", "MOCHA EST (binary, little-endian)", ...
+  /// The unit of each channel ("rad" for FLAME's jaw beside its unitless expression
+  /// coefficients), or empty when every channel shares one. Learning weighs channel groups of
+  /// different units equally when it chooses the PCA subspace (channel_weights).
+  std::vector<std::string> units;
+  /// Sensor or marker positions (TRC, C3D, EMA), whose origin differs from one recording to the
+  /// next (prep/normalize.hpp centres them per recording); false for blendshape weights and face
+  /// parameters, whose 0 is the neutral face in every recording.
+  bool per_recording_origin = false;
 
   Eigen::Index frames() const { return values.rows(); }
   Eigen::Index channel_count() const { return values.cols(); }
@@ -142,16 +150,43 @@ inline MotionTrack select_channels(const MotionTrack& track,
   out.rate = track.rate;
   out.source = track.source;
   out.format = track.format;
+  out.per_recording_origin = track.per_recording_origin;
   out.values.resize(track.frames(), static_cast<Eigen::Index>(columns.size()));
   for (std::size_t k = 0; k < columns.size(); ++k) {
     out.values.col(static_cast<Eigen::Index>(k)) = track.values.col(columns[k]);
     out.channels.push_back(track.channels[static_cast<std::size_t>(columns[k])]);
+    if (track.units.size() == track.channels.size())
+      out.units.push_back(track.units[static_cast<std::size_t>(columns[k])]);
   }
   return out;
 }
 
 inline MotionTrack select_channels(const MotionTrack& track, std::string_view patterns) {
   return select_channels(track, match_channels(track.channels, patterns));
+}
+
+/// Channel weights that give every unit group (MotionTrack::units) the same mean variance per
+/// channel in `data` (#frames by #C): 1 / sqrt(the group's mean channel variance). All ones when
+/// the channels share one unit (units empty or all equal), or a group does not move.
+inline Eigen::VectorXd channel_weights(const Eigen::MatrixXd& data,
+                                       const std::vector<std::string>& units) {
+  const Eigen::Index C = data.cols();
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(C);
+  if (static_cast<Eigen::Index>(units.size()) != C || data.rows() < 2 ||
+      std::all_of(units.begin(), units.end(), [&](const std::string& u) { return u == units[0]; }))
+    return w;
+  const Eigen::RowVectorXd mean = data.colwise().mean();
+  const Eigen::VectorXd var =
+      (data.rowwise() - mean).colwise().squaredNorm().transpose() / static_cast<double>(data.rows() - 1);
+  for (Eigen::Index c = 0; c < C; ++c) {
+    double sum = 0;
+    int n = 0;
+    for (Eigen::Index k = 0; k < C; ++k)
+      if (units[static_cast<std::size_t>(k)] == units[static_cast<std::size_t>(c)]) sum += var[k], ++n;
+    if (!(sum > 0)) return Eigen::VectorXd::Ones(C);
+    w[c] = 1 / std::sqrt(sum / n);
+  }
+  return w;
 }
 
 }  // namespace coart

@@ -1,0 +1,153 @@
+#pragma once
+/// \file normalize.hpp
+/// Per-recording normalization. Marker and EMA recordings (TRC, C3D, MOCHA EST) do not share an
+/// origin: sensors sit a few millimetres elsewhere and the head rests elsewhere from one session
+/// to the next, so a model learned on one recording would score the offset, not the speech, on
+/// another. Each recording is centred on its own mean (or its rest pose: the mean over its
+/// silence) and, optionally, scaled per channel to its own standard deviation, then put in the
+/// frame of the training recordings (their average centre and scale), where the model lives:
+///
+///     x' = (x - centre_r) / scale_r * scale + centre        per channel, recording r
+///
+/// Blendshape weights and FLAME parameters share an origin (0 = the neutral face) and are left
+/// as they are by default (Centre::automatic: mean for MotionTrack::per_recording_origin tracks).
+///
+///     coart::RecordingFrame f = coart::recording_frame(track, phones, {coart::Centre::mean});
+///     coart::MotionTrack moved = coart::normalize(track, f, model_frame);
+
+#include <coart/core/error.hpp>
+#include <coart/phone/alignment.hpp>
+#include <coart/prep/motion_track.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace coart {
+
+/// The values are the model file's (version 6).
+enum class Centre : std::uint8_t { automatic = 0, none = 1, mean = 2, rest = 3 };
+
+inline std::string_view centre_name(Centre c) {
+  switch (c) {
+    case Centre::automatic: return "auto";
+    case Centre::none: return "none";
+    case Centre::mean: return "mean";
+    case Centre::rest: return "rest";
+  }
+  return "?";
+}
+
+/// "auto", "none", "mean" or "rest"; throws OptionError otherwise.
+inline Centre parse_centre(std::string_view s) {
+  for (Centre c : {Centre::automatic, Centre::none, Centre::mean, Centre::rest})
+    if (s == centre_name(c)) return c;
+  throw OptionError("normalization: expected auto, none, mean or rest, not '" + std::string(s) +
+                    "'");
+}
+
+struct NormalizeOptions {
+  Centre centre = Centre::automatic;
+  bool scale = false;  ///< also divide each channel by the recording's standard deviation
+};
+
+/// Where one recording sits: per channel, its centre and scale (ones without scaling). An
+/// empty frame (Centre::none) leaves values alone.
+struct RecordingFrame {
+  Centre centre = Centre::none;
+  Eigen::VectorXd offset;  ///< #C, or empty for none
+  Eigen::VectorXd scale;   ///< #C, or empty for none
+
+  bool empty() const { return offset.size() == 0; }
+};
+
+/// The frame of a recording: its mean over every complete frame (Centre::mean), or over the
+/// frames inside its silences (Centre::rest; the mean when it has none). `phones` are in the
+/// track's time (only Centre::rest reads them). Throws NumericError when a channel has no
+/// value, OptionError when scaling a channel that does not move.
+inline RecordingFrame recording_frame(const MotionTrack& t, const PhoneSequence& phones,
+                                      const NormalizeOptions& o) {
+  RecordingFrame f;
+  f.centre = o.centre == Centre::automatic ? (t.per_recording_origin ? Centre::mean : Centre::none)
+                                           : o.centre;
+  if (f.centre == Centre::none) return f;
+  const Eigen::Index C = t.channel_count();
+  // per channel: the count, sum and sum of squares of the finite values of the frames `keep` takes
+  struct Sums {
+    Eigen::ArrayXd n, sum, sq;
+  };
+  auto sums = [&](auto&& keep) {
+    Sums s{Eigen::ArrayXd::Zero(C), Eigen::ArrayXd::Zero(C), Eigen::ArrayXd::Zero(C)};
+    for (Eigen::Index r = 0; r < t.frames(); ++r) {
+      if (!keep(t.times[static_cast<std::size_t>(r)])) continue;
+      for (Eigen::Index c = 0; c < C; ++c)
+        if (const double v = t.values(r, c); std::isfinite(v)) ++s.n[c], s.sum[c] += v, s.sq[c] += v * v;
+    }
+    return s;
+  };
+  const Sums all = sums([](double) { return true; });
+  for (Eigen::Index c = 0; c < C; ++c)
+    if (all.n[c] < 1)
+      throw NumericError(t.source + ": channel '" + t.channels[static_cast<std::size_t>(c)] +
+                         "' has no value to normalize by");
+  f.offset = (all.sum / all.n).matrix();
+  if (f.centre == Centre::rest) {
+    const Sums rest = sums([&](double time) {
+      for (const auto& p : phones.phones)
+        if (p.id == 0 && time >= p.start && time < p.end) return true;
+      return false;
+    });
+    if ((rest.n >= 2).all())
+      f.offset = (rest.sum / rest.n).matrix();
+    else
+      f.centre = Centre::mean;  // no rest to speak of
+  }
+  f.scale = Eigen::VectorXd::Ones(C);
+  if (o.scale) {  // the spread of the whole recording, whatever the centre
+    const Eigen::ArrayXd var = (all.sq / all.n - (all.sum / all.n).square()).max(0.0);
+    for (Eigen::Index c = 0; c < C; ++c) {
+      if (!(var[c] > 1e-24))
+        throw OptionError(t.source + ": channel '" + t.channels[static_cast<std::size_t>(c)] +
+                          "' does not move: it cannot be scaled (normalize without scaling)");
+      f.scale[c] = std::sqrt(var[c]);
+    }
+  }
+  return f;
+}
+
+/// The average of the training recordings' frames: where a model learned on them lives.
+inline RecordingFrame average_frame(const std::vector<RecordingFrame>& frames) {
+  RecordingFrame a;
+  if (frames.empty() || frames.front().empty()) return a;
+  a.centre = frames.front().centre;
+  a.offset = Eigen::VectorXd::Zero(frames.front().offset.size());
+  a.scale = a.offset;
+  for (const auto& f : frames) {
+    if (f.offset.size() != a.offset.size())
+      throw DimensionError("normalization: recordings with different channel counts");
+    a.offset += f.offset;
+    a.scale += f.scale;
+  }
+  a.offset /= static_cast<double>(frames.size());
+  a.scale /= static_cast<double>(frames.size());
+  return a;
+}
+
+/// The track moved from its own frame `from` into `to`: (x - from.offset) / from.scale *
+/// to.scale + to.offset per channel. An empty `from` or `to` returns the track unchanged.
+inline MotionTrack normalize(MotionTrack t, const RecordingFrame& from, const RecordingFrame& to) {
+  if (from.empty() || to.empty()) return t;
+  if (from.offset.size() != t.channel_count() || to.offset.size() != t.channel_count())
+    throw DimensionError(t.source + ": normalization for " + std::to_string(to.offset.size()) +
+                         " channels, the track has " + std::to_string(t.channel_count()));
+  const Eigen::ArrayXd a = to.scale.array() / from.scale.array();
+  const Eigen::ArrayXd b = to.offset.array() - from.offset.array() * a;
+  for (Eigen::Index r = 0; r < t.frames(); ++r)
+    t.values.row(r) = (t.values.row(r).array() * a.transpose() + b.transpose()).matrix();
+  return t;
+}
+
+}  // namespace coart
