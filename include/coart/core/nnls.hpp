@@ -1,7 +1,7 @@
 #pragma once
 /// \file nnls.hpp
 /// Non-negative least squares for small systems: minimize ||A x - b||^2 subject to x >= 0, where
-/// A is K x N with N <= 8 known at compile time (K any). This is eq. 1 and eq. 5 of the paper:
+/// A is K x N with N <= 16 known at compile time (K any). This is eq. 1 and eq. 5 of the paper:
 /// a frame P_T expressed as a non-negative blend of the n phoneme samples around it.
 ///
 /// The solver is Lawson-Hanson's active-set method run on the normal equations (N x N Gram
@@ -73,7 +73,7 @@ Eigen::Matrix<Scalar, N, 1> nnls_passive_solve(const Eigen::Matrix<Scalar, N, N>
 template <int N, class Scalar = double>
 NnlsResult<N, Scalar> nnls_gram(const Eigen::Matrix<Scalar, N, N>& g,
                                 const Eigen::Matrix<Scalar, N, 1>& c, Scalar btb) {
-  static_assert(N >= 1 && N <= 8, "coart: NNLS_SUPPORTS_1_TO_8_UNKNOWNS");
+  static_assert(N >= 1 && N <= 16, "coart: NNLS_SUPPORTS_1_TO_16_UNKNOWNS");
   using Vector = Eigen::Matrix<Scalar, N, 1>;
   if (!g.allFinite() || !c.allFinite() || !std::isfinite(btb))
     throw NumericError("nnls: the system contains NaN or infinity");

@@ -7,8 +7,9 @@
 /// morph target per shape (POSITION deltas; a sparse accessor when the shape moves few enough
 /// vertices that sparse storage is smaller), the target names in `mesh.extras.targetNames` (the
 /// convention Blender, three.js and Babylon read), and optionally an animation of the morph
-/// weights (LINEAR keys at the frame times). add_weight_animation() adds an animation to an
-/// existing rig .glb, matching curve names to its target names.
+/// weights (LINEAR keys at the frame times). animate_rig() adds an animation to an existing rig
+/// .glb, every mesh with morph targets, keeping the rig's own animations; its targets are matched
+/// to the curves by io/rig_targets.hpp.
 ///
 /// Layout follows the glTF 2.0 specification: a 12-byte header, a JSON chunk padded with spaces
 /// and a BIN chunk padded with zeros to 4 bytes; every accessor has its byteOffset aligned to its
@@ -19,6 +20,7 @@
 ///     coart::write_file_atomically("face.glb", coart::rig_to_glb(rig));
 
 #include <coart/core/error.hpp>
+#include <coart/io/rig_targets.hpp>
 #include <coart/io/write.hpp>
 
 #define COART_DETAIL_INSIDE
@@ -52,6 +54,9 @@ struct WeightAnimation {
   std::vector<float> times;
   std::vector<std::string> names;  ///< curve names; matched to target names
   Eigen::MatrixXf weights;         ///< #frames by #names
+  /// Curves from this index on are secondary (viseme weights beside the channels): they drive
+  /// targets by name only when no target matched a primary curve (io/rig_targets.hpp).
+  std::size_t secondary_from = static_cast<std::size_t>(-1);
 };
 
 /// Keep the vertices some shape moves by more than `threshold` (any coordinate) and the
@@ -175,8 +180,9 @@ inline Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> vertex_normals(c
   return out;
 }
 
-inline void add_animation(GltfBuilder& b, const WeightAnimation& a,
-                          const std::vector<std::string>& targets, int node = 0) {
+/// Append the animation `a` of the plan's targets (frames by curves) as one glTF animation: one
+/// sampler per mesh, one channel per node that shows it.
+inline void add_animation(GltfBuilder& b, const WeightAnimation& a, const TargetPlan& plan) {
   const auto frames = static_cast<Eigen::Index>(a.times.size());
   if (frames < 1) throw OptionError("glTF animation: no frames");
   if (a.weights.rows() != frames || a.weights.cols() != static_cast<Eigen::Index>(a.names.size()))
@@ -184,23 +190,6 @@ inline void add_animation(GltfBuilder& b, const WeightAnimation& a,
   for (std::size_t i = 1; i < a.times.size(); ++i)
     if (!(a.times[i] > a.times[i - 1]))
       throw OptionError("glTF animation: times must increase (frame " + std::to_string(i) + ")");
-  // output: for each frame, one weight per target (0 where no curve names the target)
-  // (a target XLeft / XRight with no curve of its own takes curve X: BEAT's cheekPuff)
-  std::vector<float> out(static_cast<std::size_t>(frames) * targets.size(), 0.0f);
-  auto base = [](const std::string& n) {
-    for (const char* side : {"Left", "Right"})
-      if (n.size() > std::strlen(side) && n.ends_with(side))
-        return n.substr(0, n.size() - std::strlen(side));
-    return n;
-  };
-  for (std::size_t t = 0; t < targets.size(); ++t) {
-    const bool own = std::find(a.names.begin(), a.names.end(), targets[t]) != a.names.end();
-    for (std::size_t c = 0; c < a.names.size(); ++c)
-      if (a.names[c] == targets[t] || (!own && a.names[c] == base(targets[t])))
-        for (Eigen::Index f = 0; f < frames; ++f)
-          out[static_cast<std::size_t>(f) * targets.size() + t] =
-              a.weights(f, static_cast<Eigen::Index>(c));
-  }
   const int in_view = b.view(a.times.data(), a.times.size() * 4);
   const int input = b.accessor({{"bufferView", in_view},
                                 {"componentType", 5126},
@@ -208,15 +197,34 @@ inline void add_animation(GltfBuilder& b, const WeightAnimation& a,
                                 {"type", "SCALAR"},
                                 {"min", {a.times.front()}},
                                 {"max", {a.times.back()}}});
-  const int out_view = b.view(out.data(), out.size() * 4);
-  const int output = b.accessor({{"bufferView", out_view},
-                                 {"componentType", 5126},
-                                 {"count", out.size()},
-                                 {"type", "SCALAR"}});
-  b.doc["animations"].push_back(
-      {{"name", a.name},
-       {"samplers", {{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}}},
-       {"channels", {{{"sampler", 0}, {"target", {{"node", node}, {"path", "weights"}}}}}}});
+  nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array();
+  for (const auto& mt : plan.meshes) {
+    if (mt.nodes.empty()) continue;
+    // for each frame, one weight per target (0 where nothing drives it)
+    const std::size_t n = mt.targets.size();
+    std::vector<float> out(static_cast<std::size_t>(frames) * n, 0.0f);
+    for (std::size_t t = 0; t < n; ++t)
+      if (mt.drive[t])
+        for (const auto& [c, w] : mt.drive[t]->terms)
+          for (Eigen::Index f = 0; f < frames; ++f)
+            out[static_cast<std::size_t>(f) * n + t] +=
+                static_cast<float>(w) * a.weights(f, static_cast<Eigen::Index>(c));
+    const int out_view = b.view(out.data(), out.size() * 4);
+    const int output = b.accessor({{"bufferView", out_view},
+                                   {"componentType", 5126},
+                                   {"count", out.size()},
+                                   {"type", "SCALAR"}});
+    samplers.push_back({{"input", input}, {"output", output}, {"interpolation", "LINEAR"}});
+    for (int node : mt.nodes)
+      channels.push_back(
+          {{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", "weights"}}}});
+  }
+  if (!b.doc.contains("animations")) b.doc["animations"] = nlohmann::json::array();
+  auto& anims = b.doc["animations"];
+  for (std::size_t i = anims.size(); i-- > 0;)  // one of the same name is replaced
+    if (anims[i].is_object() && anims[i].contains("name") && anims[i]["name"] == a.name)
+      anims.erase(i);
+  anims.push_back({{"name", a.name}, {"samplers", samplers}, {"channels", channels}});
 }
 
 }  // namespace detail
@@ -327,7 +335,7 @@ inline std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation =
   b.doc["meshes"] = {mesh};
   if (animation) {
     if (rig.shapes.empty()) throw OptionError("glTF rig: an animation needs morph targets");
-    detail::add_animation(b, *animation, rig.names);
+    detail::add_animation(b, *animation, plan_targets(b.doc, "glTF rig", animation->names));
   }
   return b.glb();
 }
@@ -392,32 +400,65 @@ inline Glb parse_glb(std::string_view bytes, const std::string& source) {
   return g;
 }
 
-/// A rig .glb with an animation of its morph weights added (replacing any it had).
-inline std::string add_weight_animation(std::string_view rig_glb, const std::string& source,
-                                        const WeightAnimation& a) {
+/// A rig animated: the .glb bytes and what drove which target.
+struct AnimatedRig {
+  std::string glb;
+  TargetPlan plan;
+};
+
+/// A rig .glb with the animation `a` of its morph weights added under `a.name` (replacing an
+/// animation of that name; the rig's other animations are kept). Every mesh with morph targets
+/// is animated, its targets matched to the curves `a.names` as plan_targets() does (curves from
+/// `a.secondary_from` on are secondary: viseme curves), or through `map`. A rig none of whose
+/// targets any curve drives is a ParseError naming the rig and its targets: never an animation
+/// of zeros.
+inline AnimatedRig animate_rig(std::string_view rig_glb, const std::string& source,
+                               const WeightAnimation& a, const TargetMap* map = nullptr) {
   Glb g = parse_glb(rig_glb, source);
-  const auto targets = g.target_names();
-  if (targets.empty())
-    throw ParseError(Location{source},
-                     "the rig has no named morph targets (mesh.extras.targetNames)");
-  int node = -1;
   {
     const detail::JsonAt j(g.doc, source);
-    for (const char* key : {"bufferViews", "accessors", "nodes"})
+    for (const char* key : {"bufferViews", "accessors", "nodes", "meshes", "animations"})
       if (j.has(key)) j[key].expect_array();
-    for (std::size_t n = 0; j.has("nodes") && n < j["nodes"].size(); ++n)
-      if (j["nodes"][n].has("mesh") && j["nodes"][n]["mesh"].index() == 0)
-        node = static_cast<int>(n);
   }
-  if (node < 0) throw ParseError(Location{source}, "no node carries the rig's mesh");
+  AnimatedRig r;
+  r.plan = plan_targets(g.doc, source, a.names, a.secondary_from, map);
+  if (r.plan.meshes.empty())
+    throw ParseError(Location{source}, "the rig has no mesh with morph targets");
+  bool shown = false;
+  for (const auto& mt : r.plan.meshes) shown = shown || !mt.nodes.empty();
+  if (!shown) throw ParseError(Location{source}, "no node carries a mesh with morph targets");
+  if (r.plan.matched() == 0) {
+    std::vector<std::string> names;
+    for (const auto& mt : r.plan.meshes)
+      for (std::size_t t = 0; t < mt.targets.size(); ++t)
+        names.push_back(mt.targets[t].empty() ? mt.name + "/" + std::to_string(t) : mt.targets[t]);
+    std::string list;
+    for (std::size_t i = 0; i < names.size() && i < 20; ++i) list += (i ? ", " : "") + names[i];
+    if (names.size() > 20) list += ", ...";
+    const bool unnamed = std::all_of(names.begin(), names.end(), [](const std::string& n) {
+      return n.find('/') != std::string::npos;
+    });
+    throw ParseError(
+        Location{source},
+        "no morph target matches a curve of the animation (targets: " + list + ")" +
+            (unnamed ? "; the rig names no targets (mesh.extras.targetNames): give a map "
+                       "(--target-map) with MESH/INDEX keys"
+                     : "; give a map (--target-map) from target names to curves"));
+  }
   detail::GltfBuilder b;
   b.doc = std::move(g.doc);
   b.bin = std::move(g.bin);
-  b.doc.erase("animations");
   if (!b.doc.contains("bufferViews")) b.doc["bufferViews"] = nlohmann::json::array();
   if (!b.doc.contains("accessors")) b.doc["accessors"] = nlohmann::json::array();
-  detail::add_animation(b, a, targets, node);
-  return b.glb();
+  detail::add_animation(b, a, r.plan);
+  r.glb = b.glb();
+  return r;
+}
+
+/// animate_rig() without a map, its bytes only.
+inline std::string add_weight_animation(std::string_view rig_glb, const std::string& source,
+                                        const WeightAnimation& a) {
+  return animate_rig(rig_glb, source, a).glb;
 }
 
 }  // namespace coart

@@ -1,0 +1,263 @@
+#pragma once
+/// \file rhubarb.hpp
+/// Mouth cues for 2-D animation in the formats of Rhubarb Lip Sync: the mouth shapes A-H and X
+/// (A closed: P B M; B slightly open, teeth together: most consonants, EE; C open: EH IH AH EY;
+/// D wide open: AA AE AY AW; E slightly rounded: AO ER; F puckered: UW OW W; G F V; H L; X idle,
+/// for silence), as TSV (`start<TAB>shape` lines, ending with the end time and X) or JSON
+/// (`{"metadata": {"soundFile", "duration"}, "mouthCues": [{"start", "end", "value"}]}`).
+///
+/// mouth_cues() turns one shape per frame into cues with Rhubarb's timing rules, in centiseconds
+/// as Rhubarb keeps time: a pause (X) shorter than 0.12 s inside speech holds the shape before
+/// it, one of up to 0.35 s relaxes to B (C where B comes next); a cue shorter than 0.07 s merges
+/// into the longer of its neighbours, except closures (A), which take time from a neighbour that
+/// can spare it, so every P, B and M still closes the mouth; silence before and after the speech
+/// is X. animation_mouth_cues() picks each frame's shape from the phone whose key shape weighs
+/// most in that frame of a synthesized animation (so the cues follow the model's co-articulated
+/// timing, not the raw phone boundaries). parse_mouth_cues() reads both formats back.
+///
+///     const auto cues = coart::mouth_cues(times, shapes, duration);
+///     coart::write_file_atomically("speech.tsv", coart::mouth_cues_tsv(cues));
+
+#include <coart/core/error.hpp>
+
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#include <coart/detail/text.hpp>
+#undef COART_DETAIL_INSIDE
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace coart {
+
+/// One cue: `shape` from `start` to `end` (seconds).
+struct MouthCue {
+  double start = 0, end = 0;
+  char shape = 'X';
+  friend bool operator==(const MouthCue&, const MouthCue&) = default;
+};
+
+/// Rhubarb's shape for an ARPAbet phone (stress digits and case ignored; silence and unknown
+/// labels are X).
+inline char rhubarb_shape(std::string_view phone) {
+  std::string p;
+  for (char c : phone)
+    if (!std::isdigit(static_cast<unsigned char>(c)))
+      p += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  struct Row {
+    const char* phones;
+    char shape;
+  };
+  static constexpr Row table[] = {
+      {" P B M ", 'A'},       {" F V ", 'G'},
+      {" L ", 'H'},           {" UW OW W UH ", 'F'},
+      {" AO ER OY ", 'E'},    {" AA AE AY AW ", 'D'},
+      {" EH IH AH EY ", 'C'}, {" IY T D K G NG HH S Z SH ZH CH JH TH DH N R Y ", 'B'}};
+  const std::string needle = " " + p + " ";
+  for (const auto& r : table)
+    if (std::string_view(r.phones).find(needle) != std::string_view::npos) return r.shape;
+  return 'X';
+}
+
+inline bool is_rhubarb_shape(char c) { return (c >= 'A' && c <= 'H') || c == 'X'; }
+
+/// Cues from one shape per frame: frame i shows shapes[i] from times[i] to times[i + 1] (the
+/// last to `end`), with the timing rules of the file comment. Times in seconds, increasing.
+inline std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span<const char> shapes,
+                                        double end) {
+  if (times.size() != shapes.size()) throw DimensionError("mouth cues: #times != #shapes");
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])))
+      throw OptionError("mouth cues: frame times must be finite and increase (frame " +
+                        std::to_string(i) + ")");
+    if (!is_rhubarb_shape(shapes[i]))
+      throw OptionError(std::string("mouth cues: '") + shapes[i] + "' is not a shape A-H or X");
+  }
+  // centiseconds
+  auto cs = [](double t) { return static_cast<long long>(std::llround(t * 100)); };
+  struct Run {
+    long long a, b;
+    char s;
+  };
+  std::vector<Run> runs;
+  const long long stop = cs(end);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const long long a = std::max(0LL, cs(times[i]));
+    const long long b = std::min(stop, i + 1 < times.size() ? cs(times[i + 1]) : stop);
+    if (b <= a) continue;
+    if (!runs.empty() && runs.back().s == shapes[i] && runs.back().b == a)
+      runs.back().b = b;
+    else
+      runs.push_back({a, b, shapes[i]});
+  }
+  auto merge_equal = [&]() {
+    std::vector<Run> out;
+    for (const auto& r : runs)
+      if (!out.empty() && out.back().s == r.s)
+        out.back().b = r.b;
+      else
+        out.push_back(r);
+    runs = std::move(out);
+  };
+  // pauses inside speech
+  for (std::size_t i = 1; i + 1 < runs.size(); ++i) {
+    if (runs[i].s != 'X') continue;
+    const long long d = runs[i].b - runs[i].a;
+    if (d < 12)
+      runs[i].s = runs[i - 1].s;
+    else if (d <= 35)
+      runs[i].s = runs[i + 1].s == 'B' ? 'C' : 'B';
+  }
+  merge_equal();
+  // minimum duration 7 cs
+  constexpr long long min_cs = 7;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const long long d = runs[i].b - runs[i].a;
+      if (d >= min_cs || runs.size() == 1) continue;
+      const bool first = i == 0, last = i + 1 == runs.size();
+      if (runs[i].s == 'A') {  // a closure keeps its place: take time from a neighbour
+        const long long need = min_cs - d;
+        if (!last && runs[i + 1].b - runs[i + 1].a - need >= min_cs) {
+          runs[i].b += need, runs[i + 1].a += need;
+          changed = true;
+          break;
+        }
+        if (!first && runs[i - 1].b - runs[i - 1].a - need >= min_cs) {
+          runs[i].a -= need, runs[i - 1].b -= need;
+          changed = true;
+          break;
+        }
+      }
+      const long long left = first ? -1 : runs[i - 1].b - runs[i - 1].a;
+      const long long right = last ? -1 : runs[i + 1].b - runs[i + 1].a;
+      if (right > left)
+        runs[i + 1].a = runs[i].a;
+      else
+        runs[i - 1].b = runs[i].b;
+      runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(i));
+      merge_equal();
+      changed = true;
+      break;
+    }
+  }
+  auto sec = [](long long c) { return static_cast<double>(c) / 100; };
+  std::vector<MouthCue> cues;
+  if (runs.empty() || runs.front().a > 0)
+    cues.push_back({0, runs.empty() ? sec(stop) : sec(runs.front().a), 'X'});
+  for (const auto& r : runs) cues.push_back({sec(r.a), sec(r.b), r.s});
+  if (cues.back().end < sec(stop)) cues.push_back({cues.back().end, sec(stop), 'X'});
+  return cues;
+}
+
+/// The cues of a synthesized animation (synth/synthesize.hpp's Animation: times, and per frame
+/// the weights of the phones' key shapes; `phones` names the model's phones): each frame shows
+/// the shape of its heaviest phone (X where it has none), until `end` seconds.
+template <class Animation>
+std::vector<MouthCue> animation_mouth_cues(const Animation& a, std::span<const std::string> phones,
+                                           double end) {
+  std::vector<char> shapes;
+  shapes.reserve(a.times.size());
+  for (std::size_t f = 0; f < a.times.size(); ++f) {
+    char shape = 'X';
+    float best = 0;
+    if (f + 1 < a.weight_begin.size())
+      for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
+        if (a.weights[k].weight > best && a.weights[k].phone < phones.size()) {
+          best = a.weights[k].weight;
+          shape = rhubarb_shape(phones[a.weights[k].phone]);
+        }
+    shapes.push_back(shape);
+  }
+  return mouth_cues(a.times, shapes, end);
+}
+
+namespace detail {
+inline std::string format_cs(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", t);
+  return buf;
+}
+}  // namespace detail
+
+/// Rhubarb's TSV: `start<TAB>shape` per cue, then the end time with X.
+inline std::string mouth_cues_tsv(const std::vector<MouthCue>& cues) {
+  std::string s;
+  for (const auto& c : cues) s += detail::format_cs(c.start) + "\t" + c.shape + "\n";
+  if (!cues.empty()) s += detail::format_cs(cues.back().end) + "\tX\n";
+  return s;
+}
+
+/// Rhubarb's JSON: metadata (soundFile, duration) and mouthCues.
+inline std::string mouth_cues_json(const std::vector<MouthCue>& cues,
+                                   const std::string& sound_file = "") {
+  std::string s =
+      "{\n  \"metadata\": {\n    \"soundFile\": " +
+      nlohmann::json(sound_file).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+      ",\n    \"duration\": " + detail::format_cs(cues.empty() ? 0 : cues.back().end) +
+      "\n  },\n  \"mouthCues\": [\n";
+  for (std::size_t i = 0; i < cues.size(); ++i)
+    s += "    { \"start\": " + detail::format_cs(cues[i].start) +
+         ", \"end\": " + detail::format_cs(cues[i].end) + ", \"value\": \"" + cues[i].shape +
+         "\" }" + (i + 1 < cues.size() ? ",\n" : "\n");
+  return s + "  ]\n}\n";
+}
+
+/// Read cues back from Rhubarb TSV or JSON (told apart by a leading '{'). Errors name the file
+/// and the line or JSON pointer.
+inline std::vector<MouthCue> parse_mouth_cues(std::string_view text, const std::string& source) {
+  std::vector<MouthCue> cues;
+  const auto body = detail::trim(text);
+  if (!body.empty() && body.front() == '{') {
+    const nlohmann::json j = detail::parse_json(text, source);
+    const detail::JsonAt root(j, source);
+    const auto list = root["mouthCues"];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto c = list[i];
+      const std::string v = c["value"].string();
+      if (v.size() != 1 || !is_rhubarb_shape(v[0]))
+        c["value"].fail("expected a shape A-H or X, found '" + v + "'");
+      MouthCue m{c["start"].number(), c["end"].number(), v[0]};
+      if (!(m.end > m.start) || (!cues.empty() && std::abs(m.start - cues.back().end) > 1e-9))
+        c.fail("a cue must start where the previous one ended and end after it starts");
+      cues.push_back(m);
+    }
+    return cues;
+  }
+  detail::LineCursor lines(text);
+  std::string_view line;
+  std::vector<std::pair<double, char>> rows;
+  while (lines.next(line)) {
+    if (detail::trim(line).empty()) continue;
+    const Location where = Location::at_line(source, lines.line());
+    const auto f = detail::split(detail::trim(line), "\t", true);
+    if (f.size() != 2)
+      throw ParseError(where, "expected 'TIME<TAB>SHAPE', found " + detail::quoted(line));
+    const double t = detail::parse_double(detail::trim(f[0]), where, "a time in seconds");
+    const auto shape = detail::trim(f[1]);
+    if (shape.size() != 1 || !is_rhubarb_shape(shape[0]))
+      throw ParseError(where, "expected a shape A-H or X, found " + detail::quoted(shape));
+    if (!rows.empty() && !(t > rows.back().first))
+      throw ParseError(where, "time " + detail::format_number(t) + " does not come after " +
+                                  detail::format_number(rows.back().first));
+    rows.emplace_back(t, shape[0]);
+  }
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i)
+    cues.push_back({rows[i].first, rows[i + 1].first, rows[i].second});
+  return cues;
+}
+
+inline std::vector<MouthCue> read_mouth_cues(const std::string& path) {
+  return parse_mouth_cues(detail::read_file(path), path);
+}
+
+}  // namespace coart
