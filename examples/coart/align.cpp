@@ -183,7 +183,7 @@ Action add_animate(CLI::App& app) {
   auto in = std::make_shared<SpeechInput>();
   auto model = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  auto rig = std::make_shared<std::string>();
+  auto output = std::make_shared<OutputOptions>();
   auto phones_out = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto job = std::make_shared<SynthJob>();
@@ -197,30 +197,29 @@ Action add_animate(CLI::App& app) {
       ->capture_default_str();
   add_max_frames(cmd, *job);
   cmd->add_option("-o,--output", *out,
-                  "Animation: .glb (the rig, animated; starts with the audio), .json or .csv")
+                  "Animation: .glb (the rig, animated; starts with the audio), .json, .csv or "
+                  ".tsv (mouth cues)")
       ->required();
-  cmd->add_option("--rig", *rig, "Rig .glb for -o .glb (default: the bundled ICT mouth rig)")
-      ->check(CLI::ExistingFile);
+  add_output_options(cmd, *output);
   cmd->add_option("--phones", *phones_out, "Also write the timed phones (.TextGrid, .lab, .json)");
   const auto articulation = add_articulation_options(cmd, *job);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
     articulation();
-    const std::string ext = lower_ext(*out);
-    if (ext != ".csv" && ext != ".json" && ext != ".glb")
-      throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
-    check_outputs_distinct({in->audio, in->transcript, *model, job->keys, *rig},
-                           {*out, *phones_out});
+    check_output_format(*out, *output);
+    check_outputs_distinct(
+        {in->audio, in->transcript, *model, job->keys, output->rig, output->target_map},
+        {*out, *phones_out});
     job->load_model(*model);
     const AudioAlignment r = in->run();
     job->phones = r.phones;
     const SynthResult sr = run_synth(*job);
     OutputSet outputs;  // both or neither
-    write_animation(outputs, *out, sr, *rig);
+    nlohmann::json s = sr.summary;
+    s.update(write_animation(outputs, *out, sr, *output));
     if (!phones_out->empty()) write_phones(outputs, *phones_out, r);
     outputs.commit();
-    nlohmann::json s = sr.summary;
     s["output"] = *out;
     s["speech"] = in->audio;
     s["mode"] = r.recognized ? "recognized" : "aligned";

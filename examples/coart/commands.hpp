@@ -4,6 +4,7 @@
 #include <coart/io/write.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/synth/synthesize.hpp>
+#include <coart/synth/visemes.hpp>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -156,7 +157,20 @@ struct SynthResult {
   Animation animation;
   std::vector<std::string> phones;  ///< the model's phone set (weights refer to it)
   nlohmann::json summary;
+  std::optional<VisemeKeys> visemes;  ///< the model's Oculus viseme key shapes, when it has them
 };
+/// How an animation is written: the rig for .glb, the mapping of its targets, viseme weights
+/// instead of channels, and the layout of .csv/.json/.tsv outputs.
+struct OutputOptions {
+  std::string rig;         ///< "" = the bundled rig
+  std::string target_map;  ///< "" = match by name only
+  std::string visemes = "none";
+  std::string format = "auto";
+};
+/// --rig, --target-map, --visemes, --format for a command that writes animation.
+void add_output_options(CLI::App* cmd, OutputOptions& o);
+/// Refuse an output name that does not fit the options, before any work.
+void check_output_format(const std::string& path, const OutputOptions& o);
 /// Add --max-frames (the longest animation synthesized) to a command that synthesizes.
 void add_max_frames(CLI::App* cmd, SynthJob& job);
 /// The tool reads alignments with the ARPAbet phone set: a model of another (or renamed) phone
@@ -164,11 +178,10 @@ void add_max_frames(CLI::App* cmd, SynthJob& job);
 void check_model_phones(const ModelInfo& info, const std::string& path);
 /// Dispatch on the model file's order and degree; write .csv or .json.
 SynthResult run_synth(const SynthJob& job);
-/// .csv, .json, or .glb (the rig with the animation; "" = the bundled rig).
-void write_animation(const std::string& path, const SynthResult& r, const std::string& rig);
-/// The same, as one of several outputs written together.
-void write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
-                     const std::string& rig);
+/// .csv, .json, .tsv or .glb as `o` says, as one of several outputs written together; prints
+/// the rig's targeting report on stderr; returns what the summary adds ("rig", "visemes").
+nlohmann::json write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
+                               const OutputOptions& o);
 /// A file of the bundled default assets (examples/assets).
 std::string default_asset(const std::string& name);
 SynthResult synth_order2(const SynthJob&);

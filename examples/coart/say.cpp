@@ -120,12 +120,13 @@ Action add_say(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto wav = std::make_shared<std::string>();
   auto csv = std::make_shared<std::string>();
-  auto rig = std::make_shared<std::string>();
+  auto output = std::make_shared<OutputOptions>();
   auto voice = std::make_shared<std::string>("voice_kal_diphone");
   auto json = std::make_shared<bool>(false);
   auto job = std::make_shared<SynthJob>();
   cmd->add_option("text", *text, "What to say")->required();
-  cmd->add_option("-o,--output", *out, "Animation: .glb (the rig, animated), .json or .csv")
+  cmd->add_option("-o,--output", *out,
+                  "Animation: .glb (the rig, animated), .json, .csv or .tsv (mouth cues)")
       ->required();
   cmd->add_option("--wav", *wav, "Write the speech here (in sync with the animation)");
   cmd->add_option("--csv", *csv, "Also write the curves as CSV");
@@ -133,8 +134,7 @@ Action add_say(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--keys", job->keys, "Key shapes: model, means, or a key-set JSON file")
       ->capture_default_str();
-  cmd->add_option("--rig", *rig, "Rig .glb (default: the bundled ICT mouth rig)")
-      ->check(CLI::ExistingFile);
+  add_output_options(cmd, *output);
   cmd->add_option("--fps", job->fps, "Frames per second")
       ->check(finite_range(1.0, 1000.0))
       ->capture_default_str();
@@ -157,7 +157,12 @@ Action add_say(CLI::App& app) {
         fs::remove_all(p, ec);
       }
     } cleanup{tmp};
-    check_outputs_distinct({*model, job->keys, *rig}, {*out, *csv, *wav});
+    check_output_format(*out, *output);
+    OutputOptions csv_output = *output;  // --csv: curves (or Live Link Face), never cues
+    if (csv_output.format == "rhubarb") csv_output.format = "auto";
+    if (!csv->empty()) check_output_format(*csv, csv_output);
+    check_outputs_distinct({*model, job->keys, output->rig, output->target_map},
+                           {*out, *csv, *wav});
     progress("Festival: speaking");
     festival_say(*text, tmp, *voice);
     progress_done();
@@ -165,11 +170,11 @@ Action add_say(CLI::App& app) {
     job->phones = read_alignment((tmp / "speech.segs").string());
     const SynthResult r = run_synth(*job);
     OutputSet outputs;  // all three or none
-    write_animation(outputs, *out, r, *rig);
-    if (!csv->empty()) write_animation(outputs, *csv, r, *rig);
+    nlohmann::json s = r.summary;
+    s.update(write_animation(outputs, *out, r, *output));
+    if (!csv->empty()) write_animation(outputs, *csv, r, csv_output);
     if (!wav->empty()) outputs.add(*wav, detail::read_file((tmp / "speech.wav").string()));
     outputs.commit();
-    nlohmann::json s = r.summary;
     s["output"] = *out;
     s["phones"] = job->phones.size();
     s["duration"] = job->phones.end();

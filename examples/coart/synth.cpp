@@ -6,7 +6,9 @@
 #undef COART_DETAIL_INSIDE
 
 #include <coart/io/gltf.hpp>
+#include <coart/io/live_link_csv.hpp>
 #include <coart/io/read.hpp>
+#include <coart/io/rhubarb.hpp>
 #include <coart/io/write.hpp>
 #include <coart/model/model_file.hpp>
 
@@ -120,28 +122,141 @@ void check_model_phones(const ModelInfo& info, const std::string& path) {
                                            std::string(names[p]) + "' there");
 }
 
-void write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
-                     const std::string& rig) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".glb") {
-    const std::string rig_path = rig.empty() ? default_asset("ict-mouth.glb") : rig;
-    WeightAnimation a;
-    a.names = r.animation.channels;
-    a.weights = r.animation.values.cast<float>();
-    for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
-    out.add(path, add_weight_animation(detail::read_file(rig_path), rig_path, a));
-  } else if (ext == ".json")
-    out.add(path, detail::dump_json(animation_json(r)) + "\n");
-  else if (ext == ".csv")
-    out.add(path, motion_text(path, r.animation.track()));
-  else
-    throw OptionError("-o " + path + ": unknown output format (use .csv, .json or .glb)");
+void add_output_options(CLI::App* cmd, OutputOptions& o) {
+  cmd->add_option("--rig", o.rig, "Rig .glb for -o .glb (default: the bundled ICT mouth rig)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--target-map", o.target_map,
+                  "JSON map from the rig's morph targets (names, or MESH/INDEX) to curves, "
+                  "weighted sums of curves, or visemes (docs/formats.md#rig-targets)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--visemes", o.visemes,
+                  "oculus: write the weights of the 15 Oculus visemes (viseme_sil .. viseme_U), "
+                  "fitted to the model's output, instead of its channels; none: the channels")
+      ->check(CLI::IsMember({"none", "oculus"}))
+      ->capture_default_str();
+  cmd->add_option("--format", o.format,
+                  "Layout: auto (by extension: .csv curves, .json curves and key weights, .tsv "
+                  "Rhubarb mouth cues, .glb the rig), curves, livelink (Live Link Face CSV), "
+                  "rhubarb (Rhubarb Lip Sync mouth cues: .tsv or .json)")
+      ->check(CLI::IsMember({"auto", "curves", "livelink", "rhubarb"}))
+      ->capture_default_str();
 }
 
-void write_animation(const std::string& path, const SynthResult& r, const std::string& rig) {
-  OutputSet out;
-  write_animation(out, path, r, rig);
-  out.commit();
+namespace {
+enum class Layout { curves_csv, curves_json, glb, livelink, rhubarb_tsv, rhubarb_json };
+
+Layout output_layout(const std::string& path, const OutputOptions& o) {
+  const std::string ext = lower_extension(path);
+  const std::string where = "-o " + path + ": ";
+  if (ext == ".glb") {
+    if (o.format == "livelink" || o.format == "rhubarb")
+      throw OptionError(where + "--format " + o.format + " writes .csv" +
+                        (o.format == "rhubarb" ? std::string(", .tsv or .json") : "") +
+                        ", not a rig");
+    return Layout::glb;
+  }
+  if (o.format == "livelink") {
+    if (ext != ".csv") throw OptionError(where + "Live Link Face CSV is written as .csv");
+    if (o.visemes != "none")
+      throw OptionError(where + "Live Link Face CSV holds ARKit blendshapes, not --visemes " +
+                        o.visemes);
+    return Layout::livelink;
+  }
+  if (o.format == "rhubarb" || (o.format == "auto" && ext == ".tsv")) {
+    if (o.visemes != "none")
+      throw OptionError(where + "mouth cues are chosen from the phones; --visemes does not apply");
+    if (ext == ".tsv" || ext == ".txt") return Layout::rhubarb_tsv;
+    if (ext == ".json") return Layout::rhubarb_json;
+    throw OptionError(where + "Rhubarb mouth cues are written as .tsv or .json");
+  }
+  if (ext == ".csv") return Layout::curves_csv;
+  if (ext == ".json") return Layout::curves_json;
+  throw OptionError(where + "unknown output format (use .csv, .json, .tsv or .glb)");
+}
+
+std::string name_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s;
+}
+}  // namespace
+
+void check_output_format(const std::string& path, const OutputOptions& o) {
+  output_layout(path, o);
+}
+
+nlohmann::json write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
+                               const OutputOptions& o) {
+  const Layout layout = output_layout(path, o);
+  nlohmann::json extra = nlohmann::json::object();
+  MotionTrack track = r.animation.track();
+  std::optional<VisemeFit> fit;
+  if (o.visemes == "oculus") {
+    if (!r.visemes)
+      throw OptionError(
+          "--visemes oculus needs a model with key shapes and the Oculus viseme "
+          "classes");
+    fit = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
+    extra["visemes"] = {{"set", "oculus"}, {"rmse", fit->rmse}, {"rms", fit->rms}};
+    track.channels = fit->names;
+    track.values = fit->weights;
+  }
+  switch (layout) {
+    case Layout::glb: {
+      const std::string rig_path = o.rig.empty() ? default_asset("ict-mouth.glb") : o.rig;
+      WeightAnimation a;
+      a.name = "coart";
+      a.names = track.channels;
+      a.weights = track.values.cast<float>();
+      if (!fit && r.visemes) try {  // the visemes beside the channels, for a viseme rig
+          const VisemeFit v = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
+          a.secondary_from = a.names.size();
+          a.names.insert(a.names.end(), v.names.begin(), v.names.end());
+          Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
+          w << a.weights, v.weights.cast<float>();
+          a.weights = std::move(w);
+        } catch (const OptionError&) {  // key shapes in other channels: no visemes
+        }
+      for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
+      std::optional<TargetMap> map;
+      if (!o.target_map.empty()) map = read_target_map(o.target_map);
+      const auto rig = animate_rig(detail::read_file(rig_path), rig_path, a, map ? &*map : nullptr);
+      std::fprintf(stderr, "coart: %s", rig.plan.report().c_str());
+      extra["rig"] = {{"path", rig_path},
+                      {"meshes", rig.plan.meshes.size()},
+                      {"targets", rig.plan.target_count()},
+                      {"animated", rig.plan.matched()},
+                      {"unused_channels", rig.plan.unused_curves()}};
+      out.add(path, rig.glb);
+      break;
+    }
+    case Layout::curves_json:
+      if (fit) {
+        nlohmann::json j = motion_to_json(track);
+        j["visemes"] = extra["visemes"];
+        out.add(path, detail::dump_json(j) + "\n");
+      } else {
+        out.add(path, detail::dump_json(animation_json(r)) + "\n");
+      }
+      break;
+    case Layout::curves_csv: out.add(path, motion_to_csv(track)); break;
+    case Layout::livelink: {
+      std::vector<std::string> dropped;
+      out.add(path, live_link_face_csv(track, {}, &dropped));
+      if (!dropped.empty())
+        std::fprintf(stderr, "coart: note: %s: %zu channels are no Live Link Face column: %s\n",
+                     path.c_str(), dropped.size(), name_list(dropped).c_str());
+      break;
+    }
+    case Layout::rhubarb_tsv:
+    case Layout::rhubarb_json: {
+      const auto cues = animation_mouth_cues(r.animation, r.phones, r.animation.times.back());
+      out.add(path, layout == Layout::rhubarb_tsv ? mouth_cues_tsv(cues) : mouth_cues_json(cues));
+      extra["mouth_cues"] = cues.size();
+      break;
+    }
+  }
+  return extra;
 }
 
 Action add_synth(CLI::App& app) {
@@ -154,7 +269,7 @@ Action add_synth(CLI::App& app) {
   auto preset = std::make_shared<std::string>("best");
   auto gains = std::make_shared<std::vector<std::string>>();
   auto json = std::make_shared<bool>(false);
-  auto rig = std::make_shared<std::string>();
+  auto output = std::make_shared<OutputOptions>();
   auto job = std::make_shared<SynthJob>();
   cmd->add_option("--model", *model, "Model file (.coart; default: the bundled model)")
       ->check(CLI::ExistingFile);
@@ -194,18 +309,16 @@ Action add_synth(CLI::App& app) {
       ->capture_default_str();
   const auto articulation = add_articulation_options(cmd, *job);
   cmd->add_option("-o,--output", *out,
-                  "Animation to write: .csv (time + channels), .json (curves + key weights) or "
-                  ".glb (the rig with a glTF animation of its morph weights)")
+                  "Animation to write: .csv (time + channels), .json (curves + key weights), "
+                  ".tsv (Rhubarb mouth cues) or .glb (the rig with a glTF animation of its "
+                  "morph weights); --format picks other layouts")
       ->required();
-  cmd->add_option("--rig", *rig, "Rig .glb for -o .glb (default: the bundled ICT mouth rig)")
-      ->check(CLI::ExistingFile);
+  add_output_options(cmd, *output);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
-    const std::string ext = lower_extension(*out);
-    if (ext != ".csv" && ext != ".json" && ext != ".glb")
-      throw OptionError("-o " + *out + ": unknown output format (use .csv, .json or .glb)");
-    check_outputs_distinct({*model, *phones, job->keys, *rig}, {*out});
+    check_output_format(*out, *output);
+    check_outputs_distinct({*model, *phones, job->keys, output->rig, output->target_map}, {*out});
     job->load_model(*model);
     job->phones = read_alignment(*phones);
     job->paper = *preset == "paper";
@@ -223,8 +336,10 @@ Action add_synth(CLI::App& app) {
       job->gains.emplace_back(g.substr(0, eq), v);
     }
     const SynthResult r = run_synth(*job);
-    write_animation(*out, r, *rig);
+    OutputSet outputs;
     nlohmann::json s = r.summary;
+    s.update(write_animation(outputs, *out, r, *output));
+    outputs.commit();
     s["output"] = *out;
     if (*json) {
       std::cout << detail::dump_json(s, 2) << "\n";
