@@ -150,9 +150,8 @@ Layout output_layout(const std::string& path, const OutputOptions& o) {
   const std::string where = "-o " + path + ": ";
   if (ext == ".glb") {
     if (o.format == "livelink" || o.format == "rhubarb")
-      throw OptionError(where + "--format " + o.format + " writes .csv" +
-                        (o.format == "rhubarb" ? std::string(", .tsv or .json") : "") +
-                        ", not a rig");
+      throw OptionError(where + "--format " + o.format + " writes " +
+                        (o.format == "rhubarb" ? ".tsv or .json" : ".csv") + ", not a rig");
     return Layout::glb;
   }
   if (o.format == "livelink") {

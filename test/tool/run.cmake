@@ -1,9 +1,34 @@
 # run(<command...>): the command must exit 0; its stdout is left in ${last_output}.
-# Included by the test/tool/check_*.cmake scripts that share it.
+# refuse(<regex> <command...>): the command must exit 1 with a `coart: ` message matching <regex>.
+# must_not_exist(<file>...): none of the files, and no temporary in ${OUT}, exists.
+# Included by the test/tool/check_*.cmake scripts that share them.
 function(run)
   execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE rc)
   if(rc)
     message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${o}\n${e}")
   endif()
   set(last_output "${o}" PARENT_SCOPE)
+endfunction()
+# refuse(<regex> <command...>): exit 1, stderr starts with "coart: " and matches <regex>.
+function(refuse regex)
+  execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE o ERROR_VARIABLE e RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 1 OR NOT e MATCHES "^coart: " OR NOT e MATCHES "${regex}")
+    message(FATAL_ERROR "expected exit 1 and \"${regex}\" (exit ${rc}): ${ARGN}\n${o}\n${e}")
+  endif()
+  string(LENGTH "${e}" n)
+  if(n GREATER 2000)
+    message(FATAL_ERROR "a message of ${n} bytes: ${ARGN}")
+  endif()
+  message(STATUS "refused: ${e}")
+endfunction()
+function(must_not_exist)
+  foreach(f IN LISTS ARGN)
+    if(EXISTS "${f}")
+      message(FATAL_ERROR "${f} was written")
+    endif()
+  endforeach()
+  file(GLOB tmps "${OUT}/.coart-*")
+  if(tmps)
+    message(FATAL_ERROR "temporaries left behind: ${tmps}")
+  endif()
 endfunction()

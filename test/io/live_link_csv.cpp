@@ -1,0 +1,64 @@
+#include <coart/io/blendshape_csv.hpp>
+#include <coart/io/live_link_csv.hpp>
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+namespace {
+coart::MotionTrack track(double fps, int frames) {
+  coart::MotionTrack t;
+  t.source = "anim";
+  t.channels = {"jawOpen", "mouthSmile_L", "cheekPuff", "expr00"};
+  t.values.resize(frames, 4);
+  for (int f = 0; f < frames; ++f) {
+    t.times.push_back(f / fps);
+    for (int c = 0; c < 4; ++c) t.values(f, c) = 0.01 * (f + 1) * (c + 1);
+  }
+  t.rate = fps;
+  return t;
+}
+}  // namespace
+
+TEST_CASE("Live Link Face CSV: the app's 63 columns, read back by the reader") {
+  for (double fps : {60.0, 30.0, 25.0}) {
+    const auto t = track(fps, 80);
+    std::vector<std::string> dropped;
+    const std::string csv = coart::live_link_face_csv(t, {}, &dropped);
+    CHECK(dropped == std::vector<std::string>{"expr00"});
+    CHECK(csv.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,EyeLookDownLeft,", 0) == 0);
+    const auto header = csv.substr(0, csv.find('\n'));
+    CHECK(std::count(header.begin(), header.end(), ',') == 62);
+    CHECK(header.find(",TongueOut,HeadYaw,HeadPitch,HeadRoll,LeftEyeYaw,LeftEyePitch,LeftEyeRoll,"
+                      "RightEyeYaw,RightEyePitch,RightEyeRoll") != std::string::npos);
+    const auto back = coart::parse_blendshape_csv(csv, "take.csv");
+    CHECK(back.format == "Live Link Face CSV");
+    REQUIRE(back.frames() == 80);
+    REQUIRE(back.channel_count() == 61);
+    const auto col = [&](const char* name) {
+      return static_cast<Eigen::Index>(std::find(back.channels.begin(), back.channels.end(), name) -
+                                       back.channels.begin());
+    };
+    for (int f = 0; f < 80; ++f) {
+      CHECK(back.times[static_cast<std::size_t>(f)] == doctest::Approx(f / fps).epsilon(1e-6));
+      CHECK(back.values(f, col("jawOpen")) == doctest::Approx(t.values(f, 0)));
+      CHECK(back.values(f, col("mouthSmileLeft")) == doctest::Approx(t.values(f, 1)));
+      CHECK(back.values(f, col("cheekPuff")) == doctest::Approx(t.values(f, 2)));
+      CHECK(back.values(f, col("eyeBlinkLeft")) == 0);
+    }
+  }
+  CHECK(coart::detail::format_timecode(3723.5 + 7.25 / 60, 60) == "01:02:03:37.250");
+}
+
+TEST_CASE("Live Link Face CSV: nothing to write or a bad time is an error") {
+  auto t = track(60, 3);
+  t.channels = {"a", "b", "c", "d"};
+  CHECK_THROWS_WITH_AS(coart::live_link_face_csv(t), doctest::Contains("no channel of anim"),
+                       coart::OptionError);
+  t = track(60, 3);
+  t.times[0] = -1;
+  CHECK_THROWS_WITH_AS(coart::live_link_face_csv(t), doctest::Contains("frame 0 has time -1"),
+                       coart::OptionError);
+  CHECK_THROWS_AS(coart::live_link_face_csv(track(60, 3), {.timecode_fps = 29.97}),
+                  coart::OptionError);
+}

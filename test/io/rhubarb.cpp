@@ -1,0 +1,83 @@
+#include <coart/io/rhubarb.hpp>
+
+#include <doctest/doctest.h>
+
+namespace {
+/// Frames at 100 fps showing `s[i]` for `n[i]` frames each.
+std::vector<coart::MouthCue> cues(const std::string& s, const std::vector<int>& n) {
+  std::vector<double> times;
+  std::vector<char> shapes;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (int k = 0; k < n[i]; ++k) {
+      times.push_back(static_cast<double>(times.size()) / 100);
+      shapes.push_back(s[i]);
+    }
+  return coart::mouth_cues(times, shapes, static_cast<double>(times.size()) / 100);
+}
+std::string shapes_of(const std::vector<coart::MouthCue>& c) {
+  std::string s;
+  for (const auto& x : c) s += x.shape;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("Rhubarb shapes for ARPAbet phones") {
+  CHECK(coart::rhubarb_shape("M") == 'A');
+  CHECK(coart::rhubarb_shape("b") == 'A');
+  CHECK(coart::rhubarb_shape("IY1") == 'B');
+  CHECK(coart::rhubarb_shape("EH") == 'C');
+  CHECK(coart::rhubarb_shape("AA2") == 'D');
+  CHECK(coart::rhubarb_shape("ER") == 'E');
+  CHECK(coart::rhubarb_shape("UW") == 'F');
+  CHECK(coart::rhubarb_shape("V") == 'G');
+  CHECK(coart::rhubarb_shape("L") == 'H');
+  CHECK(coart::rhubarb_shape("sil") == 'X');
+}
+
+TEST_CASE("mouth cues follow Rhubarb's timing rules") {
+  // silence around speech is X, equal frames join
+  auto c = cues("XDCX", {20, 30, 30, 20});
+  CHECK(shapes_of(c) == "XDCX");
+  CHECK(c[1].start == doctest::Approx(0.2));
+  CHECK(c[1].end == doctest::Approx(0.5));
+  CHECK(c.back().end == doctest::Approx(1.0));
+  // a pause under 0.12 s holds the shape before it; up to 0.35 s relaxes to B (C before B)
+  CHECK(shapes_of(cues("XDXCX", {20, 30, 10, 30, 20})) == "XDCX");
+  CHECK(shapes_of(cues("XDXCX", {20, 30, 20, 30, 20})) == "XDBCX");
+  CHECK(shapes_of(cues("XDXBX", {20, 30, 20, 30, 20})) == "XDCBX");
+  CHECK(shapes_of(cues("XDXCX", {20, 30, 50, 30, 20})) == "XDXCX");
+  // a cue under 0.07 s joins its longer neighbour; a closure takes time and stays
+  c = cues("XDECX", {20, 30, 3, 10, 20});
+  CHECK(shapes_of(c) == "XDCX");
+  c = cues("XDADX", {20, 30, 3, 30, 20});
+  REQUIRE(shapes_of(c) == "XDADX");
+  CHECK(c[2].end - c[2].start == doctest::Approx(0.07));
+  for (std::size_t i = 1; i < c.size(); ++i) CHECK(c[i].start == c[i - 1].end);
+  CHECK_THROWS_AS(coart::mouth_cues(std::vector<double>{0, 0}, std::vector<char>{'A', 'A'}, 1),
+                  coart::OptionError);
+  CHECK_THROWS_AS(coart::mouth_cues(std::vector<double>{0}, std::vector<char>{'Q'}, 1),
+                  coart::OptionError);
+}
+
+TEST_CASE("Rhubarb TSV and JSON read back as the cues written") {
+  const auto c = cues("XAGDFHX", {12, 9, 8, 25, 14, 10, 30});
+  const std::string tsv = coart::mouth_cues_tsv(c);
+  CHECK(tsv.rfind("0.00\tX\n0.12\tA\n", 0) == 0);
+  CHECK(tsv.ends_with("1.08\tX\n"));
+  CHECK(coart::parse_mouth_cues(tsv, "cues.tsv") == c);
+  const std::string json = coart::mouth_cues_json(c, "speech.wav");
+  CHECK(json.find("\"soundFile\": \"speech.wav\"") != std::string::npos);
+  CHECK(json.find("\"duration\": 1.08") != std::string::npos);
+  CHECK(json.find("{ \"start\": 0.12, \"end\": 0.21, \"value\": \"A\" }") != std::string::npos);
+  CHECK(coart::parse_mouth_cues(json, "cues.json") == c);
+  CHECK_THROWS_WITH_AS(coart::parse_mouth_cues("0.00\tX\n0.10\tQ\n", "cues.tsv"),
+                       doctest::Contains("cues.tsv:2: expected a shape A-H or X"),
+                       coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::parse_mouth_cues("0.50\tX\n0.10\tA\n", "cues.tsv"),
+                       doctest::Contains("cues.tsv:2: time 0.1 does not come after 0.5"),
+                       coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::parse_mouth_cues(
+                           R"({"mouthCues": [{"start": 0, "end": 1, "value": "Z"}]})", "cues.json"),
+                       doctest::Contains("cues.json: /mouthCues/0/value: expected a shape"),
+                       coart::ParseError);
+}

@@ -1,0 +1,152 @@
+#include <coart/io/gltf.hpp>
+#include <coart/io/rig_targets.hpp>
+
+#include "../test_rigs.hpp"
+
+#include <doctest/doctest.h>
+
+namespace {
+/// Curves jawOpen, mouthClose, mouthSmileLeft, mouthSmileRight, mouthFunnel over 3 frames (value
+/// of curve c at frame f: (c + 1) / 10 + f), then the 15 visemes (secondary, 0.05 * (v + 1)).
+coart::WeightAnimation curves(bool visemes) {
+  coart::WeightAnimation a;
+  a.name = "coart";
+  a.names = {"jawOpen", "mouthClose", "mouthSmileLeft", "mouthSmileRight", "mouthFunnel"};
+  const auto channels = a.names.size();
+  if (visemes) {
+    a.secondary_from = channels;
+    for (auto v : coart::test::oculus_viseme_mesh()[0].targets) a.names.push_back(v);
+  }
+  a.times = {0, 0.5f, 1};
+  a.weights.resize(3, static_cast<Eigen::Index>(a.names.size()));
+  for (Eigen::Index f = 0; f < 3; ++f)
+    for (Eigen::Index c = 0; c < a.weights.cols(); ++c)
+      a.weights(f, c) =
+          c < static_cast<Eigen::Index>(channels)
+              ? static_cast<float>(c + 1) / 10 + static_cast<float>(f)
+              : 0.05f * static_cast<float>(c - static_cast<Eigen::Index>(channels) + 1);
+  return a;
+}
+}  // namespace
+
+TEST_CASE("target names match ARKit curves whatever the case, separators and side spelling") {
+  for (const char* n : {"mouthSmileLeft", "mouthSmile_L", "MouthSmileLeft", "mouth_smile_left",
+                        "mouthSmile.L", "blendShape1.mouthSmileLeft", "MOUTH-SMILE-LEFT"})
+    CHECK(coart::target_key(n) == "mouthsmileleft");
+  CHECK(coart::target_key("jawOpen") != coart::target_key("jawOpenLeft"));
+  CHECK(coart::target_key("viseme_ih") == coart::target_key("viseme_I"));
+  CHECK(coart::target_key("viseme_RR") == "visemerr");
+}
+
+TEST_CASE("a two-mesh ARKit rig: every mesh is animated, the rig's own animation is kept") {
+  const std::string rig = coart::test::make_rig(coart::test::arkit_two_meshes(), true);
+  const auto r = coart::animate_rig(rig, "rig.glb", curves(true));
+  REQUIRE(r.plan.meshes.size() == 2);
+  CHECK(r.plan.target_count() == 7);
+  CHECK(r.plan.matched() == 6);  // all but eyeBlinkLeft; no viseme target here
+  CHECK(r.plan.unused_curves().empty());
+  const std::string report = r.plan.report();
+  CHECK(report.find("6 of 7 morph targets animated in 2 meshes") != std::string::npos);
+  CHECK(report.find("not animated: eyeBlinkLeft") != std::string::npos);
+  const coart::Glb g = coart::parse_glb(r.glb, "out.glb");
+  REQUIRE(g.doc["animations"].size() == 2);
+  CHECK(g.doc["animations"][0]["name"] == "blink");
+  CHECK(g.doc["animations"][1]["name"] == "coart");
+  // head: jawOpen, mouthClose, MouthSmile_L, mouth_smile_right, eyeBlinkLeft at frame 1
+  const auto head = coart::test::animation_weights(r.glb, "coart", 0);
+  REQUIRE(head.size() == 15);
+  CHECK(head[5 + 0] == doctest::Approx(1.1));
+  CHECK(head[5 + 1] == doctest::Approx(1.2));
+  CHECK(head[5 + 2] == doctest::Approx(1.3));
+  CHECK(head[5 + 3] == doctest::Approx(1.4));
+  CHECK(head[5 + 4] == 0);
+  const auto teeth = coart::test::animation_weights(r.glb, "coart", 1);
+  REQUIRE(teeth.size() == 6);
+  CHECK(teeth[2 * 2 + 0] == doctest::Approx(2.1));  // JawOpen, frame 2
+  CHECK(teeth[2 * 2 + 1] == doctest::Approx(2.5));  // mouthFunnel
+  // animating again replaces coart's animation and keeps the rig's
+  const auto again = coart::animate_rig(r.glb, "out.glb", curves(true));
+  CHECK(coart::parse_glb(again.glb, "again.glb").doc["animations"].size() == 2);
+}
+
+TEST_CASE("an Oculus viseme rig takes the viseme curves; channel curves alone drive nothing") {
+  const std::string rig = coart::test::make_rig(coart::test::oculus_viseme_mesh());
+  const auto r = coart::animate_rig(rig, "rpm.glb", curves(true));
+  CHECK(r.plan.matched() == 15);
+  const auto w = coart::test::animation_weights(r.glb, "coart", 0);
+  REQUIRE(w.size() == 45);
+  for (int v = 0; v < 15; ++v)
+    CHECK(w[static_cast<std::size_t>(v)] == doctest::Approx(0.05 * (v + 1)));
+  // without viseme curves nothing matches: an error naming the rig and its targets, not zeros
+  CHECK_THROWS_WITH_AS(coart::animate_rig(rig, "rpm.glb", curves(false)),
+                       doctest::Contains("rpm.glb: no morph target matches a curve of the "
+                                         "animation (targets: viseme_sil, viseme_PP"),
+                       coart::ParseError);
+}
+
+TEST_CASE("a rig with both ARKit and viseme targets is driven by the channels only") {
+  auto meshes = coart::test::arkit_two_meshes();
+  for (auto v : coart::test::oculus_viseme_mesh()[0].targets) meshes[0].targets.push_back(v);
+  const auto r = coart::animate_rig(coart::test::make_rig(meshes), "both.glb", curves(true));
+  CHECK(r.plan.matched() == 6);
+  CHECK(r.plan.report().find("15 viseme targets left still") != std::string::npos);
+}
+
+TEST_CASE("a rig without targetNames, driven through a map of MESH/INDEX keys") {
+  auto meshes = coart::test::arkit_two_meshes();
+  meshes[0].named = meshes[1].named = false;
+  const std::string rig = coart::test::make_rig(meshes);
+  CHECK_THROWS_WITH_AS(coart::animate_rig(rig, "bare.glb", curves(true)),
+                       doctest::Contains("the rig names no targets (mesh.extras.targetNames)"),
+                       coart::ParseError);
+  const auto map = coart::parse_target_map(
+      R"({"Head/0": "jawOpen", "Head/1": {"jawOpen": 1.0, "mouthClose": -0.5},
+          "1/1": "PP", "Head/4": null, "notInTheRig": "jawOpen"})",
+      "map.json");
+  const auto r = coart::animate_rig(rig, "bare.glb", curves(true), &map);
+  CHECK(r.plan.matched() == 3);
+  CHECK(r.plan.report().find("map.json: 'notInTheRig' names no target") != std::string::npos);
+  const auto head = coart::test::animation_weights(r.glb, "coart", 0);
+  CHECK(head[5 + 0] == doctest::Approx(1.1));
+  CHECK(head[5 + 1] == doctest::Approx(1.1 - 0.5 * 1.2));
+  CHECK(head[5 + 4] == 0);
+  const auto teeth = coart::test::animation_weights(r.glb, "coart", 1);
+  CHECK(teeth[2 + 1] == doctest::Approx(0.10));  // viseme_PP
+}
+
+TEST_CASE("a map overrides names; bad maps are errors naming the file and the JSON pointer") {
+  const std::string rig = coart::test::make_rig(coart::test::arkit_two_meshes());
+  const auto map = coart::parse_target_map(R"({"jaw_open": "mouthFunnel"})", "map.json");
+  const auto r = coart::animate_rig(rig, "rig.glb", curves(false), &map);
+  CHECK(coart::test::animation_weights(r.glb, "coart", 0)[5] == doctest::Approx(1.5));
+  CHECK(coart::test::animation_weights(r.glb, "coart", 1)[2] == doctest::Approx(1.5));
+  auto fails = [&](const char* text, const char* message) {
+    const auto bad = coart::parse_target_map(text, "map.json");
+    CHECK_THROWS_WITH_AS(coart::animate_rig(rig, "rig.glb", curves(false), &bad),
+                         doctest::Contains(message), coart::ParseError);
+  };
+  fails(R"({"jawOpen": "tongueOut"})", "map.json: /jawOpen: 'tongueOut' is no curve");
+  fails(R"({"Head/9": "jawOpen"})", "map.json: /Head~19: mesh 'Head' has 5 morph targets");
+  fails(R"({"Body/0": "jawOpen"})", "map.json: /Body~10: the rig has no mesh");
+  CHECK_THROWS_WITH_AS(coart::parse_target_map(R"({"jawOpen": 3})", "map.json"),
+                       doctest::Contains("map.json: /jawOpen: expected a curve name"),
+                       coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::parse_target_map(R"({"jawOpen": {"mouthClose": "x"}})", "map.json"),
+                       doctest::Contains("/jawOpen/mouthClose: expected a number"),
+                       coart::ParseError);
+  CHECK_THROWS_AS(coart::parse_target_map("[1]", "map.json"), coart::ParseError);
+}
+
+TEST_CASE("primitives of one mesh with different target counts are refused") {
+  const std::string rig = coart::test::make_rig(coart::test::arkit_two_meshes());
+  coart::Glb g = coart::parse_glb(rig, "rig.glb");
+  auto prim = g.doc["meshes"][0]["primitives"][0];
+  prim["targets"].erase(0);
+  g.doc["meshes"][0]["primitives"].push_back(prim);
+  coart::detail::GltfBuilder b;
+  b.doc = g.doc;
+  b.bin = g.bin;
+  CHECK_THROWS_WITH_AS(coart::animate_rig(b.glb(), "rig.glb", curves(false)),
+                       doctest::Contains("rig.glb: /meshes/0/primitives/1: 4 morph targets"),
+                       coart::ParseError);
+}

@@ -1,0 +1,151 @@
+# ctest: driving the user's own character. The bundled model animates a two-mesh ARKit rig (every
+# mesh, the rig's own animation kept), a Ready Player Me viseme rig, and a rig without target
+# names through a mapping file; a rig nothing matches is an error with no output. --visemes oculus
+# writes the 15 viseme weights (and reports their reconstruction RMSE), --format livelink writes
+# Live Link Face CSV (read back by `coart inspect`), .tsv / --format rhubarb Rhubarb mouth cues.
+# Every .glb passes the Khronos validator.
+#   cmake -DCOART=<tool> -DMAKE_RIGS=<coart_make_test_rigs> -DDATA=<test/data> -DOUT=<dir>
+#         -DNODE=<node> -DVALIDATE=<gltf-validate.cjs> -P check_rig.cmake
+set(grid "${DATA}/beat-reamey-26-103/26_reamey_0_103_103_head.TextGrid")
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
+run(${MAKE_RIGS} ${OUT})
+# the animations of a .glb: {"names": [...], "channels": [...]} (its JSON chunk, read by node)
+file(WRITE ${OUT}/anims.js [=[
+const b = require('fs').readFileSync(process.argv[2]);
+const d = JSON.parse(b.subarray(20, 20 + b.readUInt32LE(12)).toString());
+const a = d.animations || [];
+console.log(JSON.stringify({names: a.map((x) => x.name), channels: a.map((x) => x.channels.length)}));
+]=])
+# synth_rig(<out.glb> <expected animated targets> <args...>): synth onto a rig, check the summary
+function(synth_rig glb animated)
+  execute_process(COMMAND ${COART} synth --phones ${grid} -o ${glb} --json ${ARGN}
+                  OUTPUT_VARIABLE s ERROR_VARIABLE e RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "synth ${ARGN} failed: ${e}")
+  endif()
+  string(JSON n GET "${s}" rig animated)
+  if(NOT n EQUAL animated)
+    message(FATAL_ERROR "${glb}: ${n} targets animated, expected ${animated}\n${e}")
+  endif()
+  message(STATUS "${e}")
+  set(report "${e}" PARENT_SCOPE)
+endfunction()
+
+# ARKit head + teeth: 6 of 7 targets (eyeBlinkLeft has no curve), both meshes, "blink" kept
+synth_rig(${OUT}/arkit.glb 6 --rig ${OUT}/arkit-two-mesh.glb)
+if(NOT report MATCHES "6 of 7 morph targets animated in 2 meshes" OR NOT report MATCHES "not animated: eyeBlinkLeft")
+  message(FATAL_ERROR "report: ${report}")
+endif()
+run(${NODE} ${OUT}/anims.js ${OUT}/arkit.glb)
+string(JSON na LENGTH "${last_output}" names)
+string(JSON a0 GET "${last_output}" names 0)
+string(JSON a1 GET "${last_output}" names 1)
+string(JSON channels GET "${last_output}" channels 1)
+if(NOT na EQUAL 2 OR NOT a0 STREQUAL "blink" OR NOT a1 STREQUAL "coart")
+  message(FATAL_ERROR "animations: ${last_output}")
+endif()
+if(NOT channels EQUAL 2)
+  message(FATAL_ERROR "coart's animation drives ${channels} nodes, expected both meshes")
+endif()
+
+# Ready Player Me's Oculus visemes: all 15, from the viseme weights fitted to the curves
+synth_rig(${OUT}/rpm.glb 15 --rig ${OUT}/oculus-visemes.glb)
+
+# no target names: an error naming the fix, no output; a map by MESH/INDEX drives 3 targets
+refuse("unnamed.glb: no morph target matches .*mesh.extras.targetNames.*--target-map"
+       ${COART} synth --phones ${grid} --rig ${OUT}/unnamed.glb -o ${OUT}/never.glb)
+must_not_exist(${OUT}/never.glb)
+file(WRITE ${OUT}/map.json [=[
+{"Head/0": "jawOpen", "Head/1": {"jawOpen": 1.0, "mouthClose": -0.5}, "Teeth/1": "PP", "Head/4": null}
+]=])
+synth_rig(${OUT}/mapped.glb 3 --rig ${OUT}/unnamed.glb --target-map ${OUT}/map.json)
+file(WRITE ${OUT}/bad-map.json "{\"Head/0\": \"tongueOutX\"}")
+refuse("bad-map.json: /Head~10: 'tongueOutX' is no curve"
+       ${COART} synth --phones ${grid} --rig ${OUT}/unnamed.glb --target-map ${OUT}/bad-map.json -o ${OUT}/never.glb)
+file(WRITE ${OUT}/bad-index.json "{\"Teeth/7\": \"jawOpen\"}")
+refuse("bad-index.json: /Teeth~17: mesh 'Teeth' has 2 morph targets"
+       ${COART} synth --phones ${grid} --rig ${OUT}/unnamed.glb --target-map ${OUT}/bad-index.json -o ${OUT}/never.glb)
+must_not_exist(${OUT}/never.glb)
+run(${NODE} ${VALIDATE} ${OUT}/arkit-two-mesh.glb ${OUT}/arkit.glb ${OUT}/rpm.glb ${OUT}/mapped.glb)
+message(STATUS "${last_output}")
+
+# --visemes oculus: 15 viseme curves; the fit's RMSE against the ARKit curves it came from
+run(${COART} synth --phones ${grid} --visemes oculus -o ${OUT}/visemes.csv --json)
+string(JSON rmse GET "${last_output}" visemes rmse)
+string(JSON rms GET "${last_output}" visemes rms)
+file(STRINGS ${OUT}/visemes.csv lines LIMIT_COUNT 2)
+list(GET lines 0 header)
+if(NOT header STREQUAL "time,viseme_sil,viseme_PP,viseme_FF,viseme_TH,viseme_DD,viseme_kk,viseme_CH,viseme_SS,viseme_nn,viseme_RR,viseme_aa,viseme_E,viseme_I,viseme_O,viseme_U")
+  message(FATAL_ERROR "viseme CSV header: ${header}")
+endif()
+# measured on this take with the bundled model: docs/formats.md#oculus-visemes
+if(NOT rmse LESS 0.02 OR NOT rms GREATER 0.05)
+  message(FATAL_ERROR "viseme reconstruction RMSE ${rmse} (curves RMS ${rms}): expected < 0.02")
+endif()
+message(STATUS "visemes: reconstruction RMSE ${rmse}, curves RMS ${rms}")
+run(${COART} synth --phones ${grid} --visemes oculus -o ${OUT}/visemes.json)
+file(READ ${OUT}/visemes.json vj)
+string(JSON vc LENGTH "${vj}" channels)
+string(JSON vr GET "${vj}" visemes rmse)
+if(NOT vc EQUAL 15 OR NOT vr EQUAL rmse)
+  message(FATAL_ERROR "viseme JSON: ${vc} channels, rmse ${vr}")
+endif()
+refuse("Live Link Face CSV holds ARKit blendshapes"
+       ${COART} synth --phones ${grid} --visemes oculus --format livelink -o ${OUT}/never.csv)
+
+# Live Link Face CSV: 63 columns, read back as the same frames
+run(${COART} synth --phones ${grid} --format livelink -o ${OUT}/llf.csv --json)
+string(JSON frames GET "${last_output}" frames)
+run(${COART} inspect ${OUT}/llf.csv --json)
+string(JSON format GET "${last_output}" 0 format)
+string(JSON back GET "${last_output}" 0 frames)
+string(JSON nch LENGTH "${last_output}" 0 channels)
+if(NOT format STREQUAL "Live Link Face CSV" OR NOT back EQUAL frames)
+  message(FATAL_ERROR "Live Link Face CSV read back: ${last_output}")
+endif()
+file(STRINGS ${OUT}/llf.csv lines LIMIT_COUNT 2)
+list(GET lines 1 row)
+if(NOT row MATCHES "^00:00:00:00\\.000,61,")
+  message(FATAL_ERROR "first row: ${row}")
+endif()
+if(NOT nch EQUAL 61)
+  message(FATAL_ERROR "Live Link Face CSV: ${nch} channels read back, expected 61")
+endif()
+message(STATUS "Live Link Face CSV: ${back} frames, ${nch} channels")
+
+# Rhubarb mouth cues: TSV and JSON, the same cues; closures (A) and silence (X) appear
+run(${COART} synth --phones ${grid} -o ${OUT}/cues.tsv --json)
+string(JSON ncues GET "${last_output}" mouth_cues)
+run(${COART} synth --phones ${grid} --format rhubarb -o ${OUT}/cues.json)
+file(STRINGS ${OUT}/cues.tsv tsv)
+list(LENGTH tsv n)
+math(EXPR n "${n} - 1")
+file(READ ${OUT}/cues.json cj)
+string(JSON nj LENGTH "${cj}" mouthCues)
+if(NOT n EQUAL ncues OR NOT nj EQUAL ncues)
+  message(FATAL_ERROR "cues: ${ncues} reported, ${n} TSV lines, ${nj} JSON cues")
+endif()
+set(shapes "")
+set(prev_end 0)
+math(EXPR last "${nj} - 1")
+foreach(i RANGE ${last})
+  string(JSON v GET "${cj}" mouthCues ${i} value)
+  string(JSON s GET "${cj}" mouthCues ${i} start)
+  string(JSON e GET "${cj}" mouthCues ${i} end)
+  list(GET tsv ${i} line)
+  string(REGEX MATCH "^([0-9.]+)\t([A-HX])$" tsv_ok "${line}")
+  if(NOT v MATCHES "^[A-HX]$" OR NOT s EQUAL prev_end OR NOT tsv_ok OR NOT CMAKE_MATCH_1 EQUAL s
+     OR NOT CMAKE_MATCH_2 STREQUAL v)
+    message(FATAL_ERROR "cue ${i}: ${v} ${s}-${e} after ${prev_end}; TSV '${line}'")
+  endif()
+  set(prev_end ${e})
+  string(APPEND shapes "${v}")
+endforeach()
+if(NOT shapes MATCHES "^X" OR NOT shapes MATCHES "A" OR NOT shapes MATCHES "D" OR NOT shapes MATCHES "X$")
+  message(FATAL_ERROR "cue shapes: ${shapes}")
+endif()
+message(STATUS "Rhubarb: ${ncues} cues: ${shapes}")
+refuse("--format rhubarb writes" ${COART} synth --phones ${grid} --format rhubarb -o ${OUT}/never.glb)
+must_not_exist(${OUT}/never.glb ${OUT}/never.csv)
