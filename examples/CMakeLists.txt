@@ -70,7 +70,7 @@ if(COART_BUILD_TESTS)
                    -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_outputs.cmake)
   set_tests_properties(tool/outputs_glb_say_report PROPERTIES LABELS tool)
-  add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/tool/make_test_rigs.cpp)
+  add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/make_test_rigs.cpp)
   target_link_libraries(coart_make_test_rigs PRIVATE coart::coart coart_dev_flags)
   add_test(NAME tool/rig_targets_visemes_cues
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_RIGS=$<TARGET_FILE:coart_make_test_rigs>

@@ -73,6 +73,8 @@ TEST_CASE("an Oculus viseme rig takes the viseme curves; channel curves alone dr
   const std::string rig = coart::test::make_rig(coart::test::oculus_viseme_mesh());
   const auto r = coart::animate_rig(rig, "rpm.glb", curves(true));
   CHECK(r.plan.matched() == 15);
+  CHECK(r.plan.unused_curves().empty());
+  CHECK(r.plan.report().find("through the viseme weights") != std::string::npos);
   const auto w = coart::test::animation_weights(r.glb, "coart", 0);
   REQUIRE(w.size() == 45);
   for (int v = 0; v < 15; ++v)

@@ -50,7 +50,7 @@ TEST_CASE("a blend of viseme key shapes is fitted back exactly; silence is sil =
   // a channel the keys need but the curves lack is an error naming it
   std::vector<std::string> other = k.channels;
   other[0] = "somethingElse";
-  CHECK_THROWS_WITH_AS(coart::fit_visemes(k, other, y), doctest::Contains(k.channels[0]),
+  CHECK_THROWS_WITH_AS(coart::fit_visemes(k, other, y), doctest::Contains(k.channels[0].c_str()),
                        coart::OptionError);
 }
 

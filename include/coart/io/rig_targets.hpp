@@ -135,9 +135,19 @@ struct TargetPlan {
       for (const auto& d : m.drive) n += d.has_value() && !d->terms.empty();
     return n;
   }
-  /// Primary curves (channels) that drive no target.
+  /// Does a secondary curve (a viseme fitted to the channels) drive a target?
+  bool through_secondary() const {
+    for (const auto& m : meshes)
+      for (const auto& d : m.drive)
+        if (d)
+          for (const auto& [c, w] : d->terms)
+            if (c >= secondary_from) return true;
+    return false;
+  }
+  /// Primary curves (channels) that drive no target, directly or through the secondary curves
+  /// fitted to them (then none).
   std::vector<std::string> unused_curves() const {
-    std::vector<char> used(curves.size(), 0);
+    std::vector<char> used(curves.size(), through_secondary() ? 1 : 0);
     for (const auto& m : meshes)
       for (const auto& d : m.drive)
         if (d)
@@ -177,6 +187,7 @@ struct TargetPlan {
     }
     const auto unused = unused_curves();
     if (!unused.empty()) r += "  channels with no target: " + list(unused) + "\n";
+    if (through_secondary()) r += "  the channels drive the rig through the viseme weights\n";
     for (const auto& n : notes) r += "  " + n + "\n";
     return r;
   }

@@ -2,7 +2,7 @@
 // arkit-two-mesh.glb (a head and teeth with ARKit targets as rigs spell them, and an animation
 // "blink" of its own), oculus-visemes.glb (Ready Player Me's viseme targets) and unnamed.glb (the
 // same two meshes with no extras.targetNames).
-#include "../test_rigs.hpp"
+#include "test_rigs.hpp"
 
 #include <coart/io/write.hpp>
 
