@@ -15,7 +15,8 @@ coart::WeightAnimation curves(bool visemes) {
   const auto channels = a.names.size();
   if (visemes) {
     a.secondary_from = channels;
-    for (auto v : coart::test::oculus_viseme_mesh()[0].targets) a.names.push_back(v);
+    const auto visemes_mesh = coart::test::oculus_viseme_mesh();
+    for (const auto& v : visemes_mesh[0].targets) a.names.push_back(v);
   }
   a.times = {0, 0.5f, 1};
   a.weights.resize(3, static_cast<Eigen::Index>(a.names.size()));
@@ -88,7 +89,8 @@ TEST_CASE("an Oculus viseme rig takes the viseme curves; channel curves alone dr
 
 TEST_CASE("a rig with both ARKit and viseme targets is driven by the channels only") {
   auto meshes = coart::test::arkit_two_meshes();
-  for (auto v : coart::test::oculus_viseme_mesh()[0].targets) meshes[0].targets.push_back(v);
+  const auto visemes_mesh = coart::test::oculus_viseme_mesh();
+  for (const auto& v : visemes_mesh[0].targets) meshes[0].targets.push_back(v);
   const auto r = coart::animate_rig(coart::test::make_rig(meshes), "both.glb", curves(true));
   CHECK(r.plan.matched() == 6);
   CHECK(r.plan.report().find("15 viseme targets left still") != std::string::npos);

@@ -140,8 +140,10 @@ foreach(i RANGE ${last})
   string(JSON e GET "${cj}" mouthCues ${i} end)
   list(GET tsv ${i} line)
   string(REGEX MATCH "^([0-9.]+)\t([A-HX])$" tsv_ok "${line}")
-  if(NOT v MATCHES "^[A-HX]$" OR NOT s EQUAL prev_end OR NOT tsv_ok OR NOT CMAKE_MATCH_1 EQUAL s
-     OR NOT CMAKE_MATCH_2 STREQUAL v)
+  set(tsv_start "${CMAKE_MATCH_1}")  # before MATCHES below resets the matches
+  set(tsv_shape "${CMAKE_MATCH_2}")
+  if(NOT v MATCHES "^[A-HX]$" OR NOT s EQUAL prev_end OR tsv_ok STREQUAL "" OR NOT tsv_start EQUAL s
+     OR NOT tsv_shape STREQUAL v)
     message(FATAL_ERROR "cue ${i}: ${v} ${s}-${e} after ${prev_end}; TSV '${line}'")
   endif()
   set(prev_end ${e})
