@@ -66,8 +66,9 @@ TEST_CASE("Oculus visemes fitted to synthesized ARKit curves: reconstruction RMS
   const auto fit = coart::fit_visemes(coart::oculus_viseme_keys(m.info), a.channels, a.values);
   MESSAGE("viseme reconstruction RMSE ", fit.rmse, " (curves RMS ", fit.rms, ") over ",
           a.values.rows(), " frames");
-  // measured: see docs/formats.md#oculus-visemes
-  CHECK(fit.rmse < 0.35 * fit.rms);
+  // docs/formats.md#oculus-visemes
+  CHECK(fit.rmse < 0.015);  // measured 0.0121, curves RMS 0.164
+  CHECK(fit.rms > 0.1);
   CHECK(fit.rmse > 0);
   CHECK((fit.weights.array() >= 0).all());
 }
