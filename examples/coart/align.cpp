@@ -208,6 +208,7 @@ Action add_animate(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     articulation();
     check_output_format(*out, *output);
+    output->sound_file = in->audio;
     check_outputs_distinct(
         {in->audio, in->transcript, *model, job->keys, output->rig, output->target_map},
         {*out, *phones_out});

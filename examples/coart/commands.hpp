@@ -166,6 +166,7 @@ struct OutputOptions {
   std::string target_map;  ///< "" = match by name only
   std::string visemes = "none";
   std::string format = "auto";
+  std::string sound_file;  ///< the speech the animation goes with (Rhubarb JSON's soundFile)
 };
 /// --rig, --target-map, --visemes, --format for a command that writes animation.
 void add_output_options(CLI::App* cmd, OutputOptions& o);

@@ -158,6 +158,7 @@ Action add_say(CLI::App& app) {
       }
     } cleanup{tmp};
     check_output_format(*out, *output);
+    output->sound_file = *wav;
     OutputOptions csv_output = *output;  // --csv: curves (or Live Link Face), never cues
     if (csv_output.format == "rhubarb") csv_output.format = "auto";
     if (!csv->empty()) check_output_format(*csv, csv_output);

@@ -250,7 +250,8 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
     case Layout::rhubarb_tsv:
     case Layout::rhubarb_json: {
       const auto cues = animation_mouth_cues(r.animation, r.phones, r.animation.times.back());
-      out.add(path, layout == Layout::rhubarb_tsv ? mouth_cues_tsv(cues) : mouth_cues_json(cues));
+      out.add(path, layout == Layout::rhubarb_tsv ? mouth_cues_tsv(cues)
+                                                  : mouth_cues_json(cues, o.sound_file));
       extra["mouth_cues"] = cues.size();
       break;
     }

@@ -154,3 +154,15 @@ TEST_CASE("primitives of one mesh with different target counts are refused") {
                        doctest::Contains("rig.glb: /meshes/0/primitives/1: 4 morph targets"),
                        coart::ParseError);
 }
+
+TEST_CASE("targetNames that do not fit the targets are refused, naming the place") {
+  const std::string rig = coart::test::make_rig(coart::test::arkit_two_meshes());
+  coart::Glb g = coart::parse_glb(rig, "rig.glb");
+  g.doc["meshes"][1]["extras"]["targetNames"].push_back("extra");
+  coart::detail::GltfBuilder b;
+  b.doc = g.doc;
+  b.bin = g.bin;
+  CHECK_THROWS_WITH_AS(coart::animate_rig(b.glb(), "rig.glb", curves(false)),
+                       "coart: rig.glb: /meshes/1/extras/targetNames: 3 names for 2 morph targets",
+                       coart::ParseError);
+}
