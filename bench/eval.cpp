@@ -67,7 +67,8 @@ void BM_BootstrapRef_NaiveRmse(benchmark::State& state) {
       for (auto& b : first) b = start(rng);
       for (const auto& p : d.preds) {
         double se = 0;
-        for (Eigen::Index b : first) se += (p.middleRows(b, block) - d.truth.middleRows(b, block)).squaredNorm();
+        for (Eigen::Index b : first)
+          se += (p.middleRows(b, block) - d.truth.middleRows(b, block)).squaredNorm();
         total += std::sqrt(se / static_cast<double>(blocks * block * d.truth.cols()));
       }
     }

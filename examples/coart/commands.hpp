@@ -62,7 +62,7 @@ struct InputOptions {
   std::string lag = "auto";
   int dims = 0;
   double variance = 0.975;
-  bool raw_pca = false;  ///< choose the PCA subspace on raw channels, units not balanced
+  bool raw_pca = false;            ///< choose the PCA subspace on raw channels, units not balanced
   std::string normalize = "auto";  ///< per-recording centre: auto, none, mean, rest
   bool normalize_scale = false;    ///< and per-channel scale
   int order = 3;

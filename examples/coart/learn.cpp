@@ -67,10 +67,11 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--variance", o.variance, "PCA variance fraction to cover")
       ->check(finite_range(0.01, 1.0))
       ->capture_default_str();
-  cmd->add_option("--normalize", o.normalize,
-                  "Per-recording normalization: centre each recording on its mean or its rest "
-                  "pose (the mean over its silences) before learning; auto = mean for marker and "
-                  "EMA positions (TRC, C3D, MOCHA), none for blendshape weights and face parameters")
+  cmd->add_option(
+         "--normalize", o.normalize,
+         "Per-recording normalization: centre each recording on its mean or its rest "
+         "pose (the mean over its silences) before learning; auto = mean for marker and "
+         "EMA positions (TRC, C3D, MOCHA), none for blendshape weights and face parameters")
       ->check(CLI::IsMember({"auto", "none", "mean", "rest"}))
       ->capture_default_str();
   cmd->add_flag("--normalize-scale", o.normalize_scale,

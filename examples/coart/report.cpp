@@ -64,7 +64,8 @@ std::vector<double> round_ticks(double& lo, double& hi, int target = 5) {
   lo = std::floor(lo / step + 1e-9) * step;
   hi = std::ceil(hi / step - 1e-9) * step;
   std::vector<double> t;
-  for (double v = lo; v <= hi + step * 1e-6; v += step) t.push_back(std::abs(v) < step * 1e-9 ? 0 : v);
+  for (double v = lo; v <= hi + step * 1e-6; v += step)
+    t.push_back(std::abs(v) < step * 1e-9 ? 0 : v);
   return t;
 }
 
@@ -93,8 +94,8 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
       << "</text>";
   for (double yv : yt)
     o << "<text x='" << (l - 4) << "' y='" << (Y(yv) + 4) << "' text-anchor='end'>" << num(yv, 3)
-      << "</text><line x1='" << l << "' x2='" << (l + pw) << "' y1='" << Y(yv) << "' y2='"
-      << Y(yv) << "' stroke='#eee'/>";
+      << "</text><line x1='" << l << "' x2='" << (l + pw) << "' y1='" << Y(yv) << "' y2='" << Y(yv)
+      << "' stroke='#eee'/>";
   o << "<text x='" << (l + pw / 2) << "' y='" << (h - 6) << "' text-anchor='middle'>" << esc(xlabel)
     << "</text><text transform='translate(12," << (t + ph / 2)
     << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel) << "</text>";
@@ -206,11 +207,12 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     const char* axis;
     double reference;
   };
-  for (const Plot& p : {Plot{"rmse", "RMSE", "RMSE (channel units; lower is better)", NAN},
-                        Plot{"corr", "Correlation", "mean correlation per channel", 1.0},
-                        Plot{"range_ratio", "Range ratio", "std of prediction / std of capture", 1.0},
-                        Plot{"closure_hit_rate", "Closures at P/B/M", "share of bilabials closed", 1.0},
-                        Plot{"jerk_ratio", "Smoothness", "mean squared jerk / the capture's", 1.0}}) {
+  for (const Plot& p :
+       {Plot{"rmse", "RMSE", "RMSE (channel units; lower is better)", NAN},
+        Plot{"corr", "Correlation", "mean correlation per channel", 1.0},
+        Plot{"range_ratio", "Range ratio", "std of prediction / std of capture", 1.0},
+        Plot{"closure_hit_rate", "Closures at P/B/M", "share of bilabials closed", 1.0},
+        Plot{"jerk_ratio", "Smoothness", "mean squared jerk / the capture's", 1.0}}) {
     std::vector<Bar> bars;
     for (const auto& [m, s] : ev["methods"].items()) {
       Bar bar{m, s[p.key].is_number() ? s[p.key].get<double>() : NAN};

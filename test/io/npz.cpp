@@ -174,8 +174,8 @@ TEST_CASE("npz: the FLAME jaw (radians) survives the PCA beside the expressions 
     const Eigen::MatrixXd r = c * p.basis * p.basis.transpose();
     return 1 - (c.col(jx) - r.col(jx)).squaredNorm() / c.col(jx).squaredNorm();
   };
-  const coart::Pca raw = coart::em_pca(x), balanced =
-      coart::weighted_pca(x, coart::channel_weights(x, t.units));
+  const coart::Pca raw = coart::em_pca(x),
+                   balanced = coart::weighted_pca(x, coart::channel_weights(x, t.units));
   MESSAGE("jaw.x variance kept: raw " << kept(raw) << " (" << raw.dims() << " dims), balanced "
                                       << kept(balanced) << " (" << balanced.dims() << " dims)");
   CHECK(kept(raw) > 0.95);

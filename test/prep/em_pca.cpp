@@ -27,12 +27,12 @@ Eigen::MatrixXd spectral_data(int n, int d, const std::vector<double>& sd, doubl
 coart::PcaOptions::Method method_of(int i) {
   return i == 0 ? coart::PcaOptions::Method::em : coart::PcaOptions::Method::covariance;
 }
-#define GENERATE_METHOD()                                           \
-  [] {                                                              \
-    coart::PcaOptions::Method m = coart::PcaOptions::Method::em;    \
-    SUBCASE("EM") { m = method_of(0); }                             \
-    SUBCASE("covariance") { m = method_of(1); }                     \
-    return m;                                                       \
+#define GENERATE_METHOD()                                        \
+  [] {                                                           \
+    coart::PcaOptions::Method m = coart::PcaOptions::Method::em; \
+    SUBCASE("EM") { m = method_of(0); }                          \
+    SUBCASE("covariance") { m = method_of(1); }                  \
+    return m;                                                    \
   }()
 
 double max_principal_angle(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
@@ -41,7 +41,8 @@ double max_principal_angle(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 }  // namespace
 
-TEST_CASE("EM and covariance PCA find the dense eigen-solver's subspace (principal angles < 1e-6)") {
+TEST_CASE(
+    "EM and covariance PCA find the dense eigen-solver's subspace (principal angles < 1e-6)") {
   const auto method = GENERATE_METHOD();
   const Eigen::MatrixXd x = spectral_data(2000, 30, {10, 7, 5, 3, 2}, 0.05, 1);
   coart::PcaOptions o;
@@ -107,7 +108,8 @@ TEST_CASE("weighted PCA keeps a channel group in small units that raw PCA drops"
   std::normal_distribution<double> g(0, 1);
   Eigen::MatrixXd x(3000, 23);
   for (Eigen::Index f = 0; f < x.rows(); ++f)
-    for (Eigen::Index c = 0; c < 23; ++c) x(f, c) = g(rng) * (c < 20 ? 1.0 / (1 + 0.1 * static_cast<double>(c)) : 0.01);
+    for (Eigen::Index c = 0; c < 23; ++c)
+      x(f, c) = g(rng) * (c < 20 ? 1.0 / (1 + 0.1 * static_cast<double>(c)) : 0.01);
   std::vector<std::string> units(20, "");
   units.insert(units.end(), 3, "rad");
   const Eigen::VectorXd w = coart::channel_weights(x, units);
@@ -123,8 +125,8 @@ TEST_CASE("weighted PCA keeps a channel group in small units that raw PCA drops"
   const coart::Pca raw = coart::em_pca(x, o), balanced = coart::weighted_pca(x, w, o);
   CHECK(kept(raw) < 0.1);
   CHECK(kept(balanced) > 0.95);
-  CHECK((balanced.basis.transpose() * balanced.basis - Eigen::MatrixXd::Identity(
-                                                           balanced.dims(), balanced.dims()))
+  CHECK((balanced.basis.transpose() * balanced.basis -
+         Eigen::MatrixXd::Identity(balanced.dims(), balanced.dims()))
             .norm() < 1e-10);
   CHECK(balanced.covered() <= 1);
   // one unit for all: the weights are ones and change nothing

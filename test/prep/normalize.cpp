@@ -100,9 +100,9 @@ TEST_CASE("two sessions of the same speech, moved and scaled, meet in one frame 
   for (Eigen::Index c = 0; c < a.channel_count(); c += 2)
     CHECK((other.values.col(c) - a.values.col(c)).minCoeff() ==
           doctest::Approx(3.0 + static_cast<double>(c)));
-  CHECK_THROWS_AS(coart::normalize(a, coart::recording_frame(a, ph, {coart::Centre::mean}),
-                                   coart::RecordingFrame{coart::Centre::mean,
-                                                         Eigen::VectorXd::Zero(2),
-                                                         Eigen::VectorXd::Ones(2)}),
-                  coart::DimensionError);
+  CHECK_THROWS_AS(
+      coart::normalize(a, coart::recording_frame(a, ph, {coart::Centre::mean}),
+                       coart::RecordingFrame{coart::Centre::mean, Eigen::VectorXd::Zero(2),
+                                             Eigen::VectorXd::Ones(2)}),
+      coart::DimensionError);
 }

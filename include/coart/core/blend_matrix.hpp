@@ -91,7 +91,8 @@ inline Eigen::MatrixXd scale_about(const Eigen::MatrixXd& m, const Eigen::Vector
 
 /// Clamp every row of m to [lo, hi] per column; no-op when lo or hi is empty.
 template <class Derived>
-void clamp_rows(Eigen::DenseBase<Derived>& m, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+void clamp_rows(Eigen::DenseBase<Derived>& m, const Eigen::VectorXd& lo,
+                const Eigen::VectorXd& hi) {
   if (lo.size() == 0 || hi.size() == 0) return;
   if (lo.size() != m.cols() || hi.size() != m.cols())
     throw DimensionError("clamp: the range and the rows differ in width");

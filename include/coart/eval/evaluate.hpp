@@ -212,7 +212,8 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
     if (o.keys == KeySource::solved && r.methods.back().keys == "solved" && b->articulation != 1) {
       MethodResult mr = r.methods.back();
       mr.name = "dominance_articulated";
-      mr.pred = scale_about(mr.pred, origin, Eigen::VectorXd::Constant(origin.size(), b->articulation));
+      mr.pred =
+          scale_about(mr.pred, origin, Eigen::VectorXd::Constant(origin.size(), b->articulation));
       clamp_rows(mr.pred, ks.lo, ks.hi);
       r.methods.push_back(std::move(mr));
     }

@@ -13,9 +13,9 @@
 
 #include <coart/learn/relations.hpp>
 #include <coart/prep/em_pca.hpp>
-#include <coart/prep/normalize.hpp>
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/prep/motion_track.hpp>
+#include <coart/prep/normalize.hpp>
 
 #include <limits>
 #include <string>
@@ -103,8 +103,7 @@ Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetOptions&
   std::vector<MotionTrack> selected;
   std::vector<RecordingFrame> frames;
   for (const auto& take : takes) {
-    selected.push_back(o.channels.empty() ? take.motion
-                                          : select_channels(take.motion, o.channels));
+    selected.push_back(o.channels.empty() ? take.motion : select_channels(take.motion, o.channels));
     const MotionTrack& m = selected.back();
     if (ds.channels.empty()) {
       ds.channels = m.channels;

@@ -191,7 +191,6 @@ GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& ble
   return g;
 }
 
-
 struct BlendFitOptions {
   double ridge = 0;                 ///< key-shape ridge; 0 = chosen by choose_key_ridge
   int folds = 4;                    ///< for the ridge search

@@ -704,12 +704,13 @@ nlohmann::json model_to_json(const M& m) {
   });
   j["orders"] = orders;
   if (info.key_shapes) {
-    j["key_shapes"] = {{"channels", info.key_shapes->channels},
-                       {"pca_dims", info.key_shapes->pca_basis.cols()},
-                       {"solved", info.key_shapes->solved.size() > 0},
-                       {"normalized", info.key_shapes->frame.empty()
-                                          ? "none"
-                                          : std::string(centre_name(info.key_shapes->frame.centre))}};
+    j["key_shapes"] = {
+        {"channels", info.key_shapes->channels},
+        {"pca_dims", info.key_shapes->pca_basis.cols()},
+        {"solved", info.key_shapes->solved.size() > 0},
+        {"normalized", info.key_shapes->frame.empty()
+                           ? "none"
+                           : std::string(centre_name(info.key_shapes->frame.centre))}};
   }
   nlohmann::json blends = nlohmann::json::array();
   for (const auto& b : info.blends) blends.push_back(blend_to_json(b));

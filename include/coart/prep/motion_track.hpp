@@ -176,13 +176,14 @@ inline Eigen::VectorXd channel_weights(const Eigen::MatrixXd& data,
       std::all_of(units.begin(), units.end(), [&](const std::string& u) { return u == units[0]; }))
     return w;
   const Eigen::RowVectorXd mean = data.colwise().mean();
-  const Eigen::VectorXd var =
-      (data.rowwise() - mean).colwise().squaredNorm().transpose() / static_cast<double>(data.rows() - 1);
+  const Eigen::VectorXd var = (data.rowwise() - mean).colwise().squaredNorm().transpose() /
+                              static_cast<double>(data.rows() - 1);
   for (Eigen::Index c = 0; c < C; ++c) {
     double sum = 0;
     int n = 0;
     for (Eigen::Index k = 0; k < C; ++k)
-      if (units[static_cast<std::size_t>(k)] == units[static_cast<std::size_t>(c)]) sum += var[k], ++n;
+      if (units[static_cast<std::size_t>(k)] == units[static_cast<std::size_t>(c)])
+        sum += var[k], ++n;
     if (!(sum > 0)) return Eigen::VectorXd::Ones(C);
     w[c] = 1 / std::sqrt(sum / n);
   }

@@ -84,7 +84,8 @@ inline RecordingFrame recording_frame(const MotionTrack& t, const PhoneSequence&
     for (Eigen::Index r = 0; r < t.frames(); ++r) {
       if (!keep(t.times[static_cast<std::size_t>(r)])) continue;
       for (Eigen::Index c = 0; c < C; ++c)
-        if (const double v = t.values(r, c); std::isfinite(v)) ++s.n[c], s.sum[c] += v, s.sq[c] += v * v;
+        if (const double v = t.values(r, c); std::isfinite(v))
+          ++s.n[c], s.sum[c] += v, s.sq[c] += v * v;
     }
     return s;
   };

@@ -165,7 +165,6 @@ struct KeySet {
     }
   }
 
-
   /// The row of a phone name (case-insensitive), or nullopt.
   std::optional<PhoneId> phone(std::string_view name) const {
     for (std::size_t p = 0; p < phones.size(); ++p)
