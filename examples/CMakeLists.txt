@@ -24,7 +24,15 @@ add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart
                coart/learn_order3.cpp coart/learn_order4.cpp coart/eval_order2.cpp coart/eval_order3.cpp
                coart/eval_order4.cpp coart/compiled.cpp coart/align.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
-target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+# The default model and rig: share/coart beside an installed tool (found from the executable, so
+# a moved prefix works), the source tree's assets for the tool in its build tree.
+target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"
+                                              COART_BUILD_BIN_DIR="$<TARGET_FILE_DIR:coart_tool>")
+if(COART_INSTALL)
+  install(TARGETS coart_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES assets/default.coart assets/ict-mouth.glb assets/ict-mouth.LICENSE
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/coart)
+endif()
 target_link_libraries(coart_tool PRIVATE coart::coart coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(TARGET coart_npz)
   target_link_libraries(coart_tool PRIVATE coart_npz)
@@ -78,4 +86,8 @@ if(COART_BUILD_TESTS)
                    -DNODE=${COART_NODE} -DVALIDATE=${PROJECT_SOURCE_DIR}/scripts/gltf-validate.cjs
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_rig.cmake)
   set_tests_properties(tool/rig_targets_visemes_cues PROPERTIES LABELS tool)
+  add_test(NAME tool/installed_moved
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                   -DDATA=${PROJECT_SOURCE_DIR}/test/data -P ${PROJECT_SOURCE_DIR}/test/tool/check_install.cmake)
+  set_tests_properties(tool/installed_moved PROPERTIES LABELS tool)
 endif()

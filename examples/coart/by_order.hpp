@@ -283,6 +283,7 @@ SynthResult synth_order(const SynthJob& job) {
                           {"lag", o.lag},
                           {"samples", out.animation.samples},
                           {"channels", out.animation.channels.size()},
+                          {"model", job.model_path},
                           {"keys", keys.keys.source},
                           {"method", dom ? "dominance" : "ngram"},
                           {"articulation", art},

@@ -13,6 +13,7 @@
 #include <coart/model/model_file.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -74,7 +75,24 @@ SynthResult run_synth(const SynthJob& job) {
 }
 
 std::string default_asset(const std::string& name) {
-  return std::string(COART_ASSET_DIR) + "/" + name;
+  namespace fs = std::filesystem;
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("COART_DATA_DIR"); env && *env) dirs.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path().parent_path() / "share" / "coart");  // installed: bin/..
+    // run from its build tree: the source tree's assets
+    if (fs::equivalent(exe.parent_path(), fs::path(COART_BUILD_BIN_DIR), ec))
+      dirs.emplace_back(COART_ASSET_DIR);
+  }
+  std::string looked;
+  for (const auto& d : dirs) {
+    if (fs::exists(d / name, ec)) return (d / name).string();
+    looked += (looked.empty() ? "" : ", ") + d.string();
+  }
+  throw OptionError("no default " + name + " (looked in " + (looked.empty() ? "nothing" : looked) +
+                    "): give the file, or set COART_DATA_DIR to the folder that holds it");
 }
 
 void ModelJob::load_model(const std::string& path) {
