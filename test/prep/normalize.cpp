@@ -1,6 +1,7 @@
 #include <coart/io/est.hpp>
 #include <coart/io/label_file.hpp>
 #include <coart/prep/normalize.hpp>
+#include <coart/prep/resample.hpp>
 
 #include "../io/malformed.hpp"
 
@@ -63,6 +64,18 @@ TEST_CASE("recording frames: the mean, the rest pose, the spread; auto by the ki
   empty.values.col(0).setConstant(std::nan(""));
   CHECK_THROWS_WITH_AS(coart::recording_frame(empty, ph, {coart::Centre::mean}),
                        doctest::Contains("ramp: channel 'a' has no value"), coart::NumericError);
+  // what normalization reads survives channel selection and resampling
+  auto u = t;
+  u.units = {"mm", "rad"};
+  const auto sel = coart::select_channels(u, std::vector<Eigen::Index>{1});
+  CHECK(sel.units == std::vector<std::string>{"rad"});
+  CHECK(sel.per_recording_origin);
+  CHECK(sel.channels == std::vector<std::string>{"b"});
+  const auto rs = coart::resample(u, 20);
+  CHECK(rs.units == u.units);
+  CHECK(rs.per_recording_origin);
+  CHECK(rs.source == "ramp");
+  CHECK(rs.frames() == 19);
   CHECK(coart::parse_centre("rest") == coart::Centre::rest);
   CHECK_THROWS_AS(coart::parse_centre("median"), coart::OptionError);
 }

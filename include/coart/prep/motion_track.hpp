@@ -40,6 +40,20 @@ struct MotionTrack {
   /// parameters, whose 0 is the neutral face in every recording.
   bool per_recording_origin = false;
 
+  /// The description of this track (channels, units, rate, source, format, origin kind) with
+  /// no frames: where a function that makes new frames from it starts, so none is forgotten.
+  MotionTrack without_frames() const {
+    MotionTrack t;
+    t.channels = channels;
+    t.units = units;
+    t.rate = rate;
+    t.source = source;
+    t.format = format;
+    t.per_recording_origin = per_recording_origin;
+    t.values.resize(0, values.cols());
+    return t;
+  }
+
   Eigen::Index frames() const { return values.rows(); }
   Eigen::Index channel_count() const { return values.cols(); }
   double duration() const { return times.empty() ? 0 : times.back() - times.front(); }
@@ -145,12 +159,10 @@ inline std::vector<Eigen::Index> match_channels(const std::vector<std::string>& 
 /// A track with only the given columns.
 inline MotionTrack select_channels(const MotionTrack& track,
                                    const std::vector<Eigen::Index>& columns) {
-  MotionTrack out;
+  MotionTrack out = track.without_frames();
+  out.channels.clear();
+  out.units.clear();
   out.times = track.times;
-  out.rate = track.rate;
-  out.source = track.source;
-  out.format = track.format;
-  out.per_recording_origin = track.per_recording_origin;
   out.values.resize(track.frames(), static_cast<Eigen::Index>(columns.size()));
   for (std::size_t k = 0; k < columns.size(); ++k) {
     out.values.col(static_cast<Eigen::Index>(k)) = track.values.col(columns[k]);

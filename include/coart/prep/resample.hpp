@@ -12,12 +12,7 @@ namespace coart {
 
 inline MotionTrack resample(const MotionTrack& in, double rate) {
   if (!(rate > 0) || !std::isfinite(rate)) throw OptionError("resample: the rate must be positive");
-  MotionTrack out;
-  out.channels = in.channels;
-  out.units = in.units;
-  out.per_recording_origin = in.per_recording_origin;
-  out.source = in.source;
-  out.format = in.format;
+  MotionTrack out = in.without_frames();
   out.rate = rate;
   if (in.frames() == 0) {
     out.values.resize(0, in.channel_count());
