@@ -4,10 +4,11 @@
 // the frames (2000 passes over 4 x 650 x 28 squared errors), the cost the block sums avoid.
 #include <coart/eval/bootstrap.hpp>
 
+#include "../test/synthetic_tracks.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <numbers>
 #include <random>
 
 namespace {
@@ -20,36 +21,18 @@ struct Data {
 const Data& data() {
   static const Data d = [] {
     Data x;
-    const Eigen::Index F = 650, C = 28;
-    const double fps = 60, pi = std::numbers::pi;
-    x.truth.resize(F, C);
-    for (Eigen::Index f = 0; f < F; ++f)
-      for (Eigen::Index c = 0; c < C; ++c)
-        x.truth(f, c) = 0.3 + 0.2 * std::sin(2 * pi * (0.3 + 0.4 * static_cast<double>(c)) *
-                                             static_cast<double>(f) / fps);
-    std::mt19937_64 rng(1);
-    for (double sigma : {0.02, 0.03, 0.04, 0.05}) {
-      std::normal_distribution<double> g(0, sigma);
-      Eigen::MatrixXd p = x.truth;
-      for (Eigen::Index i = 0; i < p.size(); ++i) p.data()[i] += g(rng);
-      x.preds.push_back(std::move(p));
-    }
-    for (Eigen::Index f = 0; f < F; f += 30) x.rows.push_back(f);
+    x.truth = coart::test::arkit_track(650, 28, 60, &x.rows);  // closed every 0.5 s: the rows
+    std::uint64_t seed = 1;
+    for (double sigma : {0.02, 0.03, 0.04, 0.05})
+      x.preds.push_back(coart::test::noisy(x.truth, sigma, seed++));
     return x;
   }();
   return d;
 }
 
-coart::Aperture aperture() {
-  coart::Aperture ap;
-  ap.a = {0};
-  ap.b = {1};
-  return ap;
-}
-
 void BM_Bootstrap(benchmark::State& state) {
   const Data& d = data();
-  const coart::Aperture ap = aperture();
+  const coart::Aperture ap = coart::test::arkit_aperture();
   for (auto _ : state) benchmark::DoNotOptimize(coart::bootstrap(d.truth, d.preds, 60, d.rows, ap));
   state.SetLabel("650 x 28, 4 methods, 2000 resamples");
 }

@@ -65,8 +65,12 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/align_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_align.cmake)
   set_tests_properties(tool/align_animate_speech PROPERTIES LABELS tool)
+  # the test rigs and a spoiled model for the tool tests
+  add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/make_test_rigs.cpp)
+  target_link_libraries(coart_make_test_rigs PRIVATE coart::coart coart_dev_flags)
   add_test(NAME tool/hostile_input
-           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_RIGS=$<TARGET_FILE:coart_make_test_rigs>
+                   -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hostile_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_hostile.cmake)
   set_tests_properties(tool/hostile_input PROPERTIES LABELS tool)
   find_program(COART_NODE node)
@@ -78,8 +82,6 @@ if(COART_BUILD_TESTS)
                    -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_outputs.cmake)
   set_tests_properties(tool/outputs_glb_say_report PROPERTIES LABELS tool)
-  add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/make_test_rigs.cpp)
-  target_link_libraries(coart_make_test_rigs PRIVATE coart::coart coart_dev_flags)
   add_test(NAME tool/rig_targets_visemes_cues
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_RIGS=$<TARGET_FILE:coart_make_test_rigs>
                    -DDATA=${PROJECT_SOURCE_DIR}/test/data -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rig_test

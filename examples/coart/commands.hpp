@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <csignal>
 #include <functional>
 #include <optional>
 #include <string>
@@ -50,6 +51,10 @@ CLI::Validator finite_non_negative();
 
 /// "START:END" seconds (either side may be empty).
 std::pair<double, double> parse_range(const std::string& r);
+
+/// The process id of a helper program the tool is running (Festival), or 0: a signal that ends
+/// the tool ends it too.
+extern volatile std::sig_atomic_t child_process;
 
 /// Progress on stderr, only when it is a terminal.
 void progress(const std::string& message);

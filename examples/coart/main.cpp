@@ -5,6 +5,8 @@
 #include <coart/io/write.hpp>
 #include <coart/version.hpp>
 
+#include <signal.h>
+
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -12,8 +14,10 @@
 
 namespace {
 /// A signal that ends the tool (Ctrl-C, kill, a file-size limit) first removes the temporaries
-/// of the outputs being written, then ends it as the signal would.
+/// of the outputs being written (and ends a helper program the tool runs), then ends it as the
+/// signal would.
 extern "C" void remove_temporaries_and_die(int sig) {
+  if (const pid_t child = coart::tool::child_process; child > 0) ::kill(child, SIGTERM);
   coart::remove_output_temporaries();
   std::signal(sig, SIG_DFL);
   std::raise(sig);

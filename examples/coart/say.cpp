@@ -8,18 +8,26 @@
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
 
+#include <sndfile.h>
+#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 
 namespace coart::tool {
+
+volatile std::sig_atomic_t child_process = 0;
 
 namespace {
 namespace fs = std::filesystem;
@@ -34,34 +42,92 @@ std::string scheme_string(const std::string& s) {
   return q + "\"";
 }
 
-/// A shell word: `s` in single quotes (TMPDIR may hold any character).
-std::string shell_word(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 bool have_command(const char* name) {
   return std::system(("command -v " + std::string(name) + " >/dev/null 2>&1").c_str()) == 0;
 }
 
-/// Run a Festival script (Festival's init file first: --script mode skips it); its output goes to
-/// `log`. Returns the exit status.
-int run_festival(const std::string& body, const fs::path& dir, const std::string& name,
-                 const fs::path& log) {
-  const fs::path scm = dir / (name + ".scm");
+/// The temporary folder of one `say`: every file Festival writes there is registered as an output
+/// temporary before it exists, so a signal (Ctrl-C, kill) removes them and the folder
+/// (remove_output_temporaries() removes the newest first), and the destructor on every other path.
+class SayFolder {
+ public:
+  static constexpr std::array<const char*, 6> files{"voices.scm", "say.scm",    "batch.wav",
+                                                    "batch.segs", "speech.wav", "speech.segs"};
+  SayFolder() : dir_(fs::temp_directory_path() / ("coart-say-" + std::to_string(::getpid()))) {
+    fs::create_directories(dir_);
+    slots_.push_back(detail::register_temporary(dir_.string()));
+    for (const char* f : files) slots_.push_back(detail::register_temporary((dir_ / f).string()));
+  }
+  SayFolder(const SayFolder&) = delete;
+  SayFolder& operator=(const SayFolder&) = delete;
+  ~SayFolder() {
+    for (int s : slots_) detail::release_temporary(s);
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path operator/(const char* name) const { return dir_ / name; }
+
+ private:
+  fs::path dir_;
+  std::vector<int> slots_;
+};
+
+/// Run a Festival script (Festival's init file first: --script mode skips it). Each line it
+/// prints goes to `on_line` as it comes (progress); the whole output is returned with the exit
+/// status. Festival is a child of this process: a signal that ends the tool ends it too.
+std::pair<int, std::string> run_festival(const std::string& body, const SayFolder& dir,
+                                         const char* name,
+                                         const std::function<void(const std::string&)>& on_line) {
+  const fs::path scm = dir / name;
   write_file_atomically(scm.string(), "(load (path-append datadir \"init.scm\"))\n" + body);
-  const std::string cmd =
-      "festival --script " + shell_word(scm.string()) + " >" + shell_word(log.string()) + " 2>&1";
-  return std::system(cmd.c_str());
+  int pipe_fd[2];
+  if (::pipe(pipe_fd) != 0) throw IoError(Location{scm.string()}, "cannot start Festival (pipe)");
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipe_fd[0]);
+    ::close(pipe_fd[1]);
+    throw IoError(Location{scm.string()}, "cannot start Festival (fork)");
+  }
+  if (pid == 0) {  // the child: stdout and stderr into the pipe, then Festival
+    ::dup2(pipe_fd[1], STDOUT_FILENO);
+    ::dup2(pipe_fd[1], STDERR_FILENO);
+    ::close(pipe_fd[0]);
+    ::close(pipe_fd[1]);
+    const std::string path = scm.string();
+    ::execlp("festival", "festival", "--script", path.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(pipe_fd[1]);
+  child_process = pid;
+  std::string all, line;
+  char buf[4096];
+  for (;;) {
+    const ssize_t got = ::read(pipe_fd[0], buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    for (ssize_t i = 0; i < got; ++i) {
+      if (all.size() < (1u << 20)) all += buf[i];  // the log, capped
+      if (buf[i] != '\n') {
+        line += buf[i];
+        continue;
+      }
+      on_line(line);
+      line.clear();
+    }
+  }
+  ::close(pipe_fd[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  child_process = 0;
+  return {status, all};
 }
 
 /// The voice Festival has installed that `wanted` names ("kal_diphone" or "voice_kal_diphone"),
 /// taken from Festival's own list, so no text of the user's reaches its Scheme.
-std::string installed_voice(const std::string& wanted, const fs::path& dir) {
-  const fs::path log = dir / "voices.txt";
-  run_festival("(format t \"%l\\n\" (voice.list))\n", dir, "voices", log);
-  std::string list = fs::exists(log) ? detail::read_file(log.string()) : "";
+std::string installed_voice(const std::string& wanted, const SayFolder& dir) {
+  const auto [status, list] =
+      run_festival("(format t \"%l\\n\" (voice.list))\n", dir, "voices.scm", [](auto&) {});
   const auto open = list.rfind('('), close = list.rfind(')');
   std::vector<std::string> voices;
   if (open != std::string::npos && close != std::string::npos && open < close)
@@ -81,34 +147,127 @@ std::string installed_voice(const std::string& wanted, const fs::path& dir) {
                     (known.empty() ? std::string("none") : known) + ")");
 }
 
-/// Festival speaks `text` into dir/speech.wav and its segments into dir/speech.segs.
-void festival_say(const std::string& text, const fs::path& dir, const std::string& voice) {
+/// The Scheme that speaks sentences [first, last) of `sentences` into dir/batch.wav and their
+/// segments into dir/batch.segs, the segment times offset by `offset` seconds.
+std::string batch_script(const std::string& voice, const std::vector<std::string>& sentences,
+                         std::size_t first, std::size_t last, double offset, const SayFolder& dir) {
+  std::string script = "(voice_" + voice + ")\n";
+  script += "(set! coart-segs (fopen " + scheme_string((dir / "batch.segs").string()) +
+            " \"w\"))\n(set! coart-waves nil)\n(set! coart-offset " +
+            detail::format_number(offset) + ")\n";
+  // Each sentence goes in as a string literal, evaluated by `eval` since Utterance does not
+  // evaluate its argument. The waves are joined pairwise at the end (appending each to one
+  // growing wave would copy it again for every sentence).
+  script += R"((define (coart-duration w)
+  (/ (cadr (assoc 'num_samples (wave.info w))) (cadr (assoc 'sample_rate (wave.info w)))))
+(define (coart-say k text)
+  (let ((utt (utt.synth (eval (list 'Utterance 'Text text)))))
+    (mapcar (lambda (s) (format coart-segs "%f 100 %s\n" (+ coart-offset (item.feat s 'end))
+                                (item.name s)))
+            (utt.relation.items utt 'Segment))
+    (set! coart-waves (cons (utt.wave utt) coart-waves))
+    (set! coart-offset (+ coart-offset (coart-duration (car coart-waves))))
+    (format t "coart-sentence %d\n" k)))
+(define (coart-join waves)
+  (while (cdr waves)
+    (let ((joined nil))
+      (while waves
+        (set! joined (cons (if (cdr waves) (wave.append (car waves) (cadr waves)) (car waves))
+                           joined))
+        (set! waves (if (cdr waves) (cddr waves) nil)))
+      (set! waves (reverse joined))))
+  (car waves))
+)";
+  for (auto k = first; k < last; ++k)
+    script += "(coart-say " + std::to_string(k + 1) + " " + scheme_string(sentences[k]) + ")\n";
+  script += "(fclose coart-segs)\n";
+  script += "(wave.save (coart-join (reverse coart-waves)) " +
+            scheme_string((dir / "batch.wav").string()) + " 'riff)\n";
+  return script;
+}
+
+/// Why Festival failed, from its exit status and its output (without our progress lines).
+[[noreturn]] void festival_failed(int rc, const std::string& log, const fs::path& script) {
+  std::string why;
+  for (auto l : detail::split(log, "\n", false))
+    if (l.rfind("coart-sentence ", 0) != 0) why += std::string(l) + "\n";
+  while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
+  if (why.size() > 2000) why = why.substr(0, 2000) + "...";
+  const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const std::string status = WIFSIGNALED(rc) ? "it crashed: signal " + std::to_string(WTERMSIG(rc))
+                             : code == 127   ? "it could not be run"
+                             : code >= 0     ? "exit " + std::to_string(code)
+                                             : "status " + std::to_string(rc);
+  throw IoError(Location{script.string()},
+                "Festival failed (" + status + ")" + (why.empty() ? "" : ": " + why));
+}
+
+/// Append the samples of a 16-bit mono WAV to `samples` (its rate must be `rate`, or set it).
+void append_wave(const fs::path& path, std::vector<short>& samples, int& rate) {
+  SF_INFO info{};
+  SNDFILE* f = sf_open(path.c_str(), SFM_READ, &info);
+  if (!f)
+    throw IoError(Location{path.string()},
+                  std::string("Festival's speech: ") + sf_strerror(nullptr));
+  const auto close = [&] { sf_close(f); };
+  if (info.channels != 1 || (rate != 0 && info.samplerate != rate)) {
+    close();
+    throw IoError(Location{path.string()}, "Festival's speech changed its channels or rate");
+  }
+  rate = info.samplerate;
+  const auto at = samples.size();
+  samples.resize(at + static_cast<std::size_t>(info.frames));
+  const auto got = sf_read_short(f, samples.data() + at, info.frames);
+  close();
+  samples.resize(at + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)));
+}
+
+/// Festival speaks `text` into dir/speech.wav and its segments into dir/speech.segs, one
+/// utterance per sentence (detail::sentences), `batch` sentences per Festival process, so time
+/// and memory grow linearly with the text; the tool joins the batches.
+void festival_say(const std::string& text, const SayFolder& dir, const std::string& voice,
+                  std::size_t batch = 100) {
   if (!have_command("festival"))
     throw OptionError(
         "coart say needs Festival: install the Debian packages festival and festvox-kallpc16k "
         "(scripts/setup does)");
   const std::string name = installed_voice(voice, dir);
-  const fs::path wav = dir / "speech.wav", segs = dir / "speech.segs", log = dir / "festival.log";
-  // The text goes in as a string literal, evaluated by `eval` since Utterance does not evaluate
-  // its argument.
-  std::string script = "(voice_" + name + ")\n";
-  script += "(set! utt (eval (list 'Utterance 'Text " + scheme_string(text) + ")))\n";
-  script += "(utt.synth utt)\n";
-  script += "(utt.save.wave utt " + scheme_string(wav.string()) + " 'riff)\n";
-  script += "(utt.save.segs utt " + scheme_string(segs.string()) + ")\n";
-  const int rc = run_festival(script, dir, "say", log);
-  if (rc != 0 || !fs::exists(wav) || !fs::exists(segs)) {
-    std::string why = fs::exists(log) ? detail::read_file(log.string()) : "";
-    while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
-    // the shell reports a crash of Festival as exit 128 + the signal
-    const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    const std::string status = WIFSIGNALED(rc) ? "killed by signal " + std::to_string(WTERMSIG(rc))
-                               : code > 128    ? "it crashed: signal " + std::to_string(code - 128)
-                               : code >= 0     ? "exit " + std::to_string(code)
-                                               : "status " + std::to_string(rc);
-    throw IoError(Location{(dir / "say.scm").string()},
-                  "Festival failed (" + status + ")" + (why.empty() ? "" : ": " + why));
+  const auto sentences = detail::sentences(text);
+  const std::string of = " of " + std::to_string(sentences.size());
+  std::vector<short> samples;
+  int rate = 0;
+  std::string segs = "#\n";  // the header Festival's own segment files have
+  for (std::size_t first = 0; first < sentences.size(); first += batch) {
+    const auto last = std::min(sentences.size(), first + batch);
+    const double offset = rate ? static_cast<double>(samples.size()) / rate : 0.0;
+    const auto [rc, log] =
+        run_festival(batch_script(name, sentences, first, last, offset, dir), dir, "say.scm",
+                     [&](const std::string& line) {
+                       if (line.rfind("coart-sentence ", 0) == 0)
+                         progress("Festival: spoke sentence " + line.substr(15) + of);
+                     });
+    if (WIFSIGNALED(rc) && (WTERMSIG(rc) == SIGINT || WTERMSIG(rc) == SIGTERM)) {
+      progress_done();
+      std::raise(WTERMSIG(rc));  // interrupted: end as the user asked (the handler cleans up)
+    }
+    if (rc != 0 || !fs::exists(dir / "batch.wav") || !fs::exists(dir / "batch.segs")) {
+      progress_done();
+      festival_failed(rc, log, dir / "say.scm");
+    }
+    segs += detail::read_file((dir / "batch.segs").string());
+    append_wave(dir / "batch.wav", samples, rate);
   }
+  progress_done();
+  write_file_atomically((dir / "speech.segs").string(), segs);
+  SF_INFO info{};
+  info.samplerate = rate;
+  info.channels = 1;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  SNDFILE* f = sf_open((dir / "speech.wav").c_str(), SFM_WRITE, &info);
+  const bool ok = f && sf_write_short(f, samples.data(), static_cast<sf_count_t>(samples.size())) ==
+                           static_cast<sf_count_t>(samples.size());
+  if (f) sf_close(f);
+  if (!ok) throw IoError(Location{(dir / "speech.wav").string()}, "cannot write the speech");
 }
 }  // namespace
 
@@ -148,15 +307,7 @@ Action add_say(CLI::App& app) {
     articulation();
     if (text->find_first_not_of(" \t\r\n") == std::string::npos)
       throw OptionError("say: the text is empty");
-    const fs::path tmp = fs::temp_directory_path() / ("coart-say-" + std::to_string(::getpid()));
-    fs::create_directories(tmp);
-    struct Cleanup {
-      fs::path p;
-      ~Cleanup() {
-        std::error_code ec;
-        fs::remove_all(p, ec);
-      }
-    } cleanup{tmp};
+    const SayFolder tmp;
     check_output_format(*out, *output);
     output->sound_file = *wav;
     OutputOptions csv_output = *output;  // --csv: curves (or Live Link Face), never cues
@@ -183,8 +334,14 @@ Action add_say(CLI::App& app) {
       std::cout << detail::dump_json(s, 2) << "\n";
       return 0;
     }
+    std::string said = *text;  // a long text is shown by its start
+    if (said.size() > 60) {
+      std::size_t cut = 57;  // not inside a UTF-8 sequence
+      while (cut > 0 && (static_cast<unsigned char>(said[cut]) & 0xC0) == 0x80) --cut;
+      said = said.substr(0, cut) + "...";
+    }
     std::printf("said \"%s\": %zu phones, %.2f s; wrote %s (%zu frames at %g fps)%s%s%s%s\n",
-                text->c_str(), job->phones.size(), job->phones.end(), out->c_str(),
+                said.c_str(), job->phones.size(), job->phones.end(), out->c_str(),
                 s["frames"].get<std::size_t>(), job->fps, wav->empty() ? "" : ", ", wav->c_str(),
                 csv->empty() ? "" : ", ", csv->c_str());
     return 0;

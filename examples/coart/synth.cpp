@@ -206,7 +206,6 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
                                const OutputOptions& o) {
   const Layout layout = output_layout(path, o);
   nlohmann::json extra = nlohmann::json::object();
-  MotionTrack track = r.animation.track();
   std::optional<VisemeFit> fit;
   if (o.visemes == "oculus") {
     if (!r.visemes)
@@ -215,16 +214,23 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
           "classes");
     fit = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
     extra["visemes"] = {{"set", "oculus"}, {"rmse", fit->rmse}, {"rms", fit->rms}};
-    track.channels = fit->names;
-    track.values = fit->weights;
   }
+  // the curves written: the model's channels, or the viseme weights fitted to them
+  const auto& channels = fit ? fit->names : r.animation.channels;
+  const Eigen::MatrixXd& values = fit ? fit->weights : r.animation.values;
+  auto track = [&] {  // as a MotionTrack (a copy), for the writers that take one
+    MotionTrack t = r.animation.track();
+    t.channels = channels;
+    t.values = values;
+    return t;
+  };
   switch (layout) {
     case Layout::glb: {
       const std::string rig_path = o.rig.empty() ? default_asset("ict-mouth.glb") : o.rig;
       WeightAnimation a;
       a.name = "coart";
-      a.names = track.channels;
-      a.weights = track.values.cast<float>();
+      a.names = channels;
+      a.weights = values.cast<float>();
       if (!fit && r.visemes) try {  // the visemes beside the channels, for a viseme rig
           const VisemeFit v = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
           a.secondary_from = a.names.size();
@@ -249,17 +255,21 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
     }
     case Layout::curves_json:
       if (fit) {
-        nlohmann::json j = motion_to_json(track);
+        nlohmann::json j = motion_to_json(track());
         j["visemes"] = extra["visemes"];
         out.add(path, detail::dump_json(j) + "\n");
       } else {
         out.add(path, detail::dump_json(animation_json(r)) + "\n");
       }
       break;
-    case Layout::curves_csv: out.add(path, motion_to_csv(track)); break;
+    case Layout::curves_csv:  // streamed: a long take is not held twice in memory
+      out.add_written(path, [&](std::FILE* f) {
+        return write_motion_csv(f, channels, r.animation.times, values);
+      });
+      break;
     case Layout::livelink: {
       std::vector<std::string> dropped;
-      out.add(path, live_link_face_csv(track, {}, &dropped));
+      out.add(path, live_link_face_csv(track(), {}, &dropped));
       if (!dropped.empty())
         std::fprintf(stderr, "coart: note: %s: %zu channels are no Live Link Face column: %s\n",
                      path.c_str(), dropped.size(), name_list(dropped).c_str());

@@ -1,50 +1,18 @@
 #include <coart/eval/bootstrap.hpp>
 
+#include "../synthetic_tracks.hpp"
+
 #include <doctest/doctest.h>
 
-#include <numbers>
 #include <random>
 
 namespace {
 
 using coart::Metric;
 
-// A smooth ARKit-like track: column 0 jawOpen, 1 mouthClose (aperture 0.2 (1 - cos(2 pi 2 t)),
-// closed every 0.5 s: `rows`), the rest sines of different rates.
-Eigen::MatrixXd track(Eigen::Index frames, Eigen::Index channels, double fps,
-                      std::vector<Eigen::Index>* rows = nullptr) {
-  const double pi = std::numbers::pi;
-  Eigen::MatrixXd x(frames, channels);
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    const double t = static_cast<double>(f) / fps;
-    const double aperture = 0.2 * (1 - std::cos(2 * pi * 2 * t));
-    x(f, 0) = 0.3 + 0.1 * std::sin(2 * pi * 0.7 * t) + aperture;
-    x(f, 1) = x(f, 0) - aperture;
-    for (Eigen::Index c = 2; c < channels; ++c) {
-      const auto k = static_cast<double>(c);
-      x(f, c) = 0.1 * k + 0.2 * std::sin(2 * pi * (0.3 + 0.4 * k) * t + k);
-    }
-  }
-  if (rows)
-    for (Eigen::Index f = 0; f < frames; f += static_cast<Eigen::Index>(fps / 2))
-      rows->push_back(f);
-  return x;
-}
-
-Eigen::MatrixXd noisy(const Eigen::MatrixXd& x, double sigma, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g(0, sigma);
-  Eigen::MatrixXd y = x;
-  for (Eigen::Index i = 0; i < y.size(); ++i) y.data()[i] += g(rng);
-  return y;
-}
-
-coart::Aperture arkit_aperture() {
-  coart::Aperture ap;
-  ap.a = {0};
-  ap.b = {1};
-  return ap;
-}
+using coart::test::arkit_aperture;
+using coart::test::arkit_track;
+using coart::test::noisy;
 
 }  // namespace
 
@@ -58,7 +26,7 @@ TEST_CASE("truth + noise of sigma: the RMSE interval covers sigma and narrows as
   for (int i = 0; i < 2; ++i) {
     const Eigen::Index F = i == 0 ? 600 : 2400;
     std::vector<Eigen::Index> rows;
-    const Eigen::MatrixXd t = track(F, 8, 60, &rows);
+    const Eigen::MatrixXd t = arkit_track(F, 8, 60, &rows);
     for (std::uint64_t seed : {11u, 12u, 13u}) {
       const auto b = coart::bootstrap(t, {noisy(t, sigma, seed)}, 60, rows, arkit_aperture(), o);
       const auto& r = b.at(0, Metric::rmse);
@@ -79,7 +47,7 @@ TEST_CASE("truth + noise of sigma: the RMSE interval covers sigma and narrows as
   CHECK(width[0] / width[1] < 2.5);
   // the default 1 s blocks: 11 blocks of 60 frames, the last one 50
   std::vector<Eigen::Index> rows;
-  const Eigen::MatrixXd t = track(650, 4, 60, &rows);
+  const Eigen::MatrixXd t = arkit_track(650, 4, 60, &rows);
   const auto b = coart::bootstrap(t, {noisy(t, sigma, 1)}, 60, rows, arkit_aperture());
   CHECK(b.block_frames == 60);
   CHECK(b.blocks == 11);
@@ -89,7 +57,7 @@ TEST_CASE("truth + noise of sigma: the RMSE interval covers sigma and narrows as
 
 TEST_CASE("the point estimates are compute_metrics'; identical methods differ by exactly 0") {
   std::vector<Eigen::Index> rows;
-  const Eigen::MatrixXd t = track(480, 6, 60, &rows);
+  const Eigen::MatrixXd t = arkit_track(480, 6, 60, &rows);
   const Eigen::MatrixXd p = noisy(t, 0.05, 3);
   const auto b = coart::bootstrap(t, {p, p}, 60, rows, arkit_aperture());
   const auto m = coart::compute_metrics(p, t, 60, rows, arkit_aperture());
@@ -118,7 +86,7 @@ TEST_CASE("the point estimates are compute_metrics'; identical methods differ by
 
 TEST_CASE("a clearly better method: the difference's interval excludes 0, with the sign") {
   std::vector<Eigen::Index> rows;
-  const Eigen::MatrixXd t = track(650, 10, 60, &rows);
+  const Eigen::MatrixXd t = arkit_track(650, 10, 60, &rows);
   const double sigma = 0.05;
   const auto b = coart::bootstrap(t, {noisy(t, 0.5 * sigma, 1), noisy(t, sigma, 2)}, 60, rows,
                                   arkit_aperture());
@@ -140,7 +108,8 @@ TEST_CASE("a clearly better method: the difference's interval excludes 0, with t
 TEST_CASE("one resample is the metrics of the drawn blocks, concatenated") {
   std::vector<Eigen::Index> rows;
   const double fps = 50;
-  const Eigen::MatrixXd t = track(230, 5, fps, &rows);  // blocks of 50: 5 per resample, last 30
+  const Eigen::MatrixXd t =
+      arkit_track(230, 5, fps, &rows);  // blocks of 50: 5 per resample, last 30
   Eigen::MatrixXd p = noisy(t, 0.04, 5);
   p.col(3) = 0.8 * p.col(3).array() + 0.1;
   const auto ap = arkit_aperture();
@@ -193,7 +162,7 @@ TEST_CASE("one resample is the metrics of the drawn blocks, concatenated") {
 
 TEST_CASE("deterministic for a seed; another seed draws other blocks") {
   std::vector<Eigen::Index> rows;
-  const Eigen::MatrixXd t = track(400, 4, 60, &rows);
+  const Eigen::MatrixXd t = arkit_track(400, 4, 60, &rows);
   const std::vector<Eigen::MatrixXd> ps = {noisy(t, 0.05, 1), noisy(t, 0.08, 2)};
   coart::BootstrapOptions o;
   o.resamples = 300;
@@ -214,7 +183,7 @@ TEST_CASE("deterministic for a seed; another seed draws other blocks") {
 }
 
 TEST_CASE("no bilabial rows: the closure metrics are NaN, the others defined") {
-  const Eigen::MatrixXd t = track(300, 4, 60);
+  const Eigen::MatrixXd t = arkit_track(300, 4, 60);
   const auto b = coart::bootstrap(t, {noisy(t, 0.05, 1)}, 60, {}, arkit_aperture());
   CHECK(std::isnan(b.at(0, Metric::closure_hit_rate).estimate));
   CHECK(std::isnan(b.at(0, Metric::closure_hit_rate).lo));
@@ -224,7 +193,7 @@ TEST_CASE("no bilabial rows: the closure metrics are NaN, the others defined") {
 }
 
 TEST_CASE("bootstrap rejects bad input") {
-  const Eigen::MatrixXd t = track(200, 3, 60);
+  const Eigen::MatrixXd t = arkit_track(200, 3, 60);
   const auto ap = arkit_aperture();
   CHECK_THROWS_AS(coart::bootstrap(t, {t, t.leftCols(2)}, 60, {}, ap), coart::DimensionError);
   CHECK_THROWS_AS(coart::bootstrap(t, {t.topRows(150)}, 60, {}, ap), coart::DimensionError);
@@ -250,7 +219,7 @@ TEST_CASE("bootstrap rejects bad input") {
 
 TEST_CASE("2000 resamples of 650 x 28 frames and 4 methods: the worst method is reliably worse") {
   std::vector<Eigen::Index> rows;
-  const Eigen::MatrixXd t = track(650, 28, 60, &rows);
+  const Eigen::MatrixXd t = arkit_track(650, 28, 60, &rows);
   const std::vector<Eigen::MatrixXd> ps = {noisy(t, 0.02, 1), noisy(t, 0.03, 2), noisy(t, 0.04, 3),
                                            noisy(t, 0.05, 4)};
   const auto b = coart::bootstrap(t, ps, 60, rows, arkit_aperture());

@@ -1,5 +1,7 @@
 #include <coart/eval/channel_metrics.hpp>
 
+#include "../synthetic_tracks.hpp"
+
 #include <doctest/doctest.h>
 
 #include <numbers>
@@ -7,34 +9,8 @@
 
 namespace {
 
-// ARKit-like track at `fps`: column 0 jawOpen, 1 mouthClose, the rest sines. The aperture
-// jawOpen - mouthClose = 0.2 (1 - cos(2 pi 2 t)) closes (0) every 0.5 s; `rows` gets those frames.
-Eigen::MatrixXd arkit_track(Eigen::Index frames, Eigen::Index channels, double fps,
-                            std::vector<Eigen::Index>* rows = nullptr) {
-  const double pi = std::numbers::pi;
-  Eigen::MatrixXd x(frames, channels);
-  for (Eigen::Index f = 0; f < frames; ++f) {
-    const double t = static_cast<double>(f) / fps;
-    const double aperture = 0.2 * (1 - std::cos(2 * pi * 2 * t));
-    x(f, 0) = 0.3 + 0.1 * std::sin(2 * pi * 0.7 * t) + aperture;
-    x(f, 1) = x(f, 0) - aperture;
-    for (Eigen::Index c = 2; c < channels; ++c) {
-      const auto k = static_cast<double>(c);
-      x(f, c) = 0.1 * k + 0.2 * std::sin(2 * pi * (0.3 + 0.4 * k) * t + k);
-    }
-  }
-  if (rows)
-    for (Eigen::Index f = 0; f < frames; f += static_cast<Eigen::Index>(fps / 2))
-      rows->push_back(f);
-  return x;
-}
-
-coart::Aperture arkit_aperture() {
-  coart::Aperture ap;
-  ap.a = {0};
-  ap.b = {1};
-  return ap;
-}
+using coart::test::arkit_aperture;
+using coart::test::arkit_track;
 
 }  // namespace
 

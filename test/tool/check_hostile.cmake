@@ -1,7 +1,8 @@
 # ctest: hostile input to the tool. Each case must exit 1 with a `coart: ` message naming the
 # problem, leave no output (and no temporary) behind, and never touch an input. The files are
 # small and generated here; no model is learned (the bundled one is used).
-#   cmake -DCOART=<tool> -DDATA=<test/data> -DOUT=<dir> -P check_hostile.cmake
+#   cmake -DCOART=<tool> -DMAKE_RIGS=<coart_make_test_rigs> -DDATA=<test/data> -DOUT=<dir>
+#         -P check_hostile.cmake
 set(beat "${DATA}/beat-reamey-26-103/26_reamey_0_103_103_head")
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
@@ -65,6 +66,34 @@ if(rc EQUAL 0)
   message(FATAL_ERROR "a write past the file-size limit exited 0")
 endif()
 must_not_exist(${OUT}/big.csv)
+
+# a signal while Festival speaks: Festival ends with the tool, and neither an output nor the
+# temporary folder stays (the text is long enough that Festival is still speaking at 3 s)
+file(MAKE_DIRECTORY ${OUT}/tmp)
+string(REPEAT "This sentence is spoken while the tool is stopped. " 400 long_text)
+foreach(sig INT TERM)
+  execute_process(COMMAND env TMPDIR=${OUT}/tmp timeout -s ${sig} 3 ${COART} say "${long_text}"
+                          -o ${OUT}/sig.csv --wav ${OUT}/sig.wav
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "say stopped by SIG${sig} exited 0")
+  endif()
+  file(GLOB left "${OUT}/tmp/*")
+  if(left)
+    message(FATAL_ERROR "say stopped by SIG${sig} left ${left}")
+  endif()
+  must_not_exist(${OUT}/sig.csv ${OUT}/sig.wav)
+endforeach()
+execute_process(COMMAND pgrep -f "${OUT}/tmp/coart-say" OUTPUT_VARIABLE festival_left)
+if(festival_left)
+  message(FATAL_ERROR "Festival still runs after say was stopped: ${festival_left}")
+endif()
+
+# --- a model whose checksum holds but whose phones are not the tool's
+run(${MAKE_RIGS} ${OUT} ${CMAKE_CURRENT_LIST_DIR}/../../examples/assets/default.coart)
+refuse("renamed-phones.coart: phones\\[12\\] is 'XX', the ARPAbet phone set has"
+       ${COART} synth --model ${OUT}/renamed-phones.coart --phones ${beat}.TextGrid -o ${OUT}/r.csv)
+must_not_exist(${OUT}/r.csv)
 
 # --- bounded resources: absurd phone times are refused before allocating
 textgrid(${OUT}/long.TextGrid 100000 0 0.5 sil 0.5 100000 "AA")

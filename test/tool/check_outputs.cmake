@@ -11,7 +11,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
 
 run(${COART} learn --motion ${beat}.json --align ${beat}.TextGrid --range 0:39.9 --lag 0.15 -o ${OUT}/m.coart)
 run(${COART} synth --model ${OUT}/m.coart --phones ${beat}.TextGrid -o ${OUT}/take.glb)
-run(${COART} say "Speech animation from text." -o ${OUT}/say.glb --wav ${OUT}/say.wav --csv ${OUT}/say.csv --json)
+run(${COART} say "Speech animation from text. It speaks one sentence at a time!" -o ${OUT}/say.glb --wav ${OUT}/say.wav --csv ${OUT}/say.csv --json)
 set(say "${last_output}")
 run(${NODE} ${VALIDATE} ${RIG} ${OUT}/take.glb ${OUT}/say.glb)
 message(STATUS "${last_output}")

@@ -7,6 +7,7 @@
 
 #include <coart/core/error.hpp>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -221,6 +222,65 @@ inline std::string_view extension_of(std::string_view path) {
   const auto dot = path.find_last_of('.');
   if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return {};
   return path.substr(dot + 1);
+}
+
+/// Text to speak cut into sentences, so a speech engine synthesizes one utterance at a time:
+/// a sentence ends at '.', '!', '?' or ';' followed by white space (not after a common title or
+/// abbreviation such as "Dr." or "e.g.", nor after a single capital as in "J. Smith"), and at a
+/// blank line. A sentence of more than `max_words` words is cut after its last comma before the
+/// limit, or at the limit. White space is collapsed; nothing but white space is lost.
+inline std::vector<std::string> sentences(std::string_view text, std::size_t max_words = 40) {
+  static constexpr std::string_view keep[] = {"mr.",  "mrs.", "ms.", "dr.",  "st.", "prof.",
+                                              "e.g.", "i.e.", "vs.", "etc.", "jr.", "sr."};
+  auto lower = [](std::string_view w) {
+    std::string l(w);
+    for (auto& c : l) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return l;
+  };
+  auto ends_sentence = [&](std::string_view w) {
+    const char last = w.back();
+    if (last != '.' && last != '!' && last != '?' && last != ';') return false;
+    if (last != '.') return true;
+    if (w.size() == 2 && std::isupper(static_cast<unsigned char>(w[0]))) return false;  // "J."
+    for (auto k : keep)
+      if (lower(w) == k) return false;
+    return true;
+  };
+  std::vector<std::string> out;
+  std::vector<std::string_view> words;
+  auto flush = [&](std::size_t n) {
+    std::string s;
+    for (std::size_t i = 0; i < n; ++i) s += (i ? " " : "") + std::string(words[i]);
+    if (!s.empty()) out.push_back(std::move(s));
+    words.erase(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(n));
+  };
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const auto b = text.find_first_not_of(" \t\r\n", pos);
+    if (b == std::string_view::npos) break;
+    // a blank line between the previous word and this one ends a sentence
+    std::size_t newlines = 0;
+    for (auto i = pos; i < b; ++i) newlines += text[i] == '\n';
+    if (newlines >= 2) flush(words.size());
+    auto e = text.find_first_of(" \t\r\n", b);
+    if (e == std::string_view::npos) e = text.size();
+    const auto w = text.substr(b, e - b);
+    words.push_back(w);
+    pos = e;
+    if (ends_sentence(w)) {
+      flush(words.size());
+    } else if (words.size() > max_words) {
+      std::size_t cut = words.size() - 1;  // after the last comma before the limit, else here
+      for (std::size_t i = words.size() - 1; i-- > words.size() / 2;)
+        if (words[i].back() == ',') {
+          cut = i + 1;
+          break;
+        }
+      flush(cut);
+    }
+  }
+  flush(words.size());
+  return out;
 }
 
 }  // namespace coart::detail

@@ -59,11 +59,13 @@ inline void release_temporary(int slot) {
 
 /// Remove every temporary an OutputSet is writing or holds; for a signal handler
 /// (SIGINT, SIGTERM, SIGXFSZ) before the process dies, so no `.coart-*` file is left behind.
+/// A folder registered before the files in it (a lower slot) is removed after them.
 inline void remove_output_temporaries() noexcept {
-  for (auto& slot : detail::temporary_slots())
-    if (slot.used) {
-      std::remove(slot.path);
-      slot.used = 0;
+  auto& slots = detail::temporary_slots();
+  for (auto i = slots.size(); i-- > 0;)  // last slot first: a folder after its files
+    if (slots[i].used) {
+      std::remove(slots[i].path);
+      slots[i].used = 0;
     }
 }
 
@@ -85,6 +87,15 @@ class OutputSet {
 
   /// Write `bytes` to a temporary for `path` now; IoError naming `path` when that fails.
   void add(const std::string& path, std::string_view bytes) {
+    add_written(path, [&](std::FILE* f) {
+      return std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    });
+  }
+
+  /// Let `write(std::FILE*) -> bool` (false: a write failed) fill the temporary for `path` now,
+  /// so a long output goes to disk as it is made instead of being held whole in memory.
+  template <class Writer>
+  void add_written(const std::string& path, Writer&& write) {
     for (const auto& p : pending_)
       if (p.path == path) throw IoError(Location{path}, "is given as two outputs");
     const std::filesystem::path target(path);
@@ -103,7 +114,13 @@ class OutputSet {
     }
     if (!f) throw IoError(Location{path}, "cannot open for writing");
     pending_.push_back({path, tmp, detail::register_temporary(tmp)});
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    bool ok = false;
+    try {
+      ok = write(f);
+    } catch (...) {
+      std::fclose(f);
+      throw;
+    }
     if (std::fclose(f) != 0 || !ok) throw IoError(Location{path}, "write failed (disk full?)");
   }
 
@@ -167,23 +184,49 @@ inline void append_number(std::string& s, double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   s.append(buf, r.ptr);
 }
+
+/// CSV rows (time + channels) appended to a chunk that `flush(chunk)` takes whenever it holds
+/// about 1 MB, and at the end; stops with false when flush does.
+template <class Flush>
+bool write_csv(const std::vector<std::string>& channels, const std::vector<double>& times,
+               const Eigen::MatrixXd& values, Flush&& flush) {
+  std::string s = "time";
+  for (const auto& c : channels) s += "," + c;
+  s += "\n";
+  for (Eigen::Index i = 0; i < values.rows(); ++i) {
+    append_number(s, times[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < values.cols(); ++j) {
+      s += ',';
+      append_number(s, values(i, j));
+    }
+    s += '\n';
+    if (s.size() >= (1u << 20) && !flush(s)) return false;
+  }
+  return flush(s);
+}
 }  // namespace detail
 
 /// A track as CSV text.
 template <class = void>
 std::string motion_to_csv(const MotionTrack& t) {
-  std::string s = "time";
-  for (const auto& c : t.channels) s += "," + c;
-  s += "\n";
-  for (Eigen::Index i = 0; i < t.frames(); ++i) {
-    detail::append_number(s, t.times[static_cast<std::size_t>(i)]);
-    for (Eigen::Index j = 0; j < t.channel_count(); ++j) {
-      s += ',';
-      detail::append_number(s, t.values(i, j));
-    }
-    s += '\n';
-  }
+  std::string s;
+  detail::write_csv(t.channels, t.times, t.values, [&](std::string& chunk) {
+    s += chunk;
+    chunk.clear();
+    return true;
+  });
   return s;
+}
+
+/// The CSV of motion_to_csv() written to `f` a piece at a time (what OutputSet::add_written
+/// takes): memory stays small however long the track. False when a write failed.
+inline bool write_motion_csv(std::FILE* f, const std::vector<std::string>& channels,
+                             const std::vector<double>& times, const Eigen::MatrixXd& values) {
+  return detail::write_csv(channels, times, values, [&](std::string& chunk) {
+    const bool ok = std::fwrite(chunk.data(), 1, chunk.size(), f) == chunk.size();
+    chunk.clear();
+    return ok;
+  });
 }
 
 /// A track as JSON.

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -190,14 +191,17 @@ inline Eigen::VectorXd channel_weights(const Eigen::MatrixXd& data,
   const Eigen::RowVectorXd mean = data.colwise().mean();
   const Eigen::VectorXd var = (data.rowwise() - mean).colwise().squaredNorm().transpose() /
                               static_cast<double>(data.rows() - 1);
+  std::map<std::string_view, std::pair<double, int>> groups;  // unit -> variance sum, channels
   for (Eigen::Index c = 0; c < C; ++c) {
-    double sum = 0;
-    int n = 0;
-    for (Eigen::Index k = 0; k < C; ++k)
-      if (units[static_cast<std::size_t>(k)] == units[static_cast<std::size_t>(c)])
-        sum += var[k], ++n;
-    if (!(sum > 0)) return Eigen::VectorXd::Ones(C);
-    w[c] = 1 / std::sqrt(sum / n);
+    auto& g = groups[units[static_cast<std::size_t>(c)]];
+    g.first += var[c];
+    ++g.second;
+  }
+  for (const auto& [unit, g] : groups)
+    if (!(g.first > 0)) return w;
+  for (Eigen::Index c = 0; c < C; ++c) {
+    const auto& g = groups[units[static_cast<std::size_t>(c)]];
+    w[c] = 1 / std::sqrt(g.first / g.second);
   }
   return w;
 }

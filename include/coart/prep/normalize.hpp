@@ -23,6 +23,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -96,9 +97,16 @@ inline RecordingFrame recording_frame(const MotionTrack& t, const PhoneSequence&
                          "' has no value to normalize by");
   f.offset = (all.sum / all.n).matrix();
   if (f.centre == Centre::rest) {
+    // frame times and phones both increase: one walk over the two
+    const auto& ph = phones.phones;
+    std::size_t k = 0;
+    double last = -std::numeric_limits<double>::infinity();
     const Sums rest = sums([&](double time) {
-      for (const auto& p : phones.phones)
-        if (p.id == 0 && time >= p.start && time < p.end) return true;
+      if (time < last) k = 0;  // out of order: start again
+      last = time;
+      while (k < ph.size() && ph[k].end <= time) ++k;
+      for (auto j = k; j < ph.size() && ph[j].start <= time; ++j)
+        if (ph[j].id == 0 && time < ph[j].end) return true;
       return false;
     });
     if ((rest.n >= 2).all())
