@@ -22,7 +22,7 @@ endif()
 # The coart tool.
 add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp coart/learn_order2.cpp
                coart/learn_order3.cpp coart/learn_order4.cpp coart/eval_order2.cpp coart/eval_order3.cpp
-               coart/eval_order4.cpp coart/compiled.cpp coart/align.cpp)
+               coart/eval_order4.cpp coart/compiled.cpp coart/align.cpp coart/preview.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 # The default model and rig: share/coart beside an installed tool (found from the executable, so
 # a moved prefix works), the source tree's assets for the tool in its build tree.
@@ -32,6 +32,29 @@ if(COART_INSTALL)
   install(TARGETS coart_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES assets/default.coart assets/ict-mouth.glb assets/ict-mouth.LICENSE
           DESTINATION ${CMAKE_INSTALL_DATADIR}/coart)
+endif()
+# The player of `coart preview`: examples/player/player.js with three.js and its GLTFLoader (from
+# the npm registry, pinned; scripts/setup installs them and esbuild into .cache/node), bundled by
+# esbuild into one script in the build tree's share/coart, where the tool finds it as it finds
+# share/coart beside an installed tool.
+set(COART_NODE_MODULES "${PROJECT_SOURCE_DIR}/.cache/node/node_modules" CACHE PATH
+    "node_modules with three and esbuild (scripts/setup installs them)")
+set(COART_PLAYER_JS "${PROJECT_BINARY_DIR}/share/coart/coart-player.js")
+if(EXISTS "${COART_NODE_MODULES}/.bin/esbuild" AND EXISTS "${COART_NODE_MODULES}/three/package.json")
+  add_custom_command(OUTPUT ${COART_PLAYER_JS}
+    COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${COART_NODE_MODULES} ${COART_NODE_MODULES}/.bin/esbuild
+            ${CMAKE_CURRENT_SOURCE_DIR}/player/player.js --bundle --minify --format=iife --target=es2020
+            --log-level=warning --outfile=${COART_PLAYER_JS}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/player/player.js ${COART_NODE_MODULES}/three/package.json
+    COMMENT "Bundling the player (three.js, GLTFLoader, player.js)" VERBATIM)
+  add_custom_target(coart_player ALL DEPENDS ${COART_PLAYER_JS})
+  add_dependencies(coart_tool coart_player)
+  if(COART_INSTALL)
+    install(FILES ${COART_PLAYER_JS} DESTINATION ${CMAKE_INSTALL_DATADIR}/coart)
+  endif()
+else()
+  message(WARNING "three.js and esbuild are not in ${COART_NODE_MODULES}: run scripts/setup; "
+                  "without them `coart preview` has no player")
 endif()
 target_link_libraries(coart_tool PRIVATE coart::coart coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(TARGET coart_npz)
@@ -78,6 +101,17 @@ if(COART_BUILD_TESTS)
                    -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_outputs.cmake)
   set_tests_properties(tool/outputs_glb_say_report PROPERTIES LABELS tool)
+  if(TARGET coart_player AND COART_NODE AND COART_CHROMIUM)
+    add_test(NAME tool/preview_player
+             COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                     -DSHEET=${PROJECT_SOURCE_DIR}/docs/images/contact-sheet.lab
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/preview_test -DNODE=${COART_NODE}
+                     -DCHECK=${PROJECT_SOURCE_DIR}/test/tool/player_check.cjs -DCHROMIUM=${COART_CHROMIUM}
+                     -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
+                     -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/assets/default.coart
+                     -P ${PROJECT_SOURCE_DIR}/test/tool/check_preview.cmake)
+    set_tests_properties(tool/preview_player PROPERTIES LABELS tool)
+  endif()
   add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/make_test_rigs.cpp)
   target_link_libraries(coart_make_test_rigs PRIVATE coart::coart coart_dev_flags)
   add_test(NAME tool/rig_targets_visemes_cues

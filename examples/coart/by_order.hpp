@@ -274,6 +274,7 @@ SynthResult synth_order(const SynthJob& job) {
     if (dom) o.dominance = dom->dominance;
     out.animation = synthesize(m, job.phones, keys.keys, o, keys.overrides);
     out.phones = m.info.phones;
+    out.timed_phones = job.phones;
     if (m.info.key_shapes) try {
         out.visemes = oculus_viseme_keys(m.info);
       } catch (const OptionError&) {  // other viseme classes: no Oculus visemes

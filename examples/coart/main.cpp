@@ -1,5 +1,6 @@
 // The coart command-line tool: `coart <command> ...`; `coart --help` lists the commands.
 #include "commands.hpp"
+#include "player.hpp"
 
 #include <coart/core/error.hpp>
 #include <coart/io/write.hpp>
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
       coart::tool::add_inspect(app), coart::tool::add_learn(app), coart::tool::add_sweep(app),
       coart::tool::add_info(app),    coart::tool::add_eval(app),  coart::tool::add_cv(app),
       coart::tool::add_synth(app),   coart::tool::add_rig(app),   coart::tool::add_say(app),
-      coart::tool::add_report(app),  coart::tool::add_align(app), coart::tool::add_animate(app)};
+      coart::tool::add_report(app),  coart::tool::add_align(app), coart::tool::add_animate(app),
+      coart::tool::add_preview(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

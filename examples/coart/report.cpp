@@ -1,5 +1,6 @@
 // coart report: one self-contained HTML file with SVG plots of a model and its held-out scores.
 #include "commands.hpp"
+#include "player.hpp"
 
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
@@ -168,7 +169,8 @@ std::string svg_bars(const std::string& title, const std::string& xlabel,
 }  // namespace
 
 std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
-                        const std::string& model_path, const std::string& motion_path) {
+                        const std::string& model_path, const std::string& motion_path,
+                        const std::string& player = "") {
   const auto& rep = ev["report"];
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset='utf-8'><title>coart report</title><style>"
@@ -259,6 +261,10 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     h << "<h2>Total fitting error by polynomial degree (as the paper's Figure 6)</h2>"
       << svg_plot("C(D)", "polynomial degree D", "total fitting error C(D)", {s});
   }
+  if (!player.empty())
+    h << "<h2>The held-out phones, synthesized</h2><p>The model's animation of the held-out "
+         "phones on the rig, played in the browser (the phone row: the alignment).</p>"
+      << player;
   h << "<h2>Held-out trajectories</h2><div class='plots'>";
   const auto& times = rep["times"];
   for (const auto& [name, tr] : rep["trajectories"].items()) {
@@ -290,6 +296,9 @@ Action add_report(CLI::App& app) {
   auto sweep = std::make_shared<std::string>();
   auto channels = std::make_shared<std::string>("jawOpen,mouthClose,mouthFunnel");
   auto out = std::make_shared<std::string>();
+  auto player = std::make_shared<bool>(false);
+  auto output = std::make_shared<OutputOptions>();
+  auto wav = std::make_shared<std::string>();
   cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--motion", *motion, "Held-out motion")->required()->check(CLI::ExistingFile);
   cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
@@ -299,11 +308,30 @@ Action add_report(CLI::App& app) {
   cmd->add_option("--channels", *channels, "Channels whose trajectories to plot (comma-separated)")
       ->capture_default_str();
   cmd->add_option("-o,--output", *out, "The .html to write")->required();
+  cmd->add_flag("--player", *player,
+                "Add a player: the held-out phones synthesized with the model on the rig, "
+                "played in the page (three.js, inline)");
+  cmd->add_option("--rig", output->rig,
+                  "Rig .glb for --player (default: the bundled ICT mouth rig)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--target-map", output->target_map, "Its target map, as for synth")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--wav", *wav, "The held-out take's speech, for --player")
+      ->check(CLI::ExistingFile);
   return [=]() {
     if (!cmd->parsed()) return -1;
     if (std::filesystem::path(*out).extension() != ".html")
       throw OptionError("-o " + *out + ": the report is written as .html");
-    check_outputs_distinct({*model, *motion, *align, *sweep}, {*out});
+    if (!*player && (!output->rig.empty() || !wav->empty() || !output->target_map.empty()))
+      throw OptionError("--rig, --target-map and --wav go with --player");
+    check_outputs_distinct({*model, *motion, *align, *sweep, output->rig, *wav}, {*out});
+    // the player first: its inputs and its script are checked before the evaluation
+    std::string script;
+    PlayerMedia media;
+    if (*player) {
+      script = player_script();
+      media = read_player_media("", *wav, "");  // the rig is read when it is animated
+    }
     nlohmann::json sw;  // read first: a bad sweep file fails before the evaluation
     if (!sweep->empty()) {
       sw = detail::parse_json(detail::read_file(*sweep), *sweep);
@@ -322,7 +350,25 @@ Action add_report(CLI::App& app) {
     for (auto c : detail::split(*channels, ",", false))
       job.report_channels.emplace_back(detail::trim(c));
     const nlohmann::json ev = run_eval(job);
-    write_file_atomically(*out, report_html(ev, sweep->empty() ? nullptr : &sw, *model, *motion));
+    std::string section;
+    if (*player) {
+      SynthJob s;
+      s.model_bytes = job.model_bytes;
+      s.model_path = job.model_path;
+      s.degree = job.degree;
+      s.max_order = job.max_order;
+      s.phones = job.phones;
+      s.phones.phones.clear();
+      for (const auto& p : job.phones.phones)  // the phones of the scored range
+        if (p.end > job.range_start && p.start < job.range_end) s.phones.phones.push_back(p);
+      if (s.phones.empty()) throw OptionError("--player: no phones in the range scored");
+      media.glb = animation_glb(run_synth(s), *output);
+      media.glb_path = output->rig.empty() ? "ict-mouth.glb" : output->rig;
+      media.phones = s.phones;
+      section = player_section(media, script);
+    }
+    write_file_atomically(
+        *out, report_html(ev, sweep->empty() ? nullptr : &sw, *model, *motion, section));
     std::printf("wrote %s\n", out->c_str());
     return 0;
   };

@@ -1,5 +1,6 @@
 // coart synth: timed phones + a model + key shapes -> an animation (CSV or JSON curves).
 #include "commands.hpp"
+#include "player.hpp"
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/json.hpp>
@@ -202,6 +203,45 @@ void check_output_format(const std::string& path, const OutputOptions& o) {
   output_layout(path, o);
 }
 
+namespace {
+/// The rig (o.rig, else the bundled one) with the animation of `track` (the channels, or the
+/// viseme weights when `visemes_only`); adds "rig" to `extra`; prints the targeting report.
+std::string animation_glb(const SynthResult& r, const MotionTrack& track, bool visemes_only,
+                          const OutputOptions& o, nlohmann::json& extra) {
+  const std::string rig_path = o.rig.empty() ? default_asset("ict-mouth.glb") : o.rig;
+  WeightAnimation a;
+  a.name = "coart";
+  a.names = track.channels;
+  a.weights = track.values.cast<float>();
+  if (!visemes_only && r.visemes) try {  // the visemes beside the channels, for a viseme rig
+      const VisemeFit v = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
+      a.secondary_from = a.names.size();
+      a.names.insert(a.names.end(), v.names.begin(), v.names.end());
+      Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
+      w << a.weights, v.weights.cast<float>();
+      a.weights = std::move(w);
+    } catch (const OptionError&) {  // key shapes in other channels: no visemes
+    }
+  for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
+  for (const auto& p : r.timed_phones.phones) a.phones.push_back({p.start, p.end, p.label});
+  std::optional<TargetMap> map;
+  if (!o.target_map.empty()) map = read_target_map(o.target_map);
+  const auto rig = animate_rig(detail::read_file(rig_path), rig_path, a, map ? &*map : nullptr);
+  std::fprintf(stderr, "coart: %s", rig.plan.report().c_str());
+  extra["rig"] = {{"path", rig_path},
+                  {"meshes", rig.plan.meshes.size()},
+                  {"targets", rig.plan.target_count()},
+                  {"animated", rig.plan.matched()},
+                  {"unused_channels", rig.plan.unused_curves()}};
+  return rig.glb;
+}
+}  // namespace
+
+std::string animation_glb(const SynthResult& r, const OutputOptions& o) {
+  nlohmann::json extra;
+  return animation_glb(r, r.animation.track(), false, o, extra);
+}
+
 nlohmann::json write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
                                const OutputOptions& o) {
   const Layout layout = output_layout(path, o);
@@ -219,34 +259,7 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
     track.values = fit->weights;
   }
   switch (layout) {
-    case Layout::glb: {
-      const std::string rig_path = o.rig.empty() ? default_asset("ict-mouth.glb") : o.rig;
-      WeightAnimation a;
-      a.name = "coart";
-      a.names = track.channels;
-      a.weights = track.values.cast<float>();
-      if (!fit && r.visemes) try {  // the visemes beside the channels, for a viseme rig
-          const VisemeFit v = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
-          a.secondary_from = a.names.size();
-          a.names.insert(a.names.end(), v.names.begin(), v.names.end());
-          Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
-          w << a.weights, v.weights.cast<float>();
-          a.weights = std::move(w);
-        } catch (const OptionError&) {  // key shapes in other channels: no visemes
-        }
-      for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
-      std::optional<TargetMap> map;
-      if (!o.target_map.empty()) map = read_target_map(o.target_map);
-      const auto rig = animate_rig(detail::read_file(rig_path), rig_path, a, map ? &*map : nullptr);
-      std::fprintf(stderr, "coart: %s", rig.plan.report().c_str());
-      extra["rig"] = {{"path", rig_path},
-                      {"meshes", rig.plan.meshes.size()},
-                      {"targets", rig.plan.target_count()},
-                      {"animated", rig.plan.matched()},
-                      {"unused_channels", rig.plan.unused_curves()}};
-      out.add(path, rig.glb);
-      break;
-    }
+    case Layout::glb: out.add(path, animation_glb(r, track, fit.has_value(), o, extra)); break;
     case Layout::curves_json:
       if (fit) {
         nlohmann::json j = motion_to_json(track);

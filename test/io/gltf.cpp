@@ -72,3 +72,22 @@ TEST_CASE("a rig whose JSON fields have other types: errors name the JSON pointe
       coart::add_weight_animation(spoiled([](auto& d) { d["accessors"] = 3; }), "rig.glb", a),
       doctest::Contains("/accessors: expected an array"), coart::ParseError);
 }
+
+TEST_CASE("an animation's phones are kept in its extras, and only when given") {
+  coart::WeightAnimation a;
+  a.name = "coart";
+  a.names = {"jawOpen"};
+  a.times = {0, 1};
+  a.weights = Eigen::MatrixXf::Zero(2, 1);
+  const std::string rig = coart::rig_to_glb(triangle_rig());
+  auto anim = [&] {
+    return coart::parse_glb(coart::add_weight_animation(rig, "rig.glb", a), "a.glb")
+        .doc["animations"][0];
+  };
+  CHECK_FALSE(anim().contains("extras"));
+  a.phones = {{0, 0.4, "sil"}, {0.4, 1, "M"}};
+  const auto j = anim();
+  REQUIRE(j["extras"]["phones"].size() == 2);
+  CHECK(j["extras"]["phones"][1][0].get<double>() == doctest::Approx(0.4));
+  CHECK(j["extras"]["phones"][1][2] == "M");
+}

@@ -5,7 +5,11 @@ include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${OUT}/first)
-foreach(f bin/coart share/coart/default.coart share/coart/ict-mouth.glb share/coart/ict-mouth.LICENSE)
+set(installed bin/coart share/coart/default.coart share/coart/ict-mouth.glb share/coart/ict-mouth.LICENSE)
+if(EXISTS ${BUILD}/share/coart/coart-player.js)  # the player of `coart preview` (built with three.js)
+  list(APPEND installed share/coart/coart-player.js)
+endif()
+foreach(f IN LISTS installed)
   if(NOT EXISTS ${OUT}/first/${f})
     message(FATAL_ERROR "cmake --install did not install ${f}")
   endif()
@@ -21,11 +25,19 @@ endif()
 if(NOT EXISTS ${OUT}/mama.glb)
   message(FATAL_ERROR "no mama.glb")
 endif()
+if(EXISTS ${BUILD}/share/coart/coart-player.js)  # and its player
+  run(${coart} preview ${OUT}/mama.glb -o ${OUT}/mama.html)
+endif()
 # without share/coart it says where it looked
 file(RENAME ${OUT}/moved/share/coart ${OUT}/moved/share/elsewhere)
 refuse("no default default.coart \\(looked in .*moved/share/coart\\).*COART_DATA_DIR"
        ${coart} synth --phones ${OUT}/mama.lab -o ${OUT}/none.csv)
 must_not_exist(${OUT}/none.csv)
+if(EXISTS ${BUILD}/share/coart/coart-player.js)
+  refuse("no default coart-player.js \\(looked in .*moved/share/coart\\)"
+         ${coart} preview ${OUT}/mama.glb -o ${OUT}/none.html)
+  must_not_exist(${OUT}/none.html)
+endif()
 # COART_DATA_DIR points it elsewhere
 run(${CMAKE_COMMAND} -E env COART_DATA_DIR=${OUT}/moved/share/elsewhere
     ${coart} synth --phones ${OUT}/mama.lab -o ${OUT}/env.csv)

@@ -7,7 +7,8 @@
 /// morph target per shape (POSITION deltas; a sparse accessor when the shape moves few enough
 /// vertices that sparse storage is smaller), the target names in `mesh.extras.targetNames` (the
 /// convention Blender, three.js and Babylon read), and optionally an animation of the morph
-/// weights (LINEAR keys at the frame times). animate_rig() adds an animation to an existing rig
+/// weights (LINEAR keys at the frame times; its phones, if given, in `animation.extras.phones`).
+/// animate_rig() adds an animation to an existing rig
 /// .glb, every mesh with morph targets, keeping the rig's own animations; its targets are matched
 /// to the curves by io/rig_targets.hpp.
 ///
@@ -57,6 +58,13 @@ struct WeightAnimation {
   /// Curves from this index on are secondary (viseme weights beside the channels): they drive
   /// targets by name only when no target matched a primary curve (io/rig_targets.hpp).
   std::size_t secondary_from = static_cast<std::size_t>(-1);
+  /// Timed labels kept with the animation, e.g. the phones it was synthesized from: written as
+  /// `animation.extras.phones`, `[[start, end, label], ...]` in seconds (players show them).
+  struct Label {
+    double start = 0, end = 0;
+    std::string label;
+  };
+  std::vector<Label> phones;
 };
 
 /// Keep the vertices some shape moves by more than `threshold` (any coordinate) and the
@@ -224,7 +232,13 @@ inline void add_animation(GltfBuilder& b, const WeightAnimation& a, const Target
   for (std::size_t i = anims.size(); i-- > 0;)  // one of the same name is replaced
     if (anims[i].is_object() && anims[i].contains("name") && anims[i]["name"] == a.name)
       anims.erase(i);
-  anims.push_back({{"name", a.name}, {"samplers", samplers}, {"channels", channels}});
+  nlohmann::json anim = {{"name", a.name}, {"samplers", samplers}, {"channels", channels}};
+  if (!a.phones.empty()) {
+    nlohmann::json phones = nlohmann::json::array();
+    for (const auto& p : a.phones) phones.push_back({p.start, p.end, p.label});
+    anim["extras"] = {{"phones", std::move(phones)}};
+  }
+  anims.push_back(std::move(anim));
 }
 
 }  // namespace detail

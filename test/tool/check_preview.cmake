@@ -1,0 +1,54 @@
+# ctest: `coart preview` writes one self-contained page that plays a synthesized animation of the
+# bundled rig; headless Chromium (software WebGL) shows the lips closed at an M and apart at an
+# AA, and with speech the animation follows the audio's clock. Bad input is refused, naming the
+# file, and nothing is written. `report --player` embeds the same player.
+#   cmake -DCOART=<tool> -DDATA=<test/data> -DSHEET=<docs/images/contact-sheet.lab> -DOUT=<dir>
+#         -DNODE=<node> -DCHECK=<test/tool/player_check.cjs> -DCHROMIUM=<chromium>
+#         -DRIG=<examples/assets/ict-mouth.glb> -DMODEL=<examples/assets/default.coart>
+#         -P check_preview.cmake
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
+set(wav "${DATA}/mocha-fsew0-001/fsew0_001.wav")
+
+# silence 0.30 s, M 0.66 s, AA 0.85 s (docs/evaluation.md#articulation)
+run(${COART} synth --phones ${SHEET} --lag 0 -o ${OUT}/s.glb)
+run(${COART} preview ${OUT}/s.glb --phones ${SHEET} -o ${OUT}/s.html)
+run(${NODE} ${CHECK} embedded ${OUT}/s.html ${OUT}/s.glb)
+run(${NODE} ${CHECK} lips ${CHROMIUM} ${OUT}/s.html ${OUT} 0.30,0.66,0.85)
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "\"phones\":\\[\"sil\",\"M\",\"AA1\"\\]")
+  message(FATAL_ERROR "the page shows other phones at 0.30, 0.66, 0.85 s:\n${last_output}")
+endif()
+
+# with speech: the clock is the audio's; the phones are those synth kept in the .glb
+run(${COART} preview ${OUT}/s.glb --wav ${wav} -o ${OUT}/a.html)
+run(${NODE} ${CHECK} embedded ${OUT}/a.html ${OUT}/s.glb ${wav})
+run(${NODE} ${CHECK} audio ${CHROMIUM} ${OUT}/a.html)
+message(STATUS "${last_output}")
+
+# bad input: an error naming the file, and no page
+file(WRITE ${OUT}/noise.wav "not audio")
+refuse("contact-sheet.lab: byte 0: not a glTF binary" ${COART} preview ${SHEET} -o ${OUT}/bad.html)
+refuse("ict-mouth.glb: has no animation" ${COART} preview ${RIG} -o ${OUT}/bad.html)
+refuse("missing.glb: cannot open" ${COART} preview ${OUT}/missing.glb -o ${OUT}/bad.html)
+refuse("missing.wav: cannot open" ${COART} preview ${OUT}/s.glb --wav ${OUT}/missing.wav -o ${OUT}/bad.html)
+refuse("noise.wav: not an audio file" ${COART} preview ${OUT}/s.glb --wav ${OUT}/noise.wav -o ${OUT}/bad.html)
+refuse("missing.lab: cannot open" ${COART} preview ${OUT}/s.glb --phones ${OUT}/missing.lab -o ${OUT}/bad.html)
+refuse("s.html: the output is the input" ${COART} preview ${OUT}/s.glb --phones ${OUT}/s.html -o ${OUT}/s.html)
+refuse("written as .html" ${COART} preview ${OUT}/s.glb -o ${OUT}/bad.png)
+must_not_exist(${OUT}/bad.html ${OUT}/bad.png)
+
+# report --player: the held-out phones synthesized, in the same player
+set(beat "${DATA}/beat-reamey-26-103/26_reamey_0_103_103_head")
+run(${COART} report --model ${MODEL} --motion ${beat}.json --align ${beat}.TextGrid --range 39.9:45
+    --player -o ${OUT}/report.html)
+file(READ ${OUT}/report.html html)
+if(NOT html MATCHES "id=\"coart-player\"" OR NOT html MATCHES "<svg ")
+  message(FATAL_ERROR "report --player: no player, or no plots")
+endif()
+run(${NODE} ${CHECK} shots ${CHROMIUM} ${OUT}/report.html ${OUT} 42.0)
+if(NOT last_output MATCHES "\"phone\":\"[A-Z]")
+  message(FATAL_ERROR "report --player: no phone at 42 s:\n${last_output}")
+endif()
+message(STATUS "report --player: ${last_output}")

@@ -1,0 +1,287 @@
+// Drive headless Chromium over the DevTools protocol (--remote-debugging-pipe: no package needed)
+// to check a page written by `coart preview`.
+//   node player_check.cjs shots CHROMIUM PAGE.html OUTDIR T1,T2,... [VIEW]
+//     For each time T: open PAGE.html#t=T[&view=VIEW] (seek and pause; VIEW mouth: the mouth), wait until the player has drawn T,
+//     save a screenshot OUTDIR/t_<ms>.png; print one JSON line per time: the page's state and
+//     the PNG's size.
+//   node player_check.cjs lips CHROMIUM PAGE.html OUTDIR T_SILENCE,T_CLOSED,T_OPEN
+//     shots of the mouth view at the three times, then lipgap on them.
+//   node player_check.cjs embedded PAGE.html GLB [AUDIO]
+//     The page holds GLB (and AUDIO) byte for byte and refers to nothing outside itself.
+//   node player_check.cjs lipgap SIL.png CLOSED.png OPEN.png X0,Y0,X1,Y1
+//     In the mouth region (the page's data-mouth: the lips' box on the page), count the dark
+//     pixels (the gap between the lips) in each shot. Fails unless CLOSED has about as few as
+//     SIL and OPEN many more.
+//   node player_check.cjs audio CHROMIUM PAGE.html
+//     Autoplay allowed: after the speech has played a while, the time the player drew equals
+//     the audio element's currentTime (within a frame); then the audio element alone is moved
+//     to 0.85 s (paused) and the player follows it.
+'use strict';
+const { spawn } = require('child_process');
+const fs = require('fs');
+const path = require('path');
+const zlib = require('zlib');
+
+function die(message) {
+  console.error('player_check: ' + message);
+  process.exit(1);
+}
+
+// --- DevTools protocol over a pipe: JSON messages separated by NUL ---------------------------
+function launch(chromium, extraFlags) {
+  const profile = fs.mkdtempSync(path.join(require('os').tmpdir(), 'coart-player-'));
+  const args = ['--headless=new', '--no-sandbox', '--disable-gpu', '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update',
+    '--disable-sync', '--no-first-run', '--no-default-browser-check', '--mute-audio',
+    '--hide-scrollbars', '--remote-debugging-pipe', '--user-data-dir=' + profile, ...extraFlags,
+    'about:blank'];
+  const proc = spawn(chromium, args, { stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe'] });
+  let stderr = '';
+  proc.stderr.on('data', (d) => (stderr = (stderr + d).slice(-4000)));
+  const pending = new Map();
+  let nextId = 1, buffer = '';
+  proc.stdio[4].on('data', (chunk) => {
+    buffer += chunk.toString('utf8');
+    let end;
+    while ((end = buffer.indexOf('\0')) >= 0) {
+      const msg = JSON.parse(buffer.slice(0, end));
+      buffer = buffer.slice(end + 1);
+      if (msg.id && pending.has(msg.id)) {
+        const { resolve, reject, method } = pending.get(msg.id);
+        pending.delete(msg.id);
+        if (msg.error) reject(new Error(method + ': ' + JSON.stringify(msg.error)));
+        else resolve(msg.result);
+      }
+    }
+  });
+  proc.on('exit', (code) => {
+    for (const { reject } of pending.values())
+      reject(new Error('Chromium exited (' + code + '): ' + stderr));
+    pending.clear();
+  });
+  const send = (method, params = {}, sessionId) =>
+    new Promise((resolve, reject) => {
+      const id = nextId++;
+      pending.set(id, { resolve, reject, method });
+      const msg = { id, method, params };
+      if (sessionId) msg.sessionId = sessionId;
+      proc.stdio[3].write(JSON.stringify(msg) + '\0');
+    });
+  const close = async () => {
+    try {
+      await Promise.race([send('Browser.close'), sleep(3000)]);
+    } catch (e) {
+      // exiting anyway
+    }
+    if (proc.exitCode === null) {
+      const exited = new Promise((r) => proc.once('exit', r));
+      proc.kill();
+      await Promise.race([exited, sleep(3000)]);
+    }
+    try {
+      fs.rmSync(profile, { recursive: true, force: true, maxRetries: 5, retryDelay: 100 });
+    } catch (e) {
+      // a profile Chromium still writes to is left in the temporary folder
+    }
+  };
+  return { send, close, proc };
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function openPage(browser, width, height) {
+  const { targetId } = await browser.send('Target.createTarget', { url: 'about:blank' });
+  const { sessionId } = await browser.send('Target.attachToTarget', { targetId, flatten: true });
+  const send = (method, params) => browser.send(method, params, sessionId);
+  await send('Page.enable');
+  await send('Runtime.enable');
+  await send('Emulation.setDeviceMetricsOverride',
+    { width, height, deviceScaleFactor: 1, mobile: false });
+  const evaluate = async (expression) => {
+    const r = await send('Runtime.evaluate', { expression, returnByValue: true, awaitPromise: true });
+    if (r.exceptionDetails) throw new Error('in the page: ' + JSON.stringify(r.exceptionDetails));
+    return r.result.value;
+  };
+  return { send, evaluate };
+}
+
+const stateExpr = `(() => { const s = document.getElementById('coart-state');
+  return s ? Object.assign({}, s.dataset) : null; })()`;
+
+async function waitFor(page, what, test, timeoutMs = 30000) {
+  const t0 = Date.now();
+  let last = null;
+  while (Date.now() - t0 < timeoutMs) {
+    last = await page.evaluate(stateExpr);
+    if (last && last.error) die('the page reports: ' + last.error);
+    if (last && test(last)) return last;
+    await sleep(50);
+  }
+  die(`timed out waiting for ${what}; last state ${JSON.stringify(last)}`);
+}
+
+// --- PNG: 8-bit RGB/RGBA, not interlaced (what Chromium writes) ------------------------------
+function readPng(file) {
+  const b = fs.readFileSync(file);
+  if (b.toString('latin1', 1, 4) !== 'PNG') die(file + ': not a PNG');
+  let at = 8, width = 0, height = 0, type = 0;
+  const idat = [];
+  while (at < b.length) {
+    const len = b.readUInt32BE(at), kind = b.toString('latin1', at + 4, at + 8);
+    const body = b.subarray(at + 8, at + 8 + len);
+    if (kind === 'IHDR') {
+      width = body.readUInt32BE(0), height = body.readUInt32BE(4), type = body[9];
+      if (body[8] !== 8 || body[12] !== 0 || (type !== 2 && type !== 6))
+        die(file + ': not an 8-bit RGB(A) PNG without interlacing');
+    } else if (kind === 'IDAT') {
+      idat.push(body);
+    }
+    at += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const bpp = type === 6 ? 4 : 3, stride = width * bpp;
+  const px = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; ++y) {
+    const filter = raw[y * (stride + 1)];
+    const src = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; ++x) {
+      const a = x >= bpp ? px[y * stride + x - bpp] : 0;
+      const u = y > 0 ? px[(y - 1) * stride + x] : 0;
+      const c = x >= bpp && y > 0 ? px[(y - 1) * stride + x - bpp] : 0;
+      let p = 0;
+      if (filter === 1) p = a;
+      else if (filter === 2) p = u;
+      else if (filter === 3) p = (a + u) >> 1;
+      else if (filter === 4) {
+        const e = a + u - c, pa = Math.abs(e - a), pb = Math.abs(e - u), pc = Math.abs(e - c);
+        p = pa <= pb && pa <= pc ? a : pb <= pc ? u : c;
+      }
+      px[y * stride + x] = (src[x] + p) & 255;
+    }
+  }
+  const lum = new Float32Array(width * height);
+  for (let i = 0; i < width * height; ++i)
+    lum[i] = 0.299 * px[i * bpp] + 0.587 * px[i * bpp + 1] + 0.114 * px[i * bpp + 2];
+  return { width, height, lum };
+}
+
+// --- the commands ----------------------------------------------------------------------------
+async function shots(chromium, page, outdir, times, view) {
+  const out = [];
+  const browser = launch(chromium, []);
+  try {
+    const p = await openPage(browser, 640, 600);
+    for (const t of times) {
+      // the first time loads the page, the others follow links to times (#t=...)
+      const url = 'file://' + path.resolve(page) + '#t=' + t + (view ? '&view=' + view : '');
+      await p.send('Page.navigate', { url });
+      const s = await waitFor(p, `the frame at ${t} s`, (s) =>
+        s.ready === '1' && Math.abs(Number(s.time) - t) < 1e-3);
+      const shot = await p.send('Page.captureScreenshot', { format: 'png' });
+      const file = path.join(outdir, `t_${String(Math.round(1000 * t)).padStart(5, '0')}.png`);
+      fs.writeFileSync(file, Buffer.from(shot.data, 'base64'));
+      console.log(JSON.stringify({ t, file, bytes: fs.statSync(file).size, state: s }));
+      out.push({ t, file, state: s });
+    }
+  } finally {
+    await browser.close();
+  }
+  return out;
+}
+
+// the page's data: the glb (and audio) it plays are the files given, byte for byte
+function embedded(page, glb, audio) {
+  const html = fs.readFileSync(page, 'utf8');
+  const m = html.match(/<script type="application\/json" id="coart-data">([\s\S]*?)<\/script>/);
+  if (!m) die(page + ': no player data');
+  const data = JSON.parse(m[1]);
+  const same = (b64, file, what) => {
+    if (!Buffer.from(b64 || '', 'base64').equals(fs.readFileSync(file)))
+      die(`${page}: the ${what} in the page is not ${file}`);
+  };
+  same(data.glb, glb, 'glb');
+  if (audio) same(data.audio, audio, 'audio');
+  else if (data.audio) die(page + ': audio in the page, none given');
+  for (const url of html.matchAll(/<(?:script|link|img|audio|source|iframe)[^>]*(?:src|href)=["']?(https?:)?\/\//g))
+    die(`${page}: refers to something outside the page: ${url[0]}`);
+  console.log(JSON.stringify({ page, glb, audio: audio || null, bytes: html.length }));
+}
+
+function lipgap(files, box) {
+  const [sil, closed, open] = files.map(readPng);
+  for (const im of [closed, open])
+    if (im.width !== sil.width || im.height !== sil.height) die('the screenshots differ in size');
+  const { width } = sil;
+  const [x0, y0, x1, y1] = box.map((v, i) => Math.round(i < 2 ? Math.max(v, 0) : v));
+  const area = (x1 - x0 + 1) * (y1 - y0 + 1);
+  if (!(area > 400)) die(`the mouth region ${box} is too small to measure`);
+  // dark: well below the lips' and skin's brightness in silence (the box's median)
+  const values = [];
+  for (let y = y0; y <= y1; ++y) for (let x = x0; x <= x1; ++x) values.push(sil.lum[y * width + x]);
+  values.sort((a, b) => a - b);
+  const threshold = 0.55 * values[values.length >> 1];
+  const dark = (im) => {
+    let n = 0;
+    for (let y = y0; y <= y1; ++y)
+      for (let x = x0; x <= x1; ++x) if (im.lum[y * width + x] < threshold) ++n;
+    return n;
+  };
+  const r = { box: [x0, y0, x1, y1], threshold: Math.round(threshold),
+    dark: { sil: dark(sil), closed: dark(closed), open: dark(open) } };
+  r.share = Object.fromEntries(Object.entries(r.dark).map(([k, v]) => [k, +(v / area).toFixed(4)]));
+  console.log(JSON.stringify(r));
+  if (!(r.dark.open > 3 * r.dark.closed + 0.02 * area))
+    die(`the lips do not part: ${r.dark.open} dark pixels at the open vowel, ` +
+        `${r.dark.closed} at the closure (mouth region ${x1 - x0 + 1}x${y1 - y0 + 1})`);
+  if (!(r.dark.closed < 1.5 * r.dark.sil + 0.01 * area))
+    die(`the lips do not close: ${r.dark.closed} dark pixels at the closure, ` +
+        `${r.dark.sil} in silence (mouth region ${x1 - x0 + 1}x${y1 - y0 + 1})`);
+}
+
+async function audioClock(chromium, page) {
+  const browser = launch(chromium, ['--autoplay-policy=no-user-gesture-required']);
+  try {
+    const p = await openPage(browser, 640, 600);
+    await p.send('Page.navigate', { url: 'file://' + path.resolve(page) });
+    const s = await waitFor(p, 'the audio playing past 0.4 s', (s) =>
+      s.ready === '1' && s.playing === '1' && Number(s.audioTime) > 0.4);
+    const frame = 1 / 60;
+    console.log(JSON.stringify({ playing: s }));
+    if (s.clock !== 'audio') die('the clock is ' + s.clock + ', not the audio');
+    if (Math.abs(Number(s.time) - Number(s.audioTime)) > frame)
+      die(`drew ${s.time} s while the audio was at ${s.audioTime} s`);
+    // move the audio element alone: the player follows it
+    await p.evaluate(`(() => { const a = document.querySelector('audio'); a.pause();
+      a.currentTime = 0.85; return new Promise((r) => a.addEventListener('seeked', r,
+      { once: true })); })()`);
+    const m = await waitFor(p, 'the player to follow the audio to 0.85 s', (s) =>
+      s.playing === '0' && Math.abs(Number(s.time) - 0.85) < 1e-3, 10000);
+    console.log(JSON.stringify({ moved: m }));
+    if (Math.abs(Number(m.time) - 0.85) > frame || Math.abs(Number(m.audioTime) - 0.85) > frame)
+      die(`the audio was moved to 0.85 s; the player drew ${m.time} s`);
+    if (m.phone !== 'AA1' && m.phone !== 'AA') die(`the phone at 0.85 s is '${m.phone}', not AA`);
+  } finally {
+    await browser.close();
+  }
+}
+
+(async () => {
+  const [mode, ...a] = process.argv.slice(2);
+  if (mode === 'shots' && (a.length === 4 || a.length === 5))
+    await shots(a[0], a[1], a[2], a[3].split(',').map(Number), a[4]);
+  else if (mode === 'lips' && a.length === 4) {
+    // silence, the closure, the open vowel: screenshots of the mouth, then the lip gap in them
+    const [sil, closed, open] = await shots(a[0], a[1], a[2], a[3].split(',').map(Number), 'mouth');
+    const box = sil.state.mouth.split(',').map(Number);
+    lipgap([sil.file, closed.file, open.file], box);
+    console.log(JSON.stringify({ phones: [sil.state.phone, closed.state.phone, open.state.phone] }));
+  } else if (mode === 'embedded' && (a.length === 2 || a.length === 3))
+    embedded(a[0], a[1], a[2]);
+  else if (mode === 'lipgap' && a.length === 4)
+    lipgap(a.slice(0, 3), a[3].split(',').map(Number));
+  else if (mode === 'audio' && a.length === 2)
+    await audioClock(a[0], a[1]);
+  else
+    die('usage: shots CHROMIUM PAGE OUTDIR T,... [mouth] | lips CHROMIUM PAGE OUTDIR T,T,T | ' +
+        'lipgap SIL CLOSED OPEN BOX | embedded PAGE GLB [AUDIO] | audio CHROMIUM PAGE');
+})().catch((e) => die(e.stack || String(e)));
