@@ -146,7 +146,19 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
 }
 
 std::string player_script() {
-  const std::string path = default_asset("coart-player.js");
+  std::string path;
+  try {
+    path = default_asset("coart-player.js");
+  } catch (const OptionError& e) {  // say what is missing, and how to get it
+    const std::string what = e.what();
+    const auto from = what.find("(looked in "), to = what.find("):", from);
+    throw OptionError("no player: coart-player.js is not installed " +
+                      (from == std::string::npos || to == std::string::npos
+                           ? std::string()
+                           : what.substr(from, to - from + 1) + " ") +
+                      "(it is built with three.js and esbuild, which scripts/setup installs); set "
+                      "COART_DATA_DIR to the folder that holds it");
+  }
   std::string js = detail::read_file(path);
   if (js.find("</script") != std::string::npos)
     throw ParseError(Location{path}, "holds '</script': it cannot be inlined into a page");

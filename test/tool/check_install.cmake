@@ -34,7 +34,7 @@ refuse("no default default.coart \\(looked in .*moved/share/coart\\).*COART_DATA
        ${coart} synth --phones ${OUT}/mama.lab -o ${OUT}/none.csv)
 must_not_exist(${OUT}/none.csv)
 if(EXISTS ${BUILD}/share/coart/coart-player.js)
-  refuse("no default coart-player.js \\(looked in .*moved/share/coart\\)"
+  refuse("no player: coart-player.js is not installed \\(looked in .*moved/share/coart\\)"
          ${coart} preview ${OUT}/mama.glb -o ${OUT}/none.html)
   must_not_exist(${OUT}/none.html)
 endif()
