@@ -21,6 +21,18 @@ if(NOT last_output MATCHES "\"phones\":\\[\"sil\",\"M\",\"AA1\"\\]")
   message(FATAL_ERROR "the page shows other phones at 0.30, 0.66, 0.85 s:\n${last_output}")
 endif()
 
+# the state is in the DOM that Chromium dumps: a link to a time opens paused there
+execute_process(COMMAND ${CHROMIUM} --headless=new --no-sandbox --disable-gpu --use-angle=swiftshader
+                        --enable-unsafe-swiftshader --disable-background-networking --disable-component-update
+                        --disable-sync --no-first-run --user-data-dir=${OUT}/chromium-profile
+                        --virtual-time-budget=10000 --dump-dom "file://${OUT}/s.html#t=0.66"
+                OUTPUT_VARIABLE dom ERROR_QUIET TIMEOUT 60)
+string(REGEX MATCH "<output id=\"coart-state\"[^>]*>" state "${dom}")
+if(NOT state MATCHES "data-time=\"0.6600\"" OR NOT state MATCHES "data-phone=\"M\"")
+  message(FATAL_ERROR "--dump-dom of s.html#t=0.66: ${state}")
+endif()
+message(STATUS "--dump-dom: ${state}")
+
 # with speech: the clock is the audio's; the phones are those synth kept in the .glb
 run(${COART} preview ${OUT}/s.glb --wav ${wav} -o ${OUT}/a.html)
 run(${NODE} ${CHECK} embedded ${OUT}/a.html ${OUT}/s.glb ${wav})

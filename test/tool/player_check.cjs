@@ -38,7 +38,7 @@ function launch(chromium, extraFlags) {
   const proc = spawn(chromium, args, { stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe'] });
   let stderr = '';
   proc.stderr.on('data', (d) => (stderr = (stderr + d).slice(-4000)));
-  const pending = new Map();
+  const pending = new Map(), listeners = [];
   let nextId = 1, buffer = '';
   proc.stdio[4].on('data', (chunk) => {
     buffer += chunk.toString('utf8');
@@ -46,6 +46,7 @@ function launch(chromium, extraFlags) {
     while ((end = buffer.indexOf('\0')) >= 0) {
       const msg = JSON.parse(buffer.slice(0, end));
       buffer = buffer.slice(end + 1);
+      if (!msg.id) for (const l of listeners) l(msg);
       if (msg.id && pending.has(msg.id)) {
         const { resolve, reject, method } = pending.get(msg.id);
         pending.delete(msg.id);
@@ -84,7 +85,7 @@ function launch(chromium, extraFlags) {
       // a profile Chromium still writes to is left in the temporary folder
     }
   };
-  return { send, close, proc };
+  return { send, close, proc, on: (l) => listeners.push(l) };
 }
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -95,6 +96,13 @@ async function openPage(browser, width, height) {
   const send = (method, params) => browser.send(method, params, sessionId);
   await send('Page.enable');
   await send('Runtime.enable');
+  await send('Network.enable');
+  // the page is self-contained: it asks for nothing but itself and what it holds
+  const outside = [];
+  browser.on((msg) => {
+    const url = msg.method === 'Network.requestWillBeSent' && msg.params.request.url;
+    if (url && !/^(file|data|blob|about):/.test(url)) outside.push(url);
+  });
   await send('Emulation.setDeviceMetricsOverride',
     { width, height, deviceScaleFactor: 1, mobile: false });
   const evaluate = async (expression) => {
@@ -102,7 +110,10 @@ async function openPage(browser, width, height) {
     if (r.exceptionDetails) throw new Error('in the page: ' + JSON.stringify(r.exceptionDetails));
     return r.result.value;
   };
-  return { send, evaluate };
+  const checkOffline = () => {
+    if (outside.length) die('the page asked for ' + outside.join(', '));
+  };
+  return { send, evaluate, checkOffline };
 }
 
 const stateExpr = `(() => { const s = document.getElementById('coart-state');
@@ -180,6 +191,7 @@ async function shots(chromium, page, outdir, times, view) {
       const shot = await p.send('Page.captureScreenshot', { format: 'png' });
       const file = path.join(outdir, `t_${String(Math.round(1000 * t)).padStart(5, '0')}.png`);
       fs.writeFileSync(file, Buffer.from(shot.data, 'base64'));
+      p.checkOffline();
       console.log(JSON.stringify({ t, file, bytes: fs.statSync(file).size, state: s }));
       out.push({ t, file, state: s });
     }
