@@ -53,8 +53,8 @@ if(EXISTS "${COART_NODE_MODULES}/.bin/esbuild" AND EXISTS "${COART_NODE_MODULES}
     install(FILES ${COART_PLAYER_JS} DESTINATION ${CMAKE_INSTALL_DATADIR}/coart)
   endif()
 else()
-  message(WARNING "three.js and esbuild are not in ${COART_NODE_MODULES}: run scripts/setup; "
-                  "without them `coart preview` has no player")
+  message(WARNING "three.js and esbuild are not in ${COART_NODE_MODULES}: run scripts/setup, then "
+                  "cmake again; without them `coart preview` and `report --player` have no player")
 endif()
 target_link_libraries(coart_tool PRIVATE coart::coart coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(TARGET coart_npz)
