@@ -8,21 +8,20 @@
 
 #include <CLI/CLI.hpp>
 
-#include <functional>
-
 #include <optional>
 #include <string>
 
 namespace coart::tool {
 
-/// `coart preview` (the Action of commands.hpp).
-std::function<int()> add_preview(CLI::App& app);
+/// `coart preview`.
+Action add_preview(CLI::App& app);
 
 /// What the player shows: an animated .glb, optionally its speech and phones.
 struct PlayerMedia {
   std::string glb, glb_path;
   std::string audio, audio_path, audio_type;  ///< audio "" = none
-  double duration = 0;                        ///< of the audio, seconds
+  double animation_end = 0;                   ///< the last key of the .glb's animations, seconds
+  double audio_duration = 0;                  ///< seconds
   std::optional<PhoneSequence> phones;
 };
 /// Read and check the player's inputs (a .glb with an animation, audio a browser plays and

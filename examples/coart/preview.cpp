@@ -106,6 +106,14 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
           for (std::size_t k = 0; k < j["meshes"][i]["primitives"].size(); ++k)
             morphs = morphs || j["meshes"][i]["primitives"][k].has("targets");
     if (!morphs) throw ParseError(Location{glb_path}, "has no mesh with morph targets");
+    for (std::size_t a = 0; a < j["animations"].size(); ++a) {  // inputs carry their max
+      const auto samplers = j["animations"][a]["samplers"];
+      for (std::size_t k = 0; k < samplers.size(); ++k) {
+        const auto input = j["accessors"][samplers[k]["input"].index()];
+        if (input.has("max") && input["max"].size() > 0)
+          m.animation_end = std::max(m.animation_end, input["max"][0].number());
+      }
+    }
     for (const char* key : {"buffers", "images"})
       if (j.has(key))
         for (std::size_t i = 0; i < j[key].size(); ++i)
@@ -130,7 +138,7 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
     AudioOptions o;
     o.rate = 0;  // only read it: it goes into the page as it is
     o.silence_peak = -1;
-    m.duration = read_audio(audio_path, o).duration();
+    m.audio_duration = read_audio(audio_path, o).duration();
     m.audio_path = audio_path;
   }
   if (!phones_path.empty()) {
@@ -202,6 +210,10 @@ Action add_preview(CLI::App& app) {
     check_outputs_distinct({*in, *wav, *phones}, {*out});
     const PlayerMedia m = read_player_media(*in, *wav, *phones);
     const std::string script = player_script();
+    if (!m.audio_path.empty() && m.animation_end > 0 &&
+        std::abs(m.animation_end - m.audio_duration) > 0.5)
+      std::fprintf(stderr, "coart: note: the animation lasts %.2f s, %s %.2f s\n", m.animation_end,
+                   m.audio_path.c_str(), m.audio_duration);
     const std::string name = std::filesystem::path(*in).filename().string();
     std::string page =
         "<!doctype html>\n<html><head><meta charset=\"utf-8\">"
