@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+
 namespace {
 const coart_test::Synthetic& data(int scale) {
   static std::map<int, coart_test::Synthetic> cache;

@@ -1,10 +1,10 @@
 // Synthesis hot paths: planning (the segment DP with n-gram lookups and back-off) per phone for
-// N = 2, 3, 4 on 10^3 .. 10^6 phones; rendering per frame for PCA coefficients (K = 9), a
-// Hana-adapted struct of the 28 ARKit mouth channels, the bundled mouth rig as #V x 3 vertices
-// (15,639) and the full ICT mesh (26,719); streaming (push one phone, drain its frames).
-// References in the same run: the bare DP with constant edge costs (planning without the model),
-// a memcpy of the same output bytes per frame (the memory bound), and the Cohen-Massaro baseline
-// rendering the same frames from the same keys.
+// N = 2, 3, 4 on 10^3 .. 10^6 phones (and N = 3 into a reused plan); rendering per frame for PCA
+// coefficients (K = 9), a Hana-adapted struct of the 28 ARKit mouth channels, the bundled mouth rig
+// as #V x 3 vertices (15,639) and the full ICT mesh (26,719); streaming (push one phone, drain its
+// frames). References in the same run: the bare DP with constant edge costs (planning without the
+// model), a memcpy of the same output bytes per frame (the memory bound), and the Cohen-Massaro
+// baseline rendering the same frames from the same keys.
 #include <coart/eval/cohen_massaro.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/model/dominance.hpp>
@@ -16,6 +16,7 @@
 #include <boost/hana/define_struct.hpp>
 
 #include <cstring>
+#include <map>
 #include <random>
 
 namespace {
@@ -74,6 +75,21 @@ void BM_Plan(benchmark::State& state) {
   const auto& p = phones(state.range(0));
   coart::Planner<M> planner(m);
   for (auto _ : state) benchmark::DoNotOptimize(planner.plan(p.times, p.ids));
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["phones_per_s"] = benchmark::Counter(
+      static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+}
+/// The same into a caller-owned plan (Planner::plan(times, phones, out): no allocation once warm).
+template <class M>
+void BM_PlanInto(benchmark::State& state) {
+  const auto& m = model<M>();
+  const auto& p = phones(state.range(0));
+  coart::Planner<M> planner(m);
+  coart::Plan<M> plan;
+  for (auto _ : state) {
+    planner.plan(p.times, p.ids, plan);
+    benchmark::DoNotOptimize(plan.segments.data());
+  }
   state.SetItemsProcessed(state.iterations() * state.range(0));
   state.counters["phones_per_s"] = benchmark::Counter(
       static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
@@ -256,6 +272,10 @@ void BM_StreamPushPhone(benchmark::State& state) {
 BENCHMARK(BM_Plan<N2>)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Plan<N3>)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Plan<N4>)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanInto<N3>)
+    ->RangeMultiplier(10)
+    ->Range(1000, 1000000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanRef_BareDp)
     ->RangeMultiplier(10)
     ->Range(1000, 1000000)

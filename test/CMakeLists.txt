@@ -76,6 +76,12 @@ add_test(NAME compile_fail/not_a_key_shape
                  ${CMAKE_CURRENT_SOURCE_DIR}/core/concepts_not_a_key_shape.cpp)
 set_tests_properties(compile_fail/not_a_key_shape PROPERTIES
                      PASS_REGULAR_EXPRESSION "coart: NOT_A_KEY_SHAPE" LABELS unit)
+add_test(NAME compile_fail/render_not_a_segment
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                 -I${_eigen_inc} -I${Boost_INCLUDE_DIRS}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/synth/render_not_a_segment.cpp)
+set_tests_properties(compile_fail/render_not_a_segment PROPERTIES
+                     PASS_REGULAR_EXPRESSION "IS_NOT_A_SEGMENT" LABELS unit)
 
 # --- Consumer builds: add_subdirectory, FetchContent from a local path, install + find_package.
 set(_consumer_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release

@@ -6,6 +6,7 @@
 #include <coart/learn/ngram_table.hpp>
 #include <coart/learn/relations.hpp>
 
+#include <map>
 #include <random>
 
 namespace coart_test {

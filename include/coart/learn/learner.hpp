@@ -18,8 +18,8 @@
 #include <coart/model/model.hpp>
 #include <coart/phone/viseme_map.hpp>
 
+#include <algorithm>
 #include <functional>
-#include <map>
 #include <span>
 #include <vector>
 
@@ -33,6 +33,7 @@ struct LearnOptions {
 };
 
 namespace detail {
+/// Relation points in occurrence order: t and the N weights as separate arrays.
 template <int N>
 struct Bucket {
   std::vector<double> t;
@@ -48,8 +49,94 @@ struct Bucket {
   }
 };
 
+/// The points of one n-gram, as views.
+template <int N>
+struct BucketView {
+  std::span<const double> t;
+  std::array<std::span<const double>, N> w;
+  std::uint32_t count = 0;
+
+  static BucketView of(const Bucket<N>& b) {
+    BucketView v{b.t, {}, b.count};
+    for (std::size_t j = 0; j < N; ++j) v.w[j] = b.w[j];
+    return v;
+  }
+};
+
+/// Occurrences grouped by n-gram, flat: a hash from key to bucket, one record per occurrence
+/// (its bucket and its run of points in the pooled arrays), then one counting-sort pass that lays
+/// each bucket's points out contiguously, in occurrence order. Linear in the points; only the
+/// distinct keys are sorted.
+template <int N>
+class Buckets {
+ public:
+  void add(const NgramKey<N>& key, std::size_t first_point, std::size_t points) {
+    bool inserted = false;
+    const std::uint32_t b =
+        index_.find_or_insert(key, static_cast<std::uint32_t>(keys_.size()), inserted);
+    if (inserted) {
+      keys_.push_back(key);
+      counts_.push_back(0);
+      totals_.push_back(0);
+    }
+    ++counts_[b];
+    totals_[b] += points;
+    occurrences_.push_back({b, first_point, points});
+  }
+
+  /// Lay the points of `all` (every occurrence's points, in occurrence order) out per bucket,
+  /// buckets in key order.
+  void group(const Bucket<N>& all) {
+    order_.resize(keys_.size());
+    for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
+    std::sort(order_.begin(), order_.end(),
+              [this](std::uint32_t a, std::uint32_t b) { return keys_[a] < keys_[b]; });
+    offsets_.assign(keys_.size() + 1, 0);
+    for (std::size_t k = 0; k < order_.size(); ++k)
+      offsets_[k + 1] = offsets_[k] + totals_[order_[k]];
+    std::vector<std::size_t> cursor(keys_.size());
+    for (std::size_t k = 0; k < order_.size(); ++k) cursor[order_[k]] = offsets_[k];
+    t_.resize(offsets_.back());
+    for (auto& w : w_) w.resize(offsets_.back());
+    for (const auto& o : occurrences_) {
+      std::size_t& c = cursor[o.bucket];
+      std::copy_n(all.t.begin() + static_cast<std::ptrdiff_t>(o.first), o.points,
+                  t_.begin() + static_cast<std::ptrdiff_t>(c));
+      for (std::size_t j = 0; j < N; ++j)
+        std::copy_n(all.w[j].begin() + static_cast<std::ptrdiff_t>(o.first), o.points,
+                    w_[j].begin() + static_cast<std::ptrdiff_t>(c));
+      c += o.points;
+    }
+  }
+
+  std::size_t size() const { return keys_.size(); }
+  /// The k-th bucket in key order (after group()).
+  const NgramKey<N>& key(std::size_t k) const { return keys_[order_[k]]; }
+  BucketView<N> view(std::size_t k) const {
+    const std::size_t b = offsets_[k], n = offsets_[k + 1] - b;
+    BucketView<N> v{std::span<const double>(t_).subspan(b, n), {}, counts_[order_[k]]};
+    for (std::size_t j = 0; j < N; ++j) v.w[j] = std::span<const double>(w_[j]).subspan(b, n);
+    return v;
+  }
+
+ private:
+  struct Occurrence {
+    std::uint32_t bucket;
+    std::size_t first, points;
+  };
+  NgramIndex<N> index_;
+  std::vector<NgramKey<N>> keys_;      ///< in first-seen order
+  std::vector<std::uint32_t> counts_;  ///< occurrences per bucket
+  std::vector<std::size_t> totals_;    ///< points per bucket
+  std::vector<Occurrence> occurrences_;
+  std::vector<std::uint32_t> order_;  ///< buckets in key order
+  std::vector<std::size_t> offsets_;  ///< k-th bucket's points: [offsets_[k], offsets_[k + 1])
+  std::vector<double> t_;
+  std::array<std::vector<double>, N> w_;
+};
+
 template <int N, int D>
-NgramEntry<N, D> fit_bucket(const Bucket<N>& b, double shrink, const NgramEntry<N, D>* parent) {
+NgramEntry<N, D> fit_bucket(const BucketView<N>& b, double shrink, const NgramEntry<N, D>* parent) {
   NgramEntry<N, D> e;
   e.count = b.count;
   e.points = static_cast<std::uint32_t>(b.t.size());
@@ -90,34 +177,39 @@ M learn(const std::vector<Utterance>& utterances, const LearnOptions& options = 
 
   M::for_each_order([&](auto order) {
     constexpr int N = decltype(order)::value;
-    std::map<NgramKey<N>, detail::Bucket<N>> exact, classes;
-    detail::Bucket<N> pooled;
+    detail::Buckets<N> exact, classes;
+    detail::Bucket<N> pooled;  // every point, in occurrence order
     std::vector<Relation<N>> scratch;
     for (std::size_t ui = 0; ui < utterances.size(); ++ui) {
       for_each_occurrence<N>(utterances[ui], samples[ui], scratch,
                              [&](const NgramKey<N>& key, std::size_t, const auto& rels) {
-                               exact[key].add(rels);
+                               const std::size_t first = pooled.t.size();
+                               pooled.add(rels);
+                               exact.add(key, first, rels.size());
                                NgramKey<N> ck;
                                for (int j = 0; j < N; ++j)
                                  ck[static_cast<std::size_t>(j)] =
                                      vm.of(key[static_cast<std::size_t>(j)]);
-                               classes[ck].add(rels);
-                               pooled.add(rels);
+                               classes.add(ck, first, rels.size());
                              });
       if (options.progress) options.progress(N, ui + 1, utterances.size());
     }
+    exact.group(pooled);
+    classes.group(pooled);
     auto& pooled_entry = model.template pooled<N>();
-    pooled_entry = detail::fit_bucket<N, D>(pooled, 0, nullptr);
+    pooled_entry = detail::fit_bucket<N, D>(detail::BucketView<N>::of(pooled), 0, nullptr);
     auto& ct = model.template class_table<N>();
-    for (const auto& [k, b] : classes)
-      ct[k] = detail::fit_bucket<N, D>(b, options.shrink, &pooled_entry);
+    for (std::size_t b = 0; b < classes.size(); ++b)
+      ct[classes.key(b)] = detail::fit_bucket<N, D>(classes.view(b), options.shrink, &pooled_entry);
     auto& et = model.template table<N>();
-    for (const auto& [k, b] : exact) {
+    for (std::size_t b = 0; b < exact.size(); ++b) {
+      const auto& k = exact.key(b);
       NgramKey<N> ck;
       for (int j = 0; j < N; ++j)
         ck[static_cast<std::size_t>(j)] = vm.of(k[static_cast<std::size_t>(j)]);
       const auto* parent = ct.find(ck);
-      et[k] = detail::fit_bucket<N, D>(b, options.shrink, parent ? parent : &pooled_entry);
+      et[k] =
+          detail::fit_bucket<N, D>(exact.view(b), options.shrink, parent ? parent : &pooled_entry);
     }
   });
   return model;

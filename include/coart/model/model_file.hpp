@@ -473,6 +473,9 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
     m.template pooled<N>() = entry();
     const std::size_t exact =
         r.count(r.template get<std::uint32_t>("an n-gram count"), N * 2 + entry_bytes, "n-grams");
+    // in bulk: a file in any key order loads in O(n log n) (of equal keys the last one stays)
+    std::vector<typename NgramTable<N, D>::value_type> entries;
+    entries.reserve(exact);
     for (std::size_t i = 0; i < exact; ++i) {
       NgramKey<N> k;
       for (auto& p : k) {
@@ -481,15 +484,19 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
           throw ParseError(Location::at_byte(source, r.pos() - 2),
                            "phone id " + std::to_string(p) + " out of range");
       }
-      m.template table<N>()[k] = entry();
+      entries.emplace_back(k, entry());
     }
+    m.template table<N>().assign(std::move(entries));
     const std::size_t cls = r.count(r.template get<std::uint32_t>("a class n-gram count"),
                                     N + entry_bytes, "class n-grams");
+    entries.clear();
+    entries.reserve(cls);
     for (std::size_t i = 0; i < cls; ++i) {
       NgramKey<N> k;
       for (auto& c : k) c = r.template get<std::uint8_t>("a class n-gram key");
-      m.template class_table<N>()[k] = entry();
+      entries.emplace_back(k, entry());
     }
+    m.template class_table<N>().assign(std::move(entries));
   });
   if (r.get<std::uint8_t>("the key-shape flag")) {
     ModelInfo::KeyShapes ks;

@@ -4,12 +4,30 @@
 /// by segments of orders 2..N (paper sec. 6), found by the generic SegmentDp.
 ///
 /// A segment from sample i to sample j (1 <= j - i <= N - 1) uses a curve set of order
-/// n = j - i + 1. The back-off chain for each candidate: the exact phone n-gram; else the viseme
-/// class n-gram (if enabled); for diphones, else the pooled diphone curve (if enabled), else
-/// linear blending (1 - t, t). Higher orders that are unseen are simply not candidates: the DP
-/// then covers their span with lower orders. Cost of a segment = the curve set's
-/// co-articulation error + the penalty of its back-off level. The plan records which level served
-/// each segment.
+/// n = j - i + 1. The planner offers its candidates in the order the model can serve them: the
+/// exact phone n-gram, the viseme-class n-gram, the pooled curve of that order, and for diphones
+/// linear blending (1 - t, t). A cost policy prices each candidate (+inf: not a candidate) and
+/// says whether the first one found is the only one (back-off, the default) or all compete. A
+/// span with no candidate is not an edge: the DP then covers it with lower orders.
+///
+/// Template parameters:
+///   M       a Model<...>
+///   Policy  the cost and back-off policy (PlanPolicy); default BackoffPolicy, the behaviour of
+///           PlanOptions: error + a penalty per back-off level, first found wins
+///   S       the segment type of the plans (PlannedSegment): default PlanSegment, which refers
+///           to the model's curves (a plan is valid while its model lives unchanged)
+///
+/// A policy has `double cost(const M&, const Candidate<N, D>&) const` (a template over N) and
+/// optionally `int max_order() const` (0: the model's), `bool considers(Level, int order) const`
+/// (false skips the lookup) and `static constexpr bool first_found_wins` (default true).
+///
+///     struct CountPenalty : coart::BackoffPolicy {        // n-grams seen once rarely win
+///       template <class M, int N>
+///       double cost(const M& m, const coart::Candidate<N, M::degree>& c) const {
+///         return BackoffPolicy::cost(m, c) + 0.05 / std::max<std::uint32_t>(c.entry.count, 1);
+///       }
+///     };
+///     coart::Planner<Model, CountPenalty> planner(model);
 ///
 /// Paper-faithful settings: PlanOptions::paper() (exact n-grams, unseen diphones linear).
 
@@ -17,11 +35,16 @@
 #include <coart/synth/viterbi.hpp>
 
 #include <array>
+#include <concepts>
+#include <cstdint>
+#include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace coart {
 
+/// Where a segment's curves come from, in back-off order.
 enum class Level : std::uint8_t { exact = 0, class_ngram = 1, pooled = 2, linear = 3 };
 
 inline const char* level_name(Level l) {
@@ -62,27 +85,84 @@ NgramEntry<2, D> linear_entry() {
   return e;
 }
 
-/// One segment of a plan: samples first .. first + order - 1, the curves that blend them.
+/// The one linear entry of degree D (static storage: plans may point at it).
+template <int D>
+const NgramEntry<2, D>& linear_curves() {
+  static const NgramEntry<2, D> e = linear_entry<D>();
+  return e;
+}
+
+/// A candidate for the segment over samples first .. first + N - 1: where its curves come from
+/// and the entry that holds them (the model's, or linear_curves<D>()). `phones` are the N phones.
+template <int N, int D>
+struct Candidate {
+  int first = 0;
+  Level level = Level::exact;
+  const NgramKey<N>& phones;
+  const NgramEntry<N, D>& entry;
+};
+
+/// What a planned segment provides to the renderer and to streaming: its sample span (samples
+/// first .. first + order - 1 of the plan) and its blend weights, weight(m, t) for m < order at
+/// relative time t in [0, 1] (paper sec. 6: F_m(t)).
+template <class S>
+concept Segment = std::semiregular<S> && requires(const S& s, int m, double t) {
+  { s.first } -> std::convertible_to<int>;
+  { s.order } -> std::convertible_to<int>;
+  { s.weight(m, t) } -> std::convertible_to<double>;
+};
+
+/// A Segment the planner can make from a candidate of order N: S::from(candidate).
+template <class S, int N, int D>
+concept SegmentFrom = Segment<S> && requires(const Candidate<N, D>& c) {
+  { S::from(c) } -> std::same_as<S>;
+};
+
+/// A cost policy for models M (checked on diphone candidates): cost(model, candidate).
+template <class P, class M>
+concept PlanPolicy = std::copy_constructible<P> &&
+    requires(const P& p, const M& m, const Candidate<2, M::degree>& c) {
+  { p.cost(m, c) } -> std::convertible_to<double>;
+};
+
+/// One segment of a plan: samples first .. first + order - 1, and the curves that blend them
+/// (pointing into the model's table entry, or at linear_curves<D>()).
 template <int D, int MaxN>
 struct PlanSegment {
+  static constexpr int max_order = MaxN;
   int first = 0;
   int order = 2;
   Level level = Level::linear;
-  std::array<Polynomial<D>, MaxN> curves{};
+  const Polynomial<D>* curves = nullptr;  ///< `order` curves
+
+  double weight(int m, double t) const { return curves[m](t); }
+
+  template <int N>
+  static PlanSegment from(const Candidate<N, D>& c) {
+    static_assert(N <= MaxN, "coart: SEGMENT_ORDER_EXCEEDS_THE_PLAN_MAX_ORDER");
+    return {c.first, N, c.level, c.entry.curves.data()};
+  }
 };
 
-template <class M>
+/// A plan: the samples and the segments that cover them. With the default PlanSegment the
+/// segments point at the model's table entries (nothing is copied per segment): the plan is valid
+/// while the model it was made from lives and its tables are not modified.
+template <class M, class S = PlanSegment<M::degree, M::max_order>>
 struct Plan {
+  static_assert(coart::Segment<S>,
+                "coart: Plan<M, S>: S IS_NOT_A_SEGMENT (it needs int first, int order and "
+                "double weight(int m, double t) const; see synth/planner.hpp)");
   static constexpr int degree = M::degree;
   static constexpr int max_order = M::max_order;
-  using Segment = PlanSegment<M::degree, M::max_order>;
+  using Segment = S;
   std::vector<double> times;      ///< sample times (phone midpoints), increasing
   std::vector<PhoneId> phones;    ///< the phone of each sample
   std::vector<Segment> segments;  ///< in order, covering sample 0 .. n-1
   double cost = 0;
 
   /// Fractions of segments served by each level: exact, class, pooled, linear.
-  std::array<double, 4> coverage() const {
+  std::array<double, 4> coverage() const requires requires(const S& s) { Level{s.level}; }
+  {
     std::array<double, 4> c{};
     for (const auto& s : segments) c[static_cast<std::size_t>(s.level)] += 1;
     for (auto& x : c) x = segments.empty() ? 0 : x / static_cast<double>(segments.size());
@@ -90,108 +170,183 @@ struct Plan {
   }
 };
 
-template <class M>
+/// The default policy, PlanOptions' behaviour: a candidate costs its co-articulation error plus
+/// the penalty of its level (linear: the pooled diphone error plus linear_penalty); class n-grams
+/// and pooled curves only when enabled, pooled and linear only for diphones; the first candidate
+/// found wins.
+struct BackoffPolicy {
+  PlanOptions options{};
+
+  BackoffPolicy() = default;
+  BackoffPolicy(const PlanOptions& o) : options(o) {}  // NOLINT: implicit, Planner(model, o)
+
+  static constexpr bool first_found_wins = true;
+  int max_order() const { return options.max_order; }
+  bool considers(Level level, int order) const {
+    switch (level) {
+      case Level::exact: return true;
+      case Level::class_ngram: return options.use_class;
+      case Level::pooled: return order == 2 && options.use_pooled;
+      default: return order == 2;
+    }
+  }
+  template <class M, int N>
+  double cost(const M& model, const Candidate<N, M::degree>& c) const {
+    switch (c.level) {
+      case Level::exact: return c.entry.error;
+      case Level::class_ngram: return c.entry.error + options.class_penalty;
+      case Level::pooled: return c.entry.error + options.pooled_penalty;
+      default: return model.template pooled<2>().error + options.linear_penalty;
+    }
+  }
+};
+
+namespace detail {
+template <class P>
+int policy_max_order(const P& p) {
+  if constexpr (requires { p.max_order(); })
+    return static_cast<int>(p.max_order());
+  else
+    return 0;
+}
+template <class P>
+bool policy_considers(const P& p, Level level, int order) {
+  if constexpr (requires { p.considers(level, order); })
+    return p.considers(level, order);
+  else
+    return level != Level::linear || order == 2;
+}
+template <class P>
+constexpr bool policy_first_found_wins() {
+  if constexpr (requires { P::first_found_wins; })
+    return P::first_found_wins;
+  else
+    return true;
+}
+/// f(std::integral_constant<int, N>) for the N == order in From..To.
+template <int From, int To, class F>
+void with_order(int order, F&& f) {
+  if constexpr (From <= To) {
+    if (order == From) return f(std::integral_constant<int, From>{});
+    with_order<From + 1, To>(order, f);
+  }
+}
+}  // namespace detail
+
+template <class M, class Policy = BackoffPolicy, class S = PlanSegment<M::degree, M::max_order>>
 class Planner {
+  static_assert(PlanPolicy<Policy, M>,
+                "coart: Planner<M, Policy>: Policy IS_NOT_A_PLAN_POLICY (it needs "
+                "double cost(const M&, const Candidate<N, M::degree>&) const)");
+  static_assert(SegmentFrom<S, 2, M::degree>,
+                "coart: Planner<M, Policy, S>: S IS_NOT_A_SEGMENT_THE_PLANNER_CAN_MAKE (it needs "
+                "int first, int order, double weight(int m, double t) const and "
+                "static S from(const Candidate<N, M::degree>&))");
+
  public:
-  using PlanType = Plan<M>;
-  using Segment = typename PlanType::Segment;
+  using PlanType = Plan<M, S>;
+  using Segment = S;
+  using PolicyType = Policy;
+  using ModelType = M;
   static constexpr int D = M::degree;
 
-  Planner(const M& model, PlanOptions options = {}) : model_(model), o_(options) {
-    if (o_.max_order == 0 || o_.max_order > M::max_order) o_.max_order = M::max_order;
-    if (o_.max_order < 2) throw OptionError("planner: max order must be >= 2");
+  Planner(const M& model, Policy policy = {}) : model_(model), policy_(std::move(policy)) {
+    max_order_ = detail::policy_max_order(policy_);
+    if (max_order_ == 0 || max_order_ > M::max_order) max_order_ = M::max_order;
+    if (max_order_ < 2) throw OptionError("planner: max order must be >= 2");
   }
 
   /// Plan over samples at `times` with phones `phones` (same length).
   PlanType plan(std::span<const double> times, std::span<const PhoneId> phones) {
+    PlanType p;
+    plan(times, phones, p);
+    return p;
+  }
+  /// The same into `out`, reusing its storage (no allocation once warm).
+  void plan(std::span<const double> times, std::span<const PhoneId> phones, PlanType& out) {
     if (times.size() != phones.size())
       throw DimensionError("planner: times and phones differ in length");
-    PlanType p;
-    p.times.assign(times.begin(), times.end());
-    p.phones.assign(phones.begin(), phones.end());
+    out.times.assign(times.begin(), times.end());
+    out.phones.assign(phones.begin(), phones.end());
+    out.segments.clear();
     const int n = static_cast<int>(times.size());
-    p.cost = dp_.solve(n, max_span(), [&](int i, int j) { return edge(p.phones, i, j, nullptr); });
-    for (auto [i, j] : dp_.segments()) {
-      Segment s;
-      edge(p.phones, i, j, &s);
-      p.segments.push_back(s);
-    }
-    return p;
+    const std::span<const PhoneId> ph(out.phones);
+    out.cost = dp_.solve(n, max_span(), [&](int i, int j) { return edge(ph, i, j, nullptr); });
+    out.segments.resize(dp_.segments().size());
+    std::size_t k = 0;
+    for (auto [i, j] : dp_.segments()) edge(ph, i, j, &out.segments[k++]);
   }
 
   /// The longest segment in samples - 1 (the DP's max span): max order - 1.
-  int max_span() const { return o_.max_order - 1; }
+  int max_span() const { return max_order_ - 1; }
+  const M& model() const { return model_; }
+  const Policy& policy() const { return policy_; }
 
   /// The cost of the segment over samples i..j of `phones` (inf when no candidate), and the
   /// segment into *out when asked. Depends only on phones i..j (what streaming relies on).
   double edge(std::span<const PhoneId> phones, int i, int j, Segment* out) const {
     double best = std::numeric_limits<double>::infinity();
     const int order = j - i + 1;
-    M::for_each_order([&](auto ord) {
+    if (order > max_order_) return best;
+    detail::with_order<2, M::max_order>(order, [&](auto ord) {
       constexpr int N = decltype(ord)::value;
-      if (N != order || N > o_.max_order) return;
-      NgramKey<N> key, ck;
-      for (int m = 0; m < N; ++m) {
+      static_assert(SegmentFrom<S, N, D>,
+                    "coart: Planner<M, Policy, S>: S HAS_NO_S_FROM_FOR_EVERY_ORDER_OF_THE_MODEL");
+      NgramKey<N> key;
+      for (int m = 0; m < N; ++m)
         key[static_cast<std::size_t>(m)] = phones[static_cast<std::size_t>(i + m)];
-        ck[static_cast<std::size_t>(m)] =
-            model_.info.class_of.empty()
-                ? 0
-                : model_.info.class_of_phone(key[static_cast<std::size_t>(m)]);
-      }
-      auto take = [&](const NgramEntry<N, D>& e, Level level, double cost) {
-        if (cost >= best) return;
-        best = cost;
-        if (out) {
-          out->first = i;
-          out->order = N;
-          out->level = level;
-          for (int m = 0; m < N; ++m)
-            out->curves[static_cast<std::size_t>(m)] = e.curves[static_cast<std::size_t>(m)];
+      // true: stop (the policy takes the first candidate found)
+      auto offer = [&](Level level, const NgramEntry<N, D>& e) {
+        const Candidate<N, D> c{i, level, key, e};
+        const double cost = policy_.cost(model_, c);
+        if (cost == std::numeric_limits<double>::infinity()) return false;  // not a candidate
+        if (!(cost >= best)) {
+          best = cost;
+          if (out) *out = S::from(c);
         }
+        return detail::policy_first_found_wins<Policy>();
       };
-      if (const auto* e = model_.template table<N>().find(key)) {
-        take(*e, Level::exact, e->error);
-        return;
+      if (const auto* e = model_.template table<N>().find(key))
+        if (offer(Level::exact, *e)) return;
+      if (detail::policy_considers(policy_, Level::class_ngram, N)) {
+        NgramKey<N> ck{};
+        if (!model_.info.class_of.empty())
+          for (int m = 0; m < N; ++m)
+            ck[static_cast<std::size_t>(m)] =
+                model_.info.class_of_phone(key[static_cast<std::size_t>(m)]);
+        if (const auto* e = model_.template class_table<N>().find(ck))
+          if (offer(Level::class_ngram, *e)) return;
       }
-      if (o_.use_class)
-        if (const auto* e = model_.template class_table<N>().find(ck)) {
-          take(*e, Level::class_ngram, e->error + o_.class_penalty);
-          return;
-        }
-      if constexpr (N == 2) {
-        const auto& pooled = model_.template pooled<2>();
-        if (o_.use_pooled && pooled.points > 0) {
-          take(pooled, Level::pooled, pooled.error + o_.pooled_penalty);
-          return;
-        }
-        take(linear_entry<D>(), Level::linear, pooled.error + o_.linear_penalty);
+      if (detail::policy_considers(policy_, Level::pooled, N)) {
+        const auto& pooled = model_.template pooled<N>();
+        if (pooled.points > 0 && offer(Level::pooled, pooled)) return;
       }
+      if constexpr (N == 2)
+        if (detail::policy_considers(policy_, Level::linear, N))
+          offer(Level::linear, linear_curves<D>());
     });
     return best;
   }
 
  private:
   const M& model_;
-  PlanOptions o_;
+  Policy policy_;
+  int max_order_ = 2;
   SegmentDp dp_;
 };
 
 /// A plan of linear segments between consecutive samples: the linear-interpolation baseline, in
 /// the same code path as learned plans.
-template <class M>
-Plan<M> linear_plan(std::span<const double> times, std::span<const PhoneId> phones) {
-  Plan<M> p;
+template <class M, class S = PlanSegment<M::degree, M::max_order>>
+Plan<M, S> linear_plan(std::span<const double> times, std::span<const PhoneId> phones) {
+  Plan<M, S> p;
   p.times.assign(times.begin(), times.end());
   p.phones.assign(phones.begin(), phones.end());
   for (int i = 0; i + 1 < static_cast<int>(times.size()); ++i) {
-    typename Plan<M>::Segment s;
-    s.first = i;
-    s.order = 2;
-    s.level = Level::linear;
-    const auto lin = linear_entry<M::degree>();
-    s.curves[0] = lin.curves[0];
-    s.curves[1] = lin.curves[1];
-    p.segments.push_back(s);
+    const NgramKey<2> key{phones[static_cast<std::size_t>(i)],
+                          phones[static_cast<std::size_t>(i + 1)]};
+    p.segments.push_back(
+        S::from(Candidate<2, M::degree>{i, Level::linear, key, linear_curves<M::degree>()}));
   }
   return p;
 }

@@ -10,6 +10,11 @@
 ///     std::vector<const Eigen::VectorXd*> keys = ...;      // one per plan sample
 ///     coart::Renderer<Plan> r;
 ///     for (double t : times) r.frame(plan, keys, silence, t, out);   // no allocation per frame
+///
+/// P is any plan type with `times` (increasing sample times), `segments` (covering the samples
+/// in order, each a coart::Segment: `first`, `order` and `weight(m, t)`) and `max_order` (the
+/// most samples a segment blends); Plan<M, S> is one. Anything else stops the build with a
+/// `coart: ...` message naming what is missing.
 
 #include <coart/core/concepts.hpp>
 #include <coart/synth/planner.hpp>
@@ -28,9 +33,35 @@ struct BlendWeights {
   std::array<double, MaxN> weight{};
 };
 
+namespace detail {
+/// The renderer's requirements on a plan type, checked once with a readable message.
+template <class P>
+constexpr bool check_renderable_plan() {
+  if constexpr (!requires(const P& p) {
+                  P::max_order;
+                  typename P::Segment;
+                  p.times[0];
+                  p.segments[0];
+                }) {
+    static_assert(dependent_false<P>,
+                  "coart: Renderer<P>: P IS_NOT_A_PLAN (it needs static max_order, a Segment "
+                  "type, `times` and `segments`, like coart::Plan<M, S>)");
+    return false;
+  } else {
+    static_assert(Segment<typename P::Segment>,
+                  "coart: Renderer<P>: P::Segment IS_NOT_A_SEGMENT (it needs int first, int order "
+                  "and double weight(int m, double t) const; see coart::Segment in "
+                  "synth/planner.hpp)");
+    return true;
+  }
+}
+}  // namespace detail
+
 /// Walks a plan in time; frames asked in increasing time cost O(1) each.
 template <class P>
 class Renderer {
+  static_assert(detail::check_renderable_plan<P>());
+
  public:
   static constexpr int MaxN = P::max_order;
 
@@ -42,10 +73,11 @@ class Renderer {
     const auto& s = plan.segments[cursor_];
     const double t0 = seg_start(plan, cursor_), t1 = seg_end(plan, cursor_);
     const double u = t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+    COART_ASSERT(s.order >= 1 && s.order <= MaxN);
     b.count = s.order;
-    for (int m = 0; m < s.order; ++m) {
+    for (int m = 0; m < b.count; ++m) {
       b.sample[static_cast<std::size_t>(m)] = s.first + m;
-      b.weight[static_cast<std::size_t>(m)] = s.curves[static_cast<std::size_t>(m)](u);
+      b.weight[static_cast<std::size_t>(m)] = s.weight(m, u);
     }
     return b;
   }

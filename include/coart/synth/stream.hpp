@@ -15,6 +15,10 @@
 ///     auto sink = [&](double t, const Eigen::RowVectorXd& frame) { ... };
 ///     for (const auto& phone : phones) stream.push(phone, sink);
 ///     stream.finish(sink);   // the rest, through the last phone's end
+///
+/// Stream<M, Policy, S> plans with Planner<M, Policy, S> (synth/planner.hpp): a cost policy and
+/// a segment type of your own stream the same way; pass the policy as the second argument when
+/// it is not made from SynthOptions::plan.
 
 #include <coart/synth/synthesize.hpp>
 
@@ -24,15 +28,25 @@ struct StreamOptions {
   int max_lookahead = 0;  ///< samples waiting past the settled one before forcing; 0 = unbounded
 };
 
-template <class M>
+template <class M, class Policy = BackoffPolicy, class S = PlanSegment<M::degree, M::max_order>>
 class Stream {
  public:
+  using PlannerType = Planner<M, Policy, S>;
+  using PlanType = typename PlannerType::PlanType;
+
+  /// The policy made from `o.plan` (PlanOptions).
   Stream(const M& model, const KeySet& keys, const SynthOptions& o = {}, StreamOptions so = {},
-         std::span<const KeyOverride> overrides = {})
+         std::span<const KeyOverride> overrides = {}) requires
+      std::constructible_from<Policy, const PlanOptions&>
+      : Stream(model, Policy(o.plan), keys, o, so, overrides) {}
+
+  /// Any policy (o.plan is not used).
+  Stream(const M& model, Policy policy, const KeySet& keys, const SynthOptions& o = {},
+         StreamOptions so = {}, std::span<const KeyOverride> overrides = {})
       : o_(o),
         so_(so),
         samples_(model, keys, o, overrides),
-        planner_(model, o.plan),
+        planner_(model, std::move(policy)),
         dp_(planner_.max_span()),
         scratch_(static_cast<Eigen::Index>(keys.channels.size())),
         row_(static_cast<Eigen::Index>(keys.channels.size())) {
@@ -69,13 +83,13 @@ class Stream {
   }
 
   /// The plan so far (committed segments only).
-  const Plan<M>& plan() const { return plan_; }
+  const PlanType& plan() const { return plan_; }
   std::size_t frames_emitted() const { return next_frame_; }
 
  private:
   void commit() {
     for (auto [i, j] : dp_.take_settled()) {
-      typename Plan<M>::Segment s;
+      S s;
       planner_.edge(plan_.phones, i, j, &s);
       plan_.segments.push_back(s);
     }
@@ -91,7 +105,7 @@ class Stream {
     for (; next_frame_ < max_frames; ++next_frame_) {
       const double t = o_.start + static_cast<double>(next_frame_) / o_.fps;
       if (t >= plan_.times.front() && t > t_final) return;
-      samples_.template frame<Renderer<Plan<M>>>(renderer_.weights(plan_, t), row_, scratch_);
+      samples_.template frame<Renderer<PlanType>>(renderer_.weights(plan_, t), row_, scratch_);
       sink(t, static_cast<const Eigen::RowVectorXd&>(row_));
     }
   }
@@ -99,10 +113,10 @@ class Stream {
   SynthOptions o_;
   StreamOptions so_;
   detail::SampleKeys<M> samples_;
-  Planner<M> planner_;
+  PlannerType planner_;
   OnlineSegmentDp dp_;
-  Plan<M> plan_;
-  Renderer<Plan<M>> renderer_;
+  PlanType plan_;
+  Renderer<PlanType> renderer_;
   Eigen::VectorXd scratch_;
   Eigen::RowVectorXd row_;
   std::size_t pushed_ = 0, next_frame_ = 0;

@@ -235,41 +235,72 @@ Animation synthesize_dominance(const M& model, const SampleKeys<M>& s, const Pho
 }
 }  // namespace detail
 
-/// The offline synthesis of a whole phone sequence.
-template <class M>
-Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& keys,
-                     const SynthOptions& o = {}, std::span<const KeyOverride> overrides = {}) {
+namespace detail {
+/// The input checks of synthesize(), before anything else.
+inline void check_synthesis_input(const PhoneSequence& phones, const KeySet& keys,
+                                  std::span<const KeyOverride> overrides) {
   if (phones.empty()) throw OptionError(phones.source + ": no phones to synthesize");
   for (const auto& ov : overrides)
     if (ov.index >= phones.phones.size())
       throw OptionError(keys.source + ": a key override for phone index " +
                         std::to_string(ov.index) + ", but " + phones.source + " has " +
                         std::to_string(phones.phones.size()) + " phones");
-  detail::SampleKeys<M> s(model, keys, o, overrides);
-  for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
-  if (o.dominance) return detail::synthesize_dominance(model, s, phones, keys, o);
-  Planner<M> planner(model, o.plan);
+}
+
+/// synthesize() by a plan of `planner`.
+template <class M, class Policy, class S>
+Animation synthesize_planned(Planner<M, Policy, S>& planner, const SampleKeys<M>& s,
+                             const PhoneSequence& phones, const KeySet& keys,
+                             const SynthOptions& o) {
+  using P = typename Planner<M, Policy, S>::PlanType;
   const auto plan = planner.plan(s.times, s.phones);
   Animation a;
   a.fps = o.fps;
   a.channels = keys.channels;
   a.samples = s.times.size();
-  a.coverage = plan.coverage();
+  if constexpr (requires { plan.coverage(); }) a.coverage = plan.coverage();
   const double end = std::isnan(o.end) ? phones.end() : o.end;
   const std::size_t n = detail::frame_count(o.start, end, o.fps, o.max_frames);
   a.values.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(keys.channels.size()));
-  Renderer<Plan<M>> renderer;
+  Renderer<P> renderer;
   Eigen::VectorXd scratch(static_cast<Eigen::Index>(keys.channels.size()));
   for (std::size_t f = 0; f < n; ++f) {
     const double t = o.start + static_cast<double>(f) / o.fps;
     a.times.push_back(t);
     const auto b = renderer.weights(plan, t);  // once per frame, for the values and the weights
-    s.template frame<Renderer<Plan<M>>>(b, a.values.row(static_cast<Eigen::Index>(f)), scratch);
+    s.template frame<Renderer<P>>(b, a.values.row(static_cast<Eigen::Index>(f)), scratch);
     a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
     s.weights(b, a.weights);
   }
   a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
   return a;
+}
+}  // namespace detail
+
+/// The offline synthesis of a whole phone sequence.
+template <class M>
+requires requires(const M& m) { m.info; }
+Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& keys,
+                     const SynthOptions& o = {}, std::span<const KeyOverride> overrides = {}) {
+  detail::check_synthesis_input(phones, keys, overrides);
+  detail::SampleKeys<M> s(model, keys, o, overrides);
+  for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
+  if (o.dominance) return detail::synthesize_dominance(model, s, phones, keys, o);
+  Planner<M> planner(model, o.plan);
+  return detail::synthesize_planned(planner, s, phones, keys, o);
+}
+
+/// The same with a planner of your own (a cost policy, a segment type: synth/planner.hpp);
+/// `o.plan` is not used, the planner's policy is.
+template <class M, class Policy, class S>
+Animation synthesize(Planner<M, Policy, S>& planner, const PhoneSequence& phones,
+                     const KeySet& keys, const SynthOptions& o = {},
+                     std::span<const KeyOverride> overrides = {}) {
+  detail::check_synthesis_input(phones, keys, overrides);
+  detail::SampleKeys<M> s(planner.model(), keys, o, overrides);
+  for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
+  if (o.dominance) return detail::synthesize_dominance(planner.model(), s, phones, keys, o);
+  return detail::synthesize_planned(planner, s, phones, keys, o);
 }
 
 }  // namespace coart
