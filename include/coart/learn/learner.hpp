@@ -63,10 +63,11 @@ struct BucketView {
   }
 };
 
-/// Occurrences grouped by n-gram, flat: a hash from key to bucket, one record per occurrence
-/// (its bucket and its run of points in the pooled arrays), then one counting-sort pass that lays
-/// each bucket's points out contiguously, in occurrence order. Linear in the points; only the
-/// distinct keys are sorted.
+/// Occurrences grouped by n-gram, flat: a hash from key to bucket and one record per occurrence
+/// (its bucket and its run of points in the pooled arrays); group() orders the buckets by key and
+/// the occurrences by bucket (a counting sort, stable), and gather() copies one bucket's points
+/// into a reused scratch bucket, in occurrence order. Linear in the points; only the distinct
+/// keys are sorted; no allocation per bucket.
 template <int N>
 class Buckets {
  public:
@@ -77,46 +78,44 @@ class Buckets {
     if (inserted) {
       keys_.push_back(key);
       counts_.push_back(0);
-      totals_.push_back(0);
     }
     ++counts_[b];
-    totals_[b] += points;
     occurrences_.push_back({b, first_point, points});
   }
 
-  /// Lay the points of `all` (every occurrence's points, in occurrence order) out per bucket,
-  /// buckets in key order.
-  void group(const Bucket<N>& all) {
+  void group() {
     order_.resize(keys_.size());
     for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
     std::sort(order_.begin(), order_.end(),
               [this](std::uint32_t a, std::uint32_t b) { return keys_[a] < keys_[b]; });
-    offsets_.assign(keys_.size() + 1, 0);
-    for (std::size_t k = 0; k < order_.size(); ++k)
-      offsets_[k + 1] = offsets_[k] + totals_[order_[k]];
-    std::vector<std::size_t> cursor(keys_.size());
-    for (std::size_t k = 0; k < order_.size(); ++k) cursor[order_[k]] = offsets_[k];
-    t_.resize(offsets_.back());
-    for (auto& w : w_) w.resize(offsets_.back());
-    for (const auto& o : occurrences_) {
-      std::size_t& c = cursor[o.bucket];
-      std::copy_n(all.t.begin() + static_cast<std::ptrdiff_t>(o.first), o.points,
-                  t_.begin() + static_cast<std::ptrdiff_t>(c));
-      for (std::size_t j = 0; j < N; ++j)
-        std::copy_n(all.w[j].begin() + static_cast<std::ptrdiff_t>(o.first), o.points,
-                    w_[j].begin() + static_cast<std::ptrdiff_t>(c));
-      c += o.points;
+    starts_.assign(keys_.size() + 1, 0);
+    std::vector<std::uint32_t> cursor(keys_.size());
+    for (std::size_t k = 0; k < order_.size(); ++k) {
+      cursor[order_[k]] = starts_[k];
+      starts_[k + 1] = starts_[k] + counts_[order_[k]];
     }
+    sorted_.resize(occurrences_.size());
+    for (std::size_t o = 0; o < occurrences_.size(); ++o)
+      sorted_[cursor[occurrences_[o].bucket]++] = static_cast<std::uint32_t>(o);
   }
 
   std::size_t size() const { return keys_.size(); }
   /// The k-th bucket in key order (after group()).
   const NgramKey<N>& key(std::size_t k) const { return keys_[order_[k]]; }
-  BucketView<N> view(std::size_t k) const {
-    const std::size_t b = offsets_[k], n = offsets_[k + 1] - b;
-    BucketView<N> v{std::span<const double>(t_).subspan(b, n), {}, counts_[order_[k]]};
-    for (std::size_t j = 0; j < N; ++j) v.w[j] = std::span<const double>(w_[j]).subspan(b, n);
-    return v;
+  /// The k-th bucket's points, gathered from `all` into `out` (in occurrence order).
+  void gather(std::size_t k, const Bucket<N>& all, Bucket<N>& out) const {
+    out.t.clear();
+    for (auto& w : out.w) w.clear();
+    out.count = counts_[order_[k]];
+    for (std::uint32_t i = starts_[k]; i < starts_[k + 1]; ++i) {
+      const Occurrence& o = occurrences_[sorted_[i]];
+      const auto b = all.t.begin() + static_cast<std::ptrdiff_t>(o.first);
+      out.t.insert(out.t.end(), b, b + static_cast<std::ptrdiff_t>(o.points));
+      for (std::size_t j = 0; j < N; ++j) {
+        const auto bw = all.w[j].begin() + static_cast<std::ptrdiff_t>(o.first);
+        out.w[j].insert(out.w[j].end(), bw, bw + static_cast<std::ptrdiff_t>(o.points));
+      }
+    }
   }
 
  private:
@@ -127,12 +126,10 @@ class Buckets {
   NgramIndex<N> index_;
   std::vector<NgramKey<N>> keys_;      ///< in first-seen order
   std::vector<std::uint32_t> counts_;  ///< occurrences per bucket
-  std::vector<std::size_t> totals_;    ///< points per bucket
   std::vector<Occurrence> occurrences_;
-  std::vector<std::uint32_t> order_;  ///< buckets in key order
-  std::vector<std::size_t> offsets_;  ///< k-th bucket's points: [offsets_[k], offsets_[k + 1])
-  std::vector<double> t_;
-  std::array<std::vector<double>, N> w_;
+  std::vector<std::uint32_t> order_;   ///< buckets in key order
+  std::vector<std::uint32_t> starts_;  ///< k-th bucket's occurrences: sorted_[starts_[k] ..)
+  std::vector<std::uint32_t> sorted_;  ///< occurrences by bucket
 };
 
 template <int N, int D>
@@ -194,22 +191,29 @@ M learn(const std::vector<Utterance>& utterances, const LearnOptions& options = 
                              });
       if (options.progress) options.progress(N, ui + 1, utterances.size());
     }
-    exact.group(pooled);
-    classes.group(pooled);
+    exact.group();
+    classes.group();
     auto& pooled_entry = model.template pooled<N>();
     pooled_entry = detail::fit_bucket<N, D>(detail::BucketView<N>::of(pooled), 0, nullptr);
+    detail::Bucket<N> points;  // one bucket's points at a time
     auto& ct = model.template class_table<N>();
-    for (std::size_t b = 0; b < classes.size(); ++b)
-      ct[classes.key(b)] = detail::fit_bucket<N, D>(classes.view(b), options.shrink, &pooled_entry);
+    ct.reserve(classes.size());
+    for (std::size_t b = 0; b < classes.size(); ++b) {
+      classes.gather(b, pooled, points);
+      ct[classes.key(b)] = detail::fit_bucket<N, D>(detail::BucketView<N>::of(points),
+                                                    options.shrink, &pooled_entry);
+    }
     auto& et = model.template table<N>();
+    et.reserve(exact.size());
     for (std::size_t b = 0; b < exact.size(); ++b) {
       const auto& k = exact.key(b);
       NgramKey<N> ck;
       for (int j = 0; j < N; ++j)
         ck[static_cast<std::size_t>(j)] = vm.of(k[static_cast<std::size_t>(j)]);
       const auto* parent = ct.find(ck);
-      et[k] =
-          detail::fit_bucket<N, D>(exact.view(b), options.shrink, parent ? parent : &pooled_entry);
+      exact.gather(b, pooled, points);
+      et[k] = detail::fit_bucket<N, D>(detail::BucketView<N>::of(points), options.shrink,
+                                       parent ? parent : &pooled_entry);
     }
   });
   return model;

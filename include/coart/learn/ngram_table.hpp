@@ -71,7 +71,7 @@ class NgramIndex {
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t s = slot_of(k);; s = (s + 1) & mask) {
       const Slot& x = slots_[s];
-      if (x.index == npos || x.key == k) return x.index;
+      if (x.index == npos || same(x.key, k)) return x.index;
     }
   }
   /// Add k -> index (k must be absent); `size` is the number of keys after it, for the growth.
@@ -103,6 +103,12 @@ class NgramIndex {
   };
   std::size_t slot_of(const Key& k) const {
     return static_cast<std::size_t>(ngram_hash(k) >> shift_);
+  }
+  /// Element by element, without branches (std::array's == calls memcmp for a few bytes).
+  static bool same(const Key& a, const Key& b) {
+    bool eq = true;
+    for (std::size_t j = 0; j < N; ++j) eq &= a[j] == b[j];
+    return eq;
   }
   void put(const Key& k, std::uint32_t index) {
     const std::size_t mask = slots_.size() - 1;
@@ -174,6 +180,8 @@ class NgramTable {
         entries_.push_back(std::move(entries[i]));
     rebuild_index();
   }
+  /// Room for n entries (no reallocation while appending up to n).
+  void reserve(std::size_t n) { entries_.reserve(n); }
   std::size_t size() const { return entries_.size(); }
   bool empty() const { return entries_.empty(); }
   auto begin() const { return entries_.cbegin(); }
