@@ -14,8 +14,9 @@
 ///   M       a Model<...>
 ///   Policy  the cost and back-off policy (PlanPolicy); default BackoffPolicy, the behaviour of
 ///           PlanOptions: error + a penalty per back-off level, first found wins
-///   S       the segment type of the plans (PlannedSegment): default PlanSegment, which refers
-///           to the model's curves (a plan is valid while its model lives unchanged)
+///   S       the segment type of the plans: a coart::Segment (its sample span and weight(m, t))
+///           with `static S from(const Candidate<N, D>&)` (SegmentFrom); default PlanSegment,
+///           which points at the model's curves (a plan is valid while its model lives unchanged)
 ///
 /// A policy has `double cost(const M&, const Candidate<N, D>&) const` (a template over N) and
 /// optionally `int max_order() const` (0: the model's), `bool considers(Level, int order) const`
