@@ -20,12 +20,6 @@
 namespace coart::tool {
 
 namespace {
-std::string lower_ext(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 /// What align and animate share: the recording, its text, and how to treat unknown words.
 struct SpeechInput {
   std::string audio, text, transcript;
@@ -47,7 +41,7 @@ struct SpeechInput {
   /// Read, then align (with text) or recognize (without); timing in seconds on `seconds`.
   AudioAlignment run(double* seconds = nullptr) const {
     std::string words = text;
-    if (!transcript.empty() && lower_ext(transcript) == ".textgrid") {
+    if (!transcript.empty() && lower_extension(transcript) == ".textgrid") {
       TextGridOptions o;  // a TextGrid's words tier: its non-empty intervals
       o.tier = "words";
       o.alignment.unknown = UnknownLabelPolicy::map_to(0);
@@ -88,7 +82,7 @@ AlignmentTiers tiers_of(const AudioAlignment& r) {
 }
 
 void write_phones(OutputSet& out, const std::string& path, const AudioAlignment& r) {
-  const std::string ext = lower_ext(path);
+  const std::string ext = lower_extension(path);
   const AlignmentTiers t = tiers_of(r);
   if (ext == ".textgrid")
     out.add(path, textgrid_text(t));
@@ -126,7 +120,7 @@ Action add_align(CLI::App& app) {
     if (out->empty() && compare->empty())
       throw OptionError("align: give -o PHONES (.TextGrid, .lab, .json) and/or --compare REF");
     if (!out->empty()) {
-      const std::string ext = lower_ext(*out);
+      const std::string ext = lower_extension(*out);
       if (ext != ".textgrid" && ext != ".lab" && ext != ".json")
         throw OptionError("-o " + *out + ": unknown phone format (use .TextGrid, .lab or .json)");
     }

@@ -56,6 +56,12 @@ std::pair<double, double> parse_range(const std::string& r);
 /// the tool ends it too.
 extern volatile std::sig_atomic_t child_process;
 
+/// `s` safe in HTML text and attribute values (< > & " escaped).
+std::string html_escape(const std::string& s);
+
+/// The extension of `path` in lower case, with its dot (".textgrid"); empty when none.
+std::string lower_extension(const std::string& path);
+
 /// Progress on stderr, only when it is a terminal.
 void progress(const std::string& message);
 void progress_done();

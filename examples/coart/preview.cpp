@@ -46,20 +46,6 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
 /// Text safe inside <script>...</script>: "</" becomes "<\/" (the same string in JSON and JS).
 std::string script_safe(std::string s) {
   for (std::size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
@@ -67,25 +53,6 @@ std::string script_safe(std::string s) {
   return s;
 }
 
-std::string lower_ext(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
-/// The phones of a JSON alignment as `coart align -o .json` writes it.
-PhoneSequence read_json_phones(const std::string& path) {
-  const nlohmann::json doc = detail::parse_json(detail::read_file(path), path);
-  const detail::JsonAt j(doc, path);
-  const auto list = j["phones"];
-  std::vector<LabelInterval> iv;
-  for (std::size_t i = 0; i < list.size(); ++i)
-    iv.push_back(
-        {list[i]["start"].number(), list[i]["end"].number(), list[i]["label"].string(), 0});
-  AlignmentOptions o;
-  o.unknown = UnknownLabelPolicy::map_to(PhoneSet::arpabet().silence());  // shown as written
-  return to_phone_sequence(iv, path, "JSON alignment", o);
-}
 }  // namespace
 
 PlayerMedia read_player_media(const std::string& glb_path, const std::string& audio_path,
@@ -124,7 +91,7 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
                     "] is an external file: the page holds a self-contained .glb only");
   }
   if (!audio_path.empty()) {
-    const std::string ext = lower_ext(audio_path);
+    const std::string ext = lower_extension(audio_path);
     if (ext == ".wav")
       m.audio_type = "audio/wav";
     else if (ext == ".flac")
@@ -142,13 +109,9 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
     m.audio_path = audio_path;
   }
   if (!phones_path.empty()) {
-    if (lower_ext(phones_path) == ".json") {
-      m.phones = read_json_phones(phones_path);
-    } else {
-      AlignmentOptions o;
-      o.unknown = UnknownLabelPolicy::map_to(PhoneSet::arpabet().silence());  // shown as written
-      m.phones = read_alignment(phones_path, o);
-    }
+    AlignmentOptions o;
+    o.unknown = UnknownLabelPolicy::map_to(PhoneSet::arpabet().silence());  // shown as written
+    m.phones = read_alignment(phones_path, o);
   }
   return m;
 }
@@ -205,7 +168,7 @@ Action add_preview(CLI::App& app) {
   cmd->add_option("-o,--output", *out, "The .html to write")->required();
   return [=]() {
     if (!cmd->parsed()) return -1;
-    if (lower_ext(*out) != ".html" && lower_ext(*out) != ".htm")
+    if (lower_extension(*out) != ".html" && lower_extension(*out) != ".htm")
       throw OptionError("-o " + *out + ": the preview is written as .html");
     check_outputs_distinct({*in, *wav, *phones}, {*out});
     const PlayerMedia m = read_player_media(*in, *wav, *phones);

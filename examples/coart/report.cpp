@@ -19,10 +19,7 @@
 
 namespace coart::tool {
 
-namespace {
-const char* const palette[] = {"#111111", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
-
-std::string esc(const std::string& s) {
+std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     if (c == '<')
@@ -38,6 +35,9 @@ std::string esc(const std::string& s) {
   }
   return o;
 }
+
+namespace {
+const char* const palette[] = {"#111111", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
 
 std::string num(double v, int digits = 4) {
   char b[32];
@@ -87,7 +87,8 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
     << "' font-family='sans-serif' font-size='11'>";
-  o << "<text x='" << l << "' y='16' font-size='13' font-weight='bold'>" << esc(title) << "</text>";
+  o << "<text x='" << l << "' y='16' font-size='13' font-weight='bold'>" << html_escape(title)
+    << "</text>";
   o << "<rect x='" << l << "' y='" << t << "' width='" << pw << "' height='" << ph
     << "' fill='none' stroke='#999'/>";
   for (double xv : xt)
@@ -97,9 +98,9 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
     o << "<text x='" << (l - 4) << "' y='" << (Y(yv) + 4) << "' text-anchor='end'>" << num(yv, 3)
       << "</text><line x1='" << l << "' x2='" << (l + pw) << "' y1='" << Y(yv) << "' y2='" << Y(yv)
       << "' stroke='#eee'/>";
-  o << "<text x='" << (l + pw / 2) << "' y='" << (h - 6) << "' text-anchor='middle'>" << esc(xlabel)
-    << "</text><text transform='translate(12," << (t + ph / 2)
-    << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel) << "</text>";
+  o << "<text x='" << (l + pw / 2) << "' y='" << (h - 6) << "' text-anchor='middle'>"
+    << html_escape(xlabel) << "</text><text transform='translate(12," << (t + ph / 2)
+    << ") rotate(-90)' text-anchor='middle'>" << html_escape(ylabel) << "</text>";
   for (std::size_t s = 0; s < series.size(); ++s) {
     const char* colour = palette[s % 6];
     o << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.6'"
@@ -111,7 +112,7 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
                  ly = t + 12 + 14 * static_cast<double>(s / 4);
     o << "<line x1='" << lx << "' x2='" << (lx + 16) << "' y1='" << (ly - 4) << "' y2='" << (ly - 4)
       << "' stroke='" << colour << "' stroke-width='2'/><text x='" << (lx + 20) << "' y='" << ly
-      << "'>" << esc(series[s].name) << "</text>";
+      << "'>" << html_escape(series[s].name) << "</text>";
   }
   o << "</svg>";
   return o.str();
@@ -137,7 +138,7 @@ std::string svg_bars(const std::string& title, const std::string& xlabel,
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
     << "' font-family='sans-serif' font-size='11'>";
-  o << "<text x='8' y='16' font-size='13' font-weight='bold'>" << esc(title) << "</text>";
+  o << "<text x='8' y='16' font-size='13' font-weight='bold'>" << html_escape(title) << "</text>";
   for (double xv : xt)
     o << "<line x1='" << X(xv) << "' x2='" << X(xv) << "' y1='" << t << "' y2='" << (t + ph)
       << "' stroke='#eee'/><text x='" << X(xv) << "' y='" << (t + ph + 14)
@@ -145,8 +146,8 @@ std::string svg_bars(const std::string& title, const std::string& xlabel,
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const auto& bar = bars[i];
     const double y = t + row * static_cast<double>(i);
-    o << "<text x='" << (l - 6) << "' y='" << (y + 13) << "' text-anchor='end'>" << esc(bar.name)
-      << "</text>";
+    o << "<text x='" << (l - 6) << "' y='" << (y + 13) << "' text-anchor='end'>"
+      << html_escape(bar.name) << "</text>";
     if (!std::isfinite(bar.value)) continue;
     const double a = X(std::min(0.0, bar.value)), z = X(std::max(0.0, bar.value));
     o << "<rect x='" << a << "' y='" << (y + 3) << "' width='" << std::max(z - a, 0.5)
@@ -163,7 +164,7 @@ std::string svg_bars(const std::string& title, const std::string& xlabel,
       << (t + ph) << "' stroke='#000' stroke-dasharray='4,3'/>";
   o << "<rect x='" << l << "' y='" << t << "' width='" << pw << "' height='" << ph
     << "' fill='none' stroke='#999'/><text x='" << (l + pw / 2) << "' y='" << (h - 6)
-    << "' text-anchor='middle'>" << esc(xlabel) << "</text></svg>";
+    << "' text-anchor='middle'>" << html_escape(xlabel) << "</text></svg>";
   return o.str();
 }
 }  // namespace
@@ -179,10 +180,10 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
        "10px;text-align:right}"
        "th:first-child,td:first-child{text-align:left}.plots{display:flex;flex-wrap:wrap;gap:12px}"
        "</style></head><body>";
-  h << "<h1>coart report</h1><p>Model <code>" << esc(model_path)
-    << "</code>, held-out motion <code>" << esc(motion_path)
+  h << "<h1>coart report</h1><p>Model <code>" << html_escape(model_path)
+    << "</code>, held-out motion <code>" << html_escape(motion_path)
     << "</code>: " << ev["frames"].get<std::size_t>() << " frames, "
-    << ev["phones"].get<std::size_t>() << " phones, " << esc(ev["keys"].get<std::string>())
+    << ev["phones"].get<std::size_t>() << " phones, " << html_escape(ev["keys"].get<std::string>())
     << " key shapes. coart " << version_string << ".</p>";
   h << "<h2>Held-out scores</h2><table><tr><th>method</th><th>keys</th><th>RMSE [95%]</th>"
        "<th>correlation [95%]</th><th>bilabial aperture error</th><th>range ratio</th>"
@@ -196,8 +197,8 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     return x.is_number() ? num(x.get<double>(), digits) : std::string("-");
   };
   for (const auto& [m, s] : ev["methods"].items()) {
-    h << "<tr><td>" << esc(m) << "</td><td>" << esc(s["keys"].get<std::string>()) << "</td><td>"
-      << num(s["rmse"].get<double>()) << ci(s, "rmse", 4) << "</td><td>"
+    h << "<tr><td>" << html_escape(m) << "</td><td>" << html_escape(s["keys"].get<std::string>())
+      << "</td><td>" << num(s["rmse"].get<double>()) << ci(s, "rmse", 4) << "</td><td>"
       << num(s["corr"].get<double>(), 3) << ci(s, "corr", 3) << "</td><td>"
       << num(s["bilabial"].get<double>()) << "</td><td>" << opt(s["range_ratio"], 2) << "</td><td>"
       << opt(s["closure_hit_rate"], 2) << "</td><td>" << opt(s["jerk_ratio"], 2) << "</td></tr>";

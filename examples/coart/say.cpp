@@ -51,8 +51,8 @@ bool have_command(const char* name) {
 /// (remove_output_temporaries() removes the newest first), and the destructor on every other path.
 class SayFolder {
  public:
-  static constexpr std::array<const char*, 6> files{"voices.scm", "say.scm",    "batch.wav",
-                                                    "batch.segs", "speech.wav", "speech.segs"};
+  static constexpr std::array<const char*, 5> files{"voices.scm", "say.scm", "batch.wav",
+                                                    "batch.segs", "speech.segs"};
   SayFolder() : dir_(fs::temp_directory_path() / ("coart-say-" + std::to_string(::getpid()))) {
     fs::create_directories(dir_);
     slots_.push_back(detail::register_temporary(dir_.string()));
@@ -205,28 +205,44 @@ std::string batch_script(const std::string& voice, const std::vector<std::string
 /// Append the samples of a 16-bit mono WAV to `samples` (its rate must be `rate`, or set it).
 void append_wave(const fs::path& path, std::vector<short>& samples, int& rate) {
   SF_INFO info{};
-  SNDFILE* f = sf_open(path.c_str(), SFM_READ, &info);
+  const std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> f(sf_open(path.c_str(), SFM_READ, &info),
+                                                      sf_close);
   if (!f)
     throw IoError(Location{path.string()},
                   std::string("Festival's speech: ") + sf_strerror(nullptr));
-  const auto close = [&] { sf_close(f); };
-  if (info.channels != 1 || (rate != 0 && info.samplerate != rate)) {
-    close();
+  if (info.channels != 1 || (rate != 0 && info.samplerate != rate))
     throw IoError(Location{path.string()}, "Festival's speech changed its channels or rate");
-  }
   rate = info.samplerate;
   const auto at = samples.size();
   samples.resize(at + static_cast<std::size_t>(info.frames));
-  const auto got = sf_read_short(f, samples.data() + at, info.frames);
-  close();
+  const auto got = sf_read_short(f.get(), samples.data() + at, info.frames);
   samples.resize(at + static_cast<std::size_t>(std::max<sf_count_t>(got, 0)));
 }
 
-/// Festival speaks `text` into dir/speech.wav and its segments into dir/speech.segs, one
+/// The speech Festival made: 16-bit mono samples at `rate`.
+struct Speech {
+  std::vector<short> samples;
+  int rate = 0;
+
+  /// As a WAV file into `f` (what OutputSet::add_written takes); false when writing fails.
+  bool write_wav(std::FILE* f) const {
+    SF_INFO info{};
+    info.samplerate = rate;
+    info.channels = 1;
+    info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+    std::fflush(f);
+    const std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> w(sf_open_fd(fileno(f), SFM_WRITE, &info, 0),
+                                                        sf_close);
+    const auto n = static_cast<sf_count_t>(samples.size());
+    return w && sf_write_short(w.get(), samples.data(), n) == n;
+  }
+};
+
+/// Festival speaks `text`; its segments go into dir/speech.segs, one
 /// utterance per sentence (detail::sentences), `batch` sentences per Festival process, so time
 /// and memory grow linearly with the text; the tool joins the batches.
-void festival_say(const std::string& text, const SayFolder& dir, const std::string& voice,
-                  std::size_t batch = 100) {
+Speech festival_say(const std::string& text, const SayFolder& dir, const std::string& voice,
+                    std::size_t batch = 100) {
   if (!have_command("festival"))
     throw OptionError(
         "coart say needs Festival: install the Debian packages festival and festvox-kallpc16k "
@@ -234,12 +250,12 @@ void festival_say(const std::string& text, const SayFolder& dir, const std::stri
   const std::string name = installed_voice(voice, dir);
   const auto sentences = detail::sentences(text);
   const std::string of = " of " + std::to_string(sentences.size());
-  std::vector<short> samples;
-  int rate = 0;
+  Speech speech;
   std::string segs = "#\n";  // the header Festival's own segment files have
   for (std::size_t first = 0; first < sentences.size(); first += batch) {
     const auto last = std::min(sentences.size(), first + batch);
-    const double offset = rate ? static_cast<double>(samples.size()) / rate : 0.0;
+    const double offset =
+        speech.rate ? static_cast<double>(speech.samples.size()) / speech.rate : 0.0;
     const auto [rc, log] =
         run_festival(batch_script(name, sentences, first, last, offset, dir), dir, "say.scm",
                      [&](const std::string& line) {
@@ -255,19 +271,11 @@ void festival_say(const std::string& text, const SayFolder& dir, const std::stri
       festival_failed(rc, log, dir / "say.scm");
     }
     segs += detail::read_file((dir / "batch.segs").string());
-    append_wave(dir / "batch.wav", samples, rate);
+    append_wave(dir / "batch.wav", speech.samples, speech.rate);
   }
   progress_done();
   write_file_atomically((dir / "speech.segs").string(), segs);
-  SF_INFO info{};
-  info.samplerate = rate;
-  info.channels = 1;
-  info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-  SNDFILE* f = sf_open((dir / "speech.wav").c_str(), SFM_WRITE, &info);
-  const bool ok = f && sf_write_short(f, samples.data(), static_cast<sf_count_t>(samples.size())) ==
-                           static_cast<sf_count_t>(samples.size());
-  if (f) sf_close(f);
-  if (!ok) throw IoError(Location{(dir / "speech.wav").string()}, "cannot write the speech");
+  return speech;
 }
 }  // namespace
 
@@ -316,7 +324,7 @@ Action add_say(CLI::App& app) {
     check_outputs_distinct({*model, job->keys, output->rig, output->target_map},
                            {*out, *csv, *wav});
     progress("Festival: speaking");
-    festival_say(*text, tmp, *voice);
+    const Speech speech = festival_say(*text, tmp, *voice);
     progress_done();
     job->load_model(*model);
     job->phones = read_alignment((tmp / "speech.segs").string());
@@ -325,7 +333,7 @@ Action add_say(CLI::App& app) {
     nlohmann::json s = r.summary;
     s.update(write_animation(outputs, *out, r, *output));
     if (!csv->empty()) write_animation(outputs, *csv, r, csv_output);
-    if (!wav->empty()) outputs.add(*wav, detail::read_file((tmp / "speech.wav").string()));
+    if (!wav->empty()) outputs.add_written(*wav, [&](std::FILE* f) { return speech.write_wav(f); });
     outputs.commit();
     s["output"] = *out;
     s["phones"] = job->phones.size();

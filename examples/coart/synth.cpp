@@ -22,12 +22,13 @@
 
 namespace coart::tool {
 
-namespace {
 std::string lower_extension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
 }
+
+namespace {
 
 /// The animation as JSON: the curves (as io/write.hpp writes tracks) and, per frame, the sparse
 /// key-shape weights [[key, weight], ...] over `key_shapes` (the model's phones).

@@ -53,6 +53,18 @@ M small_model() {
   return m;
 }
 
+/// One channel "x" whose key for phone p is p (0..4), about a zero origin.
+coart::KeySet ramp_keys(const M& m) {
+  coart::KeySet keys;
+  keys.channels = {"x"};
+  keys.phones = m.info.phones;
+  keys.keys = Eigen::MatrixXd::Zero(5, 1);
+  keys.keys.col(0) << 0, 1, 2, 3, 4;
+  keys.origin = Eigen::VectorXd::Zero(1);
+  keys.gain.assign(5, 1.0);
+  return keys;
+}
+
 const std::vector<double> times3{0.0, 0.1, 0.2};
 const std::vector<double> times2{0.0, 0.1};
 
@@ -276,13 +288,7 @@ TEST_CASE("a per-count penalty stops an n-gram seen once from winning") {
   CHECK(p.segments[1].order == 2);
   CHECK(p.cost == doctest::Approx(0.04));
   // the same policy streams: Stream<M, CountPenalty> commits the same segments
-  coart::KeySet keys;
-  keys.channels = {"x"};
-  keys.phones = m.info.phones;
-  keys.keys = Eigen::MatrixXd::Zero(5, 1);
-  keys.keys.col(0) << 0, 1, 2, 3, 4;
-  keys.origin = Eigen::VectorXd::Zero(1);
-  keys.gain.assign(5, 1.0);
+  const coart::KeySet keys = ramp_keys(m);
   coart::Stream<M, CountPenalty> stream(m, CountPenalty{}, keys, {});
   auto sink = [](double, const Eigen::RowVectorXd&) {};
   for (int k = 0; k < 3; ++k)
@@ -341,13 +347,7 @@ TEST_CASE("a segment type of one's own renders, streams and synthesizes") {
   }
   // synthesize() with this planner and Stream<M, BackoffPolicy, HoldSegment>: the same frames,
   // each a phone's key value (keys 0..4 on one channel)
-  coart::KeySet keys;
-  keys.channels = {"x"};
-  keys.phones = m.info.phones;
-  keys.keys = Eigen::MatrixXd::Zero(5, 1);
-  keys.keys.col(0) << 0, 1, 2, 3, 4;
-  keys.origin = Eigen::VectorXd::Zero(1);
-  keys.gain.assign(5, 1.0);
+  const coart::KeySet keys = ramp_keys(m);
   coart::PhoneSequence ph;
   for (int k = 0; k < 3; ++k)
     ph.phones.push_back(

@@ -1,6 +1,7 @@
 #pragma once
 /// \file read.hpp
 /// read_motion(path) and read_alignment(path): pick the reader by extension, then by content.
+/// Alignments: TextGrid, label files (seconds, HTK, ESPS), Festival segments, JSON.
 ///
 /// | kind      | format                               | extensions            |
 /// |-----------|--------------------------------------|-----------------------|
@@ -25,6 +26,10 @@
 #include <coart/io/npy.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/io/trc.hpp>
+
+#define COART_DETAIL_INSIDE
+#include <coart/detail/json.hpp>
+#undef COART_DETAIL_INSIDE
 
 #include <string>
 
@@ -69,9 +74,25 @@ inline MotionTrack read_motion(const std::string& path) {
       "unknown motion format (expected .json, .csv, .trc, .c3d, .ema, .est, .npy or .npz)");
 }
 
+/// The phones of a JSON alignment as io/write_alignment.hpp writes it (`coart align -o .json`):
+/// `{"phones": [{"start": S, "end": E, "label": L}, ...], ...}`.
+template <class = void>
+PhoneSequence parse_alignment_json(std::string_view data, const std::string& path,
+                                   const AlignmentOptions& options = {}) {
+  const nlohmann::json doc = detail::parse_json(data, path);
+  const detail::JsonAt j(doc, path);
+  const auto list = j["phones"];
+  std::vector<LabelInterval> iv;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    iv.push_back(
+        {list[i]["start"].number(), list[i]["end"].number(), list[i]["label"].string(), 0});
+  return to_phone_sequence(iv, path, "JSON alignment", options);
+}
+
 inline PhoneSequence read_alignment(const std::string& path, const AlignmentOptions& options = {}) {
   const auto ext = detail::extension_of(path);
   std::string data = detail::read_file(path);
+  if (detail::equals_ci(ext, "json")) return parse_alignment_json(data, path, options);
   const std::string head = detail::to_utf8(data.substr(0, 256 & ~std::size_t(1)), path);
   if (detail::equals_ci(ext, "textgrid") || head.find("ooTextFile") != std::string::npos) {
     TextGridOptions o;
