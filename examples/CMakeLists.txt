@@ -126,6 +126,13 @@ if(COART_BUILD_TESTS)
                    -DNODE=${COART_NODE} -DVALIDATE=${PROJECT_SOURCE_DIR}/scripts/gltf-validate.cjs
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_rig.cmake)
   set_tests_properties(tool/rig_targets_visemes_cues PROPERTIES LABELS tool)
+  # a synthetic marker take with head motion, for learn --rigid
+  add_executable(coart_make_marker_take ${PROJECT_SOURCE_DIR}/test/tool/make_marker_take.cpp)
+  target_link_libraries(coart_make_marker_take PRIVATE coart_dev_flags)
+  add_test(NAME tool/learn_markers_rigid
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_TAKE=$<TARGET_FILE:coart_make_marker_take>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rigid_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_rigid.cmake)
+  set_tests_properties(tool/learn_markers_rigid PROPERTIES LABELS tool)
   add_test(NAME tool/installed_moved
            COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/install_test
                    -DDATA=${PROJECT_SOURCE_DIR}/test/data -P ${PROJECT_SOURCE_DIR}/test/tool/check_install.cmake)

@@ -4,9 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
-#define COART_DETAIL_INSIDE
-#include <coart/detail/json.hpp>
-#undef COART_DETAIL_INSIDE
+#include <coart/core/text.hpp>
+#include <coart/io/json.hpp>
 
 #include <coart/audio/sphinx.hpp>
 #include <coart/io/read.hpp>
@@ -50,7 +49,7 @@ struct SpeechInput {
       for (const auto& w : read_textgrid(transcript, o).phones)
         if (!w.label.empty()) words += w.label + " ";
     } else if (!transcript.empty()) {
-      words = detail::read_file(transcript);
+      words = read_file(transcript);
     }
     progress("reading " + audio);
     const Audio a = read_audio(audio);
@@ -93,7 +92,7 @@ void write_phones(OutputSet& out, const std::string& path, const AudioAlignment&
   else if (ext == ".json") {
     nlohmann::json j = alignment_json(t);
     j["recognized"] = r.recognized;
-    out.add(path, detail::dump_json(j, 1) + "\n");
+    out.add(path, dump_json(j, 1) + "\n");
   } else
     throw OptionError("-o " + path + ": unknown phone format (use .TextGrid, .lab or .json)");
 }
@@ -150,7 +149,7 @@ Action add_align(CLI::App& app) {
                       {"within_50ms", c.within(0.05)}, {"bias_ms", 1e3 * c.bias()}};
     }
     if (*json) {
-      std::cout << detail::dump_json(s, 2) << "\n";
+      std::cout << dump_json(s, 2) << "\n";
       return 0;
     }
     std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.1fx real time)%s%s\n",
@@ -222,7 +221,7 @@ Action add_animate(CLI::App& app) {
     s["mode"] = r.recognized ? "recognized" : "aligned";
     s["duration"] = r.duration;
     if (*json) {
-      std::cout << detail::dump_json(s, 2) << "\n";
+      std::cout << dump_json(s, 2) << "\n";
       return 0;
     }
     std::printf("%s %s: %zu phones, %.2f s; wrote %s (%zu frames at %g fps)\n",

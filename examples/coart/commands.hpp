@@ -80,6 +80,7 @@ struct InputOptions {
   bool raw_pca = false;            ///< choose the PCA subspace on raw channels, units not balanced
   std::string normalize = "auto";  ///< per-recording centre: auto, none, mean, rest
   bool normalize_scale = false;    ///< and per-channel scale
+  std::string rigid = "none";      ///< rigid head-motion removal: none, auto, or marker names
   int order = 3;
   double shrink = 5;
   std::string preset = "best";

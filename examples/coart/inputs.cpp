@@ -9,6 +9,7 @@
 #undef COART_DETAIL_INSIDE
 
 #include <coart/io/read.hpp>
+#include <coart/prep/rigid_normalize.hpp>
 
 #include <unistd.h>
 #include <cstdio>
@@ -47,6 +48,11 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
          "pose (the mean over its silences) before learning; auto = mean for marker and "
          "EMA positions (TRC, C3D, MOCHA), none for blendshape weights and face parameters")
       ->check(CLI::IsMember({"auto", "none", "mean", "rest"}))
+      ->capture_default_str();
+  cmd->add_option("--rigid", o.rigid,
+                  "Remove the head's rigid motion from marker and EMA data before learning: none, "
+                  "auto (the reference markers found by name: MOCHA's bn and ui coils, head and "
+                  "forehead markers), or a comma list of the markers that move with the skull")
       ->capture_default_str();
   cmd->add_flag("--normalize-scale", o.normalize_scale,
                 "With --normalize: also scale each channel to the recording's standard deviation");
@@ -124,12 +130,20 @@ std::vector<TakeInput> read_takes(InputOptions& o) {
       ranges[pairs - 1] = parse_range(o.range.at(next_range++));
     }
   }
+  const HeadMotionOptions head = parse_head_motion(o.rigid);
   std::vector<TakeInput> takes;
   for (std::size_t i = 0; i < o.motion.size(); ++i) {
     progress("reading " + o.motion[i]);
     TakeInput t{read_motion_file(o.motion[i]), read_alignment(o.align[i]), ranges[i].first,
                 ranges[i].second};
     check_overlap(t, o.motion[i], o.align[i]);
+    if (head.mode != HeadMotionOptions::Mode::keep) {  // --rigid
+      HeadMotionResult h = remove_head_motion(t.motion, head);
+      if (h.markers.empty())
+        std::fprintf(stderr, "coart: note: %s: no rigid markers found; the head's motion is kept\n",
+                     o.motion[i].c_str());
+      t.motion = std::move(h.track);
+    }
     takes.push_back(std::move(t));
   }
   if (o.cmd->count("--channels") == 0) o.channels = default_channels(takes.front().motion);

@@ -3,9 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
-#define COART_DETAIL_INSIDE
-#include <coart/detail/json.hpp>
-#undef COART_DETAIL_INSIDE
+#include <coart/core/text.hpp>
+#include <coart/io/json.hpp>
 
 #include <coart/io/obj_blendshapes.hpp>
 #include <coart/io/read.hpp>
@@ -23,9 +22,9 @@
 namespace coart::tool {
 
 MotionTrack read_motion_file(const std::string& path) {
-  const auto ext = detail::extension_of(path);
+  const auto ext = extension_of(path);
 #ifdef COART_HAVE_NPZ
-  if (detail::equals_ci(ext, "npz") || detail::equals_ci(ext, "npy")) return read_npz_motion(path);
+  if (equals_ci(ext, "npz") || equals_ci(ext, "npy")) return read_npz_motion(path);
 #endif
   return read_motion(path);
 }
@@ -132,8 +131,8 @@ Action add_inspect(CLI::App& app) {
     for (const auto& f : *files) {
       try {
         nlohmann::json j;
-        const auto ext = detail::extension_of(f);
-        if (detail::equals_ci(ext, "obj"))
+        const auto ext = extension_of(f);
+        if (equals_ci(ext, "obj"))
           j = inspect_mesh(f);
         else if (file_kind(f) == FileKind::alignment)
           j = inspect_alignment(f);
@@ -149,7 +148,7 @@ Action add_inspect(CLI::App& app) {
         status = 1;
       }
     }
-    if (*json) std::cout << detail::dump_json(all, 2) << "\n";
+    if (*json) std::cout << dump_json(all, 2) << "\n";
     return status;
   };
 }

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // the tool's own form: "coart: ..." and exit 1, as for every other error
     std::fprintf(stderr, "coart: %s\nRun with --help for more information.\n",
-                 coart::detail::printable_message(e.what()).c_str());
+                 coart::printable_message(e.what()).c_str());
     return 1;
   }
   try {

@@ -5,10 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
-#define COART_DETAIL_INSIDE
-#include <coart/detail/json.hpp>
-#include <coart/detail/text.hpp>
-#undef COART_DETAIL_INSIDE
+#include <coart/core/text.hpp>
+#include <coart/io/json.hpp>
 
 #include <coart/audio/read_audio.hpp>
 #include <coart/io/gltf.hpp>
@@ -61,10 +59,10 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
                               const std::string& phones_path) {
   PlayerMedia m;
   if (!glb_path.empty()) {
-    m.glb = detail::read_file(glb_path);
+    m.glb = read_file(glb_path);
     m.glb_path = glb_path;
     const Glb g = parse_glb(m.glb, glb_path);
-    const detail::JsonAt j(g.doc, glb_path);
+    const JsonAt j(g.doc, glb_path);
     if (!j.has("animations") || j["animations"].size() == 0)
       throw ParseError(Location{glb_path},
                        "has no animation to play (write one with coart synth -o OUT.glb)");
@@ -103,7 +101,7 @@ PlayerMedia read_player_media(const std::string& glb_path, const std::string& au
     else
       throw OptionError("--wav " + audio_path +
                         ": expected a .wav, .flac or .ogg file (what browsers play)");
-    m.audio = detail::read_file(audio_path);
+    m.audio = read_file(audio_path);
     AudioOptions o;
     o.rate = 0;  // only read it: it goes into the page as it is
     o.silence_peak = -1;
@@ -132,7 +130,7 @@ std::string player_script() {
                       "(it is built with three.js and esbuild, which scripts/setup installs); set "
                       "COART_DATA_DIR to the folder that holds it");
   }
-  std::string js = detail::read_file(path);
+  std::string js = read_file(path);
   if (js.find("</script") != std::string::npos)
     throw ParseError(Location{path}, "holds '</script': it cannot be inlined into a page");
   return js;

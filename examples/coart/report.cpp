@@ -8,9 +8,8 @@
 #include <coart/io/write.hpp>
 #include <coart/version.hpp>
 
-#define COART_DETAIL_INSIDE
-#include <coart/detail/json.hpp>
-#undef COART_DETAIL_INSIDE
+#include <coart/core/text.hpp>
+#include <coart/io/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -337,8 +336,8 @@ Action add_report(CLI::App& app) {
     }
     nlohmann::json sw;  // read first: a bad sweep file fails before the evaluation
     if (!sweep->empty()) {
-      sw = detail::parse_json(detail::read_file(*sweep), *sweep);
-      const auto rows = detail::JsonAt(sw, *sweep)["sweep"];  // what report_html reads
+      sw = parse_json(read_file(*sweep), *sweep);
+      const auto rows = JsonAt(sw, *sweep)["sweep"];  // what report_html reads
       for (std::size_t i = 0; i < rows.size(); ++i) {
         rows[i]["degree"].number();
         rows[i]["C"].number();
@@ -350,8 +349,7 @@ Action add_report(CLI::App& app) {
     job.phones = read_alignment(*align);
     if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);
     job.report = true;
-    for (auto c : detail::split(*channels, ",", false))
-      job.report_channels.emplace_back(detail::trim(c));
+    for (auto c : split(*channels, ",", false)) job.report_channels.emplace_back(trim(c));
     const nlohmann::json ev = run_eval(job);
     std::string section;
     if (*player) {

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <coart/core/text.hpp>
 #include <coart/io/obj_blendshapes.hpp>
 
 #include <cstdio>
@@ -53,7 +54,7 @@ Action add_rig(CLI::App& app) {
     Rig r = rig_from_blendshapes(set);
     const auto before = r.neutral.rows();
     if (*crop > 0 && crop_to_moving(r, *crop) == 0)
-      throw OptionError("--crop " + detail::format_number(*crop) + ": no shape moves a vertex of " +
+      throw OptionError("--crop " + format_number(*crop) + ": no shape moves a vertex of " +
                         *neutral + " by more than that");
     const std::string bytes = rig_to_glb(r, nullptr, *crop);
     write_file_atomically(*out, bytes);

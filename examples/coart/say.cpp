@@ -3,9 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
-#define COART_DETAIL_INSIDE
-#include <coart/detail/json.hpp>
-#undef COART_DETAIL_INSIDE
+#include <coart/core/text.hpp>
+#include <coart/io/json.hpp>
 
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
@@ -57,13 +56,13 @@ class SayFolder {
                                                     "batch.segs", "speech.segs"};
   SayFolder() : dir_(fs::temp_directory_path() / ("coart-say-" + std::to_string(::getpid()))) {
     fs::create_directories(dir_);
-    slots_.push_back(detail::register_temporary(dir_.string()));
-    for (const char* f : files) slots_.push_back(detail::register_temporary((dir_ / f).string()));
+    slots_.push_back(register_output_temporary(dir_.string()));
+    for (const char* f : files) slots_.push_back(register_output_temporary((dir_ / f).string()));
   }
   SayFolder(const SayFolder&) = delete;
   SayFolder& operator=(const SayFolder&) = delete;
   ~SayFolder() {
-    for (int s : slots_) detail::release_temporary(s);
+    for (int s : slots_) release_output_temporary(s);
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
@@ -133,8 +132,8 @@ std::string installed_voice(const std::string& wanted, const SayFolder& dir) {
   const auto open = list.rfind('('), close = list.rfind(')');
   std::vector<std::string> voices;
   if (open != std::string::npos && close != std::string::npos && open < close)
-    for (auto v : detail::split_ws(std::string_view(list).substr(open + 1, close - open - 1))) {
-      const std::string name(detail::trim(v));
+    for (auto v : split_ws(std::string_view(list).substr(open + 1, close - open - 1))) {
+      const std::string name(trim(v));
       const bool symbol = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
       });
@@ -155,8 +154,7 @@ std::string batch_script(const std::string& voice, const std::vector<std::string
                          std::size_t first, std::size_t last, double offset, const SayFolder& dir) {
   std::string script = "(voice_" + voice + ")\n";
   script += "(set! coart-segs (fopen " + scheme_string((dir / "batch.segs").string()) +
-            " \"w\"))\n(set! coart-waves nil)\n(set! coart-offset " +
-            detail::format_number(offset) + ")\n";
+            " \"w\"))\n(set! coart-waves nil)\n(set! coart-offset " + format_number(offset) + ")\n";
   // Each sentence goes in as a string literal, evaluated by `eval` since Utterance does not
   // evaluate its argument. The waves are joined pairwise at the end (appending each to one
   // growing wave would copy it again for every sentence).
@@ -191,7 +189,7 @@ std::string batch_script(const std::string& voice, const std::vector<std::string
 /// Why Festival failed, from its exit status and its output (without our progress lines).
 [[noreturn]] void festival_failed(int rc, const std::string& log, const fs::path& script) {
   std::string why;
-  for (auto l : detail::split(log, "\n", false))
+  for (auto l : split(log, "\n", false))
     if (l.rfind("coart-sentence ", 0) != 0) why += std::string(l) + "\n";
   while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
   if (why.size() > 2000) why = why.substr(0, 2000) + "...";
@@ -241,7 +239,7 @@ struct Speech {
 };
 
 /// Festival speaks `text`; its segments go into dir/speech.segs, one
-/// utterance per sentence (detail::sentences), `batch` sentences per Festival process, so time
+/// utterance per sentence (split_sentences), `batch` sentences per Festival process, so time
 /// and memory grow linearly with the text; the tool joins the batches.
 Speech festival_say(const std::string& text, const SayFolder& dir, const std::string& voice,
                     std::size_t batch = 100) {
@@ -250,7 +248,7 @@ Speech festival_say(const std::string& text, const SayFolder& dir, const std::st
         "coart say needs Festival: install the Debian packages festival and festvox-kallpc16k "
         "(scripts/setup does)");
   const std::string name = installed_voice(voice, dir);
-  const auto sentences = detail::sentences(text);
+  const auto sentences = split_sentences(text);
   const std::string of = " of " + std::to_string(sentences.size());
   Speech speech;
   std::string segs = "#\n";  // the header Festival's own segment files have
@@ -272,7 +270,7 @@ Speech festival_say(const std::string& text, const SayFolder& dir, const std::st
       progress_done();
       festival_failed(rc, log, dir / "say.scm");
     }
-    segs += detail::read_file((dir / "batch.segs").string());
+    segs += read_file((dir / "batch.segs").string());
     append_wave(dir / "batch.wav", speech.samples, speech.rate);
   }
   progress_done();
@@ -341,7 +339,7 @@ Action add_say(CLI::App& app) {
     s["phones"] = job->phones.size();
     s["duration"] = job->phones.end();
     if (*json) {
-      std::cout << detail::dump_json(s, 2) << "\n";
+      std::cout << dump_json(s, 2) << "\n";
       return 0;
     }
     std::string said = *text;  // a long text is shown by its start

@@ -4,16 +4,13 @@
 #include <CLI/CLI.hpp>
 #include "player.hpp"
 
-#define COART_DETAIL_INSIDE
-#include <coart/detail/json.hpp>
-#undef COART_DETAIL_INSIDE
+#include <coart/core/text.hpp>
+#include <coart/io/json.hpp>
 
-#include <coart/io/gltf.hpp>
-#include <coart/io/live_link_csv.hpp>
 #include <coart/io/model_file.hpp>
 #include <coart/io/read.hpp>
-#include <coart/io/rhubarb.hpp>
 #include <coart/io/write.hpp>
+#include <coart/io/write_animation.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -29,26 +26,6 @@ std::string lower_extension(const std::string& path) {
   for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
 }
-
-namespace {
-
-/// The animation as JSON: the curves (as io/write.hpp writes tracks) and, per frame, the sparse
-/// key-shape weights [[key, weight], ...] over `key_shapes` (the model's phones).
-nlohmann::json animation_json(const SynthResult& r) {
-  nlohmann::json j = motion_to_json(r.animation.track());
-  nlohmann::json weights = nlohmann::json::array();
-  const auto& a = r.animation;
-  for (std::size_t f = 0; f + 1 < a.weight_begin.size(); ++f) {
-    nlohmann::json row = nlohmann::json::array();
-    for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
-      row.push_back({a.weights[k].phone, a.weights[k].weight});
-    weights.push_back(std::move(row));
-  }
-  j["key_shapes"] = r.phones;
-  j["weights"] = std::move(weights);
-  return j;
-}
-}  // namespace
 
 std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job) {
   auto art = std::make_shared<std::string>("auto");
@@ -68,7 +45,7 @@ std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job) {
       job.articulation = -1;
     else if (*art == "fit")
       job.articulation = 1;
-    else if (!detail::try_parse_double(*art, job.articulation) || !(job.articulation >= 0) ||
+    else if (!try_parse_double(*art, job.articulation) || !(job.articulation >= 0) ||
              job.articulation > 10)
       throw OptionError("--articulation '" + *art + "': expected auto, fit or a gain in [0, 10]");
   };
@@ -101,19 +78,18 @@ std::string default_asset(const std::string& name) {
 
 void ModelJob::load_model(const std::string& path) {
   model_path = path.empty() ? default_asset("default.coart") : path;
-  model_bytes = detail::read_file(model_path);
+  model_bytes = read_file(model_path);
   const auto h = peek_model_file(model_bytes, model_path);
   degree = h.degree;
   max_order = h.max_order;
 }
 
 CLI::Validator finite_range(double lo, double hi) {
-  const std::string range =
-      "[" + detail::format_number(lo) + ", " + detail::format_number(hi) + "]";
+  const std::string range = "[" + format_number(lo) + ", " + format_number(hi) + "]";
   return CLI::Validator(
       [lo, hi, range](std::string& s) -> std::string {
         double v = 0;
-        if (!detail::try_parse_double(s, v) || !(v >= lo && v <= hi))
+        if (!try_parse_double(s, v) || !(v >= lo && v <= hi))
           return "expected a number in " + range + ", not '" + s + "'";
         return {};
       },
@@ -170,34 +146,23 @@ void add_output_options(CLI::App* cmd, OutputOptions& o) {
 }
 
 namespace {
-enum class Layout { curves_csv, curves_json, glb, livelink, rhubarb_tsv, rhubarb_json };
+/// The library's options for `o` (its names were checked by the command line); the bundled rig
+/// when a .glb is written without --rig.
+AnimationWriteOptions write_options(const std::string& path, const OutputOptions& o) {
+  AnimationWriteOptions w;
+  w.layout = animation_layout_named(o.format).value_or(AnimationLayout::automatic);
+  w.oculus_visemes = o.visemes == "oculus";
+  w.rhubarb_shapes = o.rhubarb_shapes;
+  w.sound_file = o.sound_file;
+  w.rig = o.rig;
+  w.target_map = o.target_map;
+  if (w.rig.empty() && (path.empty() || animation_format(path, w) == AnimationFormat::glb))
+    w.rig = default_asset("ict-mouth.glb");
+  return w;
+}
 
-Layout output_layout(const std::string& path, const OutputOptions& o) {
-  const std::string ext = lower_extension(path);
-  const std::string where = "-o " + path + ": ";
-  if (ext == ".glb") {
-    if (o.format == "livelink" || o.format == "rhubarb")
-      throw OptionError(where + "--format " + o.format + " writes " +
-                        (o.format == "rhubarb" ? ".tsv or .json" : ".csv") + ", not a rig");
-    return Layout::glb;
-  }
-  if (o.format == "livelink") {
-    if (ext != ".csv") throw OptionError(where + "Live Link Face CSV is written as .csv");
-    if (o.visemes != "none")
-      throw OptionError(where + "Live Link Face CSV holds ARKit blendshapes, not --visemes " +
-                        o.visemes);
-    return Layout::livelink;
-  }
-  if (o.format == "rhubarb" || (o.format == "auto" && ext == ".tsv")) {
-    if (o.visemes != "none")
-      throw OptionError(where + "mouth cues are chosen from the phones; --visemes does not apply");
-    if (ext == ".tsv" || ext == ".txt") return Layout::rhubarb_tsv;
-    if (ext == ".json") return Layout::rhubarb_json;
-    throw OptionError(where + "Rhubarb mouth cues are written as .tsv or .json");
-  }
-  if (ext == ".csv") return Layout::curves_csv;
-  if (ext == ".json") return Layout::curves_json;
-  throw OptionError(where + "unknown output format (use .csv, .json, .tsv or .glb)");
+AnimationSource source_of(const SynthResult& r) {
+  return {r.animation, r.phones, r.visemes ? &*r.visemes : nullptr, &r.timed_phones};
 }
 
 std::string name_list(const std::vector<std::string>& names) {
@@ -214,108 +179,27 @@ void check_output_format(const std::string& path, const OutputOptions& o) {
     throw OptionError("--rhubarb-shapes '" + o.rhubarb_shapes +
                       "': expected some of G, H and X, each at most once (empty for A-F only)");
   }
-  output_layout(path, o);
+  AnimationWriteOptions w;
+  w.layout = animation_layout_named(o.format).value_or(AnimationLayout::automatic);
+  w.oculus_visemes = o.visemes == "oculus";
+  animation_format(path, w);
 }
-
-namespace {
-/// The rig (o.rig, else the bundled one) animated by `values` over `channels` (the model's, or the
-/// viseme weights when `visemes_only`); adds "rig" to `extra`; prints the targeting report.
-std::string animation_glb(const SynthResult& r, const std::vector<std::string>& channels,
-                          const Eigen::MatrixXd& values, bool visemes_only, const OutputOptions& o,
-                          nlohmann::json& extra) {
-  const std::string rig_path = o.rig.empty() ? default_asset("ict-mouth.glb") : o.rig;
-  WeightAnimation a;
-  a.name = "coart";
-  a.names = channels;
-  a.weights = values.cast<float>();
-  if (!visemes_only && r.visemes) try {  // the visemes beside the channels, for a viseme rig
-      const VisemeFit v = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
-      a.secondary_from = a.names.size();
-      a.names.insert(a.names.end(), v.names.begin(), v.names.end());
-      Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
-      w << a.weights, v.weights.cast<float>();
-      a.weights = std::move(w);
-    } catch (const OptionError&) {  // key shapes in other channels: no visemes
-    }
-  for (double t : r.animation.times) a.times.push_back(static_cast<float>(t));
-  for (const auto& p : r.timed_phones.phones) a.phones.push_back({p.start, p.end, p.label});
-  std::optional<TargetMap> map;
-  if (!o.target_map.empty()) map = read_target_map(o.target_map);
-  const auto rig = animate_rig(detail::read_file(rig_path), rig_path, a, map ? &*map : nullptr);
-  std::fprintf(stderr, "coart: %s", rig.plan.report().c_str());
-  extra["rig"] = {{"path", rig_path},
-                  {"meshes", rig.plan.meshes.size()},
-                  {"targets", rig.plan.target_count()},
-                  {"animated", rig.plan.matched()},
-                  {"unused_channels", rig.plan.unused_curves()}};
-  return rig.glb;
-}
-}  // namespace
 
 std::string animation_glb(const SynthResult& r, const OutputOptions& o) {
-  nlohmann::json extra;
-  return animation_glb(r, r.animation.channels, r.animation.values, false, o, extra);
+  const AnimatedRig rig = animation_rig(source_of(r), write_options("", o));
+  std::fprintf(stderr, "coart: %s", rig.plan.report().c_str());
+  return rig.glb;
 }
 
 nlohmann::json write_animation(OutputSet& out, const std::string& path, const SynthResult& r,
                                const OutputOptions& o) {
-  const Layout layout = output_layout(path, o);
-  nlohmann::json extra = nlohmann::json::object();
-  std::optional<VisemeFit> fit;
-  if (o.visemes == "oculus") {
-    if (!r.visemes)
-      throw OptionError(
-          "--visemes oculus needs a model with key shapes and the Oculus viseme "
-          "classes");
-    fit = fit_visemes(*r.visemes, r.animation.channels, r.animation.values);
-    extra["visemes"] = {{"set", "oculus"}, {"rmse", fit->rmse}, {"rms", fit->rms}};
-  }
-  // the curves written: the model's channels, or the viseme weights fitted to them
-  const auto& channels = fit ? fit->names : r.animation.channels;
-  const Eigen::MatrixXd& values = fit ? fit->weights : r.animation.values;
-  auto track = [&] {  // as a MotionTrack (a copy), for the writers that take one
-    MotionTrack t = r.animation.track();
-    t.channels = channels;
-    t.values = values;
-    return t;
-  };
-  switch (layout) {
-    case Layout::glb:
-      out.add(path, animation_glb(r, channels, values, fit.has_value(), o, extra));
-      break;
-    case Layout::curves_json:
-      if (fit) {
-        nlohmann::json j = motion_to_json(track());
-        j["visemes"] = extra["visemes"];
-        out.add(path, detail::dump_json(j) + "\n");
-      } else {
-        out.add(path, detail::dump_json(animation_json(r)) + "\n");
-      }
-      break;
-    case Layout::curves_csv:  // streamed: a long take is not held twice in memory
-      out.add_written(path, [&](std::FILE* f) {
-        return write_motion_csv(f, channels, r.animation.times, values);
-      });
-      break;
-    case Layout::livelink: {
-      std::vector<std::string> dropped;
-      out.add(path, live_link_face_csv(track(), {}, &dropped));
-      if (!dropped.empty())
-        std::fprintf(stderr, "coart: note: %s: %zu channels are no Live Link Face column: %s\n",
-                     path.c_str(), dropped.size(), name_list(dropped).c_str());
-      break;
-    }
-    case Layout::rhubarb_tsv:
-    case Layout::rhubarb_json: {
-      const auto cues =
-          animation_mouth_cues(r.animation, r.phones, r.animation.times.back(), o.rhubarb_shapes);
-      out.add(path, layout == Layout::rhubarb_tsv ? mouth_cues_tsv(cues, o.rhubarb_shapes)
-                                                  : mouth_cues_json(cues, o.sound_file));
-      extra["mouth_cues"] = cues.size();
-      break;
-    }
-  }
-  return extra;
+  const AnimationWritten w =
+      coart::write_animation(out, path, source_of(r), write_options(path, o));
+  if (!w.rig_report.empty()) std::fprintf(stderr, "coart: %s", w.rig_report.c_str());
+  if (!w.dropped_channels.empty())
+    std::fprintf(stderr, "coart: note: %s: %zu channels are no Live Link Face column: %s\n",
+                 path.c_str(), w.dropped_channels.size(), name_list(w.dropped_channels).c_str());
+  return w.summary;
 }
 
 Action add_synth(CLI::App& app) {
@@ -384,12 +268,12 @@ Action add_synth(CLI::App& app) {
     articulation();
     if (*lag == "model")
       job->lag_from_model = true;
-    else if (!detail::try_parse_double(*lag, job->lag) || std::abs(job->lag) > 5)
+    else if (!try_parse_double(*lag, job->lag) || std::abs(job->lag) > 5)
       throw OptionError("--lag '" + *lag + "': expected seconds (|lag| <= 5) or 'model'");
     for (const auto& g : *gains) {
       const auto eq = g.find('=');
       double v = 0;
-      if (eq == std::string::npos || eq == 0 || !detail::try_parse_double(g.substr(eq + 1), v) ||
+      if (eq == std::string::npos || eq == 0 || !try_parse_double(g.substr(eq + 1), v) ||
           !(v >= 0) || v > 100)
         throw OptionError("--gain '" + g + "': expected NAME=GAIN with 0 <= GAIN <= 100");
       job->gains.emplace_back(g.substr(0, eq), v);
@@ -401,7 +285,7 @@ Action add_synth(CLI::App& app) {
     outputs.commit();
     s["output"] = *out;
     if (*json) {
-      std::cout << detail::dump_json(s, 2) << "\n";
+      std::cout << dump_json(s, 2) << "\n";
       return 0;
     }
     const auto& c = s["coverage"];

@@ -12,6 +12,7 @@
 #include <coart/io/c3d.hpp>
 #include <coart/io/est.hpp>
 #include <coart/io/gltf.hpp>
+#include <coart/io/json.hpp>
 #include <coart/io/key_set_json.hpp>
 #include <coart/io/label_file.hpp>
 #include <coart/io/live_link_csv.hpp>
@@ -27,3 +28,4 @@
 #include <coart/io/trc.hpp>
 #include <coart/io/write.hpp>
 #include <coart/io/write_alignment.hpp>
+#include <coart/io/write_animation.hpp>

@@ -38,3 +38,19 @@ TEST_CASE("sentences: a run-on sentence is cut after a comma before the limit, e
   for (const auto& x : s) joined += x + " ";
   CHECK(joined == run_on);
 }
+
+TEST_CASE("the former private names still name the public helpers") {
+  CHECK(coart::detail::trim(" a ") == "a");
+  CHECK(coart::detail::format_number(0.5) == "0.5");
+  CHECK(coart::detail::extension_of("x.csv") == "csv");
+  CHECK(coart::detail::sentences("One. Two.") == V{"One.", "Two."});
+  CHECK(coart::detail::printable_message("a\x01") == coart::printable_message("a\x01"));
+}
+
+TEST_CASE("printable_message: control bytes as \\xNN, tab and newline kept, the middle elided") {
+  CHECK(coart::printable_message(std::string("a\0b\x1b\tc\n", 7)) == "a\\x00b\\x1b\tc\n");
+  const std::string huge(5000, 'x');
+  const std::string shown = coart::printable_message(huge);
+  CHECK(shown.size() < coart::max_message_bytes + 40);
+  CHECK(shown.find("[... 4000 bytes ...]") != std::string::npos);
+}

@@ -97,3 +97,26 @@ TEST_CASE("outputs written together: all or none, short temporaries, never an in
   CHECK_THROWS_WITH_AS(coart::write_file_atomically(dir.string(), "x"),
                        doctest::Contains("is a directory"), coart::IoError);
 }
+
+TEST_CASE("register_output_temporary: a scratch folder and its files are removed on a signal") {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / "coart_registered_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const int folder = coart::register_output_temporary(dir.string());
+  const int file = coart::register_output_temporary((dir / "scratch.txt").string());
+  REQUIRE(folder >= 0);
+  REQUIRE(file > folder);
+  coart::write_file_atomically((dir / "scratch.txt").string(), "x");
+  coart::remove_output_temporaries();  // what the signal handler calls: the file, then the folder
+  CHECK_FALSE(fs::exists(dir));
+  // a released path is left alone
+  fs::create_directories(dir);
+  const int kept = coart::register_output_temporary(dir.string());
+  coart::release_output_temporary(kept);
+  coart::release_output_temporary(-1);  // ignored
+  coart::remove_output_temporaries();
+  CHECK(fs::exists(dir));
+  CHECK(coart::register_output_temporary(std::string(5000, 'p')) == -1);  // too long
+  fs::remove_all(dir);
+}

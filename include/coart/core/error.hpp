@@ -67,10 +67,11 @@ struct Location {
   }
 };
 
-namespace detail {
-/// A message as it is shown: control bytes (a NUL, an escape) as \xNN, and at most
-/// `max_message_bytes`, the middle elided, so a 10 MB label read from a file is not repeated whole.
+/// The longest message printable_message() keeps whole.
 inline constexpr std::size_t max_message_bytes = 1000;
+/// `m` as a message is shown (what every Error holds): control bytes other than tab and newline
+/// (a NUL, an escape) as \xNN, and at most `max_message_bytes`, the middle elided, so a 10 MB
+/// label read from a file is not repeated whole. For text from a file that goes into a message.
 inline std::string printable_message(std::string_view m) {
   static constexpr char hex[] = "0123456789abcdef";
   std::string s;
@@ -91,14 +92,18 @@ inline std::string printable_message(std::string_view m) {
   }
   return s;
 }
+
+namespace detail {  // the former private names
+using coart::max_message_bytes;
+using coart::printable_message;
 }  // namespace detail
 
 /// The base of everything coart throws. what() starts with "coart: "; control bytes are shown
-/// as \xNN and a very long message is elided in the middle (detail::printable_message).
+/// as \xNN and a very long message is elided in the middle (printable_message).
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& message)
-      : std::runtime_error("coart: " + detail::printable_message(message)) {}
+      : std::runtime_error("coart: " + printable_message(message)) {}
 };
 
 /// Input that is not what coart expected: a file, a label, a number. Knows where.

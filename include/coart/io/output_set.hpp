@@ -33,10 +33,17 @@ inline std::array<TemporarySlot, 64>& temporary_slots() {
   static std::array<TemporarySlot, 64> slots;
   return slots;
 }
-inline int register_temporary(const std::string& path) {
-  if (path.size() >= sizeof(TemporarySlot::path)) return -1;
-  for (std::size_t i = 0; i < temporary_slots().size(); ++i) {
-    auto& slot = temporary_slots()[i];
+}  // namespace detail
+
+/// Register `path` (a file or a folder a command is about to create) so that
+/// remove_output_temporaries() removes it, as it does OutputSet's temporaries: for a scratch
+/// folder a signal must not leave behind. Register a folder before the files in it (it is removed
+/// after them). Returns the slot to release_output_temporary() once the path is gone or kept, or
+/// -1 when the path is too long (4095 bytes) or 64 are registered (it is then not removed).
+inline int register_output_temporary(const std::string& path) {
+  if (path.size() >= sizeof(detail::TemporarySlot::path)) return -1;
+  for (std::size_t i = 0; i < detail::temporary_slots().size(); ++i) {
+    auto& slot = detail::temporary_slots()[i];
     if (slot.used) continue;
     std::memcpy(slot.path, path.c_str(), path.size() + 1);
     slot.used = 1;
@@ -44,13 +51,14 @@ inline int register_temporary(const std::string& path) {
   }
   return -1;
 }
-inline void release_temporary(int slot) {
-  if (slot >= 0) temporary_slots()[static_cast<std::size_t>(slot)].used = 0;
+/// Forget a registered path (`slot` from register_output_temporary(); -1 is ignored).
+inline void release_output_temporary(int slot) {
+  if (slot >= 0) detail::temporary_slots()[static_cast<std::size_t>(slot)].used = 0;
 }
-}  // namespace detail
 
-/// Remove every temporary an OutputSet is writing or holds; for a signal handler
-/// (SIGINT, SIGTERM, SIGXFSZ) before the process dies, so no `.coart-*` file is left behind.
+/// Remove every temporary an OutputSet is writing or holds, and every registered path; for a
+/// signal handler (SIGINT, SIGTERM, SIGXFSZ) before the process dies, so no `.coart-*` file is
+/// left behind.
 /// A folder registered before the files in it (a lower slot) is removed after them.
 inline void remove_output_temporaries() noexcept {
   auto& slots = detail::temporary_slots();
@@ -60,6 +68,11 @@ inline void remove_output_temporaries() noexcept {
       slots[i].used = 0;
     }
 }
+
+namespace detail {  // the former private names
+inline int register_temporary(const std::string& path) { return register_output_temporary(path); }
+inline void release_temporary(int slot) { release_output_temporary(slot); }
+}  // namespace detail
 
 /// Outputs written together: each goes to a short temporary beside its target
 /// (`.coart-XXXXXX.tmp` in the same directory, so any legal target name works and the rename does
@@ -73,7 +86,7 @@ class OutputSet {
   ~OutputSet() {
     for (auto& p : pending_) {
       std::remove(p.tmp.c_str());
-      detail::release_temporary(p.slot);
+      release_output_temporary(p.slot);
     }
   }
 
@@ -105,7 +118,7 @@ class OutputSet {
       if (!f && errno != EEXIST) break;
     }
     if (!f) throw IoError(Location{path}, "cannot open for writing");
-    pending_.push_back({path, tmp, detail::register_temporary(tmp)});
+    pending_.push_back({path, tmp, register_output_temporary(tmp)});
     bool ok = false;
     try {
       ok = write(f);
@@ -121,7 +134,7 @@ class OutputSet {
     for (auto& p : pending_) {
       if (std::rename(p.tmp.c_str(), p.path.c_str()) != 0)
         throw IoError(Location{p.path}, "cannot rename the finished temporary file onto it");
-      detail::release_temporary(p.slot);
+      release_output_temporary(p.slot);
       p.slot = -1;
       p.tmp.clear();
     }

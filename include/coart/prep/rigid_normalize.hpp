@@ -11,12 +11,31 @@
 /// Example:
 ///     auto norm = coart::rigid_normalize(track, {.nose = "Nose", .rigid = {"Nose", "LEye",
 ///     "REye"}});
+///
+/// remove_head_motion() is the step learning uses (DatasetOptions::head_motion, `coart learn
+/// --rigid`): the head's rigid motion taken out of every marker of a 3-D track (TRC, C3D:
+/// channels `<name>.x/.y/.z`) or a 2-D one (MOCHA EMA coils: `<name>.x/.y`, wherever their
+/// columns are), from rigid markers named in HeadMotionOptions or found by
+/// reference_markers(): the MOCHA reference coils (`bn`, the bridge of the nose, and `ui`, the
+/// upper incisor), or markers whose names say they sit on the skull (head, forehead, temple,
+/// nasion, ear, ...). Every frame is moved onto the first frame whose rigid markers are all
+/// present by the least-squares rigid motion of those markers (Kabsch, Eigen::umeyama without
+/// scaling); the other channels are left as they are.
+///
+///     auto r = coart::remove_head_motion(track, coart::parse_head_motion("auto"));
+///     // r.markers: the rigid markers used (none: r.track is the track, unchanged)
 
+#include <coart/core/text.hpp>
 #include <coart/prep/motion_track.hpp>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace coart {
@@ -107,6 +126,176 @@ RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o) {
     for (Eigen::Index k = 0; k < rk; ++k) res += (r * cur.col(k) + s - ref.col(k)).squaredNorm();
     out.max_residual = std::max(out.max_residual, std::sqrt(res / static_cast<double>(rk)));
   }
+  return out;
+}
+
+/// Which markers carry the head's rigid motion, for remove_head_motion().
+struct HeadMotionOptions {
+  enum class Mode : std::uint8_t {
+    keep,       ///< leave the head's motion in (the default)
+    automatic,  ///< the markers reference_markers() finds; none found: keep
+    markers     ///< the markers named in `markers`
+  };
+  Mode mode = Mode::keep;
+  /// Mode::markers: the rigid markers (at least 3 of a 3-D track, 2 of a 2-D one).
+  std::vector<std::string> markers;
+};
+
+/// "none", "auto", or a comma list of marker names ("LFHD,RFHD,LBHD,RBHD"); OptionError
+/// otherwise (an empty name, a list of one).
+inline HeadMotionOptions parse_head_motion(std::string_view s) {
+  HeadMotionOptions o;
+  if (s == "none") return o;
+  if (s == "auto") {
+    o.mode = HeadMotionOptions::Mode::automatic;
+    return o;
+  }
+  o.mode = HeadMotionOptions::Mode::markers;
+  for (auto name : split(s, ",", true)) {
+    if (trim(name).empty())
+      throw OptionError("rigid markers '" + std::string(s) +
+                        "': expected none, auto or a comma list of marker names");
+    o.markers.emplace_back(trim(name));
+  }
+  if (o.markers.size() < 2)
+    throw OptionError("rigid markers '" + std::string(s) +
+                      "': name at least 2 markers (3 for 3-D markers), or auto");
+  return o;
+}
+
+namespace detail {
+/// The columns of marker `name`: x, y and z (-1 for a 2-D marker); x = -1 when there is none.
+inline std::array<Eigen::Index, 3> marker_columns(const MotionTrack& t, const std::string& name) {
+  return {t.channel_index(name + ".x"), t.channel_index(name + ".y"), t.channel_index(name + ".z")};
+}
+
+/// The markers of a track: names with `.x` and `.y` channels (and `.z` for 3-D), in order.
+inline std::vector<std::string> marker_names(const MotionTrack& t, bool three_d) {
+  std::vector<std::string> out;
+  for (const auto& c : t.channels) {
+    if (c.size() < 3 || c.compare(c.size() - 2, 2, ".x") != 0) continue;
+    const std::string name = c.substr(0, c.size() - 2);
+    const auto cols = marker_columns(t, name);
+    if (cols[1] >= 0 && (cols[2] >= 0) == three_d) out.push_back(name);
+  }
+  return out;
+}
+
+template <int D>
+RigidResult remove_rigid_motion(const MotionTrack& in, const std::vector<std::string>& rigid) {
+  using Points = Eigen::Matrix<double, D, Eigen::Dynamic>;
+  std::vector<std::array<Eigen::Index, 3>> moved;  // every marker of D axes
+  for (const auto& m : marker_names(in, D == 3)) moved.push_back(marker_columns(in, m));
+  std::vector<std::array<Eigen::Index, 3>> cols;
+  for (const auto& r : rigid) cols.push_back(marker_columns(in, r));
+  const Eigen::Index n = in.frames(), k = static_cast<Eigen::Index>(cols.size());
+  auto points = [&](const MotionTrack& t, Eigen::Index f) {
+    Points p(D, k);
+    for (Eigen::Index j = 0; j < k; ++j)
+      for (int d = 0; d < D; ++d)
+        p(d, j) = t.values(f, cols[static_cast<std::size_t>(j)][static_cast<std::size_t>(d)]);
+    return p;
+  };
+  RigidResult out{in, -1, 0};
+  for (Eigen::Index f = 0; f < n && out.reference < 0; ++f)
+    if (points(in, f).allFinite()) out.reference = f;
+  if (out.reference < 0) throw InputError(Location{in.source}, "no frame has every rigid marker");
+  const Points ref = points(in, out.reference);
+  for (Eigen::Index f = 0; f < n; ++f) {
+    const Points cur = points(in, f);
+    if (!cur.allFinite()) continue;  // missing rigid markers: left for gap filling
+    const Eigen::Matrix<double, D + 1, D + 1> tr = Eigen::umeyama(cur, ref, false);
+    const Eigen::Matrix<double, D, D> r = tr.template topLeftCorner<D, D>();
+    const Eigen::Matrix<double, D, 1> s = tr.template topRightCorner<D, 1>();
+    for (const auto& m : moved) {
+      Eigen::Matrix<double, D, 1> p;
+      for (int d = 0; d < D; ++d) p[d] = in.values(f, m[static_cast<std::size_t>(d)]);
+      p = r * p + s;
+      for (int d = 0; d < D; ++d) out.track.values(f, m[static_cast<std::size_t>(d)]) = p[d];
+    }
+    const double res = ((r * cur).colwise() + s - ref).colwise().squaredNorm().mean();
+    out.max_residual = std::max(out.max_residual, std::sqrt(res));
+  }
+  return out;
+}
+}  // namespace detail
+
+/// The rigid markers of a marker track, found by name (case ignored): the MOCHA reference coils
+/// `bn` and `ui` of a 2-D track, else markers whose names say they sit on the skull (containing
+/// head, forehead, temple, nasion, glabella, bridge, ear or tragus, or Vicon's head markers
+/// LFHD, RFHD, LBHD, RBHD). Empty when fewer than the fit needs (2 for 2-D markers, 3 for 3-D) are
+/// found, or the track is no marker track (MotionTrack::per_recording_origin false).
+inline std::vector<std::string> reference_markers(const MotionTrack& t) {
+  if (!t.per_recording_origin) return {};
+  static constexpr std::string_view skull[] = {"head",   "forehead", "temple", "nasion", "glabella",
+                                               "bridge", "ear",      "tragus", "fhd",    "bhd"};
+  auto lower = [](std::string s) {
+    for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  for (const bool three_d : {true, false}) {
+    const auto names = detail::marker_names(t, three_d);
+    std::vector<std::string> found;
+    if (!three_d)
+      for (const auto& n : names)
+        if (lower(n) == "bn" || lower(n) == "ui") found.push_back(n);
+    if (found.size() < 2) {
+      found.clear();
+      for (const auto& n : names) {
+        const std::string l = lower(n);
+        if (std::any_of(std::begin(skull), std::end(skull),
+                        [&](std::string_view k) { return l.find(k) != std::string::npos; }))
+          found.push_back(n);
+      }
+    }
+    if (found.size() >= (three_d ? 3u : 2u)) return found;
+  }
+  return {};
+}
+
+/// What remove_head_motion() did: the track, the rigid markers it used (empty: none, the track
+/// is unchanged), the reference frame every frame was moved onto, and how rigid the markers were
+/// (the largest RMS distance of the fitted rigid markers from the reference, over frames: 0 for
+/// a truly rigid set).
+struct HeadMotionResult {
+  MotionTrack track;
+  std::vector<std::string> markers;
+  Eigen::Index reference = -1;
+  double max_residual = 0;
+};
+
+/// `t` with the head's rigid motion removed (the file comment) as `o` says. OptionError naming
+/// the track's source when a named marker is missing, the markers mix 2-D and 3-D, or too few
+/// are named; InputError when no frame has every rigid marker.
+template <class = void>
+HeadMotionResult remove_head_motion(const MotionTrack& t, const HeadMotionOptions& o) {
+  HeadMotionResult out{t, {}, -1, 0};
+  if (o.mode == HeadMotionOptions::Mode::keep) return out;
+  out.markers = o.mode == HeadMotionOptions::Mode::automatic ? reference_markers(t) : o.markers;
+  if (out.markers.empty()) return out;
+  const std::string where = t.source.empty() ? "the motion" : t.source;
+  int dims = 0;
+  for (const auto& m : out.markers) {
+    const auto cols = detail::marker_columns(t, m);
+    if (cols[0] < 0 || cols[1] < 0)
+      throw OptionError("rigid markers: no marker '" + m + "' (channels " + m + ".x, " + m +
+                        ".y) in " + where);
+    const int d = cols[2] >= 0 ? 3 : 2;
+    if (dims != 0 && d != dims)
+      throw OptionError("rigid markers: '" + m + "' in " + where +
+                        " does not have the axes of the first marker");
+    dims = d;
+  }
+  if (out.markers.size() < static_cast<std::size_t>(dims))
+    throw OptionError("rigid markers: " + std::to_string(dims) + "-D markers need at least " +
+                      std::to_string(dims) + " rigid ones, " + std::to_string(out.markers.size()) +
+                      " named for " + where);
+  if (t.frames() == 0) return out;
+  RigidResult r = dims == 3 ? detail::remove_rigid_motion<3>(t, out.markers)
+                            : detail::remove_rigid_motion<2>(t, out.markers);
+  out.track = std::move(r.track);
+  out.reference = r.reference;
+  out.max_residual = r.max_residual;
   return out;
 }
 

@@ -1,0 +1,278 @@
+#pragma once
+/// \file write_animation.hpp
+/// A synthesized Animation (synth/synthesize.hpp) written to a file whose format the path's
+/// extension and the options choose, through an OutputSet (io/output_set.hpp), so that a failure
+/// leaves no partial file and several outputs are committed together:
+///
+/// | format (AnimationFormat) | chosen by                                  | layout |
+/// |---|---|---|
+/// | curves_csv    | `.csv`                                             | `time,<channel>,...`
+/// (io/write.hpp) | | curves_json   | `.json`                                            | the
+/// curves (io/write.hpp) + `key_shapes` + per frame `weights` `[[key, weight], ...]` | | glb |
+/// `.glb` (the rig `rig`, `target_map`)               | the rig with a glTF animation of its morph
+/// weights (io/gltf.hpp) | | live_link_csv | AnimationLayout::live_link, `.csv`                 |
+/// Live Link Face CSV (io/live_link_csv.hpp) | | rhubarb_tsv   | `.tsv`; or
+/// AnimationLayout::rhubarb, `.tsv`/`.txt` | Rhubarb Lip Sync mouth cues (io/rhubarb.hpp) | |
+/// rhubarb_json  | AnimationLayout::rhubarb, `.json`                  | Rhubarb's JSON mouth cues |
+///
+/// With `oculus_visemes`, the curves written (CSV, JSON, .glb) are the weights of the 15 Oculus
+/// visemes fitted to the animation's channels (synth/visemes.hpp) instead of the channels.
+///
+/// Example:
+///     coart::OutputSet out;
+///     const coart::AnimationWritten w =
+///         coart::write_animation(out, "take.json", {.animation = anim, .key_shapes = phones}, {});
+///     out.commit();                                       // take.json appears only now
+///
+/// The reader for each written format: read_motion (.csv, .json curves, Live Link Face CSV),
+/// parse_mouth_cues (Rhubarb), parse_glb (the rig).
+
+#include <coart/core/error.hpp>
+#include <coart/core/text.hpp>
+#include <coart/io/gltf.hpp>
+#include <coart/io/json.hpp>
+#include <coart/io/live_link_csv.hpp>
+#include <coart/io/output_set.hpp>
+#include <coart/io/rhubarb.hpp>
+#include <coart/io/rig_targets.hpp>
+#include <coart/io/write.hpp>
+#include <coart/phone/alignment.hpp>
+#include <coart/synth/synthesize.hpp>
+#include <coart/synth/visemes.hpp>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace coart {
+
+/// The layout asked for; the extension decides the rest (the file comment's table).
+enum class AnimationLayout { automatic, curves, live_link, rhubarb };
+
+/// "auto", "curves", "livelink" or "rhubarb" (the tool's --format); nothing for another name.
+inline std::optional<AnimationLayout> animation_layout_named(std::string_view name) {
+  if (name == "auto") return AnimationLayout::automatic;
+  if (name == "curves") return AnimationLayout::curves;
+  if (name == "livelink") return AnimationLayout::live_link;
+  if (name == "rhubarb") return AnimationLayout::rhubarb;
+  return std::nullopt;
+}
+
+/// The file written.
+enum class AnimationFormat {
+  curves_csv,
+  curves_json,
+  glb,
+  live_link_csv,
+  rhubarb_tsv,
+  rhubarb_json
+};
+
+/// How an animation is written.
+struct AnimationWriteOptions {
+  AnimationLayout layout = AnimationLayout::automatic;
+  /// Write the weights of the 15 Oculus visemes fitted to the channels instead of the channels
+  /// (needs AnimationSource::visemes).
+  bool oculus_visemes = false;
+  std::string rhubarb_shapes = "GHX";  ///< Rhubarb's extended shapes the character has (G, H, X)
+  std::string sound_file;              ///< Rhubarb JSON's `metadata.soundFile` ("" = none)
+  std::string rig;                     ///< the rig .glb animated for AnimationFormat::glb
+  std::string target_map;  ///< its target map (io/rig_targets.hpp); "" = targets by name
+};
+
+/// What is written: the animation and what its weights refer to. The pointers are optional and
+/// must outlive the call.
+struct AnimationSource {
+  const Animation& animation;
+  /// The names of the key shapes the animation's weights index (a model's phones): JSON's
+  /// `key_shapes`, and the phones Rhubarb's mouth shapes are chosen from.
+  std::span<const std::string> key_shapes;
+  /// The key shapes of the Oculus visemes in the animation's channels (oculus_viseme_keys()), for
+  /// `oculus_visemes`, and for a .glb: its viseme curves beside the channels, which drive a
+  /// viseme rig's targets when none matches a channel.
+  const VisemeKeys* visemes = nullptr;
+  /// The phones synthesized, kept in a .glb's animation (`animation.extras.phones`).
+  const PhoneSequence* phones = nullptr;
+};
+
+/// What write_animation() did.
+struct AnimationWritten {
+  AnimationFormat format = AnimationFormat::curves_csv;
+  /// For a summary: "rig" (path, meshes, targets, animated, unused_channels) for a .glb,
+  /// "visemes" (set, rmse, rms) with oculus_visemes, "mouth_cues" (their count) for Rhubarb.
+  nlohmann::json summary = nlohmann::json::object();
+  std::string rig_report;                     ///< a .glb: which curve drives which target
+  std::vector<std::string> dropped_channels;  ///< Live Link Face: channels with no column
+};
+
+/// The format of `path` under `o` (the file comment's table). OptionError naming the path when
+/// they do not fit: an unknown extension, Live Link Face as anything but .csv or with visemes,
+/// mouth cues as anything but .tsv, .txt or .json or with visemes, a rig with another layout.
+inline AnimationFormat animation_format(const std::string& path, const AnimationWriteOptions& o) {
+  std::string ext(extension_of(path));
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string where = path + ": ";
+  if (ext == "glb") {
+    if (o.layout == AnimationLayout::live_link || o.layout == AnimationLayout::rhubarb)
+      throw OptionError(where + "format " +
+                        (o.layout == AnimationLayout::rhubarb ? "rhubarb writes .tsv or .json"
+                                                              : "livelink writes .csv") +
+                        ", not a rig");
+    return AnimationFormat::glb;
+  }
+  if (o.layout == AnimationLayout::live_link) {
+    if (ext != "csv") throw OptionError(where + "Live Link Face CSV is written as .csv");
+    if (o.oculus_visemes)
+      throw OptionError(where + "Live Link Face CSV holds ARKit blendshapes, not Oculus visemes");
+    return AnimationFormat::live_link_csv;
+  }
+  if (o.layout == AnimationLayout::rhubarb ||
+      (o.layout == AnimationLayout::automatic && ext == "tsv")) {
+    if (o.oculus_visemes)
+      throw OptionError(where + "mouth cues are chosen from the phones; visemes do not apply");
+    if (ext == "tsv" || ext == "txt") return AnimationFormat::rhubarb_tsv;
+    if (ext == "json") return AnimationFormat::rhubarb_json;
+    throw OptionError(where + "Rhubarb mouth cues are written as .tsv or .json");
+  }
+  if (ext == "csv") return AnimationFormat::curves_csv;
+  if (ext == "json") return AnimationFormat::curves_json;
+  throw OptionError(where + "unknown output format (use .csv, .json, .tsv or .glb)");
+}
+
+/// The animation as JSON: the curves (motion_to_json of its track) and, per frame, the sparse
+/// key-shape weights `[[key, weight], ...]` over `key_shapes` (written as `key_shapes`).
+template <class = void>
+nlohmann::json animation_json(const Animation& a, std::span<const std::string> key_shapes) {
+  nlohmann::json j = motion_to_json(a.track());
+  nlohmann::json weights = nlohmann::json::array();
+  for (std::size_t f = 0; f + 1 < a.weight_begin.size(); ++f) {
+    nlohmann::json row = nlohmann::json::array();
+    for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
+      row.push_back({a.weights[k].phone, a.weights[k].weight});
+    weights.push_back(std::move(row));
+  }
+  j["key_shapes"] = std::vector<std::string>(key_shapes.begin(), key_shapes.end());
+  j["weights"] = std::move(weights);
+  return j;
+}
+
+namespace detail {
+/// The rig `o.rig` animated by `values` over `channels`; with the viseme weights beside them
+/// when `!visemes_only` and the source has viseme keys that fit its channels.
+template <class = void>
+AnimatedRig animation_rig(const AnimationSource& s, const std::vector<std::string>& channels,
+                          const Eigen::MatrixXd& values, bool visemes_only,
+                          const AnimationWriteOptions& o) {
+  if (o.rig.empty()) throw OptionError("a .glb animation needs a rig .glb to animate");
+  const Animation& r = s.animation;
+  WeightAnimation a;
+  a.name = "coart";
+  a.names = channels;
+  a.weights = values.cast<float>();
+  if (!visemes_only && s.visemes) try {  // the visemes beside the channels, for a viseme rig
+      const VisemeFit v = fit_visemes(*s.visemes, r.channels, r.values);
+      a.secondary_from = a.names.size();
+      a.names.insert(a.names.end(), v.names.begin(), v.names.end());
+      Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
+      w << a.weights, v.weights.cast<float>();
+      a.weights = std::move(w);
+    } catch (const OptionError&) {  // key shapes in other channels: no visemes
+    }
+  for (double t : r.times) a.times.push_back(static_cast<float>(t));
+  if (s.phones)
+    for (const auto& p : s.phones->phones) a.phones.push_back({p.start, p.end, p.label});
+  std::optional<TargetMap> map;
+  if (!o.target_map.empty()) map = read_target_map(o.target_map);
+  return animate_rig(read_file(o.rig), o.rig, a, map ? &*map : nullptr);
+}
+
+inline nlohmann::json rig_summary(const AnimatedRig& rig, const std::string& path) {
+  return {{"path", path},
+          {"meshes", rig.plan.meshes.size()},
+          {"targets", rig.plan.target_count()},
+          {"animated", rig.plan.matched()},
+          {"unused_channels", rig.plan.unused_curves()}};
+}
+}  // namespace detail
+
+/// The rig `o.rig` (with `o.target_map`) animated by the animation's channels, and beside them
+/// the Oculus viseme weights when `s.visemes` fits them (what write_animation() writes for a .glb
+/// without `oculus_visemes`). ParseError naming the rig when no target is driven.
+template <class = void>
+AnimatedRig animation_rig(const AnimationSource& s, const AnimationWriteOptions& o) {
+  return detail::animation_rig(s, s.animation.channels, s.animation.values, false, o);
+}
+
+/// Write `s` to `path` in animation_format(path, o) as one of the outputs of `out` (nothing is
+/// on disk under `path` before out.commit()). CSV is streamed, so a long take is not held twice
+/// in memory. Throws OptionError for a path the options do not fit or `oculus_visemes` without
+/// viseme keys, and the readers' errors (the rig, the target map) naming the file.
+template <class = void>
+AnimationWritten write_animation(OutputSet& out, const std::string& path, const AnimationSource& s,
+                                 const AnimationWriteOptions& o) {
+  AnimationWritten w;
+  w.format = animation_format(path, o);
+  const Animation& a = s.animation;
+  std::optional<VisemeFit> fit;
+  if (o.oculus_visemes) {
+    if (!s.visemes)
+      throw OptionError(path +
+                        ": Oculus viseme weights need a model with key shapes and the Oculus "
+                        "viseme classes");
+    fit = fit_visemes(*s.visemes, a.channels, a.values);
+    w.summary["visemes"] = {{"set", "oculus"}, {"rmse", fit->rmse}, {"rms", fit->rms}};
+  }
+  // the curves written: the channels, or the viseme weights fitted to them
+  const auto& channels = fit ? fit->names : a.channels;
+  const Eigen::MatrixXd& values = fit ? fit->weights : a.values;
+  auto track = [&] {  // as a MotionTrack (a copy), for the writers that take one
+    MotionTrack t = a.track();
+    t.channels = channels;
+    t.values = values;
+    return t;
+  };
+  switch (w.format) {
+    case AnimationFormat::glb: {
+      const AnimatedRig rig = detail::animation_rig(s, channels, values, fit.has_value(), o);
+      w.rig_report = rig.plan.report();
+      w.summary["rig"] = detail::rig_summary(rig, o.rig);
+      out.add(path, rig.glb);
+      break;
+    }
+    case AnimationFormat::curves_json:
+      if (fit) {
+        nlohmann::json j = motion_to_json(track());
+        j["visemes"] = w.summary["visemes"];
+        out.add(path, dump_json(j) + "\n");
+      } else {
+        out.add(path, dump_json(animation_json(a, s.key_shapes)) + "\n");
+      }
+      break;
+    case AnimationFormat::curves_csv:
+      out.add_written(path,
+                      [&](std::FILE* f) { return write_motion_csv(f, channels, a.times, values); });
+      break;
+    case AnimationFormat::live_link_csv:
+      out.add(path, live_link_face_csv(track(), {}, &w.dropped_channels));
+      break;
+    case AnimationFormat::rhubarb_tsv:
+    case AnimationFormat::rhubarb_json: {
+      const auto cues = animation_mouth_cues(
+          a, s.key_shapes, a.times.empty() ? 0.0 : a.times.back(), o.rhubarb_shapes);
+      out.add(path, w.format == AnimationFormat::rhubarb_tsv
+                        ? mouth_cues_tsv(cues, o.rhubarb_shapes)
+                        : mouth_cues_json(cues, o.sound_file));
+      w.summary["mouth_cues"] = cues.size();
+      break;
+    }
+  }
+  return w;
+}
+
+}  // namespace coart

@@ -1,0 +1,224 @@
+#include <coart/io/blendshape_csv.hpp>
+#include <coart/io/write_animation.hpp>
+
+#include "../test_rigs.hpp"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+/// 10 frames at 10 fps over jawOpen, mouthClose (and `extra`): the first half weighs AA most,
+/// the second half M.
+coart::Animation test_animation(const std::vector<std::string>& extra = {}) {
+  coart::Animation a;
+  a.fps = 10;
+  a.channels = {"jawOpen", "mouthClose"};
+  a.channels.insert(a.channels.end(), extra.begin(), extra.end());
+  const Eigen::Index n = 10, c = static_cast<Eigen::Index>(a.channels.size());
+  a.values.resize(n, c);
+  a.weight_begin.push_back(0);
+  for (Eigen::Index f = 0; f < n; ++f) {
+    a.times.push_back(0.1 * static_cast<double>(f));
+    const float w = f < 5 ? 0.8f : 0.3f;  // AA's weight; M has the rest
+    for (Eigen::Index j = 0; j < c; ++j) a.values(f, j) = 0.01 * static_cast<double>(f + 3 * j);
+    a.weights.push_back({1, w});
+    a.weights.push_back({2, 1 - w});
+    a.weight_begin.push_back(static_cast<std::uint32_t>(a.weights.size()));
+  }
+  return a;
+}
+const std::vector<std::string> key_names{"sil", "AA", "M"};
+
+struct Folder {
+  fs::path dir = fs::temp_directory_path() / "coart_write_animation_test";
+  Folder() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Folder() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  std::string operator/(const char* name) const { return (dir / name).string(); }
+  std::size_t files() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
+  }
+};
+}  // namespace
+
+TEST_CASE("animation_format: by the extension, then the layout; a mismatch names the path") {
+  using coart::AnimationFormat, coart::AnimationLayout;
+  const coart::AnimationWriteOptions automatic;
+  CHECK(coart::animation_format("a.csv", automatic) == AnimationFormat::curves_csv);
+  CHECK(coart::animation_format("a.JSON", automatic) == AnimationFormat::curves_json);
+  CHECK(coart::animation_format("a.tsv", automatic) == AnimationFormat::rhubarb_tsv);
+  CHECK(coart::animation_format("dir.v2/a.glb", automatic) == AnimationFormat::glb);
+  coart::AnimationWriteOptions o;
+  o.layout = *coart::animation_layout_named("livelink");
+  CHECK(coart::animation_format("a.csv", o) == AnimationFormat::live_link_csv);
+  CHECK_THROWS_WITH_AS(coart::animation_format("a.json", o),
+                       "coart: a.json: Live Link Face CSV is written as .csv", coart::OptionError);
+  CHECK_THROWS_AS(coart::animation_format("a.glb", o), coart::OptionError);
+  o.layout = AnimationLayout::rhubarb;
+  CHECK(coart::animation_format("a.txt", o) == AnimationFormat::rhubarb_tsv);
+  CHECK(coart::animation_format("a.json", o) == AnimationFormat::rhubarb_json);
+  CHECK_THROWS_AS(coart::animation_format("a.csv", o), coart::OptionError);
+  o.oculus_visemes = true;
+  CHECK_THROWS_WITH_AS(coart::animation_format("a.tsv", o),
+                       "coart: a.tsv: mouth cues are chosen from the phones; visemes do not apply",
+                       coart::OptionError);
+  CHECK_THROWS_WITH_AS(coart::animation_format("a.fbx", automatic),
+                       "coart: a.fbx: unknown output format (use .csv, .json, .tsv or .glb)",
+                       coart::OptionError);
+  CHECK_THROWS_AS(coart::animation_format("csv", automatic), coart::OptionError);
+  CHECK_FALSE(coart::animation_layout_named("fbx"));
+}
+
+TEST_CASE("write_animation: curves as CSV, read back; nothing on disk before commit") {
+  const Folder tmp;
+  const coart::Animation a = test_animation();
+  coart::OutputSet out;
+  const auto w = coart::write_animation(out, tmp / "a.csv", {a, key_names}, {});
+  CHECK(w.format == coart::AnimationFormat::curves_csv);
+  CHECK(w.summary.empty());
+  CHECK_FALSE(fs::exists(tmp / "a.csv"));
+  out.commit();
+  const coart::MotionTrack t = coart::read_blendshape_csv(tmp / "a.csv");
+  CHECK(t.channels == a.channels);
+  CHECK(t.times == a.times);
+  CHECK(t.values == a.values);  // shortest round-trip digits: exact
+}
+
+TEST_CASE("write_animation: JSON curves with the key-shape names and the sparse weights") {
+  const Folder tmp;
+  const coart::Animation a = test_animation();
+  coart::OutputSet out;
+  coart::write_animation(out, tmp / "a.json", {a, key_names}, {});
+  out.commit();
+  const nlohmann::json j = coart::parse_json(coart::read_file(tmp / "a.json"), "a.json");
+  CHECK(j["key_shapes"] == nlohmann::json(key_names));
+  REQUIRE(j["weights"].size() == 10);
+  CHECK(j["weights"][0][0][0] == 1);
+  CHECK(j["weights"][0][0][1].get<double>() == doctest::Approx(0.8));
+  CHECK(j["weights"][9][1][0] == 2);
+  CHECK(j["weights"][9][1][1].get<double>() == doctest::Approx(0.7));
+  REQUIRE(j["frames"].size() == 10);
+  CHECK(j["frames"][4][1].get<double>() == a.values(4, 1));
+  CHECK(j["channels"] == nlohmann::json(a.channels));
+  CHECK(coart::read_file(tmp / "a.json").back() == '\n');
+}
+
+TEST_CASE(
+    "write_animation: Live Link Face CSV, read back, with the channels it has no column for") {
+  const Folder tmp;
+  const coart::Animation a = test_animation({"notAShape"});
+  coart::AnimationWriteOptions o;
+  o.layout = coart::AnimationLayout::live_link;
+  coart::OutputSet out;
+  const auto w = coart::write_animation(out, tmp / "ll.csv", {a, key_names}, o);
+  out.commit();
+  CHECK(w.format == coart::AnimationFormat::live_link_csv);
+  CHECK(w.dropped_channels == std::vector<std::string>{"notAShape"});
+  const coart::MotionTrack t = coart::read_blendshape_csv(tmp / "ll.csv");
+  CHECK(t.frames() == 10);
+  Eigen::Index jaw = -1;
+  for (std::size_t c = 0; c < t.channels.size(); ++c)
+    if (coart::equals_ci(t.channels[c], "jawOpen")) jaw = static_cast<Eigen::Index>(c);
+  REQUIRE(jaw >= 0);
+  for (Eigen::Index f = 0; f < 10; ++f) CHECK(t.values(f, jaw) == doctest::Approx(a.values(f, 0)));
+  CHECK(t.times[9] == doctest::Approx(0.9));
+}
+
+TEST_CASE("write_animation: Rhubarb mouth cues as TSV and JSON, parsed back") {
+  const Folder tmp;
+  const coart::Animation a = test_animation();
+  const auto expected = coart::animation_mouth_cues(a, key_names, 0.9, "GHX");
+  REQUIRE(expected.size() == 2);
+  CHECK(expected[0].shape == coart::rhubarb_shape("AA"));
+  CHECK(expected[1].shape == 'A');  // M: closed lips
+  coart::OutputSet out;
+  const auto tsv = coart::write_animation(out, tmp / "cues.tsv", {a, key_names}, {});
+  coart::AnimationWriteOptions o;
+  o.layout = coart::AnimationLayout::rhubarb;
+  o.sound_file = "speech.wav";
+  const auto json = coart::write_animation(out, tmp / "cues.json", {a, key_names}, o);
+  out.commit();
+  CHECK(tsv.format == coart::AnimationFormat::rhubarb_tsv);
+  CHECK(json.format == coart::AnimationFormat::rhubarb_json);
+  CHECK(tsv.summary["mouth_cues"] == 2);
+  CHECK(coart::parse_mouth_cues(coart::read_file(tmp / "cues.tsv"), "cues.tsv") == expected);
+  const std::string j = coart::read_file(tmp / "cues.json");
+  CHECK(coart::parse_mouth_cues(j, "cues.json") == expected);
+  CHECK(j.find("speech.wav") != std::string::npos);
+}
+
+TEST_CASE("write_animation: the rig .glb animated; a bad rig fails and leaves no file") {
+  const Folder tmp;
+  const std::string rig = tmp / "rig.glb";
+  coart::write_file_atomically(rig,
+                               coart::test::make_rig({{"face", {"jawOpen", "mouthClose", "x"}}}));
+  const coart::Animation a = test_animation();
+  coart::PhoneSequence phones;
+  phones.phones.push_back({0, 0.5, "AA"});
+  phones.phones.push_back({0.5, 0.9, "M"});
+  coart::AnimationWriteOptions o;
+  o.rig = rig;
+  {
+    coart::OutputSet out;
+    const auto w = coart::write_animation(out, tmp / "a.glb", {a, key_names, nullptr, &phones}, o);
+    out.commit();
+    CHECK(w.format == coart::AnimationFormat::glb);
+    CHECK(w.summary["rig"]["animated"] == 2);
+    CHECK(w.summary["rig"]["targets"] == 3);
+    CHECK(w.summary["rig"]["path"] == rig);
+    CHECK_FALSE(w.rig_report.empty());
+    const coart::Glb g = coart::parse_glb(coart::read_file(tmp / "a.glb"), "a.glb");
+    REQUIRE(g.doc["animations"].size() == 1);
+    CHECK(g.doc["animations"][0]["name"] == "coart");
+    CHECK(g.doc["animations"][0]["extras"]["phones"].size() == 2);
+    // the same bytes as animation_rig() gives
+    CHECK(coart::animation_rig({a, key_names, nullptr, &phones}, o).glb ==
+          coart::read_file(tmp / "a.glb"));
+  }
+  const std::size_t before = tmp.files();
+  coart::write_file_atomically(tmp / "broken.glb", "not a glb");
+  o.rig = tmp / "broken.glb";
+  {
+    coart::OutputSet out;
+    CHECK_THROWS_AS(coart::write_animation(out, tmp / "b.glb", {a, key_names}, o),
+                    coart::ParseError);
+  }
+  CHECK_FALSE(fs::exists(tmp / "b.glb"));
+  CHECK(tmp.files() == before + 1);  // the broken rig only: no temporary left
+  o.rig.clear();
+  coart::OutputSet out;
+  CHECK_THROWS_AS(coart::write_animation(out, tmp / "c.glb", {a, key_names}, o),
+                  coart::OptionError);
+}
+
+TEST_CASE("write_animation: Oculus viseme weights need viseme keys") {
+  const Folder tmp;
+  const coart::Animation a = test_animation();
+  coart::AnimationWriteOptions o;
+  o.oculus_visemes = true;
+  coart::OutputSet out;
+  CHECK_THROWS_AS(coart::write_animation(out, tmp / "v.csv", {a, key_names}, o),
+                  coart::OptionError);
+  // viseme keys in the animation's channels: the 15 weights are written instead of the channels
+  coart::VisemeKeys k;
+  k.names.assign(coart::oculus_viseme_targets.begin(), coart::oculus_viseme_targets.end());
+  k.channels = a.channels;
+  k.keys = Eigen::MatrixXd::Zero(15, 2);
+  for (Eigen::Index v = 1; v < 15; ++v) k.keys.row(v) << 0.05 * v, 0.1;
+  const auto w = coart::write_animation(out, tmp / "v.csv", {a, key_names, &k}, o);
+  out.commit();
+  CHECK(w.summary["visemes"]["set"] == "oculus");
+  const coart::MotionTrack t = coart::read_blendshape_csv(tmp / "v.csv");
+  CHECK(t.channels == k.names);
+  CHECK(t.frames() == 10);
+}
