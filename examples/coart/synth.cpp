@@ -182,7 +182,11 @@ void check_output_format(const std::string& path, const OutputOptions& o) {
   AnimationWriteOptions w;
   w.layout = animation_layout_named(o.format).value_or(AnimationLayout::automatic);
   w.oculus_visemes = o.visemes == "oculus";
-  animation_format(path, w);
+  try {
+    animation_format(path, w);
+  } catch (const OptionError& e) {  // named as the command line gives it
+    throw OptionError("-o " + std::string(e.what()).substr(std::string_view("coart: ").size()));
+  }
 }
 
 std::string animation_glb(const SynthResult& r, const OutputOptions& o) {

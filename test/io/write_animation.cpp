@@ -164,8 +164,8 @@ TEST_CASE("write_animation: the rig .glb animated; a bad rig fails and leaves no
                                coart::test::make_rig({{"face", {"jawOpen", "mouthClose", "x"}}}));
   const coart::Animation a = test_animation();
   coart::PhoneSequence phones;
-  phones.phones.push_back({0, 0.5, "AA"});
-  phones.phones.push_back({0.5, 0.9, "M"});
+  phones.phones.push_back({0, 0, 0.5, "AA"});
+  phones.phones.push_back({0, 0.5, 0.9, "M"});
   coart::AnimationWriteOptions o;
   o.rig = rig;
   {
@@ -214,7 +214,7 @@ TEST_CASE("write_animation: Oculus viseme weights need viseme keys") {
   k.names.assign(coart::oculus_viseme_targets.begin(), coart::oculus_viseme_targets.end());
   k.channels = a.channels;
   k.keys = Eigen::MatrixXd::Zero(15, 2);
-  for (Eigen::Index v = 1; v < 15; ++v) k.keys.row(v) << 0.05 * v, 0.1;
+  for (Eigen::Index v = 1; v < 15; ++v) k.keys.row(v) << 0.05 * static_cast<double>(v), 0.1;
   const auto w = coart::write_animation(out, tmp / "v.csv", {a, key_names, &k}, o);
   out.commit();
   CHECK(w.summary["visemes"]["set"] == "oculus");

@@ -43,6 +43,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cstdio>
 #include <optional>
 #include <span>
