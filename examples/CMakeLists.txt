@@ -127,7 +127,7 @@ if(COART_BUILD_TESTS)
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_rig.cmake)
   set_tests_properties(tool/rig_targets_visemes_cues PROPERTIES LABELS tool)
   # a synthetic marker take with head motion, for learn --rigid
-  add_executable(coart_make_marker_take ${PROJECT_SOURCE_DIR}/test/tool/make_marker_take.cpp)
+  add_executable(coart_make_marker_take ${PROJECT_SOURCE_DIR}/test/make_marker_take.cpp)
   target_link_libraries(coart_make_marker_take PRIVATE coart_dev_flags)
   add_test(NAME tool/learn_markers_rigid
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_TAKE=$<TARGET_FILE:coart_make_marker_take>
