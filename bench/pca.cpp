@@ -1,35 +1,75 @@
-// EM-PCA against Eigen::SelfAdjointEigenSolver on the covariance (the paper chose EM-PCA for speed
-// on large collections), K = 9 components, for 30 and 500 channels and 10^4 to 10^6 frames
-// (500 channels stop at 10^5 frames: 10^6 x 500 doubles is 4 GB). Data: a 12-dimensional
-// subspace plus noise, like facial motion. Reference: the covariance product alone (what the
-// eigen-solver route must compute before it starts).
+// PCA, K = 9 components, both routes of em_pca by size: the covariance + SelfAdjointEigenSolver
+// route (PcaOptions::Method::covariance) and EM-PCA (Method::em), from d = 30 channels to the full
+// ICT mesh (26,719 vertices x 3 = 80,157 channels), 2,000 frames (a 33 s take at 60 fps).
+// BM_PcaRoute/<frames>/<channels>/<route>/<decay>: route 0 = covariance, 1 = EM at the default
+// tolerance (1e-12: 1 - cos of the largest principal angle between successive subspaces), 2 = EM
+// at 1e-6. Data: a 12-dimensional subspace plus noise 0.05 per channel; the 12 latent standard
+// deviations are (decay / 100)^j: 75 (as facial motion, a few components carry most of the
+// variance; EM converges in some 20 iterations) or 100 (twelve equal components: the 9th and
+// 10th eigenvalues are close and EM runs to its 500-iteration cap). Counter `iterations`: EM's. The
+// covariance of 80,157 channels (51 GB) does not fit: that row reports so.
+//
+// The older rows (BM_EmPca, BM_EigenSolverPca, BM_CovarianceOnly): 30 and 500 channels, 10^4 to
+// 10^6 frames, twelve equally strong components (EM converges slowly: the 9th and 10th
+// eigenvalues are close); reference: the covariance product alone.
 #include <coart/prep/em_pca.hpp>
 
 #include <benchmark/benchmark.h>
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
 #include <map>
 #include <random>
+#include <tuple>
 
 namespace {
-const Eigen::MatrixXd& data(long frames, long channels) {
-  static std::map<std::pair<long, long>, Eigen::MatrixXd> cache;
-  auto& m = cache[{frames, channels}];
-  if (m.size() == 0) {
-    std::mt19937 rng(4);
-    std::normal_distribution<double> g(0, 1);
-    const Eigen::MatrixXd basis =
-        Eigen::MatrixXd::NullaryExpr(12, channels, [&] { return g(rng); });
-    const Eigen::MatrixXd z = Eigen::MatrixXd::NullaryExpr(frames, 12, [&] { return g(rng); });
-    m = z * basis + 0.05 * Eigen::MatrixXd::NullaryExpr(frames, channels, [&] { return g(rng); });
-  }
+// frames x channels: z * basis + noise, z's 12 columns with standard deviation decay^j
+const Eigen::MatrixXd& data(long frames, long channels, double decay = 1.0) {
+  static std::map<std::tuple<long, long, double>, Eigen::MatrixXd> cache;
+  if (auto it = cache.find({frames, channels, decay}); it != cache.end()) return it->second;
+  cache.clear();  // one data set at a time: 80,157 channels x 2,000 frames is 1.3 GB
+  auto& m = cache[{frames, channels, decay}];
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g(0, 1);
+  const Eigen::MatrixXd basis = Eigen::MatrixXd::NullaryExpr(12, channels, [&] { return g(rng); });
+  Eigen::MatrixXd z = Eigen::MatrixXd::NullaryExpr(frames, 12, [&] { return g(rng); });
+  for (int j = 0; j < 12; ++j) z.col(j) *= std::pow(decay, j);
+  m = z * basis + 0.05 * Eigen::MatrixXd::NullaryExpr(frames, channels, [&] { return g(rng); });
   return m;
+}
+
+void BM_PcaRoute(benchmark::State& state) {
+  const long frames = state.range(0), channels = state.range(1), route = state.range(2);
+  const double decay = static_cast<double>(state.range(3)) / 100;
+  if (route == 0 && channels > 20000) {
+    state.SkipWithError("covariance infeasible: the d x d matrix alone is 8 d^2 bytes (51 GB)");
+    return;
+  }
+  const auto& d = data(frames, channels, decay);
+  coart::PcaOptions o;
+  o.dims = 9;
+  o.method = route == 0 ? coart::PcaOptions::Method::covariance : coart::PcaOptions::Method::em;
+  if (route == 2) o.tolerance = 1e-6;
+  int iterations = 0;
+  for (auto _ : state) {
+    const coart::Pca p = coart::em_pca(d, o);
+    iterations = p.iterations;
+    benchmark::DoNotOptimize(p.basis.data());
+  }
+  state.counters["iterations"] = iterations;
+}
+void route_args(benchmark::internal::Benchmark* b) {
+  for (long decay : {75L, 100L})
+    for (long d : {30L, 100L, 300L, 500L, 1000L, 2000L, 4000L, 8000L, 20000L, 80157L})
+      for (long route : {0L, 1L, 2L}) b->Args({2000, d, route, decay});
+  b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 
 void BM_EmPca(benchmark::State& state) {
   const auto& d = data(state.range(0), state.range(1));
   coart::PcaOptions o;
   o.dims = 9;
+  o.method = coart::PcaOptions::Method::em;
   for (auto _ : state) benchmark::DoNotOptimize(coart::em_pca(d, o));
   state.counters["frames"] = static_cast<double>(state.range(0));
 }
@@ -61,6 +101,7 @@ void args(benchmark::internal::Benchmark* b) {
 }
 }  // namespace
 
+BENCHMARK(BM_PcaRoute)->Apply(route_args);
 BENCHMARK(BM_EmPca)->Apply(args);
 BENCHMARK(BM_EigenSolverPca)->Apply(args);
 BENCHMARK(BM_CovarianceOnly)->Apply(args);

@@ -134,3 +134,35 @@ TEST_CASE("weighted PCA keeps a channel group in small units that raw PCA drops"
   CHECK(coart::channel_weights(x, {}).isOnes());
   CHECK_THROWS_AS(coart::weighted_pca(x, Eigen::VectorXd::Ones(3), o), coart::DimensionError);
 }
+
+TEST_CASE("em_pca picks the route by size: covariance up to covariance_max_channels, EM above") {
+  // Pca::iterations is EM's count, 0 on the covariance route
+  const Eigen::MatrixXd x = spectral_data(60, 40, {8, 4, 2}, 0.01, 6);
+  coart::PcaOptions o;
+  o.dims = 3;
+  o.covariance_max_channels = 40;
+  const coart::Pca at = coart::em_pca(x, o);
+  CHECK(at.iterations == 0);
+  o.covariance_max_channels = 39;
+  const coart::Pca above = coart::em_pca(x, o);
+  CHECK(above.iterations > 0);
+  CHECK(max_principal_angle(at.basis, above.basis) < 1e-6);  // the same subspace either way
+  // a forced method ignores the size
+  o.method = coart::PcaOptions::Method::covariance;
+  CHECK(coart::em_pca(x, o).iterations == 0);
+  o.method = coart::PcaOptions::Method::em;
+  o.covariance_max_channels = 40;
+  CHECK(coart::em_pca(x, o).iterations > 0);
+
+  // the default threshold (bench/README.md, "pick the route by size"): one channel past it is EM
+  // (the side at the threshold, a 1000 x 1000 eigen-problem, is slow for a unit test; the
+  // comparison itself is checked above)
+  const int limit = coart::PcaOptions{}.covariance_max_channels;
+  CHECK(limit == 1000);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  const Eigen::MatrixXd y = Eigen::MatrixXd::NullaryExpr(12, limit + 1, [&] { return g(rng); });
+  coart::PcaOptions def;
+  def.dims = 2;
+  CHECK(coart::em_pca(y, def).iterations > 0);
+}

@@ -12,11 +12,14 @@
 /// (a K x K eigen-problem). K is fixed, or the least K whose components cover a variance fraction:
 /// then EM runs with K_max = min(d, n - 1, 64) components and the leading ones are kept.
 ///
-/// Up to PcaOptions::covariance_max_channels channels (2000) em_pca takes the exact route
-/// instead: the d x d covariance and its eigenvectors, 10-27x faster at the sizes bench/pca.cpp
-/// measures and exact where EM converges slowly (components of nearly equal or tiny variance:
-/// on BEAT2's 103 FLAME channels EM with 64 components stopped far from the principal subspace
-/// and lost the jaw). EM remains for dense meshes, where the covariance does not fit.
+/// Up to PcaOptions::covariance_max_channels channels (1000) em_pca takes the exact route
+/// instead: the d x d covariance and its eigenvectors, O(n d^2 + d^3), exact where EM converges
+/// slowly (components of nearly equal or tiny variance: on BEAT2's 103 FLAME channels EM with 64
+/// components stopped far from the principal subspace and lost the jaw). Above, EM, O(n d K) per
+/// iteration: the covariance of 4000 channels already costs a minute and that of a dense mesh
+/// does not fit (80,157 channels: 51 GB). The threshold is where neither route loses by more than
+/// about 5x to the other, whether EM converges fast or runs to its iteration cap (bench/pca.cpp,
+/// bench/README.md "pick the route by size").
 ///
 /// Example:
 ///     auto pca = coart::em_pca(frames, coart::PcaOptions{.variance = 0.975});
@@ -41,7 +44,7 @@ struct PcaOptions {
   /// few thousand channels), or EM (the paper's route: no d by d matrix, for dense meshes);
   /// automatic = covariance up to `covariance_max_channels` channels, EM above.
   enum class Method { automatic, covariance, em } method = Method::automatic;
-  int covariance_max_channels = 2000;
+  int covariance_max_channels = 1000;
   int max_iterations = 500;
   double tolerance =
       1e-12;  ///< stop when the subspace moves less than this (1 - cos of principal angles)
