@@ -31,6 +31,10 @@
 ///     coart::Planner<Model, CountPenalty> planner(model);
 ///
 /// Paper-faithful settings: PlanOptions::paper() (exact n-grams, unseen diphones linear).
+///
+/// A planner copies the keys and errors of the model's tables into its own flat index when it is
+/// made (the DP prices a candidate from the index alone; an entry is read only for the segments
+/// kept): make it after the model is final, and make a new one if the model's tables change.
 
 #include <coart/model/model.hpp>
 #include <coart/synth/viterbi.hpp>
@@ -40,6 +44,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -85,13 +90,16 @@ const NgramEntry<2, D>& linear_curves() {
 }
 
 /// A candidate for the segment over samples first .. first + N - 1: where its curves come from
-/// and the entry that holds them (the model's, or linear_curves<D>()). `phones` are the N phones.
+/// and the entry that holds them (the model's, or linear_curves<D>()). `phones` are the N phones;
+/// `error` is entry.error (the planner reads it from its own index, next to the key, so that a
+/// policy pricing by the error does not touch the entry: prefer it to entry.error).
 template <int N, int D>
 struct Candidate {
   int first = 0;
   Level level = Level::exact;
   const NgramKey<N>& phones;
   const NgramEntry<N, D>& entry;
+  double error = entry.error;
 };
 
 /// What a planned segment provides to the renderer and to streaming: its sample span (samples
@@ -185,9 +193,9 @@ struct BackoffPolicy {
   template <class M, int N>
   double cost(const M& model, const Candidate<N, M::degree>& c) const {
     switch (c.level) {
-      case Level::exact: return c.entry.error;
-      case Level::class_ngram: return c.entry.error + options.class_penalty;
-      case Level::pooled: return c.entry.error + options.pooled_penalty;
+      case Level::exact: return c.error;
+      case Level::class_ngram: return c.error + options.class_penalty;
+      case Level::pooled: return c.error + options.pooled_penalty;
       default: return model.template pooled<2>().error + options.linear_penalty;
     }
   }
@@ -215,6 +223,65 @@ constexpr bool policy_first_found_wins() {
   else
     return true;
 }
+/// The planner's copy of one n-gram table's keys and errors: a flat open-addressing map (linear
+/// probing, load <= 1/2, the table's hash) from key to (error, entry index), so that pricing a
+/// candidate reads one slot and not the entry (the entry, with its curves, is read only for the
+/// segments the DP keeps). The table's entries must not move while it is used.
+template <int N, int D>
+class ErrorIndex {
+ public:
+  using Table = NgramTable<N, D>;
+  struct Slot {
+    double error = 0;
+    NgramKey<N> key{};
+    std::uint32_t index = Table::npos;
+  };
+
+  void build(const Table& t) {
+    table_ = &t;
+    std::size_t cap = 8;
+    int bits = 3;
+    while (cap < 2 * t.size()) cap *= 2, ++bits;
+    shift_ = 64 - bits;
+    slots_.assign(cap, Slot{});
+    for (std::uint32_t i = 0; i < t.size(); ++i) {
+      const auto& [key, entry] = t.at_index(i);
+      std::size_t s = slot_of(key);
+      while (slots_[s].index != Table::npos) s = (s + 1) & (cap - 1);
+      slots_[s] = {entry.error, key, i};
+    }
+  }
+  /// The slot of k, or nullptr.
+  const Slot* find(const NgramKey<N>& k) const {
+    if (slots_.empty()) return nullptr;
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t s = slot_of(k);; s = (s + 1) & mask) {
+      const Slot& x = slots_[s];
+      if (x.index == Table::npos) return nullptr;
+      bool eq = true;  // element by element, without branches
+      for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) eq &= x.key[j] == k[j];
+      if (eq) return &x;
+    }
+  }
+  const NgramEntry<N, D>& entry(const Slot& s) const { return table_->at_index(s.index).second; }
+
+ private:
+  std::size_t slot_of(const NgramKey<N>& k) const {
+    return static_cast<std::size_t>(ngram_hash(k) >> shift_);
+  }
+  std::vector<Slot> slots_;
+  const Table* table_ = nullptr;
+  int shift_ = 61;
+};
+
+/// An ErrorIndex for the phone and for the class table of each order 2..MaxN.
+template <int D, class Orders>
+struct ErrorIndexes;
+template <int D, int... I>
+struct ErrorIndexes<D, std::integer_sequence<int, I...>> {
+  std::tuple<std::pair<ErrorIndex<I + 2, D>, ErrorIndex<I + 2, D>>...> orders;
+};
+
 /// f(std::integral_constant<int, N>) for the N == order in From..To.
 template <int From, int To, class F>
 void with_order(int order, F&& f) {
@@ -246,6 +313,13 @@ class Planner {
     max_order_ = detail::policy_max_order(policy_);
     if (max_order_ == 0 || max_order_ > M::max_order) max_order_ = M::max_order;
     if (max_order_ < 2) throw OptionError("planner: max order must be >= 2");
+    for_each_order([&](auto ord) {
+      constexpr int N = decltype(ord)::value;
+      if (N > max_order_) return;
+      auto& [exact, cls] = std::get<N - 2>(indexes_.orders);
+      exact.build(model_.template table<N>());
+      cls.build(model_.template class_table<N>());
+    });
   }
 
   /// Plan over samples at `times` with phones `phones` (same length).
@@ -288,8 +362,8 @@ class Planner {
       for (int m = 0; m < N; ++m)
         key[static_cast<std::size_t>(m)] = phones[static_cast<std::size_t>(i + m)];
       // true: stop (the policy takes the first candidate found)
-      auto offer = [&](Level level, const NgramEntry<N, D>& e) {
-        const Candidate<N, D> c{i, level, key, e};
+      auto offer = [&](Level level, const NgramEntry<N, D>& e, double error) {
+        const Candidate<N, D> c{i, level, key, e, error};
         const double cost = policy_.cost(model_, c);
         if (cost == std::numeric_limits<double>::infinity()) return false;  // not a candidate
         if (!(cost >= best)) {
@@ -298,32 +372,42 @@ class Planner {
         }
         return detail::policy_first_found_wins<Policy>();
       };
-      if (const auto* e = model_.template table<N>().find(key))
-        if (offer(Level::exact, *e)) return;
+      const auto& [exact, cls] = std::get<N - 2>(indexes_.orders);
+      if (const auto* x = exact.find(key))
+        if (offer(Level::exact, exact.entry(*x), x->error)) return;
       if (detail::policy_considers(policy_, Level::class_ngram, N)) {
         NgramKey<N> ck{};
         if (!model_.info.class_of.empty())
           for (int m = 0; m < N; ++m)
             ck[static_cast<std::size_t>(m)] =
                 model_.info.class_of_phone(key[static_cast<std::size_t>(m)]);
-        if (const auto* e = model_.template class_table<N>().find(ck))
-          if (offer(Level::class_ngram, *e)) return;
+        if (const auto* x = cls.find(ck))
+          if (offer(Level::class_ngram, cls.entry(*x), x->error)) return;
       }
       if (detail::policy_considers(policy_, Level::pooled, N)) {
         const auto& pooled = model_.template pooled<N>();
-        if (pooled.points > 0 && offer(Level::pooled, pooled)) return;
+        if (pooled.points > 0 && offer(Level::pooled, pooled, pooled.error)) return;
       }
       if constexpr (N == 2)
         if (detail::policy_considers(policy_, Level::linear, N))
-          offer(Level::linear, linear_curves<D>());
+          offer(Level::linear, linear_curves<D>(), linear_curves<D>().error);
     });
     return best;
   }
 
  private:
+  template <class F>
+  static void for_each_order(F&& f) {
+    [&]<int... I>(std::integer_sequence<int, I...>) {
+      (f(std::integral_constant<int, I + 2>{}), ...);
+    }
+    (std::make_integer_sequence<int, M::max_order - 1>{});
+  }
+
   const M& model_;
   Policy policy_;
   int max_order_ = 2;
+  detail::ErrorIndexes<D, std::make_integer_sequence<int, M::max_order - 1>> indexes_;
   SegmentDp dp_;
 };
 
