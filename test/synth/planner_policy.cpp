@@ -10,7 +10,10 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <random>
 
 namespace {
@@ -416,4 +419,43 @@ TEST_CASE("the default policy gives bit-identical plans and weights to the plann
   for (const auto& s : coart::phone_samples(syn.utterance.times, syn.utterance.phones))
     st.push_back(s.time), sid.push_back(s.id);
   check_same_as_before(model, {}, st, sid);
+}
+
+// Counts the candidates the planner offers and those whose Candidate::error (read from the
+// planner's own index) is not bit for bit their entry's error.
+struct ErrorProbe : coart::BackoffPolicy {
+  std::shared_ptr<std::array<int, 2>> seen = std::make_shared<std::array<int, 2>>();
+  template <class Model, int N>
+  double cost(const Model& m, const coart::Candidate<N, Model::degree>& c) const {
+    ++(*seen)[0];
+    if (std::memcmp(&c.error, &c.entry.error, sizeof(double)) != 0) ++(*seen)[1];
+    return BackoffPolicy::cost(m, c);
+  }
+};
+
+TEST_CASE("every candidate's error is its entry's, at every level") {
+  const auto syn = coart_test::make_synthetic(39, 3000, 9, 0.01, 7, 60);
+  const auto model = coart::learn<M>({syn.utterance}, {.shrink = 5});
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pick(1, static_cast<int>(model.info.phones.size()) - 1);
+  std::vector<double> times;
+  std::vector<coart::PhoneId> ids;
+  for (int i = 0; i < 2000; ++i) {
+    times.push_back(0.07 * i);
+    ids.push_back(static_cast<coart::PhoneId>(pick(rng)));
+  }
+  ErrorProbe probe;
+  coart::Planner<M, ErrorProbe> planner(model, probe);
+  const auto p = planner.plan(times, ids);
+  CHECK((*probe.seen)[0] > 2000);
+  CHECK((*probe.seen)[1] == 0);
+  const auto c = p.coverage();  // exact and class n-grams both in the plan
+  CHECK(c[0] > 0);
+  CHECK(c[1] > 0);
+  // and the same plan as the default policy's
+  const auto q = coart::Planner<M>(model).plan(times, ids);
+  CHECK(p.cost == q.cost);
+  REQUIRE(p.segments.size() == q.segments.size());
+  for (std::size_t k = 0; k < p.segments.size(); ++k)
+    CHECK(p.segments[k].curves == q.segments[k].curves);
 }
