@@ -59,9 +59,13 @@ void BM_PcaRoute(benchmark::State& state) {
   state.counters["iterations"] = iterations;
 }
 void route_args(benchmark::internal::Benchmark* b) {
-  for (long decay : {75L, 100L})
-    for (long d : {30L, 100L, 300L, 500L, 1000L, 2000L, 4000L, 8000L, 20000L, 80157L})
-      for (long route : {0L, 1L, 2L}) b->Args({2000, d, route, decay});
+  // the covariance to 4000 channels (a minute; 8000 would take some 8 minutes, 20,000 hours) and,
+  // as the infeasible row, at 80,157; its cost does not depend on the data, so it runs on one kind
+  for (long d : {30L, 100L, 300L, 500L, 1000L, 2000L, 4000L, 8000L, 20000L, 80157L})
+    for (long route : {0L, 1L, 2L})
+      if (route != 0 || d <= 4000 || d == 80157) b->Args({2000, d, route, 75});
+  for (long d : {30L, 100L, 300L, 1000L, 2000L, 4000L})  // EM on flat data: 100-400 iterations
+    for (long route : {1L, 2L}) b->Args({2000, d, route, 100});
   b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 
