@@ -140,7 +140,7 @@ struct RenderSetup {
     coart::Planner<M3> planner(model<M3>());
     plan = planner.plan(ph.times, ph.ids);
     for (auto id : ph.ids) sample_keys.push_back(&phone_keys[id]);
-    set.keys = phone_keys;
+    set.phone_keys = phone_keys;
     set.origin = coart::KeyShapeTraits<K>::zero_like(phone_keys[0]);
     samples = std::make_unique<coart::SampleKeys<K>>(set);
     for (auto id : ph.ids) samples->add(id);
@@ -248,7 +248,7 @@ void BM_StreamPushPhone(benchmark::State& state) {
   coart::KeySet keys;
   keys.channels.assign(9, "c");
   keys.phones = m.info.phones;
-  keys.keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 9);
+  keys.phone_keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 9);
   keys.origin = Eigen::VectorXd::Zero(9);
   keys.gain.assign(m.info.phones.size(), 1.0);
   if (state.range(0)) {  // every frame clamped to the training range (articulated synthesis)

@@ -248,8 +248,8 @@ SynthResult synth_order(const SynthJob& job) {
     KeySetFile keys;
     if (job.keys == "model" || job.keys == "solved" || job.keys == "means") {
       const bool solved = job.keys != "means" && !job.paper;
-      keys.keys = KeySet::from_model(m.info, solved ? KeySet::Kind::solved : KeySet::Kind::means,
-                                     dom ? "dominance" : "");
+      keys.key_set = KeySet::from_model(m.info, solved ? KeySet::Kind::solved : KeySet::Kind::means,
+                                        dom ? "dominance" : "");
     } else {
       keys = read_key_set_json(job.keys, m.info);
     }
@@ -259,19 +259,19 @@ SynthResult synth_order(const SynthJob& job) {
                        : dom && model_keys && !job.paper ? dom->articulation
                                                          : 1.0;
     if (art != 1 || job.jaw != 1 || job.lips != 1) {
-      Eigen::VectorXd g(static_cast<Eigen::Index>(keys.keys.channels.size()));
-      for (std::size_t c = 0; c < keys.keys.channels.size(); ++c)
+      Eigen::VectorXd g(static_cast<Eigen::Index>(keys.key_set.channels.size()));
+      for (std::size_t c = 0; c < keys.key_set.channels.size(); ++c)
         g[static_cast<Eigen::Index>(c)] =
-            art * (detail::starts_with_ci(keys.keys.channels[c], "jaw") ? job.jaw : job.lips);
-      keys.keys.articulate(g);
+            art * (detail::starts_with_ci(keys.key_set.channels[c], "jaw") ? job.jaw : job.lips);
+      keys.key_set.articulate(g);
     }
     if (job.rest == "zero" || (job.rest == "auto" && job.keys != "means" &&
-                               zero_is_rest(keys.keys.channels) && model_keys)) {
+                               zero_is_rest(keys.key_set.channels) && model_keys)) {
       // silence holds the rig's neutral, not the capture's rest
-      keys.keys.set_rest(Eigen::VectorXd::Zero(keys.keys.keys.cols()));
+      keys.key_set.set_rest(Eigen::VectorXd::Zero(keys.key_set.phone_keys.cols()));
     }
     for (const auto& [name, gain] : job.gains) try {
-        keys.keys.set_gain(name, gain, m.info);
+        keys.key_set.set_gain(name, gain, m.info);
       } catch (const OptionError& e) {
         throw OptionError("--gain " + std::string(e.what()).substr(7));
       }
@@ -281,7 +281,7 @@ SynthResult synth_order(const SynthJob& job) {
     o.lag = job.lag_from_model ? m.info.lag : job.lag;
     if (job.paper) o.plan = PlanOptions::paper();
     if (dom) o.dominance = dom->dominance;
-    out.animation = synthesize(m, job.phones, keys.keys, o, keys.overrides);
+    out.animation = synthesize(m, job.phones, keys.key_set, o, keys.overrides);
     out.phones = m.info.phones;
     out.timed_phones = job.phones;
     if (m.info.key_shapes) try {
@@ -294,12 +294,12 @@ SynthResult synth_order(const SynthJob& job) {
                           {"samples", out.animation.samples},
                           {"channels", out.animation.channels.size()},
                           {"model", job.model_path},
-                          {"keys", keys.keys.source},
+                          {"keys", keys.key_set.source},
                           {"method", dom ? "dominance" : "ngram"},
                           {"articulation", art},
                           {"jaw", job.jaw},
                           {"lips", job.lips},
-                          {"rest", keys.keys.keys.row(0).isZero() ? "zero" : "capture"},
+                          {"rest", keys.key_set.phone_keys.row(0).isZero() ? "zero" : "capture"},
                           {"unresolved_phones", keys.unresolved},
                           {"coverage",
                            {{"exact", out.animation.coverage[0]},

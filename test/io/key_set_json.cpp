@@ -20,14 +20,14 @@ TEST_CASE("key-shape files: phone keys, viseme keys, neutral, gains, overrides")
     "overrides": [{"index": 3, "values": {"jawOpen": 0.9}, "gain": 2}]
   })";
   const auto f = coart::parse_key_set_json(text, info, "keys.json");
-  const auto& k = f.keys;
+  const auto& k = f.key_set;
   REQUIRE(k.channels == std::vector<std::string>{"jawOpen", "mouthFunnel", "mouthClose"});
   CHECK(k.origin == Eigen::Vector3d(0.05, 0, 0));
   const auto aa = *k.phone("AA"), b = *k.phone("b"), m = *k.phone("M"), s = *k.phone("S");
-  CHECK(k.keys.row(aa) == Eigen::RowVector3d(0.6, 0.1, 0));
-  CHECK(k.keys.row(b) == Eigen::RowVector3d(0.05, 0, 0.4));  // B is in viseme class PP
-  CHECK(k.keys.row(m) == k.keys.row(b));
-  CHECK(k.keys.row(s) == k.origin.transpose());  // no key: the neutral face
+  CHECK(k.phone_keys.row(aa) == Eigen::RowVector3d(0.6, 0.1, 0));
+  CHECK(k.phone_keys.row(b) == Eigen::RowVector3d(0.05, 0, 0.4));  // B is in viseme class PP
+  CHECK(k.phone_keys.row(m) == k.phone_keys.row(b));
+  CHECK(k.phone_keys.row(s) == k.origin.transpose());  // no key: the neutral face
   CHECK(std::find(f.unresolved.begin(), f.unresolved.end(), "S") != f.unresolved.end());
   CHECK(k.gain[aa] == 1.5);
   CHECK(k.gain[b] == 1.2);
@@ -90,13 +90,13 @@ TEST_CASE("key names: exact before case-insensitive, prefixes say phone or class
              "phone:CH": {"jawOpen": 0.2}, "sil": {}}
   })";
   const auto f = coart::parse_key_set_json(text, info, "keys.json");
-  const auto& k = f.keys;
+  const auto& k = f.key_set;
   const auto aa = *k.phone("AA"), ae = *k.phone("AE"), th = *k.phone("TH"), dh = *k.phone("DH");
-  CHECK(k.keys(aa, 0) == 0.6);  // the phone AA, not the class aa
-  CHECK(k.keys(ae, 0) == 0.3);  // AE takes the class aa's key
-  CHECK(k.keys(th, 0) == 0.1);  // the class TH
-  CHECK(k.keys(dh, 0) == 0.1);
-  CHECK(k.keys(*k.phone("CH"), 0) == 0.2);
+  CHECK(k.phone_keys(aa, 0) == 0.6);  // the phone AA, not the class aa
+  CHECK(k.phone_keys(ae, 0) == 0.3);  // AE takes the class aa's key
+  CHECK(k.phone_keys(th, 0) == 0.1);  // the class TH
+  CHECK(k.phone_keys(dh, 0) == 0.1);
+  CHECK(k.phone_keys(*k.phone("CH"), 0) == 0.2);
   CHECK(coart::resolve_key_name("aa", info).viseme.has_value());
   CHECK(coart::resolve_key_name("AA", info).phone == aa);
   CHECK(coart::resolve_key_name("phone:aa", info).phone == aa);

@@ -32,7 +32,7 @@ TEST_CASE("plan + render reproduce noise-free synthetic motion exactly (known an
   CHECK(plan.coverage()[0] == 1.0);      // every diphone seen: all exact
   coart::KeySetOf<Eigen::VectorXd> set;  // the synthetic keys, about a zero origin
   for (Eigen::Index p = 0; p < syn.keys.rows(); ++p)
-    set.keys.push_back(syn.keys.row(p).transpose());
+    set.phone_keys.push_back(syn.keys.row(p).transpose());
   set.origin = Eigen::VectorXd::Zero(syn.keys.cols());
   coart::SampleKeys<Eigen::VectorXd> keys(set);
   for (auto id : s.ids) keys.add(id);
@@ -104,11 +104,11 @@ TEST_CASE_TEMPLATE("rendering to any key-shape type gives the same numbers", K, 
   const auto plan = coart::linear_plan<coart::DiphoneModel>(t, ids);
   using T = coart::KeyShapeTraits<K>;
   coart::KeySetOf<K> set;  // silence, then phones 1 and 2, about an origin off zero
-  set.keys.resize(3);
+  set.phone_keys.resize(3);
   T::coeffs(set.origin) = Eigen::Vector3f(0.5f, 0.5f, 0.5f);
-  T::coeffs(set.keys[0]) = T::coeffs(set.origin);
-  T::coeffs(set.keys[1]) = Eigen::Vector3f(1, 0, 0);
-  T::coeffs(set.keys[2]) = Eigen::Vector3f(0, 1, 2);
+  T::coeffs(set.phone_keys[0]) = T::coeffs(set.origin);
+  T::coeffs(set.phone_keys[1]) = Eigen::Vector3f(1, 0, 0);
+  T::coeffs(set.phone_keys[2]) = Eigen::Vector3f(0, 1, 2);
   coart::SampleKeys<K> keys(set);
   for (auto id : ids) keys.add(id);
   K out{};

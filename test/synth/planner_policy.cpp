@@ -58,8 +58,8 @@ coart::KeySet ramp_keys(const M& m) {
   coart::KeySet keys;
   keys.channels = {"x"};
   keys.phones = m.info.phones;
-  keys.keys = Eigen::MatrixXd::Zero(5, 1);
-  keys.keys.col(0) << 0, 1, 2, 3, 4;
+  keys.phone_keys = Eigen::MatrixXd::Zero(5, 1);
+  keys.phone_keys.col(0) << 0, 1, 2, 3, 4;
   keys.origin = Eigen::VectorXd::Zero(1);
   keys.gain.assign(5, 1.0);
   return keys;

@@ -9,7 +9,7 @@ struct Unadapted {  // no KeyShapeTraits, not a Hana struct
 
 int main() {
   coart::KeySetOf<Eigen::VectorXd> set;
-  set.keys.push_back(Eigen::VectorXd::Zero(2));
+  set.phone_keys.push_back(Eigen::VectorXd::Zero(2));
   set.origin = Eigen::VectorXd::Zero(2);
   coart::SampleKeys<Eigen::VectorXd> keys(set);
   coart::Plan<coart::TriphoneModel> plan;

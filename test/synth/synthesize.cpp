@@ -24,9 +24,9 @@ coart::KeySet two_channel_keys(const coart::TriphoneModel& m) {
   coart::KeySet k;
   k.channels = {"a", "b"};
   k.phones = m.info.phones;
-  k.keys = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.info.phones.size()), 2);
-  for (Eigen::Index p = 0; p < k.keys.rows(); ++p)
-    k.keys.row(p) << 0.1 * static_cast<double>(p), -0.05 * static_cast<double>(p);
+  k.phone_keys = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.info.phones.size()), 2);
+  for (Eigen::Index p = 0; p < k.phone_keys.rows(); ++p)
+    k.phone_keys.row(p) << 0.1 * static_cast<double>(p), -0.05 * static_cast<double>(p);
   k.origin = Eigen::Vector2d(0.5, 0.25);
   k.gain.assign(m.info.phones.size(), 1.0);
   k.source = "test keys";
@@ -62,9 +62,9 @@ TEST_CASE("synthesis with linear segments: keys at the sample times, straight li
   REQUIRE(a.times.size() == 81);  // 0 .. 0.8 s at 100 fps
   CHECK(a.coverage[3] == 1.0);
   auto at = [&](double t) { return a.values.row(static_cast<Eigen::Index>(std::lround(t * 100))); };
-  const Eigen::RowVectorXd sil = keys.keys.row(phones.phones[0].id),
-                           aa = keys.keys.row(phones.phones[1].id),
-                           mm = keys.keys.row(phones.phones[2].id);
+  const Eigen::RowVectorXd sil = keys.phone_keys.row(phones.phones[0].id),
+                           aa = keys.phone_keys.row(phones.phones[1].id),
+                           mm = keys.phone_keys.row(phones.phones[2].id);
   CHECK((at(0.1) - sil).norm() < 1e-12);  // the first sample
   CHECK((at(0.3) - aa).norm() < 1e-12);
   CHECK((at(0.6) - mm).norm() < 1e-12);
@@ -77,7 +77,8 @@ TEST_CASE("synthesis with linear segments: keys at the sample times, straight li
     Eigen::RowVectorXd v = keys.origin.transpose();
     if (a.weight_begin[f] == a.weight_begin[f + 1]) v = sil;
     for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
-      v += a.weights[k].weight * (keys.keys.row(a.weights[k].phone) - keys.origin.transpose());
+      v +=
+          a.weights[k].weight * (keys.phone_keys.row(a.weights[k].phone) - keys.origin.transpose());
     CHECK((v - a.values.row(static_cast<Eigen::Index>(f))).norm() < 1e-6);
   }
 }
@@ -96,8 +97,8 @@ TEST_CASE("emphasis gains and per-occurrence overrides") {
   const std::vector<coart::KeyOverride> overrides{ov};
   const auto a = coart::synthesize(m, phones, keys, o, overrides);
   const Eigen::RowVectorXd origin = keys.origin.transpose();
-  CHECK((a.values.row(30) - (origin + 2 * (keys.keys.row(aa) - origin))).norm() < 1e-12);
-  const Eigen::RowVectorXd m_key(Eigen::RowVector2d(keys.keys(mm, 0), 0.9));
+  CHECK((a.values.row(30) - (origin + 2 * (keys.phone_keys.row(aa) - origin))).norm() < 1e-12);
+  const Eigen::RowVectorXd m_key(Eigen::RowVector2d(keys.phone_keys(mm, 0), 0.9));
   CHECK((a.values.row(60) - (origin + 0.5 * (m_key - origin))).norm() < 1e-12);
   // bad input: phones out of order, a wrong override size, fps 0
   auto bad = phones;
@@ -129,7 +130,7 @@ TEST_CASE("articulation scales about the origin, frames stay in the key set's ra
   keys.lo = Eigen::Vector2d(0.3, -1);
   keys.hi = Eigen::Vector2d(1, 1);
   const auto a = coart::synthesize(m, phones, keys, o);
-  const Eigen::RowVectorXd expect = keys.keys.row(aa);  // already articulated
+  const Eigen::RowVectorXd expect = keys.phone_keys.row(aa);  // already articulated
   const Eigen::RowVectorXd origin = keys.origin.transpose();
   CHECK(expect[0] == doctest::Approx(0.5 + 3 * (0.1 * aa - 0.5)));
   CHECK(a.values(30, 0) == doctest::Approx(std::clamp(expect[0], 0.3, 1.0)));
@@ -184,6 +185,7 @@ TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays
     };
     for (const auto& p : phones.phones) {
       stream.push(p, sink);
+      CHECK(stream.frames_emitted() == times.size());
       if (!times.empty()) worst_latency = std::max(worst_latency, p.end - times.back());
       const auto& plan = stream.plan();
       if (!plan.segments.empty())
@@ -192,6 +194,7 @@ TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays
                                      (plan.segments.back().first + plan.segments.back().order - 1));
     }
     stream.finish(sink);
+    CHECK(stream.frames_emitted() == frames.size());
     REQUIRE(frames.size() == offline.times.size());
     double max_diff = 0;
     std::size_t differing = 0;
@@ -249,8 +252,8 @@ TEST_CASE("mesh key shapes through a rig render what the channel curves do on th
   }
   // the deltas about the neutral, for code that blends them itself
   const auto deltas = coart::mesh_key_shapes(keys, neutral, names, shapes);
-  REQUIRE(deltas.size() == mesh_keys.keys.size());
-  CHECK((deltas[3] + neutral - mesh_keys.keys[3]).cwiseAbs().maxCoeff() < 1e-5f);
+  REQUIRE(deltas.size() == mesh_keys.phone_keys.size());
+  CHECK((deltas[3] + neutral - mesh_keys.phone_keys[3]).cwiseAbs().maxCoeff() < 1e-5f);
   CHECK(worst < 1e-4);
 }
 

@@ -59,7 +59,7 @@ TEST_CASE("Oculus visemes fitted to synthesized ARKit curves: reconstruction RMS
   const auto phones = coart::read_textgrid(std::string(COART_TEST_DATA) +
                                            "/beat-reamey-26-103/26_reamey_0_103_103_head.TextGrid");
   auto keys = coart::KeySet::from_model(m.info, coart::KeySet::Kind::solved, "dominance");
-  keys.keys.row(0).setZero();  // silence at the neutral face, as the tool's default
+  keys.phone_keys.row(0).setZero();  // silence at the neutral face, as the tool's default
   coart::SynthOptions o;
   o.dominance = m.info.blend("dominance")->dominance;
   const auto a = coart::synthesize(m, phones, keys, o);

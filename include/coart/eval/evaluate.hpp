@@ -32,10 +32,12 @@
 #include <coart/eval/cohen_massaro.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/relations.hpp>
+#include <coart/model/midpoint_samples.hpp>
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/prep/normalize.hpp>
 #include <coart/synth/render.hpp>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <limits>
@@ -96,13 +98,11 @@ using LearnedBlend =
     std::function<BlendMatrix(const std::vector<double>& st, const std::vector<PhoneId>& ids,
                               const std::vector<double>& times, std::array<double, 4>& coverage)>;
 
+/// The test motion as the model sees it: the model's channels (a missing one: DimensionError),
+/// moved into the training recordings' frame when the model was normalized, short gaps filled.
 template <class = void>
-EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
-                         const PhoneSequence& phones, const EvalOptions& o,
-                         const LearnedBlend& learned) {
-  if (!info.key_shapes)
-    throw OptionError("evaluate: the model has no key shapes (learn it with coart learn)");
-  const auto& ks = *info.key_shapes;
+MotionTrack evaluation_track(const ModelInfo::KeyShapes& ks, const MotionTrack& motion,
+                             const PhoneSequence& phones) {
   std::vector<Eigen::Index> cols;
   for (const auto& c : ks.channels) {
     const Eigen::Index i = motion.channel_index(c);
@@ -119,30 +119,29 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
     const RecordingFrame own = recording_frame(selected, phones, no);
     selected = normalize(std::move(selected), own, ks.frame);
   }
-  const FilledTrack filled = fill_gaps(selected, 0.1);
-  const MotionTrack& m = filled.track;
-  EvalResult r;
-  r.channels = ks.channels;
-  // the lip aperture first: a bad expression fails before any work
-  const Aperture ap = o.aperture.empty() ? Aperture::for_channels(ks.channels)
-                                         : Aperture::parse(o.aperture, ks.channels);
-  r.aperture = ap.expression;
-  // samples: the phone midpoints in motion time
-  std::vector<double> st, durations;
-  std::vector<PhoneId> ids;
-  for (const auto& p : phones.phones) {
-    if (p.start < o.range_start - 1e-9 || p.end > o.range_end + 1e-9) continue;
-    const double t = p.mid() + info.lag;
-    if (m.times.empty() || t < m.times.front() || t > m.times.back()) continue;
-    if (p.id >= info.phones.size())
+  return fill_gaps(selected, 0.1).track;
+}
+
+/// The test samples: the phones inside the range whose midpoint (plus the model's lag) lies in
+/// the motion; at least two.
+template <class = void>
+MidpointSamples evaluation_samples(const ModelInfo& info, const PhoneSequence& phones,
+                                   const std::vector<double>& times, const EvalOptions& o) {
+  MidpointSamples s = midpoint_samples(phones, info.lag, times, [&](const TimedPhone& p) {
+    return !(p.start < o.range_start - 1e-9 || p.end > o.range_end + 1e-9);
+  });
+  for (const PhoneId id : s.phones)
+    if (id >= info.phones.size())
       throw DimensionError("evaluate: phone id beyond the model's phone set");
-    st.push_back(t);
-    ids.push_back(p.id);
-    durations.push_back(p.end - p.start);
-  }
-  r.phones = st.size();
-  if (st.size() < 2) throw OptionError("evaluate: fewer than two test phones inside the motion");
-  // the scored frames
+  if (s.times.size() < 2)
+    throw OptionError("evaluate: fewer than two test phones inside the motion");
+  return s;
+}
+
+/// r.times and r.truth: the frames of `m` from the first to the last sample; returns their count.
+template <class = void>
+Eigen::Index take_scored_frames(const MotionTrack& m, const std::vector<double>& st,
+                                const std::string& source, EvalResult& r) {
   Eigen::Index first = -1, last = -1;
   for (std::size_t f = 0; f < m.times.size(); ++f)
     if (m.times[f] >= st.front() && m.times[f] <= st.back()) {
@@ -152,58 +151,90 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
   const Eigen::Index n = last - first + 1;
   r.times.assign(m.times.begin() + first, m.times.begin() + last + 1);
   r.truth = m.values.middleRows(first, n);
-  if (!r.truth.allFinite())
-    throw NumericError(motion.source + ": missing values inside the scored span");
-  auto nearest = [&](double t) {
-    auto it = std::lower_bound(r.times.begin(), r.times.end(), t);
-    if (it == r.times.end()) return static_cast<Eigen::Index>(r.times.size() - 1);
-    if (it != r.times.begin() && t - *(it - 1) < *it - t) --it;
-    return static_cast<Eigen::Index>(it - r.times.begin());
-  };
-  // key shapes per sample
-  const auto rows = static_cast<Eigen::Index>(st.size());
-  const auto width = static_cast<Eigen::Index>(ks.channels.size());
-  const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
-  Eigen::MatrixXd oracle(rows, width);
-  if (o.keys == KeySource::oracle)
-    for (std::size_t i = 0; i < st.size(); ++i)
-      oracle.row(static_cast<Eigen::Index>(i)) =
-          (r.truth.row(nearest(st[i])) - mu) * ks.pca_basis * ks.pca_basis.transpose() + mu;
-  const Eigen::MatrixXd phone_means = data_key_shapes(info);
-  // (keys per sample, key source) for a method whose solved phone keys are `solved` (or empty)
-  auto keys_for = [&](const Eigen::MatrixXd& solved) -> std::pair<Eigen::MatrixXd, std::string> {
-    if (o.keys == KeySource::oracle) return {oracle, "oracle"};
-    const bool use = o.keys == KeySource::solved &&
-                     solved.rows() == static_cast<Eigen::Index>(info.phones.size());
+  if (!r.truth.allFinite()) throw NumericError(source + ": missing values inside the scored span");
+  return n;
+}
+
+/// The index of the time in `times` (increasing, not empty) nearest `t`.
+inline Eigen::Index nearest_frame(const std::vector<double>& times, double t) {
+  auto it = std::lower_bound(times.begin(), times.end(), t);
+  if (it == times.end()) return static_cast<Eigen::Index>(times.size() - 1);
+  if (it != times.begin() && t - *(it - 1) < *it - t) --it;
+  return static_cast<Eigen::Index>(it - times.begin());
+}
+
+/// The key shape of every sample (#S by #C) a method blends, by EvalOptions::keys: the oracle
+/// (the truth frame nearest each sample, through the PCA), the method's solved keys when asked
+/// for and present, else the phone means.
+struct SampleKeySource {
+  KeySource source;
+  const std::vector<PhoneId>* ids;  ///< #S
+  Eigen::Index phone_count;         ///< the model's phones
+  Eigen::MatrixXd oracle, phone_means;
+
+  std::pair<Eigen::MatrixXd, std::string> keys_for(const Eigen::MatrixXd& solved) const {
+    if (source == KeySource::oracle) return {oracle, "oracle"};
+    const bool use = source == KeySource::solved && solved.rows() == phone_count;
     const Eigen::MatrixXd& phone_keys = use ? solved : phone_means;
-    Eigen::MatrixXd k(rows, width);
-    for (std::size_t i = 0; i < st.size(); ++i)
-      k.row(static_cast<Eigen::Index>(i)) = phone_keys.row(ids[i]);
+    Eigen::MatrixXd k(static_cast<Eigen::Index>(ids->size()), phone_keys.cols());
+    for (std::size_t i = 0; i < ids->size(); ++i)
+      k.row(static_cast<Eigen::Index>(i)) = phone_keys.row((*ids)[i]);
     return {k, use ? "solved" : "data"};
-  };
-  if (o.keys == KeySource::solved &&
+  }
+};
+
+template <class = void>
+SampleKeySource sample_key_source(const ModelInfo& info, const MidpointSamples& s,
+                                  const EvalResult& r, KeySource source) {
+  const auto& ks = *info.key_shapes;
+  SampleKeySource k{
+      source, &s.phones, static_cast<Eigen::Index>(info.phones.size()), {}, data_key_shapes(info)};
+  if (source == KeySource::oracle) {
+    const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
+    Eigen::MatrixXd centred(static_cast<Eigen::Index>(s.times.size()), r.truth.cols());
+    for (std::size_t i = 0; i < s.times.size(); ++i)
+      centred.row(static_cast<Eigen::Index>(i)) =
+          r.truth.row(nearest_frame(r.times, s.times[i])) - mu;
+    k.oracle = pca_reconstruct(ks, centred);
+  }
+  if (source == KeySource::solved &&
       ks.solved.rows() != static_cast<Eigen::Index>(info.phones.size()))
     throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
+  return k;
+}
+
+/// The samples as the dominance blends see them.
+template <class = void>
+DominanceSamples evaluation_dominance_samples(const ModelInfo& info, const MidpointSamples& s) {
+  DominanceSamples ds;
+  ds.mids = s.times;
+  for (std::size_t i = 0; i < s.times.size(); ++i) {
+    ds.durations.push_back(s.durations[i]);
+    ds.classes.push_back(info.class_of.empty() ? VisemeId{0} : info.class_of_phone(s.phones[i]));
+    ds.vowel.push_back(is_vowel_name(info.phones[s.phones[i]]) ? 1 : 0);
+  }
+  return ds;
+}
+
+/// Every method's prediction over r.times, in the table's order, into r.methods.
+template <class = void>
+void predict_methods(const ModelInfo& info, const MidpointSamples& s, const EvalOptions& o,
+                     const SampleKeySource& keys, const LearnedBlend& learned, EvalResult& r) {
+  const auto& ks = *info.key_shapes;
+  const std::vector<double>& st = s.times;
   // Blend about the training mean: the curves were learned on centred PCA coefficients, so a
   // weight sum below 1 means "toward the mean face", not toward all-zero channels.
   const Eigen::VectorXd& origin = ks.pca_mean;
   auto add = [&](std::string name, const BlendMatrix& w, const Eigen::MatrixXd& solved) {
-    auto [k, source] = keys_for(solved);
+    auto [k, source] = keys.keys_for(solved);
     MethodResult mr;
     mr.name = std::move(name);
     mr.keys = source;
     mr.pred = w.apply(k, origin);
     r.methods.push_back(std::move(mr));
   };
-  // the samples as blends see them
-  DominanceSamples ds;
-  ds.mids = st;
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    ds.durations.push_back(durations[i]);
-    ds.classes.push_back(info.class_of.empty() ? VisemeId{0} : info.class_of_phone(ids[i]));
-    ds.vowel.push_back(is_vowel_name(info.phones[ids[i]]) ? 1 : 0);
-  }
-  add("learned", learned(st, ids, r.times, r.coverage), ks.solved);  // the learned curves
+  const DominanceSamples ds = evaluation_dominance_samples(info, s);
+  add("learned", learned(st, s.phones, r.times, r.coverage), ks.solved);  // the learned curves
   const Eigen::MatrixXd none;
   if (const auto* b = info.blend("dominance")) {
     add("dominance", b->dominance.blend(ds, r.times), b->keys);
@@ -234,19 +265,26 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
   if (full)
     add("cohen_massaro_shared", (shared_solved ? sh->dominance : shared).blend(ds, r.times),
         sh ? sh->keys : none);
+}
 
+/// Every method's scores and metrics over the n scored frames, the named shortcuts, and the
+/// paired bootstrap when asked for and the span holds two blocks.
+template <class = void>
+void score_methods(const ModelInfo& info, const MidpointSamples& s, Eigen::Index n,
+                   const Aperture& ap, const EvalOptions& o, EvalResult& r) {
   std::vector<Eigen::Index> bilabial;
   const auto& ps = info.phones;
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    const auto& name = ps[ids[i]];
-    if (name == "P" || name == "B" || name == "M") bilabial.push_back(nearest(st[i]));
+  for (std::size_t i = 0; i < s.times.size(); ++i) {
+    const auto& name = ps[s.phones[i]];
+    if (name == "P" || name == "B" || name == "M")
+      bilabial.push_back(nearest_frame(r.times, s.times[i]));
   }
   r.fps = n > 1 ? static_cast<double>(n - 1) / (r.times.back() - r.times.front()) : 60.0;
   std::vector<Eigen::MatrixXd> preds;
   for (auto& mr : r.methods) {
     mr.scores = score(mr.pred, r.truth, 0, n - 1, bilabial, ap);
-    mr.metrics =
-        compute_metrics(mr.pred, r.truth, r.fps, bilabial, ap, o.boot.metrics, ks.channels);
+    mr.metrics = compute_metrics(mr.pred, r.truth, r.fps, bilabial, ap, o.boot.metrics,
+                                 info.key_shapes->channels);
     preds.push_back(mr.pred);
   }
   r.learned = r.method("learned")->scores;
@@ -258,6 +296,28 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
   const double span = r.times.back() - r.times.front();
   if (o.bootstrap && span >= 2 * o.boot.block_seconds)
     r.bootstrap = coart::bootstrap(r.truth, preds, r.fps, bilabial, ap, o.boot);
+}
+
+template <class = void>
+EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
+                         const PhoneSequence& phones, const EvalOptions& o,
+                         const LearnedBlend& learned) {
+  if (!info.key_shapes)
+    throw OptionError("evaluate: the model has no key shapes (learn it with coart learn)");
+  const auto& ks = *info.key_shapes;
+  const MotionTrack m = evaluation_track(ks, motion, phones);
+  EvalResult r;
+  r.channels = ks.channels;
+  // the lip aperture first: a bad expression fails before any work
+  const Aperture ap = o.aperture.empty() ? Aperture::for_channels(ks.channels)
+                                         : Aperture::parse(o.aperture, ks.channels);
+  r.aperture = ap.expression;
+  const MidpointSamples s = evaluation_samples(info, phones, m.times, o);
+  r.phones = s.times.size();
+  const Eigen::Index n = take_scored_frames(m, s.times, motion.source, r);
+  const SampleKeySource keys = sample_key_source(info, s, r, o.keys);
+  predict_methods(info, s, o, keys, learned, r);
+  score_methods(info, s, n, ap, o, r);
   return r;
 }
 }  // namespace detail

@@ -35,7 +35,7 @@
 namespace coart {
 
 struct KeySetFile {
-  KeySet keys;
+  KeySet key_set;
   std::vector<KeyOverride> overrides;
   std::vector<std::string> unresolved;  ///< phones that fell back to the neutral face
 };
@@ -44,6 +44,114 @@ struct KeySetFile {
 /// blending to infinity and be written as empty cells.
 inline constexpr double max_key_value = 1e6;
 
+namespace detail {
+/// Reading one key-set file: its channels (the model's, or those the file names), checked
+/// numbers, and key names resolved against the model; errors name the file and JSON pointer.
+template <class = void>
+class KeySetJsonReader {
+ public:
+  using Values = std::vector<std::pair<Eigen::Index, double>>;
+  /// A key of the file: its name, channel values, and where it stands.
+  struct Named {
+    std::string name;
+    Values values;
+    JsonAt at;
+  };
+
+  KeySetJsonReader(KeySet& s, const ModelInfo& info)
+      : s_(s), info_(info), fixed_channels_(info.key_shapes.has_value()) {
+    if (fixed_channels_) s_.channels = info.key_shapes->channels;
+  }
+
+  /// The column of a channel name; a new one is added unless the model fixes the channels.
+  Eigen::Index channel(const std::string& name, const JsonAt& at) {
+    for (std::size_t c = 0; c < s_.channels.size(); ++c)
+      if (s_.channels[c] == name) return static_cast<Eigen::Index>(c);
+    if (fixed_channels_) at.fail("no channel '" + name + "' in the model");
+    s_.channels.push_back(name);
+    return static_cast<Eigen::Index>(s_.channels.size() - 1);
+  }
+  /// A finite value of at most max_key_value in magnitude.
+  double number(const JsonAt& at) const {
+    const double x = at.number();
+    if (std::abs(x) > max_key_value)
+      at.fail(format_number(x) + " is out of range (at most " + format_number(max_key_value) +
+              " in magnitude)");
+    return x;
+  }
+  /// An object of channel: value members.
+  Values values_of(const JsonAt& obj) {
+    Values v;
+    obj.for_each_member([&](const std::string& name, const JsonAt& x) {
+      v.emplace_back(channel(name, x), number(x));
+    });
+    return v;
+  }
+  /// A key name as a phone or viseme class of the model (synth/key_set.hpp).
+  KeyName resolve(const std::string& name, const JsonAt& at) const {
+    try {
+      return resolve_key_name(name, info_);
+    } catch (const OptionError& e) {
+      at.fail(std::string(e.what()).substr(7));
+    }
+  }
+
+ private:
+  KeySet& s_;
+  const ModelInfo& info_;
+  bool fixed_channels_;
+};
+
+/// Each phone's row: its own key, else its class's, else the origin (the phone is then listed in
+/// `unresolved`).
+template <class = void>
+void fill_phone_keys(KeySet& s, const ModelInfo& info,
+                     const std::vector<KeySetJsonReader<>::Named>& named,
+                     const KeySetJsonReader<>& reader, std::vector<std::string>& unresolved) {
+  const auto P = static_cast<Eigen::Index>(info.phones.size());
+  std::vector<int> phone_key(static_cast<std::size_t>(P), -1), class_key(info.classes.size(), -1);
+  for (std::size_t k = 0; k < named.size(); ++k) {
+    const KeyName n = reader.resolve(named[k].name, named[k].at);
+    (n.phone ? phone_key[*n.phone] : class_key[*n.viseme]) = static_cast<int>(k);
+  }
+  s.phone_keys.resize(P, s.origin.size());
+  for (Eigen::Index p = 0; p < P; ++p) {
+    int k = phone_key[static_cast<std::size_t>(p)];
+    if (k < 0 && static_cast<std::size_t>(p) < info.class_of.size() &&
+        info.class_of[static_cast<std::size_t>(p)] < class_key.size())
+      k = class_key[info.class_of[static_cast<std::size_t>(p)]];
+    s.phone_keys.row(p) = s.origin.transpose();
+    if (k < 0) {
+      unresolved.push_back(info.phones[static_cast<std::size_t>(p)]);
+      continue;
+    }
+    for (auto [c, x] : named[static_cast<std::size_t>(k)].values) s.phone_keys(p, c) = x;
+  }
+}
+
+/// The "overrides" array: index, optional gain, optional channel values (NaN = keep).
+template <class = void>
+std::vector<KeyOverride> read_key_overrides(const JsonAt& overrides, KeySetJsonReader<>& reader,
+                                            Eigen::Index C) {
+  std::vector<KeyOverride> out;
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    const auto o = overrides[i];
+    KeyOverride ko;
+    ko.index = o["index"].index();
+    if (o.has("gain")) ko.gain = reader.number(o["gain"]);
+    if (o.has("values")) {
+      ko.values = Eigen::VectorXd::Constant(C, std::nan(""));
+      for (auto [c, x] : reader.values_of(o["values"])) {
+        if (c >= C) o["values"].fail("a channel no key uses");
+        ko.values[c] = x;
+      }
+    }
+    out.push_back(std::move(ko));
+  }
+  return out;
+}
+}  // namespace detail
+
 template <class = void>
 KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
                               const std::string& source) {
@@ -51,98 +159,29 @@ KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
   const detail::JsonAt j(doc, source);
   j.expect_object();
   KeySetFile out;
-  KeySet& s = out.keys;
+  KeySet& s = out.key_set;
   s.source = source;
   s.phones = info.phones;
-  const bool fixed_channels = info.key_shapes.has_value();
-  if (fixed_channels) s.channels = info.key_shapes->channels;
-  auto channel = [&](const std::string& name, const detail::JsonAt& at) -> Eigen::Index {
-    for (std::size_t c = 0; c < s.channels.size(); ++c)
-      if (s.channels[c] == name) return static_cast<Eigen::Index>(c);
-    if (fixed_channels) at.fail("no channel '" + name + "' in the model");
-    s.channels.push_back(name);
-    return static_cast<Eigen::Index>(s.channels.size() - 1);
-  };
-  auto number = [&](const detail::JsonAt& at) {
-    const double x = at.number();
-    if (std::abs(x) > max_key_value)
-      at.fail(detail::format_number(x) + " is out of range (at most " +
-              detail::format_number(max_key_value) + " in magnitude)");
-    return x;
-  };
+  detail::KeySetJsonReader<> reader(s, info);
   // first pass: the channel names
-  auto values_of = [&](const detail::JsonAt& obj) {
-    std::vector<std::pair<Eigen::Index, double>> v;
-    obj.for_each_member([&](const std::string& name, const detail::JsonAt& x) {
-      v.emplace_back(channel(name, x), number(x));
-    });
-    return v;
-  };
-  std::vector<std::pair<Eigen::Index, double>> neutral;
-  if (j.has("neutral")) neutral = values_of(j["neutral"]);
-  struct Named {
-    std::string name;
-    std::vector<std::pair<Eigen::Index, double>> values;
-    detail::JsonAt at;
-  };
-  std::vector<Named> named;
+  detail::KeySetJsonReader<>::Values neutral;
+  if (j.has("neutral")) neutral = reader.values_of(j["neutral"]);
+  std::vector<detail::KeySetJsonReader<>::Named> named;
   j["keys"].for_each_member([&](const std::string& name, const detail::JsonAt& obj) {
-    named.push_back({name, values_of(obj), obj});
+    named.push_back({name, reader.values_of(obj), obj});
   });
   const auto C = static_cast<Eigen::Index>(s.channels.size());
   if (C == 0) j["keys"].fail("no channel values anywhere");
   s.origin = Eigen::VectorXd::Zero(C);
   for (auto [c, x] : neutral) s.origin[c] = x;
-  // resolve names: a phone of the model or a viseme class (synth/key_set.hpp)
-  auto resolve = [&](const std::string& name, const detail::JsonAt& at) {
-    try {
-      return resolve_key_name(name, info);
-    } catch (const OptionError& e) {
-      at.fail(std::string(e.what()).substr(7));
-    }
-  };
-  const auto P = static_cast<Eigen::Index>(info.phones.size());
-  std::vector<int> phone_key(static_cast<std::size_t>(P), -1), class_key(info.classes.size(), -1);
-  for (std::size_t k = 0; k < named.size(); ++k) {
-    const KeyName n = resolve(named[k].name, named[k].at);
-    (n.phone ? phone_key[*n.phone] : class_key[*n.viseme]) = static_cast<int>(k);
-  }
-  s.keys.resize(P, C);
-  for (Eigen::Index p = 0; p < P; ++p) {
-    int k = phone_key[static_cast<std::size_t>(p)];
-    if (k < 0 && static_cast<std::size_t>(p) < info.class_of.size() &&
-        info.class_of[static_cast<std::size_t>(p)] < class_key.size())
-      k = class_key[info.class_of[static_cast<std::size_t>(p)]];
-    s.keys.row(p) = s.origin.transpose();
-    if (k < 0) {
-      out.unresolved.push_back(info.phones[static_cast<std::size_t>(p)]);
-      continue;
-    }
-    for (auto [c, x] : named[static_cast<std::size_t>(k)].values) s.keys(p, c) = x;
-  }
-  s.gain.assign(static_cast<std::size_t>(P), 1.0);
+  detail::fill_phone_keys(s, info, named, reader, out.unresolved);
+  s.gain.assign(info.phones.size(), 1.0);
   if (j.has("gain"))
     j["gain"].for_each_member([&](const std::string& name, const detail::JsonAt& x) {
-      resolve(name, x);
-      s.set_gain(name, number(x), info);
+      reader.resolve(name, x);
+      s.set_gain(name, reader.number(x), info);
     });
-  if (j.has("overrides")) {
-    const auto overrides = j["overrides"];
-    for (std::size_t i = 0; i < overrides.size(); ++i) {
-      const auto o = overrides[i];
-      KeyOverride ko;
-      ko.index = o["index"].index();
-      if (o.has("gain")) ko.gain = number(o["gain"]);
-      if (o.has("values")) {
-        ko.values = Eigen::VectorXd::Constant(C, std::nan(""));
-        for (auto [c, x] : values_of(o["values"])) {
-          if (c >= C) o["values"].fail("a channel no key uses");
-          ko.values[c] = x;
-        }
-      }
-      out.overrides.push_back(std::move(ko));
-    }
-  }
+  if (j.has("overrides")) out.overrides = detail::read_key_overrides(j["overrides"], reader, C);
   return out;
 }
 

@@ -43,6 +43,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace coart {
@@ -418,29 +419,20 @@ std::string model_to_bytes(const M& m) {
   return w.bytes;
 }
 
-template <class M>
-M model_from_bytes(std::string_view bytes, const std::string& source) {
-  constexpr int D = M::degree;
-  const ModelFileHeader h = peek_model_file(bytes, source);
-  if (h.degree != D || h.max_order != M::max_order)
-    throw ParseError(Location{source}, "model has degree " + std::to_string(h.degree) +
-                                           " and max order " + std::to_string(h.max_order) +
-                                           "; expected degree " + std::to_string(D) +
-                                           " and max order " + std::to_string(M::max_order));
-  if (bytes.size() < 20)
-    throw ParseError(Location::at_byte(source, bytes.size()), "truncated model file");
-  std::uint32_t stored;
-  std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
-  if (detail::crc32(bytes.substr(0, bytes.size() - 4)) != stored)
-    throw ParseError(Location{source}, "checksum mismatch: the model file is damaged or truncated");
-  detail::ByteReader r(bytes.substr(0, bytes.size() - 4), source);
-  r.get<std::array<char, 8>>("the magic");
-  r.get<std::uint32_t>("the version");
-  r.get<std::uint8_t>("the degree");
-  r.get<std::uint8_t>("the max order");
-  r.get<std::uint16_t>("the flags");
-  M m;
-  auto& info = m.info;
+namespace detail {
+/// A section that needs the key shapes, just after its flag (at r.pos() - 1): ParseError when
+/// the file has none.
+template <class = void>
+void require_key_shapes(const ModelInfo& info, const ByteReader& r, const std::string& source,
+                        const std::string& what) {
+  if (!info.key_shapes)
+    throw ParseError(Location::at_byte(source, r.pos() - 1),
+                     what + " without the key-shape channels");
+}
+
+/// The training figures, the phone set and the viseme classes (a phone's class checked).
+template <class = void>
+void read_model_phones(ByteReader& r, ModelInfo& info, const std::string& source) {
   info.shrink = r.get<double>("lambda");
   info.lag = r.get<double>("the lag");
   info.pca_dims = r.get<std::uint16_t>("the PCA dimensions");
@@ -459,6 +451,14 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
       throw ParseError(Location::at_byte(source, r.pos() - 1), "phone class out of range");
     info.class_of.push_back(c);
   }
+}
+
+/// The n-gram tables of every order: the pooled entry, the exact table (phone ids checked), the
+/// class table.
+template <class M>
+void read_ngram_tables(ByteReader& r, M& m, const std::string& source) {
+  constexpr int D = M::degree;
+  const std::size_t phones = m.info.phones.size();
   M::for_each_order([&](auto order) {
     constexpr int N = decltype(order)::value;
     constexpr std::size_t entry_bytes = 8 + N * (D + 1) * 4;
@@ -499,134 +499,180 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
     }
     m.template class_table<N>().assign(std::move(entries));
   });
-  if (r.get<std::uint8_t>("the key-shape flag")) {
-    ModelInfo::KeyShapes ks;
-    const std::size_t c = r.count(r.get<std::uint16_t>("the channel count"), 1, "channels");
-    for (std::size_t i = 0; i < c; ++i) ks.channels.push_back(r.str8("a channel name"));
-    const std::size_t k = r.get<std::uint16_t>("the PCA dimensions");
-    r.count(c * (k + 1) + phones * (c + 1), 4, "key shapes");
-    const auto ci = static_cast<Eigen::Index>(c), ki = static_cast<Eigen::Index>(k);
-    ks.pca_mean.resize(ci);
-    for (Eigen::Index i = 0; i < ci; ++i) ks.pca_mean[i] = r.get<float>("the PCA mean");
-    ks.pca_basis.resize(ci, ki);
-    for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i)
-      ks.pca_basis.data()[i] = r.get<float>("the PCA basis");
-    for (std::size_t p = 0; p < phones; ++p)
-      ks.counts.push_back(r.get<std::uint32_t>("a sample count"));
-    ks.means.resize(static_cast<Eigen::Index>(phones), ci);
-    for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
-      for (Eigen::Index j = 0; j < ci; ++j) ks.means(p, j) = r.get<float>("a key shape");
-    info.key_shapes = std::move(ks);
+}
+
+/// The key shapes (channels, PCA, sample counts, phone means), when the flag says so.
+template <class = void>
+std::optional<ModelInfo::KeyShapes> read_key_shapes(ByteReader& r, std::size_t phones) {
+  if (!r.get<std::uint8_t>("the key-shape flag")) return std::nullopt;
+  ModelInfo::KeyShapes ks;
+  const std::size_t c = r.count(r.get<std::uint16_t>("the channel count"), 1, "channels");
+  for (std::size_t i = 0; i < c; ++i) ks.channels.push_back(r.str8("a channel name"));
+  const std::size_t k = r.get<std::uint16_t>("the PCA dimensions");
+  r.count(c * (k + 1) + phones * (c + 1), 4, "key shapes");
+  const auto ci = static_cast<Eigen::Index>(c), ki = static_cast<Eigen::Index>(k);
+  ks.pca_mean.resize(ci);
+  for (Eigen::Index i = 0; i < ci; ++i) ks.pca_mean[i] = r.get<float>("the PCA mean");
+  ks.pca_basis.resize(ci, ki);
+  for (Eigen::Index i = 0; i < ks.pca_basis.size(); ++i)
+    ks.pca_basis.data()[i] = r.get<float>("the PCA basis");
+  for (std::size_t p = 0; p < phones; ++p)
+    ks.counts.push_back(r.get<std::uint32_t>("a sample count"));
+  ks.means.resize(static_cast<Eigen::Index>(phones), ci);
+  for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
+    for (Eigen::Index j = 0; j < ci; ++j) ks.means(p, j) = r.get<float>("a key shape");
+  return ks;
+}
+
+/// Version 3: the solved key shapes, when the flag says so (they need the key-shape channels).
+template <class = void>
+void read_solved_keys(ByteReader& r, ModelInfo& info, const std::string& source) {
+  if (!r.get<std::uint8_t>("the solved key-shape flag")) return;
+  require_key_shapes(info, r, source, "solved key shapes");
+  const std::size_t phones = info.phones.size();
+  auto& ks = *info.key_shapes;
+  ks.solved_ridge = r.get<double>("the key-shape ridge");
+  r.count(phones * ks.channels.size(), 4, "solved key shapes");
+  ks.solved.resize(static_cast<Eigen::Index>(phones), ks.means.cols());
+  for (Eigen::Index p = 0; p < ks.solved.rows(); ++p)
+    for (Eigen::Index j = 0; j < ks.solved.cols(); ++j)
+      ks.solved(p, j) = r.get<float>("a solved key shape");
+}
+
+/// One blend of version 4 (and its gains, version 5): name, kind, dominance (validated), and
+/// its key shapes when the flag says so.
+template <class = void>
+ModelInfo::Blend read_blend(ByteReader& r, const ModelInfo& info, std::uint32_t version,
+                            const std::string& source) {
+  const std::size_t phones = info.phones.size(), classes = info.classes.size();
+  ModelInfo::Blend b;
+  const std::size_t at = r.pos();
+  b.name = r.str8("a blend name");
+  b.linear = r.get<std::uint8_t>("a blend kind") != 0;
+  for (auto* v : {&b.dominance.alpha, &b.dominance.theta, &b.dominance.c, &b.dominance.timing,
+                  &b.dominance.undershoot}) {
+    const std::size_t n = r.count(r.get<std::uint8_t>("a dominance count"), 8, "values");
+    v->clear();
+    for (std::size_t k = 0; k < n; ++k) v->push_back(r.get<double>("a dominance value"));
   }
+  b.dominance.window = r.get<double>("the dominance window");
+  b.dominance.reference_duration = r.get<double>("the reference duration");
+  try {
+    if (!b.linear) b.dominance.validate(std::max<std::size_t>(classes, 1), "blend " + b.name);
+  } catch (const OptionError& e) {
+    throw ParseError(Location::at_byte(source, at), e.what());
+  }
+  if (!r.get<std::uint8_t>("a blend key-shape flag")) return b;
+  require_key_shapes(info, r, source, "blend key shapes");
+  r.count(phones * info.key_shapes->channels.size(), 4, "blend key shapes");
+  b.keys.resize(static_cast<Eigen::Index>(phones),
+                static_cast<Eigen::Index>(info.key_shapes->channels.size()));
+  for (Eigen::Index p = 0; p < b.keys.rows(); ++p)
+    for (Eigen::Index j = 0; j < b.keys.cols(); ++j) {
+      b.keys(p, j) = r.get<float>("a blend key shape");
+      if (!std::isfinite(b.keys(p, j)))
+        throw ParseError(Location::at_byte(source, r.pos() - 4),
+                         "blend '" + b.name + "': a key shape value is not finite");
+    }
+  if (version >= 5 && r.get<std::uint8_t>("a blend gain flag")) {
+    r.count(static_cast<std::size_t>(b.keys.cols()), 4, "blend gains");
+    b.gain.resize(b.keys.cols());
+    for (Eigen::Index c = 0; c < b.gain.size(); ++c)
+      b.gain[c] = r.finite<float>("blend '" + b.name + "': a gain");
+    b.articulation = r.finite<double>("blend '" + b.name + "': the articulation");
+    if (!(b.articulation > 0))
+      throw ParseError(Location::at_byte(source, r.pos() - 8),
+                       "blend '" + b.name + "': the articulation must be > 0");
+  }
+  return b;
+}
+
+/// Version 5: the channel range, when the flag says so (finite, lo <= hi).
+template <class = void>
+void read_channel_range(ByteReader& r, ModelInfo& info, const std::string& source) {
+  if (!r.get<std::uint8_t>("the channel-range flag")) return;
+  require_key_shapes(info, r, source, "a channel range");
+  auto& ks = *info.key_shapes;
+  const auto c = static_cast<Eigen::Index>(ks.channels.size());
+  r.count(2 * ks.channels.size(), 4, "the channel range");
+  ks.lo.resize(c);
+  ks.hi.resize(c);
+  for (auto* v : {&ks.lo, &ks.hi})
+    for (Eigen::Index i = 0; i < c; ++i) (*v)[i] = r.finite<float>("the channel range");
+  for (Eigen::Index i = 0; i < c; ++i)
+    if (!(ks.lo[i] <= ks.hi[i]))
+      throw ParseError(Location::at_byte(source, r.pos()),
+                       "the channel range of '" + ks.channels[static_cast<std::size_t>(i)] +
+                           "' is empty (lo > hi)");
+}
+
+/// Version 6: the recording frame the training takes were moved to (0: none).
+template <class = void>
+void read_recording_frame(ByteReader& r, ModelInfo& info, const std::string& source) {
+  const auto centre = r.get<std::uint8_t>("the normalization");
+  if (centre == 0) return;
+  if (centre != static_cast<std::uint8_t>(Centre::mean) &&
+      centre != static_cast<std::uint8_t>(Centre::rest))
+    throw ParseError(Location::at_byte(source, r.pos() - 1),
+                     "normalization " + std::to_string(centre) + ": expected 0, 2 or 3");
+  require_key_shapes(info, r, source, "a recording frame");
+  auto& f = info.key_shapes->frame;
+  const auto c = static_cast<Eigen::Index>(info.key_shapes->channels.size());
+  r.count(2 * info.key_shapes->channels.size(), 8, "the recording frame");
+  f.centre = static_cast<Centre>(centre);
+  f.offset.resize(c);
+  f.scale.resize(c);
+  for (Eigen::Index i = 0; i < c; ++i) f.offset[i] = r.finite<double>("the recording offset");
+  for (Eigen::Index i = 0; i < c; ++i) {
+    f.scale[i] = r.finite<double>("the recording scale");
+    if (!(f.scale[i] > 0))
+      throw ParseError(Location::at_byte(source, r.pos() - 8),
+                       "the recording scale of '" +
+                           info.key_shapes->channels[static_cast<std::size_t>(i)] +
+                           "' must be > 0");
+  }
+}
+}  // namespace detail
+
+template <class M>
+M model_from_bytes(std::string_view bytes, const std::string& source) {
+  constexpr int D = M::degree;
+  const ModelFileHeader h = peek_model_file(bytes, source);
+  if (h.degree != D || h.max_order != M::max_order)
+    throw ParseError(Location{source}, "model has degree " + std::to_string(h.degree) +
+                                           " and max order " + std::to_string(h.max_order) +
+                                           "; expected degree " + std::to_string(D) +
+                                           " and max order " + std::to_string(M::max_order));
+  if (bytes.size() < 20)
+    throw ParseError(Location::at_byte(source, bytes.size()), "truncated model file");
+  std::uint32_t stored;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
+  if (detail::crc32(bytes.substr(0, bytes.size() - 4)) != stored)
+    throw ParseError(Location{source}, "checksum mismatch: the model file is damaged or truncated");
+  detail::ByteReader r(bytes.substr(0, bytes.size() - 4), source);
+  r.get<std::array<char, 8>>("the magic");
+  r.get<std::uint32_t>("the version");
+  r.get<std::uint8_t>("the degree");
+  r.get<std::uint8_t>("the max order");
+  r.get<std::uint16_t>("the flags");
+  M m;
+  auto& info = m.info;
+  detail::read_model_phones(r, info, source);
+  detail::read_ngram_tables(r, m, source);
+  info.key_shapes = detail::read_key_shapes(r, info.phones.size());
   if (h.version >= 2) {
     info.cm_theta = r.get<double>("the Cohen-Massaro theta");
     info.cm_c = r.get<double>("the Cohen-Massaro exponent");
   }
-  if (h.version >= 3 && r.get<std::uint8_t>("the solved key-shape flag")) {
-    if (!info.key_shapes)
-      throw ParseError(Location::at_byte(source, r.pos() - 1),
-                       "solved key shapes without the key-shape channels");
-    auto& ks = *info.key_shapes;
-    ks.solved_ridge = r.get<double>("the key-shape ridge");
-    r.count(phones * ks.channels.size(), 4, "solved key shapes");
-    ks.solved.resize(static_cast<Eigen::Index>(phones), ks.means.cols());
-    for (Eigen::Index p = 0; p < ks.solved.rows(); ++p)
-      for (Eigen::Index j = 0; j < ks.solved.cols(); ++j)
-        ks.solved(p, j) = r.get<float>("a solved key shape");
-  }
+  if (h.version >= 3) detail::read_solved_keys(r, info, source);
   if (h.version >= 4) {
     info.blend_ridge = r.get<double>("the blend ridge");
     const std::size_t nb = r.get<std::uint8_t>("the blend count");
-    for (std::size_t i = 0; i < nb; ++i) {
-      ModelInfo::Blend b;
-      const std::size_t at = r.pos();
-      b.name = r.str8("a blend name");
-      b.linear = r.get<std::uint8_t>("a blend kind") != 0;
-      for (auto* v : {&b.dominance.alpha, &b.dominance.theta, &b.dominance.c, &b.dominance.timing,
-                      &b.dominance.undershoot}) {
-        const std::size_t n = r.count(r.get<std::uint8_t>("a dominance count"), 8, "values");
-        v->clear();
-        for (std::size_t k = 0; k < n; ++k) v->push_back(r.get<double>("a dominance value"));
-      }
-      b.dominance.window = r.get<double>("the dominance window");
-      b.dominance.reference_duration = r.get<double>("the reference duration");
-      try {
-        if (!b.linear) b.dominance.validate(std::max<std::size_t>(classes, 1), "blend " + b.name);
-      } catch (const OptionError& e) {
-        throw ParseError(Location::at_byte(source, at), e.what());
-      }
-      if (r.get<std::uint8_t>("a blend key-shape flag")) {
-        if (!info.key_shapes)
-          throw ParseError(Location::at_byte(source, r.pos() - 1),
-                           "blend key shapes without the key-shape channels");
-        r.count(phones * info.key_shapes->channels.size(), 4, "blend key shapes");
-        b.keys.resize(static_cast<Eigen::Index>(phones),
-                      static_cast<Eigen::Index>(info.key_shapes->channels.size()));
-        for (Eigen::Index p = 0; p < b.keys.rows(); ++p)
-          for (Eigen::Index j = 0; j < b.keys.cols(); ++j) {
-            b.keys(p, j) = r.get<float>("a blend key shape");
-            if (!std::isfinite(b.keys(p, j)))
-              throw ParseError(Location::at_byte(source, r.pos() - 4),
-                               "blend '" + b.name + "': a key shape value is not finite");
-          }
-        if (h.version >= 5 && r.get<std::uint8_t>("a blend gain flag")) {
-          r.count(static_cast<std::size_t>(b.keys.cols()), 4, "blend gains");
-          b.gain.resize(b.keys.cols());
-          for (Eigen::Index c = 0; c < b.gain.size(); ++c)
-            b.gain[c] = r.finite<float>("blend '" + b.name + "': a gain");
-          b.articulation = r.finite<double>("blend '" + b.name + "': the articulation");
-          if (!(b.articulation > 0))
-            throw ParseError(Location::at_byte(source, r.pos() - 8),
-                             "blend '" + b.name + "': the articulation must be > 0");
-        }
-      }
-      info.blends.push_back(std::move(b));
-    }
+    for (std::size_t i = 0; i < nb; ++i)
+      info.blends.push_back(detail::read_blend(r, info, h.version, source));
   }
-  if (h.version >= 5 && r.get<std::uint8_t>("the channel-range flag")) {
-    if (!info.key_shapes)
-      throw ParseError(Location::at_byte(source, r.pos() - 1),
-                       "a channel range without the key-shape channels");
-    auto& ks = *info.key_shapes;
-    const auto c = static_cast<Eigen::Index>(ks.channels.size());
-    r.count(2 * ks.channels.size(), 4, "the channel range");
-    ks.lo.resize(c);
-    ks.hi.resize(c);
-    for (auto* v : {&ks.lo, &ks.hi})
-      for (Eigen::Index i = 0; i < c; ++i) (*v)[i] = r.finite<float>("the channel range");
-    for (Eigen::Index i = 0; i < c; ++i)
-      if (!(ks.lo[i] <= ks.hi[i]))
-        throw ParseError(Location::at_byte(source, r.pos()),
-                         "the channel range of '" + ks.channels[static_cast<std::size_t>(i)] +
-                             "' is empty (lo > hi)");
-  }
-  if (h.version >= 6) {
-    const auto centre = r.get<std::uint8_t>("the normalization");
-    if (centre != 0) {
-      if (centre != static_cast<std::uint8_t>(Centre::mean) &&
-          centre != static_cast<std::uint8_t>(Centre::rest))
-        throw ParseError(Location::at_byte(source, r.pos() - 1),
-                         "normalization " + std::to_string(centre) + ": expected 0, 2 or 3");
-      if (!info.key_shapes)
-        throw ParseError(Location::at_byte(source, r.pos() - 1),
-                         "a recording frame without the key-shape channels");
-      auto& f = info.key_shapes->frame;
-      const auto c = static_cast<Eigen::Index>(info.key_shapes->channels.size());
-      r.count(2 * info.key_shapes->channels.size(), 8, "the recording frame");
-      f.centre = static_cast<Centre>(centre);
-      f.offset.resize(c);
-      f.scale.resize(c);
-      for (Eigen::Index i = 0; i < c; ++i) f.offset[i] = r.finite<double>("the recording offset");
-      for (Eigen::Index i = 0; i < c; ++i) {
-        f.scale[i] = r.finite<double>("the recording scale");
-        if (!(f.scale[i] > 0))
-          throw ParseError(Location::at_byte(source, r.pos() - 8),
-                           "the recording scale of '" +
-                               info.key_shapes->channels[static_cast<std::size_t>(i)] +
-                               "' must be > 0");
-      }
-    }
-  }
+  if (h.version >= 5) detail::read_channel_range(r, info, source);
+  if (h.version >= 6) detail::read_recording_frame(r, info, source);
   if (r.pos() != bytes.size() - 4)
     throw ParseError(
         Location::at_byte(source, r.pos()),

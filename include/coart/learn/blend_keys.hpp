@@ -18,6 +18,7 @@
 
 #include <coart/core/blend_matrix.hpp>
 #include <coart/learn/dataset.hpp>
+#include <coart/model/midpoint_samples.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/small_symmetric.hpp>
@@ -60,13 +61,10 @@ std::vector<BlendPiece> blend_pieces(const Dataset& ds, double lag) {
   for (const auto& piece : ds.pieces) {
     if (piece.times.empty()) continue;
     BlendPiece b;
-    for (const auto& p : piece.phones.phones) {
-      const double t = p.mid() + lag;
-      if (t < piece.times.front() || t > piece.times.back()) continue;
-      b.sample_times.push_back(t);
-      b.phones.push_back(p.id);
-      b.durations.push_back(p.end - p.start);
-    }
+    MidpointSamples s = midpoint_samples(piece.phones, lag, piece.times);
+    b.sample_times = std::move(s.times);
+    b.phones = std::move(s.phones);
+    b.durations = std::move(s.durations);
     if (b.sample_times.size() < 2) continue;
     take_frames_between_samples(piece.times, piece.channels, b);
     out.push_back(std::move(b));

@@ -289,10 +289,9 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
     fit.search = choose_key_ridge(pieces, means, origin, o.folds);
     fit.ridge = fit.search.best;
   }
-  const Eigen::MatrixXd& b = ks.pca_basis;
   const Eigen::RowVectorXd mu = origin.transpose();
   auto through_pca = [&](const Eigen::MatrixXd& k) -> Eigen::MatrixXd {
-    return (((k.rowwise() - mu) * b) * b.transpose()).rowwise() + mu;
+    return pca_reconstruct(ks, k.rowwise() - mu);
   };
   // each method's output gain, by cross-validation with the method's own blending
   auto fit_gain = [&](ModelInfo::Blend& bl, auto&& blend_of) {

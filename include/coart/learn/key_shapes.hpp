@@ -18,21 +18,18 @@ ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag, std::s
   ks.channels = ds.channels;
   ks.frame = ds.frame;
   const auto c = static_cast<Eigen::Index>(ds.channels.size());
-  ks.means = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(phone_count), c);
-  ks.counts.assign(phone_count, 0);
   const auto us = ds.utterances(lag);
-  for (std::size_t i = 0; i < us.size(); ++i)
-    for (const auto& s : phone_samples(us[i].times, us[i].phones)) {
-      ks.means.row(s.id) += ds.pieces[i].channels.row(s.frame);
-      ++ks.counts[s.id];
-    }
-  for (std::size_t p = 0; p < phone_count; ++p) {
-    const auto row = static_cast<Eigen::Index>(p);
-    if (ks.counts[p] > 0)
-      ks.means.row(row) /= static_cast<double>(ks.counts[p]);
-    else
-      ks.means.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
-  }
+  std::vector<std::vector<PhoneSample>> samples;
+  for (const auto& u : us) samples.push_back(phone_samples(u.times, u.phones));
+  PhoneMeans pm = phone_means(
+      samples, [&](std::size_t u) -> const Eigen::MatrixXd& { return ds.pieces[u].channels; },
+      phone_count, c);
+  ks.means = std::move(pm.means);
+  ks.counts = std::move(pm.counts);
+  for (std::size_t p = 0; p < phone_count; ++p)
+    if (ks.counts[p] == 0)
+      ks.means.row(static_cast<Eigen::Index>(p))
+          .setConstant(std::numeric_limits<double>::quiet_NaN());
   ks.pca_mean = ds.pca.mean;
   ks.pca_basis = ds.pca.basis;
   ks.lo = Eigen::VectorXd::Constant(c, INFINITY);

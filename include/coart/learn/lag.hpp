@@ -41,15 +41,12 @@ template <class M>
 double resynthesis_error(const M& model, const std::vector<Utterance>& us) {
   const std::size_t phones = model.info.phones.size();
   const Eigen::Index k = us.empty() ? 0 : us.front().coeffs.cols();
-  Eigen::MatrixXd keys = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(phones), k);
-  std::vector<double> counts(phones, 0);
   std::vector<std::vector<PhoneSample>> all;
-  for (const auto& u : us) {
-    all.push_back(phone_samples(u.times, u.phones));
-    for (const auto& s : all.back()) keys.row(s.id) += u.coeffs.row(s.frame), counts[s.id] += 1;
-  }
-  for (std::size_t p = 0; p < phones; ++p)
-    if (counts[p] > 0) keys.row(static_cast<Eigen::Index>(p)) /= counts[p];
+  for (const auto& u : us) all.push_back(phone_samples(u.times, u.phones));
+  const Eigen::MatrixXd keys =
+      phone_means(
+          all, [&](std::size_t u) -> const Eigen::MatrixXd& { return us[u].coeffs; }, phones, k)
+          .means;
   double sse = 0;
   std::size_t n = 0;
   for (std::size_t ui = 0; ui < us.size(); ++ui) {

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace coart {
@@ -49,6 +50,29 @@ std::vector<PhoneSample> phone_samples(const std::vector<double>& times,
     s.push_back({phones.phones[p].id, static_cast<Eigen::Index>(best), times[best], p});
   }
   return s;
+}
+
+/// Each phone's mean sample: the rows `frames(u)` (#frames by #C, any per-utterance matrix) at
+/// the sample frames `samples[u]`, summed per phone over every utterance u and divided by the
+/// count. #phone_count by #C; a phone never sampled keeps a zero row and a count of 0.
+struct PhoneMeans {
+  Eigen::MatrixXd means;
+  std::vector<std::uint32_t> counts;
+};
+template <class Frames>
+PhoneMeans phone_means(const std::vector<std::vector<PhoneSample>>& samples, Frames&& frames,
+                       std::size_t phone_count, Eigen::Index cols) {
+  PhoneMeans r{Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(phone_count), cols),
+               std::vector<std::uint32_t>(phone_count, 0)};
+  for (std::size_t u = 0; u < samples.size(); ++u)
+    for (const auto& s : samples[u]) {
+      r.means.row(s.id) += frames(u).row(s.frame);
+      ++r.counts[s.id];
+    }
+  for (std::size_t p = 0; p < phone_count; ++p)
+    if (r.counts[p] > 0)
+      r.means.row(static_cast<Eigen::Index>(p)) /= static_cast<double>(r.counts[p]);
+  return r;
 }
 
 template <int N>

@@ -17,6 +17,7 @@
 
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/key_shapes.hpp>
+#include <coart/model/midpoint_samples.hpp>
 #include <coart/synth/render.hpp>
 
 #define COART_DETAIL_INSIDE
@@ -46,19 +47,12 @@ Eigen::MatrixXd solve_key_shapes(const M& model, const Dataset& ds, double lag,
   Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(P, P), rhs = Eigen::MatrixXd::Zero(P, C);
   Planner<M> planner(model, o.plan);
   Renderer<Plan<M>> renderer;
-  std::vector<double> times;
-  std::vector<PhoneId> ids;
   Eigen::VectorXd w(P);
   for (const auto& piece : ds.pieces) {
     if (piece.times.empty()) continue;
-    times.clear();
-    ids.clear();
-    for (const auto& p : piece.phones.phones) {
-      const double t = p.mid() + lag;
-      if (t < piece.times.front() || t > piece.times.back()) continue;
-      times.push_back(t);
-      ids.push_back(p.id);
-    }
+    const MidpointSamples samples = midpoint_samples(piece.phones, lag, piece.times);
+    const std::vector<double>& times = samples.times;
+    const std::vector<PhoneId>& ids = samples.phones;
     if (times.size() < 2) continue;
     const auto plan = planner.plan(times, ids);
     for (std::size_t f = 0; f < piece.times.size(); ++f) {
@@ -76,8 +70,7 @@ Eigen::MatrixXd solve_key_shapes(const M& model, const Dataset& ds, double lag,
   Eigen::MatrixXd keys = rhs + o.ridge * prior;
   if (!detail::spd_solve(gram, keys))
     throw NumericError("solve_key_shapes: the normal equations are not positive definite");
-  const Eigen::MatrixXd& b = ks.pca_basis;
-  return ((keys * b) * b.transpose()).rowwise() + mu;
+  return pca_reconstruct(ks, keys);
 }
 
 }  // namespace coart

@@ -1,7 +1,8 @@
 #pragma once
 /// \file data_key_shapes.hpp
 /// The key shapes a model's phone means give (learn/key_shapes.hpp records the means), for
-/// synthesis and evaluation. Needs only the model, not the learning code.
+/// synthesis and evaluation, and pca_reconstruct(): channel rows through the training PCA. Needs
+/// only the model, not the learning code.
 
 #include <coart/core/error.hpp>
 #include <coart/model/model.hpp>
@@ -10,6 +11,16 @@
 
 namespace coart {
 
+/// Rows about the training mean (#rows by #C, channel space) through the training PCA, back in
+/// absolute channel values: mean + (centred B) B^T, B the #C by #dims basis. What the PCA keeps
+/// of a key shape or a frame (truncation counts).
+template <class = void>
+Eigen::MatrixXd pca_reconstruct(const ModelInfo::KeyShapes& ks, const Eigen::MatrixXd& centred) {
+  const Eigen::MatrixXd& b = ks.pca_basis;
+  const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
+  return ((centred * b) * b.transpose()).rowwise() + mu;
+}
+
 /// Phone key shapes in channel space from the model's phone means, reconstructed through the
 /// training PCA so that truncation counts; a phone never seen in training takes its viseme
 /// class's mean, else the mean of all phones. #phones by #C.
@@ -17,7 +28,6 @@ template <class = void>
 Eigen::MatrixXd data_key_shapes(const ModelInfo& info) {
   if (!info.key_shapes) throw OptionError("the model has no data-driven key shapes");
   const auto& ks = *info.key_shapes;
-  const Eigen::MatrixXd& b = ks.pca_basis;
   Eigen::MatrixXd keys = ks.means;
   Eigen::RowVectorXd grand = Eigen::RowVectorXd::Zero(keys.cols());
   double n = 0;
@@ -38,9 +48,8 @@ Eigen::MatrixXd data_key_shapes(const ModelInfo& info) {
             m += ks.counts[static_cast<std::size_t>(q)];
     keys.row(p) = m > 0 ? Eigen::RowVectorXd(cls / m) : grand;
   }
-  // through the PCA: mean + B B^T (key - mean)
   const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
-  return ((keys.rowwise() - mu) * b * b.transpose()).rowwise() + mu;
+  return pca_reconstruct(ks, keys.rowwise() - mu);
 }
 
 }  // namespace coart

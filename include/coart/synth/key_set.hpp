@@ -29,7 +29,9 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -96,7 +98,7 @@ struct KeySet {
 
   std::vector<std::string> channels;  ///< #C
   std::vector<std::string> phones;    ///< the phone set rows follow (the model's), silence first
-  Eigen::MatrixXd keys;               ///< #phones by #C, absolute channel values
+  Eigen::MatrixXd phone_keys;         ///< #phones by #C, absolute channel values
   Eigen::VectorXd origin;             ///< #C, the face a zero weight sum means
   std::vector<double> gain;           ///< #phones emphasis, 1 = as given
   std::string source;                 ///< where the keys came from, for messages
@@ -120,7 +122,7 @@ struct KeySet {
     const auto* b = blend.empty() ? nullptr : info.blend(blend);
     const bool for_blend = kind == Kind::solved && b && b->keys.size() > 0;
     const bool solved = kind == Kind::solved && (for_blend || has_solved(info));
-    s.keys = for_blend ? b->keys : solved ? ks.solved : data_key_shapes(info);
+    s.phone_keys = for_blend ? b->keys : solved ? ks.solved : data_key_shapes(info);
     s.origin = ks.pca_mean;
     s.lo = ks.lo;
     s.hi = ks.hi;
@@ -145,7 +147,7 @@ struct KeySet {
                            " channels");
     if (!channel_gain.allFinite() || (channel_gain.array() < 0).any())
       throw OptionError(source + ": articulation gains must be finite and >= 0");
-    keys = scale_about(keys, origin, channel_gain);
+    phone_keys = scale_about(phone_keys, origin, channel_gain);
   }
 
   /// Clamp frames (absolute values, one per row) to [lo, hi] when the key set has a range.
@@ -157,11 +159,11 @@ struct KeySet {
   /// The silence key (phone 0) becomes `pose` (absolute values, #C), e.g. all zeros for the
   /// rig's neutral, and the clamp range grows to keep it.
   void set_rest(const Eigen::VectorXd& pose) {
-    if (pose.size() != keys.cols())
+    if (pose.size() != phone_keys.cols())
       throw DimensionError(source + ": a rest pose of " + std::to_string(pose.size()) +
-                           " values for " + std::to_string(keys.cols()) + " channels");
-    if (keys.rows() == 0) throw DimensionError(source + ": no silence key to set");
-    keys.row(0) = pose.transpose();
+                           " values for " + std::to_string(phone_keys.cols()) + " channels");
+    if (phone_keys.rows() == 0) throw DimensionError(source + ": no silence key to set");
+    phone_keys.row(0) = pose.transpose();
     if (lo.size() == pose.size() && hi.size() == pose.size()) {
       lo = lo.cwiseMin(pose);
       hi = hi.cwiseMax(pose);
@@ -192,8 +194,8 @@ struct KeySet {
   /// Phone p's key at one occurrence, about the origin: the key (or the override's values), times
   /// the phone's gain and the override's gain.
   Eigen::VectorXd sample_key(PhoneId p, const KeyOverride* o = nullptr) const {
-    if (p >= keys.rows()) throw DimensionError(source + ": phone id beyond the key set");
-    Eigen::VectorXd k = keys.row(p).transpose();
+    if (p >= phone_keys.rows()) throw DimensionError(source + ": phone id beyond the key set");
+    Eigen::VectorXd k = phone_keys.row(p).transpose();
     double g = gain.empty() ? 1.0 : gain[p];
     if (o) {
       if (o->values.size() == k.size()) {
@@ -241,11 +243,13 @@ struct KeySetOf {
 
   std::vector<std::string> channels;  ///< names of K's coefficients when known, else empty
   std::vector<std::string> phones;    ///< the phone set keys follow (the model's), silence first
-  std::vector<K> keys;                ///< #phones key shapes, absolute
+  std::vector<K> phone_keys;          ///< #phones key shapes, absolute
   K origin{};                         ///< the shape a zero weight sum means
   std::vector<double> gain;           ///< #phones emphasis, 1 = as given
   std::string source;                 ///< where the keys came from, for messages
-  /// The range every frame is clamped to, per coefficient (none: no clamp).
+  /// The range every frame is clamped to, per coefficient (none: no clamp). Any K clamps the
+  /// same way; key_set_of() brings the channel range along, mesh_key_set() leaves it empty (a
+  /// channel range has no per-vertex counterpart), and a caller may set one in K's own terms.
   std::optional<K> lo, hi;
 
   /// The row of a phone name (case-insensitive), or nullopt.
@@ -260,8 +264,8 @@ struct KeySetOf {
   void sample_key(PhoneId p, const KeyOverrideOf<K>* o, K& out) const {
     using T = KeyShapeTraits<K>;
     using Scalar = typename T::Scalar;
-    if (p >= keys.size()) throw DimensionError(source + ": phone id beyond the key set");
-    out = keys[p];
+    if (p >= phone_keys.size()) throw DimensionError(source + ": phone id beyond the key set");
+    out = phone_keys[p];
     auto k = T::coeffs(out);
     double g = gain.empty() ? 1.0 : gain[p];
     if (o) {
@@ -316,18 +320,71 @@ KeySetOf<K> map_key_set(const KeySet& keys, const K& like, const std::vector<int
     return k;
   };
   if (keys.origin.size() != static_cast<Eigen::Index>(keys.channels.size()) ||
-      keys.keys.cols() != keys.origin.size())
-    throw DimensionError(keys.source + ": " + std::to_string(keys.keys.cols()) +
+      keys.phone_keys.cols() != keys.origin.size())
+    throw DimensionError(keys.source + ": " + std::to_string(keys.phone_keys.cols()) +
                          " key columns and an origin of " + std::to_string(keys.origin.size()) +
                          " for " + std::to_string(keys.channels.size()) + " channels");
-  for (Eigen::Index p = 0; p < keys.keys.rows(); ++p)
-    s.keys.push_back(fill([&](int c) { return keys.keys(p, c); }));
+  for (Eigen::Index p = 0; p < keys.phone_keys.rows(); ++p)
+    s.phone_keys.push_back(fill([&](int c) { return keys.phone_keys(p, c); }));
   s.origin = fill([&](int c) { return keys.origin[c]; });
   if (keys.lo.size() == keys.origin.size() && keys.hi.size() == keys.origin.size()) {
     s.lo = fill([&](int c) { return keys.lo[c]; });
     s.hi = fill([&](int c) { return keys.hi[c]; });
   }
   return s;
+}
+}  // namespace detail
+
+namespace detail {
+/// Which channel each coefficient of K takes (key_set_of()): `from[i]` (-1: none), K's zero
+/// shape of the right size, and whether K names its coefficients.
+template <class K>
+struct ChannelMap {
+  std::vector<int> from;
+  K like;
+  bool named = false;
+};
+
+template <class K>
+ChannelMap<K> channel_map(const KeySet& keys, std::vector<std::string>* missing) {
+  const auto n = keys.channels.size();
+  const auto names = channel_names<K>();
+  auto in_order = [n] {
+    std::vector<int> from;
+    for (std::size_t c = 0; c < n; ++c) from.push_back(static_cast<int>(c));
+    return from;
+  };
+  if constexpr (EigenDynamicVector<K>) {
+    return {in_order(), K(K::Zero(static_cast<Eigen::Index>(n))), false};
+  } else {
+    const K like = KeyShapeTraits<K>::zero_like(K{});
+    const auto size = static_cast<std::size_t>(coefficient_count(like));
+    if (names.empty()) {
+      if (size != n)
+        throw DimensionError(keys.source + ": " + std::to_string(n) + " channels for a key " +
+                             "shape type of " + std::to_string(size) + " coefficients");
+      return {in_order(), like, false};
+    }
+    std::vector<int> from;
+    std::vector<std::string> absent;
+    for (std::size_t i = 0; i < size; ++i) {
+      int c = -1;
+      for (std::size_t j = 0; j < n && i < names.size(); ++j)
+        if (keys.channels[j] == names[i]) c = static_cast<int>(j);
+      if (c < 0) absent.emplace_back(i < names.size() ? names[i] : std::string_view("?"));
+      from.push_back(c);
+    }
+    if (!absent.empty() && !missing) {
+      std::string list, have;
+      for (const auto& a : absent) list += (list.empty() ? "'" : ", '") + a + "'";
+      for (const auto& c : keys.channels) have += (have.empty() ? "" : " ") + c;
+      throw OptionError(keys.source + " has no channel for the key shape member" +
+                        (absent.size() > 1 ? "s " : " ") + list + " (its channels: " + have +
+                        "); pass a `missing` list to leave them at 0");
+    }
+    if (missing) missing->insert(missing->end(), absent.begin(), absent.end());
+    return {std::move(from), like, true};
+  }
 }
 }  // namespace detail
 
@@ -346,47 +403,59 @@ KeySetOf<K> key_set_of(const KeySet& keys, std::vector<std::string>* missing = n
                 "coart: key_set_of<K>: K IS_NOT_A_KEY_SHAPE: specialize coart::KeyShapeTraits<K> "
                 "(Scalar, coeffs, zero_like, channel_names), or adapt K with "
                 "BOOST_HANA_DEFINE_STRUCT using one floating-point member type");
-  const auto n = keys.channels.size();
-  const auto names = channel_names<K>();
-  std::vector<int> from;
-  if constexpr (detail::EigenDynamicVector<K>) {
-    for (std::size_t c = 0; c < n; ++c) from.push_back(static_cast<int>(c));
-    KeySetOf<K> s = detail::map_key_set(keys, K(K::Zero(static_cast<Eigen::Index>(n))), from);
-    s.channels = keys.channels;
-    return s;
-  } else {
-    const K like = KeyShapeTraits<K>::zero_like(K{});
-    const auto size = static_cast<std::size_t>(coefficient_count(like));
-    if (names.empty()) {
-      if (size != n)
-        throw DimensionError(keys.source + ": " + std::to_string(n) + " channels for a key " +
-                             "shape type of " + std::to_string(size) + " coefficients");
-      for (std::size_t c = 0; c < n; ++c) from.push_back(static_cast<int>(c));
-      KeySetOf<K> s = detail::map_key_set(keys, like, from);
-      s.channels = keys.channels;
-      return s;
-    }
-    std::vector<std::string> absent;
-    for (std::size_t i = 0; i < size; ++i) {
-      int c = -1;
-      for (std::size_t j = 0; j < n && i < names.size(); ++j)
-        if (keys.channels[j] == names[i]) c = static_cast<int>(j);
-      if (c < 0) absent.emplace_back(i < names.size() ? names[i] : std::string_view("?"));
-      from.push_back(c);
-    }
-    if (!absent.empty() && !missing) {
-      std::string list, have;
-      for (const auto& a : absent) list += (list.empty() ? "'" : ", '") + a + "'";
-      for (const auto& c : keys.channels) have += (have.empty() ? "" : " ") + c;
-      throw OptionError(keys.source + " has no channel for the key shape member" +
-                        (absent.size() > 1 ? "s " : " ") + list + " (its channels: " + have +
-                        "); pass a `missing` list to leave them at 0");
-    }
-    if (missing) missing->insert(missing->end(), absent.begin(), absent.end());
-    KeySetOf<K> s = detail::map_key_set(keys, like, from);
+  const detail::ChannelMap<K> map = detail::channel_map<K>(keys, missing);
+  KeySetOf<K> s = detail::map_key_set(keys, map.like, map.from);
+  if (map.named) {
+    const auto names = channel_names<K>();
     s.channels.assign(names.begin(), names.end());
-    return s;
+  } else {
+    s.channels = keys.channels;
   }
+  return s;
+}
+
+/// Channel-space overrides (KeyOverride, over `keys.channels`) as overrides of the key set
+/// key_set_of<K>(keys): each coefficient of K takes its channel's value (NaN = keep, and a
+/// coefficient without a channel keeps the key); index and gain are kept. Values of another
+/// size than the channels throw DimensionError (for dynamic Eigen vectors, when sampled).
+///
+///     auto mouth = coart::key_set_of<ArkitMouth>(file.key_set);
+///     auto ov = coart::key_overrides_of<ArkitMouth>(file.key_set, file.overrides);
+///     auto a = coart::synthesize(model, phones, mouth, {}, std::span<const
+///     coart::KeyOverrideOf<ArkitMouth>>(ov));
+template <class K>
+std::vector<KeyOverrideOf<K>> key_overrides_of(const KeySet& keys,
+                                               std::span<const KeyOverride> overrides) {
+  static_assert(KeyShape<K>,
+                "coart: key_overrides_of<K>: K IS_NOT_A_KEY_SHAPE: specialize "
+                "coart::KeyShapeTraits<K> (Scalar, coeffs, zero_like, channel_names)");
+  std::vector<KeyOverrideOf<K>> out;
+  if (overrides.empty()) return out;
+  std::vector<std::string> absent;  // coefficients without a channel keep the key
+  const detail::ChannelMap<K> map = detail::channel_map<K>(keys, &absent);
+  using T = KeyShapeTraits<K>;
+  using Scalar = typename T::Scalar;
+  for (const auto& o : overrides) {
+    KeyOverrideOf<K> k{o.index, std::nullopt, o.gain};
+    if constexpr (detail::EigenDynamicVector<K>) {
+      if (o.values.size()) k.values = K(o.values.template cast<Scalar>());
+    } else if (o.values.size()) {
+      if (o.values.size() != static_cast<Eigen::Index>(keys.channels.size()))
+        throw DimensionError("key override for phone " + std::to_string(o.index) + ": " +
+                             std::to_string(o.values.size()) + " values for " +
+                             std::to_string(keys.channels.size()) + " channels");
+      K v = map.like;
+      auto c = T::coeffs(v);
+      for (Eigen::Index i = 0; i < c.size(); ++i) {
+        const int ch = map.from[static_cast<std::size_t>(i)];
+        c[i] =
+            ch >= 0 ? static_cast<Scalar>(o.values[ch]) : std::numeric_limits<Scalar>::quiet_NaN();
+      }
+      k.values = std::move(v);
+    }
+    out.push_back(std::move(k));
+  }
+  return out;
 }
 
 namespace detail {
@@ -403,9 +472,9 @@ std::vector<Mesh> mesh_deltas(const KeySet& keys, const Mesh& neutral,
   if (names.size() != shapes.size())
     throw DimensionError("mesh_key_set: " + std::to_string(names.size()) + " names for " +
                          std::to_string(shapes.size()) + " shapes");
-  if (keys.origin.size() != keys.keys.cols())
+  if (keys.origin.size() != keys.phone_keys.cols())
     throw DimensionError(keys.source + ": an origin of " + std::to_string(keys.origin.size()) +
-                         " values for " + std::to_string(keys.keys.cols()) + " key columns");
+                         " values for " + std::to_string(keys.phone_keys.cols()) + " key columns");
   const auto size = T::coeffs(neutral).size();
   std::vector<Mesh> deltas(keys.channels.size(), T::zero_like(neutral));
   std::vector<bool> has(keys.channels.size(), false);
@@ -423,12 +492,12 @@ std::vector<Mesh> mesh_deltas(const KeySet& keys, const Mesh& neutral,
     for (std::size_t c = 0; c < has.size(); ++c)
       if (!has[c]) missing->push_back(keys.channels[c]);
   std::vector<Mesh> out;
-  for (Eigen::Index p = 0; p < keys.keys.rows(); ++p) {
+  for (Eigen::Index p = 0; p < keys.phone_keys.rows(); ++p) {
     Mesh m = T::zero_like(neutral);
     auto v = T::coeffs(m);
     for (std::size_t c = 0; c < has.size(); ++c)
       if (has[c])
-        v += static_cast<Scalar>(keys.keys(p, static_cast<Eigen::Index>(c)) -
+        v += static_cast<Scalar>(keys.phone_keys(p, static_cast<Eigen::Index>(c)) -
                                  keys.origin[static_cast<Eigen::Index>(c)]) *
              T::coeffs(deltas[c]);
     out.push_back(std::move(m));
@@ -457,7 +526,7 @@ KeySetOf<Mesh> mesh_key_set(const KeySet& keys, const Mesh& neutral,
   s.origin = neutral;
   for (auto& d : detail::mesh_deltas(keys, neutral, names, shapes, missing)) {
     T::coeffs(d) += T::coeffs(neutral);
-    s.keys.push_back(std::move(d));
+    s.phone_keys.push_back(std::move(d));
   }
   return s;
 }

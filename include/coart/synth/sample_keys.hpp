@@ -42,16 +42,16 @@ class SampleKeys {
  public:
   /// Keeps a reference to `set`: it must outlive the samples.
   explicit SampleKeys(const KeySetOf<K>& set) : set_(&set) {
-    if (set.keys.empty()) throw DimensionError(set.source + ": no key shapes");
+    if (set.phone_keys.empty()) throw DimensionError(set.source + ": no key shapes");
     set.sample_key(0, nullptr, silence_);
     scratch_ = silence_;
   }
 
   /// Add the next sample: phone p's key, with `o` (replaced coefficients, a gain) when given.
   void add(PhoneId p, const KeyOverrideOf<K>* o = nullptr) {
-    if (p >= set_->keys.size())
+    if (p >= set_->phone_keys.size())
       throw DimensionError(set_->source + ": phone id " + std::to_string(p) +
-                           " beyond the key set's " + std::to_string(set_->keys.size()));
+                           " beyond the key set's " + std::to_string(set_->phone_keys.size()));
     K k = silence_;
     set_->sample_key(p, o, k);
     keys_.push_back(std::move(k));

@@ -91,6 +91,7 @@ class StreamOf {
 
   /// The plan so far (committed segments only).
   const PlanType& plan() const { return plan_; }
+  /// How many frames went to the sink so far.
   std::size_t frames_emitted() const { return next_frame_; }
 
  private:
@@ -146,7 +147,7 @@ class Stream {
   Stream(const M& model, Policy policy, const KeySet& keys, const SynthOptions& o = {},
          StreamOptions so = {}, std::span<const KeyOverride> overrides = {})
       : keys_(std::make_unique<const KeySetOf<Eigen::VectorXd>>(key_set_of<Eigen::VectorXd>(keys))),
-        overrides_(detail::channel_overrides(overrides)),
+        overrides_(key_overrides_of<Eigen::VectorXd>(keys, overrides)),
         stream_(model, std::move(policy), *keys_, o, so,
                 std::span<const KeyOverrideOf<Eigen::VectorXd>>(overrides_)),
         row_(static_cast<Eigen::Index>(keys.channels.size())) {}
@@ -165,6 +166,7 @@ class Stream {
 
   /// The plan so far (committed segments only).
   const PlanType& plan() const { return stream_.plan(); }
+  /// How many frames went to the sink so far.
   std::size_t frames_emitted() const { return stream_.frames_emitted(); }
 
  private:

@@ -19,6 +19,7 @@
 ///     coart::AnimationOf<ArkitMouth> m = coart::synthesize(model, phones, mouth, {.fps = 60});
 ///     float jaw = m.frames[0].jawOpen;
 
+#include <coart/model/midpoint_samples.hpp>
 #include <coart/phone/alignment.hpp>
 #include <coart/prep/motion_track.hpp>
 #include <coart/synth/key_set.hpp>
@@ -112,11 +113,11 @@ class SynthSamples {
   void add(const TimedPhone& p, std::size_t index) {
     if (!std::isfinite(p.start) || !std::isfinite(p.end) || p.end < p.start)
       throw OptionError("phone " + std::to_string(index) + " ('" + p.label + "'): bad times");
-    const double t = p.mid() + o_.lag;
+    const double t = midpoint_sample_time(p, o_.lag);
     if (!times.empty() && t < times.back())
       throw OptionError("phone " + std::to_string(index) + " ('" + p.label +
                         "') starts before the one before it: phones must come in time order");
-    if (p.id >= keys.key_set().keys.size())
+    if (p.id >= keys.key_set().phone_keys.size())
       throw DimensionError("phone " + std::to_string(index) + " ('" + p.label +
                            "') is outside the model's phone set");
     const KeyOverrideOf<K>* ov = nullptr;
@@ -136,8 +137,8 @@ class SynthSamples {
  private:
   template <class M>
   static const KeySetOf<K>& checked(const M& model, const KeySetOf<K>& set, const SynthOptions& o) {
-    if (set.keys.size() != model.info.phones.size())
-      throw DimensionError(set.source + ": " + std::to_string(set.keys.size()) +
+    if (set.phone_keys.size() != model.info.phones.size())
+      throw DimensionError(set.source + ": " + std::to_string(set.phone_keys.size()) +
                            " key shapes for the model's " +
                            std::to_string(model.info.phones.size()) + " phones");
     if (!(o.fps > 0) || !std::isfinite(o.fps)) throw OptionError("synthesis: fps must be > 0");
@@ -254,17 +255,6 @@ void check_synthesis_input(const PhoneSequence& phones, const std::string& sourc
                         " phones");
 }
 
-/// A channel KeySet's overrides for its KeySetOf<Eigen::VectorXd>.
-inline std::vector<KeyOverrideOf<Eigen::VectorXd>> channel_overrides(
-    std::span<const KeyOverride> overrides) {
-  std::vector<KeyOverrideOf<Eigen::VectorXd>> out;
-  for (const auto& o : overrides)
-    out.push_back({o.index,
-                   o.values.size() ? std::optional<Eigen::VectorXd>(o.values) : std::nullopt,
-                   o.gain});
-  return out;
-}
-
 /// synthesize() of any key-shape set, with `planner` (made from o.plan when null).
 template <class M, class Policy, class S, class K, class A, class Into>
 void synthesize_into(const M& model, Planner<M, Policy, S>* planner, const PhoneSequence& phones,
@@ -285,7 +275,7 @@ Animation synthesize_channels(const M& model, Planner<M, Policy, S>* planner,
                               const SynthOptions& o, std::span<const KeyOverride> overrides) {
   check_synthesis_input(phones, keys.source, overrides);
   const auto set = key_set_of<Eigen::VectorXd>(keys);
-  const auto ov = channel_overrides(overrides);
+  const auto ov = key_overrides_of<Eigen::VectorXd>(keys, overrides);
   Animation a;
   a.channels = keys.channels;
   synthesize_into(model, planner, phones, set, o,
