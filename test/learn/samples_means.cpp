@@ -36,6 +36,11 @@ coart::MotionTrack take() {
   }
   return m;
 }
+coart::DatasetOptions mouth() {
+  coart::DatasetOptions o;
+  o.channels = "jaw*,mouth*";
+  return o;
+}
 coart::PhoneSequence take_phones() {
   coart::PhoneSequence s;
   s.phones = {phone(1, 0.0, 0.2), phone(2, 0.2, 0.4), phone(1, 0.4, 0.5), phone(3, 0.7, 0.8),
@@ -46,7 +51,7 @@ coart::PhoneSequence take_phones() {
 
 TEST_CASE("build_dataset: selected channels, pieces split at long gaps, phones in range") {
   coart::TakeInput in{take(), take_phones()};
-  const coart::Dataset ds = coart::build_dataset({in});
+  const coart::Dataset ds = coart::build_dataset({in}, mouth());
   CHECK(ds.channels == std::vector<std::string>{"jawOpen", "mouthClose"});
   REQUIRE(ds.pieces.size() == 2);
   CHECK(ds.pieces[0].times.front() == 0);
@@ -60,7 +65,7 @@ TEST_CASE("build_dataset: selected channels, pieces split at long gaps, phones i
   CHECK((back - ds.pieces[1].channels).norm() < 1e-9);
   // a range keeps the phones inside it
   coart::TakeInput ranged{take(), take_phones(), 0.15, 0.9};
-  const coart::Dataset r = coart::build_dataset({ranged});
+  const coart::Dataset r = coart::build_dataset({ranged}, mouth());
   REQUIRE(r.pieces.size() == 2);
   for (const auto& p : r.pieces) {  // each piece lists the take's phones inside the range
     REQUIRE(p.phones.size() == 3);
@@ -70,11 +75,12 @@ TEST_CASE("build_dataset: selected channels, pieces split at long gaps, phones i
   CHECK_THROWS_AS(coart::build_dataset({}), coart::OptionError);
   coart::TakeInput other{take(), take_phones()};
   other.motion.channels[2] = "mouthFunnel";
-  CHECK_THROWS_AS(coart::build_dataset({in, other}), coart::DimensionError);
+  CHECK_THROWS_AS(coart::build_dataset({in, other}, mouth()), coart::DimensionError);
 }
 
 TEST_CASE("Dataset::utterances(lag) moves the phones by +lag into motion time") {
-  const coart::Dataset ds = coart::build_dataset({coart::TakeInput{take(), take_phones()}});
+  const coart::Dataset ds =
+      coart::build_dataset({coart::TakeInput{take(), take_phones()}}, mouth());
   const auto us = ds.utterances(0.05);
   REQUIRE(us.size() == 2);
   CHECK(us[0].phones.phones[1].start == doctest::Approx(0.25));
@@ -115,7 +121,8 @@ TEST_CASE("phone_means: per-phone means of the sample frames over every utteranc
 }
 
 TEST_CASE("phone_mean_key_shapes: the means of the sample frames, NaN for unseen phones") {
-  const coart::Dataset ds = coart::build_dataset({coart::TakeInput{take(), take_phones()}});
+  const coart::Dataset ds =
+      coart::build_dataset({coart::TakeInput{take(), take_phones()}}, mouth());
   const auto ks = coart::phone_mean_key_shapes(ds, 0.0, 5);
   // phone 1: mids 0.1 and 0.45 -> jawOpen 0.1, 0.45; phone 2: 0.3 and 0.9; phone 3: 0.75
   CHECK(ks.counts == std::vector<std::uint32_t>{0, 2, 2, 1, 0});
@@ -180,7 +187,8 @@ TEST_CASE("pca_reconstruct and data_key_shapes: through the PCA; unseen phones t
 }
 
 TEST_CASE("blend_pieces and solve_blend_keys: keys solved for a blend give its frames back") {
-  const coart::Dataset ds = coart::build_dataset({coart::TakeInput{take(), take_phones()}});
+  const coart::Dataset ds =
+      coart::build_dataset({coart::TakeInput{take(), take_phones()}}, mouth());
   const auto pieces = coart::blend_pieces(ds, 0.0);
   // piece 0: mids 0.1, 0.3, 0.45 (frames 0.1..0.45); piece 1: 0.75, 0.9
   REQUIRE(pieces.size() == 2);
