@@ -1,37 +1,25 @@
-// Learning, describing, evaluating and synthesizing with models of one compile-time order N, for
-// the degrees First..Last: included by learn_order2.cpp .. learn_order4.cpp (learn, info; degrees
-// 1..4) and learn_order2_high.cpp .. (degrees 5..8), eval_order2.cpp .. eval_order4.cpp and
-// eval_order2_high.cpp .. (eval, synth), so that the instantiations build in parallel and no
-// translation unit holds more than four degrees. What does not depend on the degree is compiled
-// once (compiled.hpp).
+// Learning, describing, evaluating and synthesizing with the models of one part of the tool's
+// model types (ToolParts in commands.hpp: one order, four degrees): included by learn_order2.cpp
+// .. learn_order4.cpp (learn, sweep, info; degrees 1..4) and learn_order2_high.cpp .. (degrees
+// 5..8), eval_order2.cpp .. eval_order4.cpp and eval_order2_high.cpp .. (eval, synth), so that
+// the instantiations build in parallel. The library's dispatchers (model/visit_model_type.hpp,
+// io/visit_model_file.hpp) pick the type within the part. What does not depend on the type is
+// compiled once (compiled.hpp).
 #pragma once
 
 #include "commands.hpp"
 #include "compiled.hpp"
 
 #include <coart/io/model_json.hpp>
+#include <coart/io/visit_model_file.hpp>
+#include <coart/learn/degree_sweep.hpp>
+#include <coart/learn/learn_recipe.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/learn/solve_key_shapes.hpp>
+#include <coart/model/visit_model_type.hpp>
 #include <coart/synth/synthesize.hpp>
 
-#include <boost/hana/for_each.hpp>
-#include <boost/hana/range.hpp>
-
 namespace coart::tool {
-
-template <int N, int First, int Last, class F>
-auto with_degree(int degree, F&& f) {
-  nlohmann::json result;
-  bool found = false;
-  boost::hana::for_each(boost::hana::range_c<int, First, Last + 1>, [&](auto d) {
-    if (decltype(d)::value == degree) {
-      result = f.template operator()<Model<Degree<decltype(d)::value>, MaxOrder<N>>>();
-      found = true;
-    }
-  });
-  if (!found) throw OptionError("the degree must be 1..8, not " + std::to_string(degree));
-  return result;
-}
 
 template <class M>
 nlohmann::json describe(const M& m, std::size_t bytes) {
@@ -72,16 +60,19 @@ nlohmann::json describe(const M& m, std::size_t bytes) {
   return j;
 }
 
-template <int N, int First, int Last>
-nlohmann::json learn_order(const LearnJob& job) {
-  return with_degree<N, First, Last>(job.degree, [&]<class M>() {
-    LearnOptions o;
-    o.shrink = job.shrink;
-    o.progress = [](int order, std::size_t done, std::size_t total) {
-      progress("learning order " + std::to_string(order) + ": " + std::to_string(done) + "/" +
-               std::to_string(total) + " pieces");
-    };
-    M m = learn<M>(job.dataset->utterances(job.lag), o);
+inline LearnOptions learn_options_with_progress(const LearnRecipe& r) {
+  LearnOptions o = learn_options(r);
+  o.progress = [](int order, std::size_t done, std::size_t total) {
+    progress("learning order " + std::to_string(order) + ": " + std::to_string(done) + "/" +
+             std::to_string(total) + " pieces");
+  };
+  return o;
+}
+
+template <class Part>
+nlohmann::json learn_part(const LearnJob& job) {
+  return Part::visit(job.recipe.degree, job.recipe.order, [&]<class M>() {
+    M m = learn<M>(job.dataset->utterances(job.lag), learn_options_with_progress(job.recipe));
     progress_done();
     m.info.lag = job.lag;
     m.info.pca_covered = job.dataset->pca.covered();
@@ -96,22 +87,13 @@ nlohmann::json learn_order(const LearnJob& job) {
     m.info.cm_theta = cm.theta;
     m.info.cm_c = cm.c;
     nlohmann::json ridge_search, exponent;
-    if (job.key_ridge != 0) {  // > 0 given, < 0 cross-validated; every method gets its own keys
+    if (job.recipe.fits_blends()) {  // every method gets its own keys
       BlendFitOptions bo;
-      bo.ridge = std::max(job.key_ridge, 0.0);
-      bo.shrink = job.blend_shrink;
-      bo.gain = job.gain;
-      bo.range_target = job.range_target;
-      const std::string features = "," + job.dominance + ",";
-      for (const auto& f : detail::split(job.dominance, ",", false))
-        if (f != "auto" && f != "c" && f != "timing" && f != "undershoot" && f != "none")
-          throw OptionError("--dominance '" + job.dominance + "': '" + std::string(f) +
-                            "' is not one of auto, c, timing, undershoot, none");
-      bo.learned_c = features.find(",c,") != std::string::npos      ? Learn::yes
-                     : features.find(",auto,") != std::string::npos ? Learn::by_folds
-                                                                    : Learn::no;
-      bo.learned_timing = features.find(",timing,") != std::string::npos;
-      bo.learned_undershoot = features.find(",undershoot,") != std::string::npos;
+      try {
+        bo = blend_fit_options(job.recipe);
+      } catch (const OptionError& e) {  // "coart: dominance '...': ..."
+        throw OptionError("--" + std::string(e.what()).substr(7));
+      }
       bo.progress = [](const std::string& what) { progress(what); };
       const BlendFit bf = fit_blends(*job.dataset, job.lag, m.info, bo);
       m.info.blends = bf.blends;
@@ -139,10 +121,17 @@ nlohmann::json learn_order(const LearnJob& job) {
   });
 }
 
-template <int N, int First, int Last>
-nlohmann::json info_order(const ModelJob& job) {
-  return with_degree<N, First, Last>(job.degree, [&]<class M>() {
-    const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+template <class Part>
+SweepRow sweep_part(const LearnJob& job) {
+  return Part::visit(job.recipe.degree, job.recipe.order, [&]<class M>() {
+    return sweep_row<M>(job.dataset->utterances(job.lag), learn_options_with_progress(job.recipe),
+                        [](SweepRow& row, const M& m) { row.bytes = model_to_bytes(m).size(); });
+  });
+}
+
+template <class Part>
+nlohmann::json info_part(const ModelJob& job) {
+  return visit_model_file<Part>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     check_model_phones(m.info, job.model_path);
     M bare = m;
     bare.info.key_shapes.reset();
@@ -197,10 +186,9 @@ nlohmann::json report_data(const M& m, const EvalResult& r,
   return {{"times", r.times}, {"trajectories", traj}, {"ngrams", ngrams}};
 }
 
-template <int N, int First, int Last>
-nlohmann::json eval_order(const EvalJob& job) {
-  return with_degree<N, First, Last>(job.degree, [&]<class M>() {
-    const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+template <class Part>
+nlohmann::json eval_part(const EvalJob& job) {
+  return visit_model_file<Part>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     check_model_phones(m.info, job.model_path);
     EvalOptions o;
     o.range_start = job.range_start;
@@ -232,11 +220,10 @@ inline bool zero_is_rest(const std::vector<std::string>& channels) {
   return !channels.empty();
 }
 
-template <int N, int First, int Last>
-SynthResult synth_order(const SynthJob& job) {
+template <class Part>
+SynthResult synth_part(const SynthJob& job) {
   SynthResult out;
-  out.summary = with_degree<N, First, Last>(job.degree, [&]<class M>() {
-    const M m = model_from_bytes<M>(job.model_bytes, job.model_path);
+  out.summary = visit_model_file<Part>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     check_model_phones(m.info, job.model_path);
     const ModelInfo::Blend* dom = job.method == "ngram" || (job.method == "auto" && job.paper)
                                       ? nullptr

@@ -1,8 +1,11 @@
 // The coart tool's subcommands: each file adds one to the CLI11 app and returns its action.
 #pragma once
 
+#include <coart/io/visit_model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/learn/dataset.hpp>
+#include <coart/learn/learn_recipe.hpp>
+#include <coart/model/visit_model_type.hpp>
 #include <coart/synth/synthesize.hpp>
 #include <coart/synth/visemes.hpp>
 
@@ -23,6 +26,7 @@ class Validator;
 namespace coart {
 struct EvalResult;
 enum class KeySource;
+struct SweepRow;
 }  // namespace coart
 
 namespace coart::tool {
@@ -70,7 +74,9 @@ std::string lower_extension(const std::string& path);
 void progress(const std::string& message);
 void progress_done();
 
-/// Options shared by learn and sweep: the input pairs, channels, lag, PCA.
+/// Options shared by learn, sweep and cv: the input pairs, channels, lag, PCA, and the learning
+/// recipe: --preset picks one (learn_recipe), the options given explicitly override its fields
+/// (read_takes applies the preset after parsing).
 struct InputOptions {
   std::vector<std::string> motion, align, range;
   std::string channels = arkit_mouth_channels;  ///< without --channels: by the first motion
@@ -80,44 +86,55 @@ struct InputOptions {
   bool raw_pca = false;            ///< choose the PCA subspace on raw channels, units not balanced
   std::string normalize = "auto";  ///< per-recording centre: auto, none, mean, rest
   bool normalize_scale = false;    ///< and per-channel scale
-  int order = 3;
-  double shrink = 5;
   std::string preset = "best";
-  double key_ridge = -1;           ///< < 0: chosen by cross-validation on the training part
-  double blend_shrink = 0.1;       ///< the blends' pull toward the shared dominance (chosen by cv)
-  std::string dominance = "none";  ///< what the learned dominance blend learns (chosen by cv)
-  bool gain = false;               ///< apply each blend's output gain fitted by cross-validation
-  double range_target = 0.9;       ///< the held-out range ratio the articulation aims at
+  LearnRecipe recipe = learn_recipe("best");  ///< --degree, --order, --shrink, --key-ridge ...
   CLI::App* cmd = nullptr;
 };
 void add_input_options(CLI::App* cmd, InputOptions& o);
-/// Read the files and build the PCA dataset (progress on stderr).
+/// Read the files and build the PCA dataset (progress on stderr); applies the preset.
 Dataset load_inputs(InputOptions& o);
-/// The two halves of load_inputs: read the input pairs (with their ranges), then build.
+/// The two halves of load_inputs: read the input pairs (with their ranges; applies the preset to
+/// the recipe's fields not given on the command line), then build.
 std::vector<TakeInput> read_takes(InputOptions& o);
 Dataset build_inputs(const InputOptions& o, const std::vector<TakeInput>& takes);
 /// The lag: a number, or "auto" (searched on the dataset; returns the search too).
 double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report);
 
+/// The tool's model types in six parts, each compiled in its own translation units
+/// (learn_order2.cpp, learn_order2_high.cpp, .., eval_order2.cpp, ..): they build in parallel and
+/// none holds more than four degrees. The functions below come in six, one per part, in this
+/// order; ToolParts::of(degree, order) picks one.
+using ToolParts = ModelTypeParts<ModelTypes<1, 4, 2, 2>, ModelTypes<5, 8, 2, 2>,  //
+                                 ModelTypes<1, 4, 3, 3>, ModelTypes<5, 8, 3, 3>,  //
+                                 ModelTypes<1, 4, 4, 4>, ModelTypes<5, 8, 4, 4>>;
+template <std::size_t I>
+using ToolPart = ToolParts::Part<I>;
+
+/// fns[part](job) for the part that holds (degree, order).
+template <class F, class Job>
+auto call_by_part(const std::array<F, ToolParts::size>& fns, int degree, int order,
+                  const Job& job) {
+  return fns[ToolParts::of(degree, order)](job);
+}
+
 struct LearnJob {
   const Dataset* dataset = nullptr;
   double lag = 0;
-  int degree = 3;
-  int order = 3;
-  double shrink = 0;
+  LearnRecipe recipe;  ///< degree, order, lambda; key_ridge != 0: key shapes and blends
   std::string out;
-  double key_ridge = 0;  ///< != 0: key shapes for every method (> 0 this ridge, < 0 by CV)
-  double blend_shrink = 0.1;
-  std::string dominance = "none";
-  bool gain = false;
-  double range_target = 0.9;
 };
-/// Learn with the job's order (2..4) and degree, save, return a summary.
+/// Learn with the job's degree and order, save, return a summary.
 nlohmann::json learn_any(const LearnJob&);
-/// Learn with the compile-time order N and the runtime degree, save, return a summary.
+/// learn_any for one part of the model types.
 nlohmann::json learn_order2(const LearnJob&);
 nlohmann::json learn_order3(const LearnJob&);
 nlohmann::json learn_order4(const LearnJob&);
+/// One row of coart sweep: learn the job's degree and order (sweep_row, no key shapes or
+/// blends), with the size of its model file in SweepRow::bytes.
+SweepRow sweep_any(const LearnJob&);
+SweepRow sweep_order2(const LearnJob&);
+SweepRow sweep_order3(const LearnJob&);
+SweepRow sweep_order4(const LearnJob&);
 /// A model file read once: its bytes, where it came from, and its header's degree and order.
 struct ModelJob {
   std::string model_bytes, model_path;
@@ -127,13 +144,12 @@ struct ModelJob {
   void load_model(const std::string& path);
 };
 
-/// fns[max_order - 2](job): the instantiation for the model file's order (2..4).
+/// fns[part](job) for the part that holds the model file's degree and order (ParseError naming the
+/// file for an order the tool does not compile: check_model_file_type).
 template <class F, class Job>
-auto call_by_order(const std::array<F, 3>& fns, const Job& job) {
-  if (job.max_order < 2 || job.max_order > 4)
-    throw ParseError(Location{job.model_path}, "max order " + std::to_string(job.max_order) +
-                                                   " is not supported by this tool (2..4)");
-  return fns[static_cast<std::size_t>(job.max_order - 2)](job);
+auto call_by_part(const std::array<F, ToolParts::size>& fns, const Job& job) {
+  check_model_file_type(job.degree, job.max_order, job.model_path);
+  return call_by_part(fns, job.degree, job.max_order, job);
 }
 
 struct EvalJob : ModelJob {
@@ -216,8 +232,10 @@ nlohmann::json info_order3(const ModelJob&);
 nlohmann::json info_order4(const ModelJob&);
 
 /// The degrees 5..8 of each order, in their own translation units (learn_order2_high.cpp ..,
-/// eval_order2_high.cpp ..): the functions above take the degrees 1..4 and call these for the
-/// rest.
+/// eval_order2_high.cpp ..); the functions above take the degrees 1..4.
+SweepRow sweep_order2_high(const LearnJob&);
+SweepRow sweep_order3_high(const LearnJob&);
+SweepRow sweep_order4_high(const LearnJob&);
 nlohmann::json learn_order2_high(const LearnJob&);
 nlohmann::json learn_order3_high(const LearnJob&);
 nlohmann::json learn_order4_high(const LearnJob&);

@@ -114,7 +114,9 @@ Action add_eval(CLI::App& app) {
 }
 
 nlohmann::json run_eval(const EvalJob& job) {
-  return call_by_order(std::array{eval_order2, eval_order3, eval_order4}, job);
+  return call_by_part(std::array{eval_order2, eval_order2_high, eval_order3, eval_order3_high,
+                                 eval_order4, eval_order4_high},
+                      job);
 }
 
 }  // namespace coart::tool
@@ -212,24 +214,22 @@ Action add_cv(CLI::App& app) {
       "k-fold cross-validation over contiguous time blocks: learn on the other blocks, score "
       "each held-out block beside the baselines");
   auto o = std::make_shared<InputOptions>();
-  auto degree = std::make_shared<int>(3);
   auto folds = std::make_shared<int>(4);
   auto by_take = std::make_shared<bool>(false);
   auto json = std::make_shared<bool>(false);
   add_input_options(cmd, *o);
-  cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
-      ->check(finite_range(1, 8))
+  cmd->add_option("--degree", o->recipe.degree, "Polynomial degree of the curves, 1..8")
+      ->check(finite_range(model_degree_min, model_degree_max))
       ->capture_default_str();
-  cmd->add_option("--key-ridge", o->key_ridge, "As for learn (default: cross-validated)")
+  cmd->add_option("--key-ridge", o->recipe.key_ridge, "As for learn (default: cross-validated)")
       ->check(finite_non_negative());
   cmd->add_option("--folds", *folds, "Contiguous time blocks per take")
       ->check(finite_range(2, 50))
       ->capture_default_str();
   cmd->add_flag("--by-take", *by_take, "Leave one take out instead (needs two takes or more)");
   cmd->add_flag("--json", *json, "Print JSON");
-  return [cmd, o, degree, folds, by_take, json]() {
+  return [cmd, o, folds, by_take, json]() {
     if (!cmd->parsed()) return -1;
-    if (cmd->count("--key-ridge") == 0 && o->preset == "paper") o->key_ridge = 0;
     const std::vector<TakeInput> takes = read_takes(*o);
     if (*by_take && takes.size() < 2)
       throw OptionError("--by-take needs two --motion/--align pairs or more");
@@ -269,11 +269,7 @@ Action add_cv(CLI::App& app) {
       }
       const Dataset ds = build_inputs(*o, train);
       const double lag = resolve_lag(*o, ds, nullptr);
-      LearnJob job{&ds, lag,          *degree,         o->order,    o->shrink,
-                   tmp, o->key_ridge, o->blend_shrink, o->dominance};
-      job.gain = o->gain;
-      job.range_target = o->range_target;
-      learn_any(job);
+      learn_any(LearnJob{&ds, lag, o->recipe, tmp});
       for (const auto& [i, e0, e1] : test) {
         EvalJob ej;
         ej.load_model(tmp);

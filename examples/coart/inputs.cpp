@@ -53,10 +53,10 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_flag("--raw-pca", o.raw_pca,
                 "Choose the PCA subspace on the raw channels (default: channels of different "
                 "units, FLAME's jaw radians and expression coefficients, weigh the same)");
-  cmd->add_option("--order", o.order, "Highest n-gram order, 2..4")
-      ->check(finite_range(2, 4))
+  cmd->add_option("--order", o.recipe.order, "Highest n-gram order, 2..4")
+      ->check(finite_range(model_order_min, model_order_max))
       ->capture_default_str();
-  cmd->add_option("--shrink", o.shrink,
+  cmd->add_option("--shrink", o.recipe.shrink,
                   "Shrinkage lambda toward parent curves (0 = the paper; default by --preset)")
       ->check(finite_non_negative())
       ->capture_default_str();
@@ -66,22 +66,22 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "An explicit --shrink wins")
       ->check(CLI::IsMember({"paper", "best"}))
       ->capture_default_str();
-  cmd->add_option("--blend-shrink", o.blend_shrink,
+  cmd->add_option("--blend-shrink", o.recipe.blend_shrink,
                   "Pull of the per-class dominance parameters toward the shared ones (strength / "
                   "class count), for the Cohen-Massaro baseline and the learned dominance blend")
       ->check(finite_non_negative())
       ->capture_default_str();
-  cmd->add_option("--dominance", o.dominance,
+  cmd->add_option("--dominance", o.recipe.dominance,
                   "What the learned dominance blend learns beyond per-class alpha and theta: a "
                   "comma list of c (exponent per class), auto (c when the training folds say it "
                   "predicts held-out blocks better), timing (target position in the phone), "
                   "undershoot (short phones reach less of their key); 'none' for neither")
       ->capture_default_str();
-  cmd->add_flag("--gain-fit,!--no-gain-fit", o.gain,
+  cmd->add_flag("--gain-fit,!--no-gain-fit", o.recipe.gain,
                 "Scale each method's keys per channel by the gain cross-validation fits (blended "
                 "keys keep only part of the motion); off by default: it did not carry to "
                 "held-out blocks under coart cv");
-  cmd->add_option("--range-target", o.range_target,
+  cmd->add_option("--range-target", o.recipe.range_target,
                   "The cross-validated range ratio (std of prediction / std of capture) that "
                   "synthesis's default articulation aims at")
       ->check(finite_range(0.1, 2.0))
@@ -107,10 +107,28 @@ void check_overlap(const TakeInput& t, const std::string& motion, const std::str
     std::fprintf(stderr, "coart: warning: %s covers only %.0f%% of %s (%s)\n", motion.c_str(),
                  100 * overlap / (a1 - a0), align.c_str(), span(a0, a1).c_str());
 }
+
+/// The preset's recipe, with the fields given on the command line kept.
+void apply_preset(InputOptions& o) {
+  const LearnRecipe given = o.recipe;
+  o.recipe = learn_recipe(o.preset);
+  auto keep = [&](const char* option, auto field) {
+    const CLI::Option* opt = o.cmd->get_option_no_throw(option);
+    if (opt && opt->count() > 0) o.recipe.*field = given.*field;
+  };
+  keep("--degree", &LearnRecipe::degree);
+  keep("--order", &LearnRecipe::order);
+  keep("--shrink", &LearnRecipe::shrink);
+  keep("--key-ridge", &LearnRecipe::key_ridge);
+  keep("--blend-shrink", &LearnRecipe::blend_shrink);
+  keep("--dominance", &LearnRecipe::dominance);
+  keep("--gain-fit", &LearnRecipe::gain);
+  keep("--range-target", &LearnRecipe::range_target);
+}
 }  // namespace
 
 std::vector<TakeInput> read_takes(InputOptions& o) {
-  if (o.cmd->count("--shrink") == 0) o.shrink = o.preset == "paper" ? 0.0 : 5.0;
+  apply_preset(o);
   if (o.motion.size() != o.align.size())
     throw OptionError(std::to_string(o.motion.size()) + " --motion files for " +
                       std::to_string(o.align.size()) + " --align files: give them in pairs");

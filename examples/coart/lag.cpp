@@ -21,9 +21,9 @@ double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* rep
     return lag;
   }
   LagOptions lo;
-  lo.learn.shrink = o.shrink;
+  lo.learn = learn_options(o.recipe);
   progress("searching the lag in -0.3..0.3 s");
-  const LagSearch s = estimate_lag<Model<Degree<3>, MaxOrder<2>>>(ds, lo);
+  const LagSearch s = estimate_lag(ds, lo);  // LagSearchModel: cubic diphones
   progress_done();
   if (report)
     (*report)["lag"] = {{"value", s.best},

@@ -9,6 +9,7 @@
 #undef COART_DETAIL_INSIDE
 
 #include <coart/io/model_file.hpp>
+#include <coart/learn/degree_sweep.hpp>
 
 #include <unistd.h>
 #include <cstdio>
@@ -46,26 +47,28 @@ void progress_done() {
 }
 
 nlohmann::json learn_any(const LearnJob& job) {
-  switch (job.order) {
-    case 2: return learn_order2(job);
-    case 3: return learn_order3(job);
-    case 4: return learn_order4(job);
-    default: throw OptionError("the order must be 2..4, not " + std::to_string(job.order));
-  }
+  return call_by_part(std::array{learn_order2, learn_order2_high, learn_order3, learn_order3_high,
+                                 learn_order4, learn_order4_high},
+                      job.recipe.degree, job.recipe.order, job);
+}
+
+SweepRow sweep_any(const LearnJob& job) {
+  return call_by_part(std::array{sweep_order2, sweep_order2_high, sweep_order3, sweep_order3_high,
+                                 sweep_order4, sweep_order4_high},
+                      job.recipe.degree, job.recipe.order, job);
 }
 
 Action add_learn(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("learn", "Learn a co-articulation model from motion + alignment pairs");
   auto o = std::make_shared<InputOptions>();
-  auto degree = std::make_shared<int>(3);
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   add_input_options(cmd, *o);
-  cmd->add_option("--degree", *degree, "Polynomial degree of the curves, 1..8")
-      ->check(finite_range(1, 8))
+  cmd->add_option("--degree", o->recipe.degree, "Polynomial degree of the curves, 1..8")
+      ->check(finite_range(model_degree_min, model_degree_max))
       ->capture_default_str();
-  cmd->add_option("--key-ridge", o->key_ridge,
+  cmd->add_option("--key-ridge", o->recipe.key_ridge,
                   "Solve key shapes for each method's own blending (the learned curves, linear, "
                   "Cohen-Massaro, the learned dominance blend), pulled toward the phone means with "
                   "this ridge (frames' worth); default: chosen by 4-fold cross-validation over "
@@ -73,19 +76,15 @@ Action add_learn(CLI::App& app) {
       ->check(finite_non_negative());
   cmd->add_option("-o,--output", *out, "Model file to write")->required();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
-  return [cmd, o, degree, out, json]() {
+  return [cmd, o, out, json]() {
     if (!cmd->parsed()) return -1;
-    if (cmd->count("--key-ridge") == 0 && o->preset == "paper") o->key_ridge = 0;
     std::vector<std::string> inputs = o->motion;
     inputs.insert(inputs.end(), o->align.begin(), o->align.end());
     check_outputs_distinct(inputs, {*out});
     const Dataset ds = load_inputs(*o);
     nlohmann::json report;
     const double lag = resolve_lag(*o, ds, &report);
-    LearnJob job{&ds,  lag,          *degree,         o->order,    o->shrink,
-                 *out, o->key_ridge, o->blend_shrink, o->dominance};
-    job.gain = o->gain;
-    job.range_target = o->range_target;
+    const LearnJob job{&ds, lag, o->recipe, *out};
     nlohmann::json summary = learn_any(job);
     summary["output"] = *out;
     summary["lag_source"] = report["lag"]["source"];
@@ -106,8 +105,9 @@ Action add_learn(CLI::App& app) {
       std::printf("  order %d     %zu n-grams, %zu class n-grams, error %.4f\n",
                   ord["order"].get<int>(), ord["ngrams"].get<std::size_t>(),
                   ord["class_ngrams"].get<std::size_t>(), ord["error"].get<double>());
-    std::printf("  C(%d)        %.4f\n", *degree, summary["total_fitting_error"].get<double>());
-    if (o->key_ridge != 0)
+    std::printf("  C(%d)        %.4f\n", o->recipe.degree,
+                summary["total_fitting_error"].get<double>());
+    if (o->recipe.fits_blends())
       std::printf("  key shapes  phone means, and solved for each method (ridge %g%s)\n",
                   summary["key_ridge"].get<double>(),
                   summary.contains("key_ridge_search") ? ", cross-validated" : "");
@@ -147,29 +147,27 @@ Action add_sweep(CLI::App& app) {
   return [cmd, o, degrees, json]() {
     if (!cmd->parsed()) return -1;
     int a = 0, b = 0;
-    if (std::sscanf(degrees->c_str(), "%d-%d", &a, &b) != 2 || a < 1 || b > 8 || a > b)
+    if (std::sscanf(degrees->c_str(), "%d-%d", &a, &b) != 2 || a < model_degree_min ||
+        b > model_degree_max || a > b)
       throw OptionError("--degrees '" + *degrees + "': expected A-B within 1-8");
     const Dataset ds = load_inputs(*o);
     nlohmann::json report;
     const double lag = resolve_lag(*o, ds, &report);
     nlohmann::json rows = nlohmann::json::array();
-    for (int d = a; d <= b; ++d) {
+    for (int d = a; d <= b; ++d) {  // the library's sweep_row, one part of the types per degree
       progress("degree " + std::to_string(d));
-      LearnJob job{&ds, lag, d, o->order, o->shrink, ""};
-      job.gain = o->gain;
-      job.range_target = o->range_target;
-      const auto s = learn_any(job);
-      rows.push_back({{"degree", d},
-                      {"C", s["total_fitting_error"]},
-                      {"bytes", s["bytes_without_key_shapes"]}});
+      LearnJob job{&ds, lag, o->recipe, ""};
+      job.recipe.degree = d;
+      const SweepRow s = sweep_any(job);
+      rows.push_back({{"degree", d}, {"C", s.total_error}, {"bytes", s.bytes}});
     }
     progress_done();
+    const int order = o->recipe.order;
     if (*json) {
-      std::cout << nlohmann::json{{"lag", lag}, {"order", o->order}, {"sweep", rows}}.dump(2)
-                << "\n";
+      std::cout << nlohmann::json{{"lag", lag}, {"order", order}, {"sweep", rows}}.dump(2) << "\n";
       return 0;
     }
-    std::printf("lag %.2f s, orders 2..%d\n degree  C(D)       bytes\n", lag, o->order);
+    std::printf("lag %.2f s, orders 2..%d\n degree  C(D)       bytes\n", lag, order);
     for (const auto& r : rows)
       std::printf(" %6d  %9.4f  %6zu\n", r["degree"].get<int>(), r["C"].get<double>(),
                   r["bytes"].get<std::size_t>());
@@ -188,7 +186,10 @@ Action add_info(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     ModelJob job;
     job.load_model(*path);
-    const nlohmann::json j = call_by_order(std::array{info_order2, info_order3, info_order4}, job);
+    const nlohmann::json j =
+        call_by_part(std::array{info_order2, info_order2_high, info_order3, info_order3_high,
+                                info_order4, info_order4_high},
+                     job);
     if (*json) {
       std::cout << detail::dump_json(j, 2) << "\n";
       return 0;

@@ -25,5 +25,6 @@
 #include <coart/io/target_key.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/io/trc.hpp>
+#include <coart/io/visit_model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/io/write_alignment.hpp>

@@ -22,6 +22,7 @@
 #include <coart/learn/fit_dominance.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/lag.hpp>
+#include <coart/learn/learn_recipe.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/learn/solve_key_shapes.hpp>

@@ -22,6 +22,7 @@
 #include <coart/model/dominance.hpp>
 #include <coart/model/model.hpp>
 #include <coart/model/ngram_table.hpp>
+#include <coart/model/visit_model_type.hpp>
 
 #include <coart/synth/key_set.hpp>
 #include <coart/synth/planner.hpp>

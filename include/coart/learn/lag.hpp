@@ -13,6 +13,7 @@
 
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/learner.hpp>
+#include <coart/model/visit_model_type.hpp>
 
 #include <cmath>
 #include <vector>
@@ -26,6 +27,10 @@ struct LagOptions {
   LagCriterion criterion = LagCriterion::resynthesis;
   LearnOptions learn{};
 };
+
+/// The model that estimate_lag learns at each candidate lag unless told otherwise: cubic curves
+/// (the paper's degree) up to diphones, all the resynthesis criterion reads.
+using LagSearchModel = Model<Degree<3>, MaxOrder<2>>;
 
 struct LagSearch {
   double best = 0;
@@ -73,7 +78,9 @@ double resynthesis_error(const M& model, const std::vector<Utterance>& us) {
   return n ? sse / static_cast<double>(n) : INFINITY;
 }
 
-template <class M>
+/// Learn M at each lag of o.min..o.max (o.step apart) and score it by o.criterion; any Model
+/// type (visit_model_type.hpp picks one at run time), LagSearchModel by default.
+template <class M = LagSearchModel>
 LagSearch estimate_lag(const Dataset& ds, const LagOptions& o = {}) {
   if (!(o.step > 0) || o.max < o.min) throw OptionError("lag search: bad range or step");
   LagSearch r;
@@ -90,6 +97,13 @@ LagSearch estimate_lag(const Dataset& ds, const LagOptions& o = {}) {
     if (score < best) best = score, r.best = lag;
   }
   return r;
+}
+
+/// estimate_lag with the model's degree and order at run time, through Types::visit
+/// (visit_model_type.hpp: every model type by default, or a part of them to compile fewer).
+template <class Types = AllModelTypes>
+LagSearch estimate_lag(const Dataset& ds, int degree, int order, const LagOptions& o = {}) {
+  return Types::visit(degree, order, [&]<class M>() { return estimate_lag<M>(ds, o); });
 }
 
 }  // namespace coart
