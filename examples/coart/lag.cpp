@@ -3,7 +3,7 @@
 #include "commands.hpp"
 
 #define COART_DETAIL_INSIDE
-#include <coart/detail/text.hpp>
+#include <coart/core/text.hpp>
 #undef COART_DETAIL_INSIDE
 
 #include <coart/learn/lag.hpp>
@@ -15,15 +15,15 @@ namespace coart::tool {
 double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report) {
   if (o.lag != "auto") {
     double lag;
-    if (!detail::try_parse_double(o.lag, lag) || std::abs(lag) > 5)
+    if (!try_parse_double(o.lag, lag) || std::abs(lag) > 5)
       throw OptionError("--lag '" + o.lag + "': expected seconds (|lag| <= 5) or 'auto'");
     if (report) (*report)["lag"] = {{"value", lag}, {"source", "given"}};
     return lag;
   }
   LagOptions lo;
-  lo.learn.shrink = o.shrink;
+  lo.learn = learn_options(o.recipe);
   progress("searching the lag in -0.3..0.3 s");
-  const LagSearch s = estimate_lag<Model<Degree<3>, MaxOrder<2>>>(ds, lo);
+  const LagSearch s = estimate_lag(ds, lo);  // LagSearchModel: cubic diphones
   progress_done();
   if (report)
     (*report)["lag"] = {{"value", s.best},
