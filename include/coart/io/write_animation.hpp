@@ -2,18 +2,19 @@
 /// \file write_animation.hpp
 /// A synthesized Animation (synth/synthesize.hpp) written to a file whose format the path's
 /// extension and the options choose, through an OutputSet (io/output_set.hpp), so that a failure
-/// leaves no partial file and several outputs are committed together:
+/// leaves no partial file and several outputs are committed together.
 ///
-/// | format (AnimationFormat) | chosen by                                  | layout |
-/// |---|---|---|
-/// | curves_csv    | `.csv`                                             | `time,<channel>,...`
-/// (io/write.hpp) | | curves_json   | `.json`                                            | the
-/// curves (io/write.hpp) + `key_shapes` + per frame `weights` `[[key, weight], ...]` | | glb |
-/// `.glb` (the rig `rig`, `target_map`)               | the rig with a glTF animation of its morph
-/// weights (io/gltf.hpp) | | live_link_csv | AnimationLayout::live_link, `.csv`                 |
-/// Live Link Face CSV (io/live_link_csv.hpp) | | rhubarb_tsv   | `.tsv`; or
-/// AnimationLayout::rhubarb, `.tsv`/`.txt` | Rhubarb Lip Sync mouth cues (io/rhubarb.hpp) | |
-/// rhubarb_json  | AnimationLayout::rhubarb, `.json`                  | Rhubarb's JSON mouth cues |
+/// The formats (AnimationFormat), what chooses them, and their layout:
+///   - curves_csv: `.csv`; `time,<channel>,...` (io/write.hpp).
+///   - curves_json: `.json`; the curves (io/write.hpp), `key_shapes` and per frame `weights`
+///     `[[key, weight], ...]`.
+///   - glb: `.glb`; the rig (`rig`, `target_map`) with a glTF animation of its morph weights
+///     (io/gltf.hpp).
+///   - live_link_csv: AnimationLayout::live_link and `.csv`; Live Link Face CSV
+///     (io/live_link_csv.hpp).
+///   - rhubarb_tsv: `.tsv`, or AnimationLayout::rhubarb and `.tsv`/`.txt`; Rhubarb Lip Sync mouth
+///     cues (io/rhubarb.hpp).
+///   - rhubarb_json: AnimationLayout::rhubarb and `.json`; Rhubarb's JSON mouth cues.
 ///
 /// With `oculus_visemes`, the curves written (CSV, JSON, .glb) are the weights of the 15 Oculus
 /// visemes fitted to the animation's channels (synth/visemes.hpp) instead of the channels.
