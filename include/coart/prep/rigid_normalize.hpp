@@ -62,6 +62,46 @@ inline Eigen::Index marker_column(const MotionTrack& t, const std::string& name)
                       ".x/.y/.z) in " + t.source);
   return c;
 }
+
+/// Move every frame of `t` with all `rigid` columns finite onto frame `reference` by the
+/// least-squares rigid motion (Kabsch: Eigen::umeyama without scaling) of those points, applied
+/// to the points at `moved` (D columns each); frames missing a rigid point are left for gap
+/// filling. Returns the largest RMS residual of the fitted rigid points over frames.
+template <int D>
+double fit_rigid_motion(MotionTrack& t, const std::vector<std::array<Eigen::Index, 3>>& rigid,
+                        const std::vector<std::array<Eigen::Index, 3>>& moved,
+                        Eigen::Index reference) {
+  using Points = Eigen::Matrix<double, D, Eigen::Dynamic>;
+  using Point = Eigen::Matrix<double, D, 1>;
+  const auto k = static_cast<Eigen::Index>(rigid.size());
+  auto point = [&](Eigen::Index f, const std::array<Eigen::Index, 3>& c) {
+    Point p;
+    for (int d = 0; d < D; ++d) p[d] = t.values(f, c[static_cast<std::size_t>(d)]);
+    return p;
+  };
+  auto points = [&](Eigen::Index f) {
+    Points p(D, k);
+    for (Eigen::Index j = 0; j < k; ++j) p.col(j) = point(f, rigid[static_cast<std::size_t>(j)]);
+    return p;
+  };
+  const Points ref = points(reference);
+  double max_residual = 0;
+  for (Eigen::Index f = 0; f < t.frames(); ++f) {
+    const Points cur = points(f);
+    if (!cur.allFinite()) continue;
+    const Eigen::Matrix<double, D + 1, D + 1> tr = Eigen::umeyama(cur, ref, false);
+    const Eigen::Matrix<double, D, D> r = tr.template topLeftCorner<D, D>();
+    const Point s = tr.template topRightCorner<D, 1>();
+    for (const auto& m : moved) {
+      const Point p = r * point(f, m) + s;
+      for (int d = 0; d < D; ++d) t.values(f, m[static_cast<std::size_t>(d)]) = p[d];
+    }
+    double res = 0;
+    for (Eigen::Index j = 0; j < k; ++j) res += (r * cur.col(j) + s - ref.col(j)).squaredNorm();
+    max_residual = std::max(max_residual, std::sqrt(res / static_cast<double>(k)));
+  }
+  return max_residual;
+}
 }  // namespace detail
 
 template <class = void>
@@ -106,27 +146,10 @@ RigidResult rigid_normalize(const MotionTrack& in, const RigidOptions& o) {
   if (out.reference >= n)
     throw OptionError("rigid normalization: reference frame " + std::to_string(out.reference) +
                       " of " + std::to_string(n));
-  const auto rk = static_cast<Eigen::Index>(rigid.size());
-  Eigen::Matrix3Xd ref(3, rk);
-  for (Eigen::Index k = 0; k < rk; ++k)
-    ref.col(k) =
-        t.values.row(out.reference).segment<3>(rigid[static_cast<std::size_t>(k)]).transpose();
-  Eigen::Matrix3Xd cur(3, rk);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index k = 0; k < rk; ++k)
-      cur.col(k) = t.values.row(i).segment<3>(rigid[static_cast<std::size_t>(k)]).transpose();
-    if (!cur.allFinite()) continue;  // leave frames with missing rigid markers for gap filling
-    const Eigen::Matrix4d tr = Eigen::umeyama(cur, ref, false);
-    const Eigen::Matrix3d r = tr.topLeftCorner<3, 3>();
-    const Eigen::Vector3d s = tr.topRightCorner<3, 1>();
-    for (Eigen::Index k = 0; k < m; ++k) {
-      const Eigen::Vector3d p = t.values.row(i).segment<3>(3 * k).transpose();
-      t.values.row(i).segment<3>(3 * k) = (r * p + s).transpose();
-    }
-    double res = 0;
-    for (Eigen::Index k = 0; k < rk; ++k) res += (r * cur.col(k) + s - ref.col(k)).squaredNorm();
-    out.max_residual = std::max(out.max_residual, std::sqrt(res / static_cast<double>(rk)));
-  }
+  std::vector<std::array<Eigen::Index, 3>> rigid_points, all_points;
+  for (Eigen::Index c : rigid) rigid_points.push_back({c, c + 1, c + 2});
+  for (Eigen::Index k = 0; k < m; ++k) all_points.push_back({3 * k, 3 * k + 1, 3 * k + 2});
+  out.max_residual = detail::fit_rigid_motion<3>(t, rigid_points, all_points, out.reference);
   return out;
 }
 
@@ -184,39 +207,20 @@ inline std::vector<std::string> marker_names(const MotionTrack& t, bool three_d)
 
 template <int D>
 RigidResult remove_rigid_motion(const MotionTrack& in, const std::vector<std::string>& rigid) {
-  using Points = Eigen::Matrix<double, D, Eigen::Dynamic>;
   std::vector<std::array<Eigen::Index, 3>> moved;  // every marker of D axes
   for (const auto& m : marker_names(in, D == 3)) moved.push_back(marker_columns(in, m));
   std::vector<std::array<Eigen::Index, 3>> cols;
   for (const auto& r : rigid) cols.push_back(marker_columns(in, r));
-  const Eigen::Index n = in.frames(), k = static_cast<Eigen::Index>(cols.size());
-  auto points = [&](const MotionTrack& t, Eigen::Index f) {
-    Points p(D, k);
-    for (Eigen::Index j = 0; j < k; ++j)
-      for (int d = 0; d < D; ++d)
-        p(d, j) = t.values(f, cols[static_cast<std::size_t>(j)][static_cast<std::size_t>(d)]);
-    return p;
-  };
   RigidResult out{in, -1, 0};
-  for (Eigen::Index f = 0; f < n && out.reference < 0; ++f)
-    if (points(in, f).allFinite()) out.reference = f;
-  if (out.reference < 0) throw InputError(Location{in.source}, "no frame has every rigid marker");
-  const Points ref = points(in, out.reference);
-  for (Eigen::Index f = 0; f < n; ++f) {
-    const Points cur = points(in, f);
-    if (!cur.allFinite()) continue;  // missing rigid markers: left for gap filling
-    const Eigen::Matrix<double, D + 1, D + 1> tr = Eigen::umeyama(cur, ref, false);
-    const Eigen::Matrix<double, D, D> r = tr.template topLeftCorner<D, D>();
-    const Eigen::Matrix<double, D, 1> s = tr.template topRightCorner<D, 1>();
-    for (const auto& m : moved) {
-      Eigen::Matrix<double, D, 1> p;
-      for (int d = 0; d < D; ++d) p[d] = in.values(f, m[static_cast<std::size_t>(d)]);
-      p = r * p + s;
-      for (int d = 0; d < D; ++d) out.track.values(f, m[static_cast<std::size_t>(d)]) = p[d];
-    }
-    const double res = ((r * cur).colwise() + s - ref).colwise().squaredNorm().mean();
-    out.max_residual = std::max(out.max_residual, std::sqrt(res));
+  for (Eigen::Index f = 0; f < in.frames() && out.reference < 0; ++f) {
+    bool present = true;
+    for (const auto& c : cols)
+      for (int d = 0; d < D; ++d)
+        present = present && std::isfinite(in.values(f, c[static_cast<std::size_t>(d)]));
+    if (present) out.reference = f;
   }
+  if (out.reference < 0) throw InputError(Location{in.source}, "no frame has every rigid marker");
+  out.max_residual = fit_rigid_motion<D>(out.track, cols, moved, out.reference);
   return out;
 }
 }  // namespace detail
