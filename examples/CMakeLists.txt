@@ -28,6 +28,16 @@ add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart
                coart/learn_order4.cpp coart/learn_order4_high.cpp coart/eval_order2.cpp coart/eval_order2_high.cpp
                coart/eval_order3.cpp coart/eval_order3_high.cpp coart/eval_order4.cpp coart/eval_order4_high.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
+# Unity batches for the command files (they share the tool's headers and the functions of
+# compiled.hpp); the model-type parts stay one translation unit each, the heaviest of the build.
+if(COART_UNITY_BUILD)
+  set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+  set_source_files_properties(coart/learn_order2.cpp coart/learn_order2_high.cpp coart/learn_order3.cpp
+                              coart/learn_order3_high.cpp coart/learn_order4.cpp coart/learn_order4_high.cpp
+                              coart/eval_order2.cpp coart/eval_order2_high.cpp coart/eval_order3.cpp
+                              coart/eval_order3_high.cpp coart/eval_order4.cpp coart/eval_order4_high.cpp
+                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 # The default model and rig: share/coart beside an installed tool (found from the executable, so
 # a moved prefix works), the source tree's assets for the tool in its build tree.
 target_compile_definitions(coart_tool PRIVATE COART_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"

@@ -8,21 +8,22 @@
 #include <vector>
 
 using coart::detail::sentences;
-using V = std::vector<std::string>;
+using Strings = std::vector<std::string>;
 
 TEST_CASE("sentences: ends at . ! ? ; followed by white space, and at a blank line") {
-  CHECK(sentences("Hello there. How are you? Fine!") == V{"Hello there.", "How are you?", "Fine!"});
-  CHECK(sentences("one; two") == V{"one;", "two"});
+  CHECK(sentences("Hello there. How are you? Fine!") ==
+        Strings{"Hello there.", "How are you?", "Fine!"});
+  CHECK(sentences("one; two") == Strings{"one;", "two"});
   CHECK(sentences("  a line\nwith a break\n\nand a paragraph  ") ==
-        V{"a line with a break", "and a paragraph"});
-  CHECK(sentences("It costs 3.50 dollars.") == V{"It costs 3.50 dollars."});
+        Strings{"a line with a break", "and a paragraph"});
+  CHECK(sentences("It costs 3.50 dollars.") == Strings{"It costs 3.50 dollars."});
   CHECK(sentences("").empty());
   CHECK(sentences(" \n\t ").empty());
 }
 
 TEST_CASE("sentences: titles, abbreviations and initials do not end one") {
   CHECK(sentences("Dr. Smith met Mrs. Jones, e.g. at noon. Then J. R. left.") ==
-        V{"Dr. Smith met Mrs. Jones, e.g. at noon.", "Then J. R. left."});
+        Strings{"Dr. Smith met Mrs. Jones, e.g. at noon.", "Then J. R. left."});
 }
 
 TEST_CASE("sentences: a run-on sentence is cut after a comma before the limit, else at it") {
@@ -43,7 +44,7 @@ TEST_CASE("the former private names still name the public helpers") {
   CHECK(coart::detail::trim(" a ") == "a");
   CHECK(coart::detail::format_number(0.5) == "0.5");
   CHECK(coart::detail::extension_of("x.csv") == "csv");
-  CHECK(coart::detail::sentences("One. Two.") == V{"One.", "Two."});
+  CHECK(coart::detail::sentences("One. Two.") == Strings{"One.", "Two."});
   CHECK(coart::detail::printable_message("a\x01") == coart::printable_message("a\x01"));
 }
 

@@ -105,7 +105,7 @@ struct C3dWriter {
   }
 };
 
-const std::vector<std::vector<std::array<float, 4>>> frames = {
+const std::vector<std::vector<std::array<float, 4>>> c3d_frames = {
     {{{10, 20, 30, 1}}, {{-5, 0.5f, 2, 1}}},
     {{{11, 21, 31, 1}}, {{0, 0, 0, -1}}},  // second point invalid in frame 2
     {{{12, 22, 32, 1}}, {{-4, 1.5f, 3, 1}}},
@@ -120,7 +120,8 @@ TEST_CASE("C3D: integer and float storage, Intel, DEC and MIPS, invalid points, 
       C3dWriter w;
       w.processor = processor;
       w.floats = floats;
-      const auto t = coart::parse_c3d(w.write(frames, {"NOSE", "ULIP"}, 0.5f, 120.0f, 2), "w.c3d");
+      const auto t =
+          coart::parse_c3d(w.write(c3d_frames, {"NOSE", "ULIP"}, 0.5f, 120.0f, 2), "w.c3d");
       CHECK(t.channels ==
             std::vector<std::string>{"NOSE.x", "NOSE.y", "NOSE.z", "ULIP.x", "ULIP.y", "ULIP.z"});
       REQUIRE(t.frames() == 3);
@@ -137,7 +138,7 @@ TEST_CASE("C3D: integer and float storage, Intel, DEC and MIPS, invalid points, 
 
 TEST_CASE("C3D: malformed inputs, with byte offsets") {
   C3dWriter w;
-  const std::string good = w.write(frames, {"NOSE", "ULIP"}, 0.5f, 120.0f);
+  const std::string good = w.write(c3d_frames, {"NOSE", "ULIP"}, 0.5f, 120.0f);
   auto with = [&](std::size_t at, char v) {
     std::string s = good;
     s[at] = v;

@@ -8,15 +8,16 @@
 
 namespace {
 const std::string ema_path = coart_test::data_path("mocha-fsew0-001/fsew0_001.ema");
-const char* names[] = {"ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y",
-                       "ul_y", "ll_y", "tt_y", "tb_x", "td_x", "v_x",  "****",
-                       "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
+const char* est_channel_names[] = {"ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y",
+                                   "ul_y", "ll_y", "tt_y", "tb_x", "td_x", "v_x",  "****",
+                                   "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
 
 std::string header(const char* type, std::size_t frames, const char* order = "01") {
   std::string h = std::string("EST_File Track\nDataType ") + type + "\nNumFrames " +
                   std::to_string(frames) + "\nByteOrder " + order +
                   "\nNumChannels 20\nEqualSpace 1\nBreaksPresent true\nCommentChar ;\n";
-  for (int k = 0; k < 20; ++k) h += "Channel_" + std::to_string(k) + " " + names[k] + "\n";
+  for (int k = 0; k < 20; ++k)
+    h += "Channel_" + std::to_string(k) + " " + est_channel_names[k] + "\n";
   return h + "EST_Header_End\n";
 }
 

@@ -9,7 +9,7 @@
 #include <cmath>
 
 namespace {
-const std::string take = coart_test::data_path("beat2-scott-2/2_scott_0_1_1_head.npz");
+const std::string npz_take = coart_test::data_path("beat2-scott-2/2_scott_0_1_1_head.npz");
 const std::string grid = coart_test::data_path("beat2-scott-2/2_scott_0_1_1.TextGrid");
 
 std::string unhex(const char* hex) {
@@ -61,7 +61,7 @@ const char* deflated_hex =
 }  // namespace
 
 TEST_CASE("npz: the BEAT2 FLAME take (stored entries) as motion") {
-  const auto t = coart::read_npz_motion(take);
+  const auto t = coart::read_npz_motion(npz_take);
   CHECK(t.frames() == 1200);
   CHECK(t.channel_count() == 103);
   CHECK(t.rate == 30);
@@ -84,7 +84,7 @@ TEST_CASE("npz: the BEAT2 FLAME take (stored entries) as motion") {
   CHECK(t.values(1199, 100) == 0.03256106376647949);
   CHECK(t.values(1199, 102) == 0.0020164093002676964);
 
-  const auto z = coart::read_npz(take);
+  const auto z = coart::read_npz(npz_take);
   REQUIRE(z.find("poses"));
   CHECK(z.find("poses")->shape == std::vector<std::size_t>{1200, 165});
   CHECK(z.find("poses")->descr == "<f4");
@@ -92,11 +92,11 @@ TEST_CASE("npz: the BEAT2 FLAME take (stored entries) as motion") {
   CHECK(z.find("gender")->strings == std::vector<std::string>{"neutral"});
   CHECK(z.find("mocap_frame_rate")->values == std::vector<double>{30});
   CHECK(z.find("nothing") == nullptr);
-  CHECK(coart::file_kind(take) == coart::FileKind::motion);
+  CHECK(coart::file_kind(npz_take) == coart::FileKind::motion);
 }
 
 TEST_CASE("npz: jaw opening peaks at an open vowel, not at a closure (real data)") {
-  const auto t = coart::read_npz_motion(take);
+  const auto t = coart::read_npz_motion(npz_take);
   const auto phones = coart::read_alignment(grid);
   const Eigen::Index jaw = t.channel_index("jaw.x");
   Eigen::Index peak;
@@ -158,12 +158,12 @@ TEST_CASE("npz: errors name the archive and the entry") {
   z.source = "empty.npz";
   CHECK_THROWS_WITH_AS(coart::npz_motion(z), doctest::Contains("empty.npz: no motion"),
                        coart::ParseError);
-  CHECK_THROWS_WITH_AS(coart::read_motion(take), doctest::Contains("read_npz_motion"),
+  CHECK_THROWS_WITH_AS(coart::read_motion(npz_take), doctest::Contains("read_npz_motion"),
                        coart::ParseError);
 }
 
 TEST_CASE("npz: the FLAME jaw (radians) survives the PCA beside the expressions (real data)") {
-  const auto t = coart::read_npz_motion(take);
+  const auto t = coart::read_npz_motion(npz_take);
   REQUIRE(t.units.size() == t.channels.size());
   CHECK(t.units[0].empty());
   CHECK(t.units[100] == "rad");

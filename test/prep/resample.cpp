@@ -7,7 +7,7 @@
 
 namespace {
 // a ramp y = 2 t + 1 (and y = -t) at uneven times
-coart::MotionTrack ramp() {
+coart::MotionTrack resample_ramp() {
   coart::MotionTrack m;
   m.times = {0, 0.1, 0.35, 0.5, 1.0};
   m.channels = {"a", "b"};
@@ -24,10 +24,10 @@ coart::MotionTrack ramp() {
 }  // namespace
 
 TEST_CASE("resample: a linear signal is reproduced exactly at the new rate") {
-  const auto out = coart::resample(ramp(), 20);
+  const auto out = coart::resample(resample_ramp(), 20);
   REQUIRE(out.times.size() == 21);  // 0, 0.05, ..., 1.0
   CHECK(out.rate == 20);
-  CHECK(out.channels == ramp().channels);
+  CHECK(out.channels == resample_ramp().channels);
   CHECK(out.source == "ramp");
   for (std::size_t i = 0; i < out.times.size(); ++i) {
     const double t = out.times[i];
@@ -38,7 +38,7 @@ TEST_CASE("resample: a linear signal is reproduced exactly at the new rate") {
 }
 
 TEST_CASE("resample: frames stay inside the input span; NaN neighbours give NaN") {
-  auto m = ramp();
+  auto m = resample_ramp();
   m.values(2, 0) = std::nan("");             // t = 0.35 missing in channel a
   const auto out = coart::resample(m, 2.5);  // 0, 0.4, 0.8: the next, 1.2, is past the end
   REQUIRE(out.times.size() == 3);
@@ -50,10 +50,10 @@ TEST_CASE("resample: frames stay inside the input span; NaN neighbours give NaN"
 }
 
 TEST_CASE("resample: bad rates are refused; an empty track stays empty") {
-  CHECK_THROWS_AS(coart::resample(ramp(), 0), coart::OptionError);
-  CHECK_THROWS_AS(coart::resample(ramp(), std::nan("")), coart::OptionError);
-  CHECK_THROWS_AS(coart::resample(ramp(), INFINITY), coart::OptionError);
-  auto empty = ramp().without_frames();
+  CHECK_THROWS_AS(coart::resample(resample_ramp(), 0), coart::OptionError);
+  CHECK_THROWS_AS(coart::resample(resample_ramp(), std::nan("")), coart::OptionError);
+  CHECK_THROWS_AS(coart::resample(resample_ramp(), INFINITY), coart::OptionError);
+  auto empty = resample_ramp().without_frames();
   empty.times.clear();
   const auto out = coart::resample(empty, 10);
   CHECK(out.frames() == 0);

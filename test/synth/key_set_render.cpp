@@ -11,8 +11,8 @@
 #include <cmath>
 
 namespace {
-struct Mouth {  // the channels "jaw" and "lips" by name; "tongue" has no channel
-  BOOST_HANA_DEFINE_STRUCT(Mouth, (double, lips), (double, jaw));
+struct LipsJaw {  // the channels "jaw" and "lips" by name; "tongue" has no channel
+  BOOST_HANA_DEFINE_STRUCT(LipsJaw, (double, lips), (double, jaw));
 };
 struct WithTongue {
   BOOST_HANA_DEFINE_STRUCT(WithTongue, (double, jaw), (double, tongue));
@@ -114,7 +114,7 @@ TEST_CASE("key_set_of: struct members take the channels of their name") {
   auto k = three_channels();
   k.lo = Eigen::Vector3d(0, 0, -4);
   k.hi = Eigen::Vector3d(4, 40, 0);
-  const auto m = coart::key_set_of<Mouth>(k);
+  const auto m = coart::key_set_of<LipsJaw>(k);
   CHECK(m.channels == std::vector<std::string>{"lips", "jaw"});
   REQUIRE(m.phone_keys.size() == 5);
   CHECK(m.phone_keys[2].lips == 20);
@@ -139,8 +139,8 @@ TEST_CASE("key_overrides_of: channel overrides act on K as they act on the chann
   auto k = three_channels();
   k.gain[1] = 1.5;
   const std::vector<coart::KeyOverride> ov{{4, Eigen::Vector3d(2, NAN, 9), 2}, {5, {}, 0.5}};
-  const auto m = coart::key_set_of<Mouth>(k);
-  const auto mo = coart::key_overrides_of<Mouth>(k, ov);
+  const auto m = coart::key_set_of<LipsJaw>(k);
+  const auto mo = coart::key_overrides_of<LipsJaw>(k, ov);
   REQUIRE(mo.size() == 2);
   CHECK(mo[0].index == 4);
   CHECK(mo[0].gain == 2);
@@ -150,7 +150,7 @@ TEST_CASE("key_overrides_of: channel overrides act on K as they act on the chann
   CHECK_FALSE(mo[1].values);
   // the sampled key equals the channel key's sample, member by member
   for (std::size_t i = 0; i < ov.size(); ++i) {
-    Mouth out{};
+    LipsJaw out{};
     m.sample_key(1, &mo[i], out);
     const Eigen::VectorXd c = k.sample_key(1, &ov[i]);
     CHECK(out.jaw == doctest::Approx(c[0]));
@@ -170,7 +170,7 @@ TEST_CASE("key_overrides_of: channel overrides act on K as they act on the chann
   CHECK(vo[0].values->size() == 3);
   CHECK((*vo[0].values)[2] == 9);
   const std::vector<coart::KeyOverride> bad{{0, Eigen::Vector2d(1, 2), 1}};
-  CHECK_THROWS_WITH_AS(coart::key_overrides_of<Mouth>(k, bad),
+  CHECK_THROWS_WITH_AS(coart::key_overrides_of<LipsJaw>(k, bad),
                        doctest::Contains("2 values for 3 channels"), coart::DimensionError);
 }
 

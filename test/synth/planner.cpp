@@ -92,13 +92,14 @@ TEST_CASE("the linear plan interpolates between samples") {
 }
 
 namespace {
-struct Mouth {
-  BOOST_HANA_DEFINE_STRUCT(Mouth, (float, jawOpen), (float, mouthClose), (float, mouthPucker));
+struct ArkitFloats {
+  BOOST_HANA_DEFINE_STRUCT(ArkitFloats, (float, jawOpen), (float, mouthClose),
+                           (float, mouthPucker));
 };
 }  // namespace
 
 TEST_CASE_TEMPLATE("rendering to any key-shape type gives the same numbers", K, Eigen::Vector3f,
-                   std::array<float, 3>, Mouth) {
+                   std::array<float, 3>, ArkitFloats) {
   const std::vector<double> t{0.0, 1.0};
   const std::vector<coart::PhoneId> ids{1, 2};
   const auto plan = coart::linear_plan<coart::DiphoneModel>(t, ids);
