@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cstring>
 #include <functional>
 #include <random>
 
@@ -67,6 +68,28 @@ TEST_CASE("segment DP equals brute-force enumeration of all covers") {
     }
   }
   CHECK(mismatches == 0);
+}
+
+TEST_CASE("segment DP without a transition cost: the same cover as with a zero one, ties too") {
+  // the two ways of solving (one cost per position, one per position and span) must agree bit
+  // for bit, also on which of equal-cost covers they pick: costs from a few values make ties
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<int> len(0, 60), span(1, 9), pick(0, 5);
+  const double values[] = {0.0, 0.25, 0.5, 1.0, 0.75, INFINITY};
+  coart::SegmentDp by_position, by_segment;
+  int with_cover = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = len(rng), s_max = span(rng);
+    std::vector<double> edge(static_cast<std::size_t>(n) * 10);
+    for (auto& e : edge) e = values[pick(rng)];
+    auto e = [&](int i, int j) { return edge[static_cast<std::size_t>(j * 10 + (j - i))]; };
+    const double a = by_position.solve(n, s_max, e);
+    const double b = by_segment.solve(n, s_max, e, [](int, int, int) { return 0.0; });
+    REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+    REQUIRE(by_position.segments() == by_segment.segments());
+    with_cover += std::isfinite(a) && n > 1;
+  }
+  CHECK(with_cover > 1000);  // the comparison saw real covers, not only empty ones
 }
 
 TEST_CASE("online segment DP: the settled prefix is the offline cover's, and it settles early") {

@@ -12,6 +12,8 @@
 ///     for (auto [i, j] : dp.segments()) ...
 ///
 /// Cost: O(n * max_span) edge calls without a transition cost, O(n * max_span^2) with one.
+/// Memory: one int per position without a transition cost (the cost of a cover is kept only for
+/// the last max_span positions); a double and an int per position and span with one.
 ///
 /// OnlineSegmentDp is the same program (without transition costs) fed one position at a time:
 /// after each push it knows the longest prefix of the cheapest cover that no later position can
@@ -20,6 +22,7 @@
 #include <coart/core/error.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -41,10 +44,53 @@ class SegmentDp {
     if (max_span < 1) throw OptionError("segment DP: max_span must be >= 1");
     segments_.clear();
     if (n <= 1) return 0;
-    constexpr bool has_transition = !std::is_same_v<std::decay_t<Transition>, NoTransition>;
+    if constexpr (std::is_same_v<std::decay_t<Transition>, NoTransition>)
+      return solve_by_position(n, max_span, edge);
+    else
+      return solve_by_segment(n, max_span, edge, transition);
+  }
+
+  /// The segments of the last cover, in order: [i, j] pairs.
+  const std::vector<std::pair<int, int>>& segments() const { return segments_; }
+
+ private:
+  /// Without a transition cost the best way into position j does not depend on the segment that
+  /// follows: one cost per position, kept only for the last max_span positions (a ring), and the
+  /// last segment's span per position for the way back. Ties go to the shortest last segment.
+  template <class Edge>
+  double solve_by_position(int n, int s_max, Edge& edge) {
     const double inf = std::numeric_limits<double>::infinity();
-    const int s_max = max_span;
-    // best[j * S + (s - 1)]: cheapest cover of 0..j whose last segment is [j - s, j]
+    const std::size_t mask = std::bit_ceil(static_cast<std::size_t>(std::min(s_max, n)) + 1) - 1;
+    cost_.assign(mask + 1, inf);                // cost_[j & mask]: cheapest cover of 0..j
+    span_.resize(static_cast<std::size_t>(n));  // span_[j]: the span of its last segment
+    for (int j = 1; j < n; ++j) {
+      double best = inf;
+      int arg = 0;
+      for (int s = 1; s <= s_max && s <= j; ++s) {
+        const int i = j - s;
+        const double e = edge(i, j);
+        if (!(e < inf)) continue;
+        const double c = i == 0 ? e : cost_[static_cast<std::size_t>(i) & mask] + e;
+        if (c < best) best = c, arg = s;
+      }
+      cost_[static_cast<std::size_t>(j) & mask] = best;
+      span_[static_cast<std::size_t>(j)] = arg;
+    }
+    const double best = cost_[static_cast<std::size_t>(n - 1) & mask];
+    if (!(best < inf)) return inf;
+    std::size_t count = 0;
+    for (int j = n - 1; j > 0; j -= span_[static_cast<std::size_t>(j)]) ++count;
+    segments_.resize(count);
+    for (int j = n - 1; j > 0; j -= span_[static_cast<std::size_t>(j)])
+      segments_[--count] = {j - span_[static_cast<std::size_t>(j)], j};
+    return best;
+  }
+
+  /// With a transition cost: one cost per (position, span of the last segment).
+  template <class Edge, class Transition>
+  double solve_by_segment(int n, int s_max, Edge& edge, Transition& transition) {
+    const double inf = std::numeric_limits<double>::infinity();
+    // cost_[at(j, s)]: cheapest cover of 0..j whose last segment is [j - s, j]
     cost_.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(s_max), inf);
     back_.assign(cost_.size(), 0);
     auto at = [&](int j, int s) -> std::size_t {
@@ -65,7 +111,7 @@ class SegmentDp {
         for (int p = 1; p <= s_max && p <= i; ++p) {
           double c = cost_[at(i, p)];
           if (!(c < inf)) continue;
-          if constexpr (has_transition) c += transition(i - p, i, j);
+          c += transition(i - p, i, j);
           if (c < best) best = c, arg = p;
         }
         if (best < inf) {
@@ -89,12 +135,9 @@ class SegmentDp {
     return best;
   }
 
-  /// The segments of the last cover, in order: [i, j] pairs.
-  const std::vector<std::pair<int, int>>& segments() const { return segments_; }
-
- private:
   std::vector<double> cost_;
-  std::vector<int> back_;
+  std::vector<int> back_;  ///< with a transition: the previous segment's span per (j, s)
+  std::vector<int> span_;  ///< without: the last segment's span per position
   std::vector<std::pair<int, int>> segments_;
 };
 
