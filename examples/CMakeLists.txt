@@ -28,15 +28,21 @@ add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart
                coart/learn_order4.cpp coart/learn_order4_high.cpp coart/eval_order2.cpp coart/eval_order2_high.cpp
                coart/eval_order3.cpp coart/eval_order3_high.cpp coart/eval_order4.cpp coart/eval_order4_high.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
-# Unity batches for the command files (they share the tool's headers and the functions of
-# compiled.hpp); the model-type parts stay one translation unit each, the heaviest of the build.
+# Unity groups: the command files in two translation units (they share the tool's headers and
+# the functions of compiled.hpp), and each model-type part's learn and eval files in one (the same
+# model types: their shared instantiations are compiled once).
 if(COART_UNITY_BUILD)
-  set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
-  set_source_files_properties(coart/learn_order2.cpp coart/learn_order2_high.cpp coart/learn_order3.cpp
-                              coart/learn_order3_high.cpp coart/learn_order4.cpp coart/learn_order4_high.cpp
-                              coart/eval_order2.cpp coart/eval_order2_high.cpp coart/eval_order3.cpp
-                              coart/eval_order3_high.cpp coart/eval_order4.cpp coart/eval_order4_high.cpp
-                              PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp
+                              coart/dataset.cpp coart/lag.cpp coart/eval.cpp
+                              PROPERTIES UNITY_GROUP commands_a)
+  set_source_files_properties(coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp
+                              coart/align.cpp coart/preview.cpp coart/compiled.cpp
+                              PROPERTIES UNITY_GROUP commands_b)
+  foreach(part order2 order2_high order3 order3_high order4 order4_high)
+    set_source_files_properties(coart/learn_${part}.cpp coart/eval_${part}.cpp
+                                PROPERTIES UNITY_GROUP ${part})
+  endforeach()
 endif()
 # The default model and rig: share/coart beside an installed tool (found from the executable, so
 # a moved prefix works), the source tree's assets for the tool in its build tree.

@@ -48,7 +48,9 @@ endforeach()
 if(COART_HEADER_CHECKS)
   file(GLOB_RECURSE COART_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}/include"
        "${PROJECT_SOURCE_DIR}/include/coart/*.hpp")
-  list(FILTER COART_PUBLIC_HEADERS EXCLUDE REGEX "/detail/")
+  # not detail headers, nor the umbrellas (coart/coart.hpp, coart/synth.hpp, ...), which only
+  # include headers checked here (the consumer tests compile coart/coart.hpp, which includes them all)
+  list(FILTER COART_PUBLIC_HEADERS EXCLUDE REGEX "/detail/|^coart/(coart|eval|io|learn|synth)\\.hpp$")
   if(NOT TARGET coart_npz)
     list(FILTER COART_PUBLIC_HEADERS EXCLUDE REGEX "/npz\\.hpp$")
   endif()
