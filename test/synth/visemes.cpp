@@ -67,7 +67,7 @@ TEST_CASE("Oculus visemes fitted to synthesized ARKit curves: reconstruction RMS
   MESSAGE("viseme reconstruction RMSE ", fit.rmse, " (curves RMS ", fit.rms, ") over ",
           a.values.rows(), " frames");
   // docs/formats.md#oculus-visemes
-  CHECK(fit.rmse < 0.015);  // measured 0.0121, curves RMS 0.164
+  CHECK(fit.rmse < 0.015);  // measured 0.0117, curves RMS 0.164
   CHECK(fit.rms > 0.1);
   CHECK(fit.rmse > 0);
   CHECK((fit.weights.array() >= 0).all());

@@ -84,7 +84,7 @@ if(NOT header STREQUAL "time,viseme_sil,viseme_PP,viseme_FF,viseme_TH,viseme_DD,
   message(FATAL_ERROR "viseme CSV header: ${header}")
 endif()
 # measured on this take with the bundled model: docs/formats.md#oculus-visemes
-# (measured: RMSE 0.0282, curves RMS 0.165)
+# (measured: RMSE 0.0287, curves RMS 0.165)
 if(NOT rmse LESS 0.035 OR NOT rms GREATER 0.1)
   message(FATAL_ERROR "viseme reconstruction RMSE ${rmse} (curves RMS ${rms}): expected < 0.035")
 endif()
