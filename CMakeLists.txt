@@ -16,8 +16,8 @@ option(COART_BUILD_EXAMPLES "Build coart's examples and the coart tool" ${PROJEC
 option(COART_BUILD_BENCHMARKS "Build coart's Google Benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(COART_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 option(COART_INSTALL "Generate coart's install rules" ${PROJECT_IS_TOP_LEVEL})
-option(COART_UNITY_BUILD "Compile coart's tests and tool in unity batches (several sources a translation unit): a clean build in about half the time" ON)
-set(COART_UNITY_BATCH 6 CACHE STRING "Source files per unity batch")
+option(COART_UNITY_BUILD "Compile coart's tests and tool in unity batches (several sources a translation unit): a clean build with a third less CPU time" ON)
+set(COART_UNITY_BATCH 6 CACHE STRING "Unit-test files per unity batch")
 option(COART_HEADER_CHECKS "Compile each public header alone (a build-time check that it is self-contained)" ON)
 option(COART_WITH_NPZ "The tool and tests read .npz motion (NumPy zip archives) with libzip" ON)
 

@@ -19,29 +19,28 @@ if(COART_BUILD_TESTS)
   set_tests_properties(example/synthesize PROPERTIES LABELS example)
 endif()
 
-# The coart tool.
-# learn_order<N>.cpp, eval_order<N>.cpp: the model types of order N and degrees 1..4;
-# *_high.cpp: degrees 5..8 (examples/coart/by_order.hpp), so that no translation unit is large.
-add_executable(coart_tool coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp coart/dataset.cpp coart/lag.cpp coart/eval.cpp coart/synth.cpp
-               coart/rig.cpp coart/say.cpp coart/report.cpp coart/align.cpp coart/preview.cpp coart/compiled.cpp
-               coart/learn_order2.cpp coart/learn_order2_high.cpp coart/learn_order3.cpp coart/learn_order3_high.cpp
-               coart/learn_order4.cpp coart/learn_order4_high.cpp coart/eval_order2.cpp coart/eval_order2_high.cpp
-               coart/eval_order3.cpp coart/eval_order3_high.cpp coart/eval_order4.cpp coart/eval_order4_high.cpp)
+# The coart tool: its command files, and its model-type parts (learn_<part>.cpp, eval_<part>.cpp:
+# the model types of order N and degrees 1..4; *_high: degrees 5..8) so that no source is large.
+set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp
+                          coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
+set(COART_TOOL_COMMANDS_B coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp
+                          coart/align.cpp coart/preview.cpp coart/compiled.cpp)
+set(COART_TOOL_PARTS order2 order2_high order3 order3_high order4 order4_high)
+set(COART_TOOL_PART_SOURCES)
+foreach(part IN LISTS COART_TOOL_PARTS)
+  list(APPEND COART_TOOL_PART_SOURCES coart/learn_${part}.cpp coart/eval_${part}.cpp)
+endforeach()
+add_executable(coart_tool ${COART_TOOL_COMMANDS_A} ${COART_TOOL_COMMANDS_B} ${COART_TOOL_PART_SOURCES})
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 # Unity groups: the command files in two translation units (they share the tool's headers and
-# the functions of compiled.hpp), and each model-type part's learn and eval files in one (the same
-# model types: their shared instantiations are compiled once).
+# the functions of compiled.hpp), and each part's learn and eval files in one (the same model
+# types: their shared instantiations are compiled once).
 if(COART_UNITY_BUILD)
   set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  set_source_files_properties(coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp
-                              coart/dataset.cpp coart/lag.cpp coart/eval.cpp
-                              PROPERTIES UNITY_GROUP commands_a)
-  set_source_files_properties(coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp
-                              coart/align.cpp coart/preview.cpp coart/compiled.cpp
-                              PROPERTIES UNITY_GROUP commands_b)
-  foreach(part order2 order2_high order3 order3_high order4 order4_high)
-    set_source_files_properties(coart/learn_${part}.cpp coart/eval_${part}.cpp
-                                PROPERTIES UNITY_GROUP ${part})
+  set_source_files_properties(${COART_TOOL_COMMANDS_A} PROPERTIES UNITY_GROUP commands_a)
+  set_source_files_properties(${COART_TOOL_COMMANDS_B} PROPERTIES UNITY_GROUP commands_b)
+  foreach(part IN LISTS COART_TOOL_PARTS)
+    set_source_files_properties(coart/learn_${part}.cpp coart/eval_${part}.cpp PROPERTIES UNITY_GROUP ${part})
   endforeach()
 endif()
 # The default model and rig: share/coart beside an installed tool (found from the executable, so
