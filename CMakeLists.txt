@@ -18,7 +18,8 @@ option(COART_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 option(COART_INSTALL "Generate coart's install rules" ${PROJECT_IS_TOP_LEVEL})
 option(COART_UNITY_BUILD "Compile coart's tests and tool in unity batches (several sources a translation unit): a clean build with a third less CPU time" ON)
 set(COART_UNITY_BATCH 6 CACHE STRING "Unit-test files per unity batch")
-option(COART_HEADER_CHECKS "Compile each public header alone (a build-time check that it is self-contained)" ON)
+option(COART_HEADER_CHECKS "Compile each public header alone (a build-time check that it is self-contained; CI runs it)" OFF)
+option(COART_PRECOMPILED "Build coart::precompiled, the static library of the pipeline's heavy functions (coart/core/precompiled.hpp); coart's own tool, tests and examples use it" ON)
 option(COART_WITH_NPZ "The tool and tests read .npz motion (NumPy zip archives) with libzip" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -80,10 +81,38 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(coart_dev_flags INTERFACE -Wno-restrict)
 endif()
 
+# Checks in coart's own programs: the library's preconditions (COART_ASSERT) are on.
+target_compile_definitions(coart_dev_flags INTERFACE COART_ENABLE_ASSERTS)
+
+# coart::precompiled (optional): coart with the pipeline's heavy functions compiled once, into a
+# static library, and declared extern in every translation unit that links it (libigl's
+# IGL_STATIC_LIBRARY is the model; coart/core/precompiled.hpp says how). The sources are beside
+# the headers, in include/coart/precompiled/: one for the readers and writers, one for learning,
+# one for evaluation and synthesis, and one for each part of the model-type grid, so that they
+# build in parallel. coart_dev_lib is what coart's own targets link.
+if(COART_PRECOMPILED)
+  file(GLOB COART_PRECOMPILED_SOURCES CONFIGURE_DEPENDS
+       "${CMAKE_CURRENT_SOURCE_DIR}/include/coart/precompiled/*.cpp")
+  add_library(coart_precompiled STATIC ${COART_PRECOMPILED_SOURCES})
+  add_library(coart::precompiled ALIAS coart_precompiled)
+  set_target_properties(coart_precompiled PROPERTIES EXPORT_NAME precompiled)
+  target_link_libraries(coart_precompiled PUBLIC coart PRIVATE $<BUILD_INTERFACE:coart_dev_flags>)
+  target_compile_definitions(coart_precompiled PUBLIC COART_PRECOMPILED)
+  if(NOT PROJECT_IS_TOP_LEVEL)  # built only for a target that links it
+    set_target_properties(coart_precompiled PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+  add_library(coart_dev_lib ALIAS coart_precompiled)
+else()
+  add_library(coart_dev_lib ALIAS coart)
+endif()
+
 if(COART_INSTALL)
   include(CMakePackageConfigHelpers)
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
   install(TARGETS coart EXPORT coartTargets)
+  if(COART_PRECOMPILED AND PROJECT_IS_TOP_LEVEL)
+    install(TARGETS coart_precompiled EXPORT coartTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
   install(EXPORT coartTargets NAMESPACE coart:: DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/coart)
   # The package config: find coart's dependencies, then its exported target.
   file(WRITE "${PROJECT_BINARY_DIR}/coartConfig.cmake" [=[

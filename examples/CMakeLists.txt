@@ -5,14 +5,14 @@ find_package(tinyobjloader REQUIRED)
 # result is wrong). Docs pull their snippets from these files.
 foreach(example polynomial_fit nnls_weights key_shapes phones)
   add_executable(example_${example} ${example}.cpp)
-  target_link_libraries(example_${example} PRIVATE coart::coart coart_dev_flags)
+  target_link_libraries(example_${example} PRIVATE coart_dev_lib coart_dev_flags)
   if(COART_BUILD_TESTS)
     add_test(NAME example/${example} COMMAND example_${example})
     set_tests_properties(example/${example} PROPERTIES LABELS example)
   endif()
 endforeach()
 add_executable(example_synthesize synthesize.cpp)
-target_link_libraries(example_synthesize PRIVATE coart::coart coart_dev_flags)
+target_link_libraries(example_synthesize PRIVATE coart_dev_lib coart_dev_flags)
 if(COART_BUILD_TESTS)
   add_test(NAME example/synthesize COMMAND example_synthesize
            ${PROJECT_SOURCE_DIR}/test/data/beat-reamey-26-103/26_reamey_0_103_103_head)
@@ -24,7 +24,7 @@ endif()
 set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp
                           coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
 set(COART_TOOL_COMMANDS_B coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp
-                          coart/align.cpp coart/preview.cpp coart/compiled.cpp)
+                          coart/align.cpp coart/preview.cpp)
 set(COART_TOOL_PARTS order2 order2_high order3 order3_high order4 order4_high)
 set(COART_TOOL_PART_SOURCES)
 foreach(part IN LISTS COART_TOOL_PARTS)
@@ -32,9 +32,8 @@ foreach(part IN LISTS COART_TOOL_PARTS)
 endforeach()
 add_executable(coart_tool ${COART_TOOL_COMMANDS_A} ${COART_TOOL_COMMANDS_B} ${COART_TOOL_PART_SOURCES})
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
-# Unity groups: the command files in two translation units (they share the tool's headers and
-# the functions of compiled.hpp), and each part's learn and eval files in one (the same model
-# types: their shared instantiations are compiled once).
+# Unity groups: the command files in two translation units (they share the tool's headers), and
+# each part's learn and eval files in one (the same model types).
 if(COART_UNITY_BUILD)
   set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set_source_files_properties(${COART_TOOL_COMMANDS_A} PROPERTIES UNITY_GROUP commands_a)
@@ -75,7 +74,7 @@ else()
   message(WARNING "three.js and esbuild are not in ${COART_NODE_MODULES}: run scripts/setup, then "
                   "cmake again; without them `coart preview` and `report --player` have no player")
 endif()
-target_link_libraries(coart_tool PRIVATE coart::coart coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
+target_link_libraries(coart_tool PRIVATE coart_dev_lib coart::audio CLI11::CLI11 tinyobjloader::tinyobjloader coart_dev_flags)
 if(TARGET coart_npz)
   target_link_libraries(coart_tool PRIVATE coart_npz)
 endif()
@@ -109,7 +108,7 @@ if(COART_BUILD_TESTS)
   set_tests_properties(tool/align_animate_speech PROPERTIES LABELS tool)
   # the test rigs and a spoiled model for the tool tests
   add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/make_test_rigs.cpp)
-  target_link_libraries(coart_make_test_rigs PRIVATE coart::coart coart_dev_flags)
+  target_link_libraries(coart_make_test_rigs PRIVATE coart_dev_lib coart_dev_flags)
   add_test(NAME tool/hostile_input
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_RIGS=$<TARGET_FILE:coart_make_test_rigs>
                    -DDATA=${PROJECT_SOURCE_DIR}/test/data

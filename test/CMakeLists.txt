@@ -15,12 +15,11 @@ add_executable(coart_tests main.cpp ${COART_UNIT_TESTS})
 if(COART_UNITY_BUILD)
   set_target_properties(coart_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${COART_UNITY_BATCH})
 endif()
-target_link_libraries(coart_tests PRIVATE coart::coart doctest::doctest tinyobjloader::tinyobjloader coart_dev_flags)
+target_link_libraries(coart_tests PRIVATE coart_dev_lib doctest::doctest tinyobjloader::tinyobjloader coart_dev_flags)
 if(TARGET coart_npz)
   target_link_libraries(coart_tests PRIVATE coart_npz)
 endif()
-target_compile_definitions(coart_tests PRIVATE COART_ENABLE_ASSERTS
-                           COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(coart_tests PRIVATE COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(test_file IN LISTS COART_UNIT_TESTS)
   string(REGEX REPLACE "\\.cpp$" "" test_name "${test_file}")
   add_test(NAME unit/${test_name} COMMAND coart_tests --source-file=*${test_file} --no-intro
@@ -33,9 +32,8 @@ endforeach()
 file(GLOB COART_AUDIO_TESTS CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
      "${CMAKE_CURRENT_SOURCE_DIR}/audio/*.cpp")
 add_executable(coart_audio_tests main.cpp ${COART_AUDIO_TESTS})
-target_link_libraries(coart_audio_tests PRIVATE coart::audio doctest::doctest coart_dev_flags)
-target_compile_definitions(coart_audio_tests PRIVATE COART_ENABLE_ASSERTS
-                           COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+target_link_libraries(coart_audio_tests PRIVATE coart::audio coart_dev_lib doctest::doctest coart_dev_flags)
+target_compile_definitions(coart_audio_tests PRIVATE COART_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                            COART_MODEL="${PROJECT_SOURCE_DIR}/examples/assets/default.coart")
 foreach(test_file IN LISTS COART_AUDIO_TESTS)
   string(REGEX REPLACE "\\.cpp$" "" test_name "${test_file}")
@@ -67,13 +65,13 @@ if(COART_HEADER_CHECKS)
     endif()
   endforeach()
   add_library(coart_header_check OBJECT ${COART_HEADER_TUS})
-  target_link_libraries(coart_header_check PRIVATE coart::coart coart_dev_flags)
+  target_link_libraries(coart_header_check PRIVATE coart_dev_lib coart_dev_flags)
   if(TARGET coart_npz)
     target_link_libraries(coart_header_check PRIVATE coart_npz)
   endif()
   target_compile_options(coart_header_check PRIVATE -O0)
   add_library(coart_audio_header_check OBJECT ${COART_AUDIO_HEADER_TUS})
-  target_link_libraries(coart_audio_header_check PRIVATE coart::audio coart_dev_flags)
+  target_link_libraries(coart_audio_header_check PRIVATE coart::audio coart_dev_lib coart_dev_flags)
   target_compile_options(coart_audio_header_check PRIVATE -O0)
 endif()
 
@@ -131,8 +129,12 @@ add_test(NAME consumer/install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_consumer_bin}/prefix)
 set_tests_properties(consumer/install PROPERTIES FIXTURES_SETUP coart_installed LABELS consumer)
 # find_package: the installed package; key_shapes: key shapes of the consumer's own types (a Hana
-# struct, a non-Eigen mesh), from the bundled model.
-foreach(kind find_package key_shapes)
+# struct, a non-Eigen mesh), from the bundled model; precompiled: the installed coart::precompiled.
+set(_consumer_kinds find_package key_shapes)
+if(COART_PRECOMPILED)
+  list(APPEND _consumer_kinds precompiled)
+endif()
+foreach(kind IN LISTS _consumer_kinds)
   add_test(NAME consumer/${kind}
            COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/${kind}
                    -DBINARY=${_consumer_bin}/${kind}

@@ -3,16 +3,20 @@
 // .. learn_order4.cpp (learn, sweep, info; degrees 1..4) and learn_order2_high.cpp .. (degrees
 // 5..8), eval_order2.cpp .. eval_order4.cpp and eval_order2_high.cpp .. (eval, synth), so that
 // the instantiations build in parallel. The library's dispatchers (model/visit_model_type.hpp,
-// io/visit_model_file.hpp) pick the type within the part. What does not depend on the type is
-// compiled once (compiled.hpp).
+// io/visit_model_file.hpp) pick the type within the part. The library's own functions (learning,
+// the model file, evaluation, synthesis, for every type) come compiled from coart::precompiled;
+// what is instantiated here is the tool's glue.
 #pragma once
 
 #include "commands.hpp"
-#include "compiled.hpp"
 
+#include <coart/eval/evaluate.hpp>
+#include <coart/io/key_set_json.hpp>
 #include <coart/io/model_json.hpp>
 #include <coart/io/visit_model_file.hpp>
 #include <coart/learn/degree_sweep.hpp>
+#include <coart/learn/fit_blends.hpp>
+#include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learn_recipe.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/learn/solve_key_shapes.hpp>

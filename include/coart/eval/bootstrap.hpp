@@ -42,6 +42,7 @@
 /// the truth, and OptionError for no predictions, block_seconds <= 0, fewer than 2 whole blocks
 /// in the frames (F < 2 L), no resamples, or a level outside (0, 1).
 
+#include <coart/core/precompiled.hpp>
 #include <coart/eval/channel_metrics.hpp>
 
 #include <Eigen/Core>
@@ -336,4 +337,10 @@ BootstrapResult bootstrap(const Eigen::MatrixXd& truth,
   return res;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_EVAL template BootstrapResult bootstrap<>(
+    const Eigen::MatrixXd&, const std::vector<Eigen::MatrixXd>&, double,
+    const std::vector<Eigen::Index>&, const Aperture&, const BootstrapOptions&);
+#endif
 }  // namespace coart

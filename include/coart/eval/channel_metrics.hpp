@@ -46,6 +46,7 @@
 /// infinite values.
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/eval/metrics.hpp>
 
 #include <Eigen/Core>
@@ -241,4 +242,14 @@ Metrics compute_metrics(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd&
   return m;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_EVAL template std::vector<double> detail::apertures<>(const Eigen::MatrixXd&,
+                                                                        const Aperture&);
+COART_PRECOMPILED_EVAL template Metrics compute_metrics<>(const Eigen::MatrixXd&,
+                                                          const Eigen::MatrixXd&, double,
+                                                          const std::vector<Eigen::Index>&,
+                                                          const Aperture&, const MetricOptions&,
+                                                          std::vector<std::string>);
+#endif
 }  // namespace coart

@@ -27,6 +27,7 @@
 ///     coart::KeySource::solved}); r.learned.rmse, r.linear.rmse, r.cohen_massaro.rmse, r.coverage
 ///     r.method("dominance")->metrics.overall.corr, r.bootstrap->diff(a, b, coart::Metric::rmse)
 
+#include <coart/core/precompiled.hpp>
 #include <coart/eval/bootstrap.hpp>
 #include <coart/eval/channel_metrics.hpp>
 #include <coart/eval/cohen_massaro.hpp>
@@ -386,4 +387,21 @@ CohenMassaro fit_cohen_massaro(const std::vector<Eigen::MatrixXd>& channels,
   return best;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_EVAL template EvalResult detail::evaluate_with<>(const ModelInfo&,
+                                                                   const MotionTrack&,
+                                                                   const PhoneSequence&,
+                                                                   const EvalOptions&,
+                                                                   const detail::LearnedBlend&);
+COART_PRECOMPILED_EVAL template CohenMassaro fit_cohen_massaro<>(
+    const std::vector<Eigen::MatrixXd>&, const std::vector<Utterance>&, const Eigen::MatrixXd&);
+#define COART_DETAIL_INSTANCES(D, N, part)                                            \
+  COART_PRECOMPILED_MODELS(part)                                                      \
+  template EvalResult evaluate<Model<Degree<D>, MaxOrder<N>>>(                        \
+      const Model<Degree<D>, MaxOrder<N>>&, const MotionTrack&, const PhoneSequence&, \
+      const EvalOptions&);
+COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
+#undef COART_DETAIL_INSTANCES
+#endif
 }  // namespace coart

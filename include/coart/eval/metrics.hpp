@@ -12,6 +12,7 @@
 ///     predicted, truth: #frames by #C (same frames)
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 
 #include <Eigen/Core>
 
@@ -228,4 +229,10 @@ Scores score(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& truth, Eig
   return s;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_EVAL template Scores score<>(const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                               Eigen::Index, Eigen::Index,
+                                               const std::vector<Eigen::Index>&, const Aperture&);
+#endif
 }  // namespace coart

@@ -8,6 +8,7 @@
 /// Example:
 ///     auto track = coart::read_beat_json("26_reamey_0_103_103_head.json");   // 3059 x 51, 60 fps
 
+#include <coart/core/precompiled.hpp>
 #include <coart/prep/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
@@ -193,4 +194,9 @@ MotionTrack read_beat_json(const std::string& path) {
   return detail::beat_json_from(in, path);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template MotionTrack parse_beat_json<>(std::string_view, const std::string&);
+COART_PRECOMPILED_IO template MotionTrack read_beat_json<>(const std::string&);
+#endif
 }  // namespace coart

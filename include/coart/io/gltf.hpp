@@ -23,6 +23,7 @@
 ///     coart::write_file_atomically("face.glb", coart::rig_to_glb(rig));
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/io/rig_targets.hpp>
 #include <coart/io/write.hpp>
 
@@ -547,4 +548,16 @@ std::string add_weight_animation(std::string_view rig_glb, const std::string& so
   return animate_rig(rig_glb, source, a).glb;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template std::size_t crop_to_moving<>(Rig&, float);
+COART_PRECOMPILED_IO template std::string rig_to_glb<>(const Rig&, const WeightAnimation*, float,
+                                                       float);
+COART_PRECOMPILED_IO template Glb parse_glb<>(std::string_view, const std::string&);
+COART_PRECOMPILED_IO template AnimatedRig animate_rig<>(std::string_view, const std::string&,
+                                                        const WeightAnimation&, const TargetMap*);
+COART_PRECOMPILED_IO template std::string add_weight_animation<>(std::string_view,
+                                                                 const std::string&,
+                                                                 const WeightAnimation&);
+#endif
 }  // namespace coart

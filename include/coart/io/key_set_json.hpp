@@ -20,6 +20,7 @@
 /// pointer (`/keys/AA/jawOpen`) or byte. An override's index must be within the phones it is
 /// applied to (checked by synthesize).
 
+#include <coart/core/precompiled.hpp>
 #include <coart/model/model.hpp>
 #include <coart/synth/key_set.hpp>
 
@@ -190,4 +191,10 @@ KeySetFile read_key_set_json(const std::string& path, const ModelInfo& info) {
   return parse_key_set_json(detail::read_file(path), info, path);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template KeySetFile parse_key_set_json<>(std::string_view, const ModelInfo&,
+                                                              const std::string&);
+COART_PRECOMPILED_IO template KeySetFile read_key_set_json<>(const std::string&, const ModelInfo&);
+#endif
 }  // namespace coart

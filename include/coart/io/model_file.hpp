@@ -32,6 +32,7 @@
 /// so another version, a truncated file or a flipped byte gives a clear coart::ParseError; then
 /// every field (finite numbers in range, unique names, consistent counts), naming the field.
 
+#include <coart/core/precompiled.hpp>
 #include <coart/io/output_set.hpp>
 #include <coart/model/model.hpp>
 
@@ -692,4 +693,36 @@ M load_model(const std::string& path) {
   return model_from_bytes<M>(detail::read_file(path), path);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template ModelFileHeader peek_model_file<>(std::string_view,
+                                                                const std::string&);
+COART_PRECOMPILED_IO template void detail::validate_model_info<>(const ModelInfo&,
+                                                                 const std::string&);
+COART_PRECOMPILED_IO template void detail::require_key_shapes<>(const ModelInfo&, const ByteReader&,
+                                                                const std::string&,
+                                                                const std::string&);
+COART_PRECOMPILED_IO template void detail::read_model_phones<>(ByteReader&, ModelInfo&,
+                                                               const std::string&);
+COART_PRECOMPILED_IO template std::optional<ModelInfo::KeyShapes> detail::read_key_shapes<>(
+    ByteReader&, std::size_t);
+COART_PRECOMPILED_IO template void detail::read_solved_keys<>(ByteReader&, ModelInfo&,
+                                                              const std::string&);
+COART_PRECOMPILED_IO template ModelInfo::Blend detail::read_blend<>(ByteReader&, const ModelInfo&,
+                                                                    std::uint32_t,
+                                                                    const std::string&);
+COART_PRECOMPILED_IO template void detail::read_channel_range<>(ByteReader&, ModelInfo&,
+                                                                const std::string&);
+COART_PRECOMPILED_IO template void detail::read_recording_frame<>(ByteReader&, ModelInfo&,
+                                                                  const std::string&);
+#define COART_DETAIL_INSTANCES(D, N, part)                                                \
+  COART_PRECOMPILED_MODELS(part)                                                          \
+  template std::string model_to_bytes<Model<Degree<D>, MaxOrder<N>>>(                     \
+      const Model<Degree<D>, MaxOrder<N>>&);                                              \
+  COART_PRECOMPILED_MODELS(part)                                                          \
+  template Model<Degree<D>, MaxOrder<N>> model_from_bytes<Model<Degree<D>, MaxOrder<N>>>( \
+      std::string_view, const std::string&);
+COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
+#undef COART_DETAIL_INSTANCES
+#endif
 }  // namespace coart

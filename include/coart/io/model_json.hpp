@@ -4,6 +4,7 @@
 /// curves (monomial coefficients) and its fitted blends. Apart from model_file.hpp so that reading
 /// and writing model files does not compile nlohmann_json.
 
+#include <coart/core/precompiled.hpp>
 #include <coart/io/model_file.hpp>
 #include <coart/model/model.hpp>
 
@@ -94,4 +95,8 @@ nlohmann::json model_to_json(const M& m) {
   return j;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template nlohmann::json blend_to_json<>(const ModelInfo::Blend&);
+#endif
 }  // namespace coart

@@ -18,6 +18,7 @@
 /// `.npz` (NumPy zip archives, BEAT2 FLAME takes) needs libzip: read_motion refuses them and
 /// points to read_npz_motion in coart/io/npz.hpp, which reads `.npz` and `.npy` alike.
 
+#include <coart/core/precompiled.hpp>
 #include <coart/io/beat_json.hpp>
 #include <coart/io/blendshape_csv.hpp>
 #include <coart/io/c3d.hpp>
@@ -125,4 +126,13 @@ PhoneSequence read_alignment(const std::string& path, const AlignmentOptions& op
   return parse_label_file(data, path, o);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template MotionTrack read_motion<>(const std::string&);
+COART_PRECOMPILED_IO template PhoneSequence parse_alignment_json<>(std::string_view,
+                                                                   const std::string&,
+                                                                   const AlignmentOptions&);
+COART_PRECOMPILED_IO template PhoneSequence read_alignment<>(const std::string&,
+                                                             const AlignmentOptions&);
+#endif
 }  // namespace coart

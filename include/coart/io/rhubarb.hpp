@@ -25,6 +25,7 @@
 ///     coart::write_file_atomically("speech.tsv", coart::mouth_cues_tsv(cues));
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/json.hpp>
@@ -312,4 +313,12 @@ std::vector<MouthCue> read_mouth_cues(const std::string& path) {
   return parse_mouth_cues(detail::read_file(path), path);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template std::string mouth_cues_json<>(const std::vector<MouthCue>&,
+                                                            const std::string&);
+COART_PRECOMPILED_IO template std::vector<MouthCue> parse_mouth_cues<>(std::string_view,
+                                                                       const std::string&);
+COART_PRECOMPILED_IO template std::vector<MouthCue> read_mouth_cues<>(const std::string&);
+#endif
 }  // namespace coart

@@ -22,6 +22,7 @@
 ///     const auto plan = coart::plan_targets(glb.doc, "face.glb", curve_names, secondary_from);
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/io/target_key.hpp>
 
 #define COART_DETAIL_INSIDE
@@ -366,4 +367,12 @@ TargetPlan plan_targets(const nlohmann::json& doc, const std::string& source,
   return plan;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template TargetMap parse_target_map<>(std::string_view, const std::string&);
+COART_PRECOMPILED_IO template TargetMap read_target_map<>(const std::string&);
+COART_PRECOMPILED_IO template TargetPlan plan_targets<>(const nlohmann::json&, const std::string&,
+                                                        const std::vector<std::string>&,
+                                                        std::size_t, const TargetMap*);
+#endif
 }  // namespace coart

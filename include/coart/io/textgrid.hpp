@@ -12,6 +12,7 @@
 ///     auto phones = coart::read_textgrid("take.TextGrid");             // tier "phones" or "phone"
 ///     auto words = coart::read_textgrid("take.TextGrid", {.tier = "words"});
 
+#include <coart/core/precompiled.hpp>
 #include <coart/phone/alignment.hpp>
 
 #define COART_DETAIL_INSIDE
@@ -38,7 +39,8 @@ struct PraatToken {
 };
 
 /// Tokens of Praat's text serialization. Decorations (identifiers, '=', ':', '[i]') are skipped.
-inline std::vector<PraatToken> praat_tokens(std::string_view s, const std::string& source) {
+template <class = void>
+std::vector<PraatToken> praat_tokens(std::string_view s, const std::string& source) {
   std::vector<PraatToken> out;
   std::size_t i = 0, line = 1;
   bool after_equals = false;  // in the long form a value follows '='
@@ -150,8 +152,9 @@ class PraatReader {
 }  // namespace detail
 
 /// Parse TextGrid text (already in memory); `source` names it in errors.
-inline PhoneSequence parse_textgrid(std::string data, const std::string& source,
-                                    const TextGridOptions& options = {}) {
+template <class = void>
+PhoneSequence parse_textgrid(std::string data, const std::string& source,
+                             const TextGridOptions& options = {}) {
   const std::string text = detail::to_utf8(std::move(data), source);
   if (text.find("ooBinaryFile") != std::string::npos && text.find("ooBinaryFile") < 64)
     throw ParseError(Location{source}, "binary TextGrid: save it from Praat as a text file");
@@ -236,8 +239,18 @@ inline PhoneSequence parse_textgrid(std::string data, const std::string& source,
                            options.alignment);
 }
 
-inline PhoneSequence read_textgrid(const std::string& path, const TextGridOptions& options = {}) {
+template <class = void>
+PhoneSequence read_textgrid(const std::string& path, const TextGridOptions& options = {}) {
   return parse_textgrid(detail::read_file(path), path, options);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template std::vector<detail::PraatToken> detail::praat_tokens<>(
+    std::string_view, const std::string&);
+COART_PRECOMPILED_IO template PhoneSequence parse_textgrid<>(std::string, const std::string&,
+                                                             const TextGridOptions&);
+COART_PRECOMPILED_IO template PhoneSequence read_textgrid<>(const std::string&,
+                                                            const TextGridOptions&);
+#endif
 }  // namespace coart

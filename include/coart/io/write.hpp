@@ -8,6 +8,7 @@
 /// "frames": [[...], ...]}`. Missing values (NaN) are written as empty CSV cells and JSON null.
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/io/output_set.hpp>
 #include <coart/prep/motion_track.hpp>
 
@@ -109,4 +110,11 @@ void write_motion(const std::string& path, const MotionTrack& t) {
   write_file_atomically(path, motion_text(path, t));
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template std::string motion_to_csv<>(const MotionTrack&);
+COART_PRECOMPILED_IO template nlohmann::json motion_to_json<>(const MotionTrack&);
+COART_PRECOMPILED_IO template std::string motion_text<>(const std::string&, const MotionTrack&);
+COART_PRECOMPILED_IO template void write_motion<>(const std::string&, const MotionTrack&);
+#endif
 }  // namespace coart

@@ -29,6 +29,7 @@
 /// parse_mouth_cues (Rhubarb), parse_glb (the rig).
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/core/text.hpp>
 #include <coart/io/gltf.hpp>
 #include <coart/io/json.hpp>
@@ -277,4 +278,14 @@ AnimationWritten write_animation(OutputSet& out, const std::string& path, const 
   return w;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_IO template nlohmann::json animation_json<>(const Animation&,
+                                                              std::span<const std::string>);
+COART_PRECOMPILED_IO template AnimatedRig animation_rig<>(const AnimationSource&,
+                                                          const AnimationWriteOptions&);
+COART_PRECOMPILED_IO template AnimationWritten write_animation<>(OutputSet&, const std::string&,
+                                                                 const AnimationSource&,
+                                                                 const AnimationWriteOptions&);
+#endif
 }  // namespace coart

@@ -17,6 +17,7 @@
 /// prior: #phones by #C (channel space); origin: #C; result: #phones by #C.
 
 #include <coart/core/blend_matrix.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/model/midpoint_samples.hpp>
 
@@ -116,4 +117,15 @@ Eigen::MatrixXd solve_blend_keys(const std::vector<BlendPiece>& pieces,
   return keys.rowwise() + origin.transpose();
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template void take_frames_between_samples<>(const std::vector<double>&,
+                                                                    const Eigen::MatrixXd&,
+                                                                    BlendPiece&);
+COART_PRECOMPILED_LEARN template std::vector<BlendPiece> blend_pieces<>(const Dataset&, double);
+COART_PRECOMPILED_LEARN template Eigen::MatrixXd solve_blend_keys<>(const std::vector<BlendPiece>&,
+                                                                    const std::vector<BlendMatrix>&,
+                                                                    const Eigen::MatrixXd&,
+                                                                    const Eigen::VectorXd&, double);
+#endif
 }  // namespace coart

@@ -11,6 +11,7 @@
 ///     coart::Dataset ds = coart::build_dataset({{motion, phones}}, {.channels =
 ///     "jaw*,mouth*,cheekPuff*"}); auto utterances = ds.utterances(0.15);
 
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/prep/em_pca.hpp>
 #include <coart/prep/fill_gaps.hpp>
@@ -157,4 +158,9 @@ Dataset build_dataset(const std::vector<TakeInput>& takes, const DatasetOptions&
   return ds;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template Dataset build_dataset<>(const std::vector<TakeInput>&,
+                                                         const DatasetOptions&);
+#endif
 }  // namespace coart

@@ -23,6 +23,7 @@
 ///     auto blends = coart::fit_blends(dataset, lag, model.info);   // needs phone-mean keys
 ///     model.info.blends = blends.blends;  model.info.blend_ridge = blends.ridge;
 
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/blend_keys.hpp>
 #include <coart/learn/fit_dominance.hpp>
 #include <coart/learn/key_shapes.hpp>
@@ -362,4 +363,14 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   return fit;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template PieceSplit split_pieces<>(const std::vector<BlendPiece>&, double,
+                                                           double);
+COART_PRECOMPILED_LEARN template ExponentChoice choose_dominance_exponent<>(
+    const std::vector<BlendPiece>&, const ModelInfo&, const Eigen::MatrixXd&,
+    const Eigen::VectorXd&, DominanceFitOptions, int);
+COART_PRECOMPILED_LEARN template BlendFit fit_blends<>(const Dataset&, double, const ModelInfo&,
+                                                       const BlendFitOptions&);
+#endif
 }  // namespace coart

@@ -18,6 +18,7 @@
 ///     coart::DominanceFitResult r = coart::fit_dominance(pieces, info, phone_means, origin, o);
 ///     r.dominance, r.keys (#phones by #C), r.rmse (training)
 
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/blend_keys.hpp>
 #include <coart/model/dominance.hpp>
 #include <coart/model/model.hpp>
@@ -272,4 +273,14 @@ DominanceFitResult fit_dominance(const std::vector<BlendPiece>& pieces, const Mo
   return r;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template DominanceSamples dominance_samples<>(const BlendPiece&,
+                                                                      const ModelInfo&);
+COART_PRECOMPILED_LEARN template DominanceFitResult fit_dominance<>(const std::vector<BlendPiece>&,
+                                                                    const ModelInfo&,
+                                                                    const Eigen::MatrixXd&,
+                                                                    const Eigen::VectorXd&,
+                                                                    const DominanceFitOptions&);
+#endif
 }  // namespace coart

@@ -4,6 +4,7 @@
 /// key shapes come from an animator; these are what the data says, for evaluation and defaults).
 /// data_key_shapes (model/data_key_shapes.hpp) turns them into the key shapes a synthesis blends.
 
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/model/data_key_shapes.hpp>
 #include <coart/model/model.hpp>
@@ -43,4 +44,9 @@ ModelInfo::KeyShapes phone_mean_key_shapes(const Dataset& ds, double lag, std::s
   return ks;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template ModelInfo::KeyShapes phone_mean_key_shapes<>(const Dataset&,
+                                                                              double, std::size_t);
+#endif
 }  // namespace coart

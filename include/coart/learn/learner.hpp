@@ -14,6 +14,7 @@
 ///     auto model = coart::learn<coart::TriphoneModel>(utterances, {.shrink = 0});
 ///     double c = coart::total_fitting_error(model);   // C(D): diphones + triphones
 
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/model/model.hpp>
 #include <coart/phone/viseme_map.hpp>
@@ -242,4 +243,13 @@ double mean_relation_error(const M& model) {
   return points > 0 ? sse / points : 0;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+#define COART_DETAIL_INSTANCES(D, N, part)                                     \
+  COART_PRECOMPILED_MODELS(part)                                               \
+  template Model<Degree<D>, MaxOrder<N>> learn<Model<Degree<D>, MaxOrder<N>>>( \
+      const std::vector<Utterance>&, const LearnOptions&);
+COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
+#undef COART_DETAIL_INSTANCES
+#endif
 }  // namespace coart

@@ -10,6 +10,7 @@
 /// (eq. 1, eq. 5). The n x n Gram matrix is formed once per occurrence.
 
 #include <coart/core/nnls.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/phone/alignment.hpp>
 
 #include <Eigen/Core>
@@ -114,4 +115,9 @@ void for_each_occurrence(const Utterance& u, const std::vector<PhoneSample>& s,
   }
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template std::vector<PhoneSample> phone_samples<>(
+    const std::vector<double>&, const PhoneSequence&);
+#endif
 }  // namespace coart

@@ -15,6 +15,7 @@
 ///
 ///     m.info.key_shapes->solved = coart::solve_key_shapes(m, dataset, lag, {.ridge = 300});
 
+#include <coart/core/precompiled.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/model/midpoint_samples.hpp>
@@ -73,4 +74,13 @@ Eigen::MatrixXd solve_key_shapes(const M& model, const Dataset& ds, double lag,
   return pca_reconstruct(ks, keys);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+#define COART_DETAIL_INSTANCES(D, N, part)                                  \
+  COART_PRECOMPILED_MODELS(part)                                            \
+  template Eigen::MatrixXd solve_key_shapes<Model<Degree<D>, MaxOrder<N>>>( \
+      const Model<Degree<D>, MaxOrder<N>>&, const Dataset&, double, const SolveKeyOptions&);
+COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
+#undef COART_DETAIL_INSTANCES
+#endif
 }  // namespace coart

@@ -5,6 +5,7 @@
 /// only the model, not the learning code.
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/model/model.hpp>
 
 #include <Eigen/Core>
@@ -52,4 +53,10 @@ Eigen::MatrixXd data_key_shapes(const ModelInfo& info) {
   return pca_reconstruct(ks, keys.rowwise() - mu);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_LEARN template Eigen::MatrixXd pca_reconstruct<>(const ModelInfo::KeyShapes&,
+                                                                   const Eigen::MatrixXd&);
+COART_PRECOMPILED_LEARN template Eigen::MatrixXd data_key_shapes<>(const ModelInfo&);
+#endif
 }  // namespace coart

@@ -26,6 +26,7 @@
 ///     Eigen::MatrixXd coeffs = pca.project(frames);     // #frames by K
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -201,4 +202,13 @@ Pca weighted_pca(const Eigen::MatrixXd& data, const Eigen::VectorXd& weights,
   return p;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_PREP template Eigen::MatrixXd em_pca_subspace<>(const Eigen::MatrixXd&,
+                                                                  Eigen::Index, const PcaOptions&,
+                                                                  int&);
+COART_PRECOMPILED_PREP template Pca em_pca<>(const Eigen::MatrixXd&, const PcaOptions&);
+COART_PRECOMPILED_PREP template Pca weighted_pca<>(const Eigen::MatrixXd&, const Eigen::VectorXd&,
+                                                   const PcaOptions&);
+#endif
 }  // namespace coart

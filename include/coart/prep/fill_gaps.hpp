@@ -9,6 +9,7 @@
 ///     auto filled = coart::fill_gaps(track, 0.1);
 ///     for (auto [a, b] : filled.pieces) { ... frames a .. b-1 have no NaN ... }
 
+#include <coart/core/precompiled.hpp>
 #include <coart/prep/motion_track.hpp>
 
 #include <cmath>
@@ -67,4 +68,8 @@ FilledTrack fill_gaps(const MotionTrack& in, double max_gap) {
   return out;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_PREP template FilledTrack fill_gaps<>(const MotionTrack&, double);
+#endif
 }  // namespace coart

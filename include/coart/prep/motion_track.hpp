@@ -12,6 +12,7 @@
 /// (`*`, `?`; case-insensitive), in track order.
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 
 #include <Eigen/Core>
 
@@ -208,4 +209,12 @@ Eigen::VectorXd channel_weights(const Eigen::MatrixXd& data,
   return w;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_PREP template MotionTrack select_channels<>(const MotionTrack&,
+                                                              const std::vector<Eigen::Index>&);
+COART_PRECOMPILED_PREP template MotionTrack select_channels<>(const MotionTrack&, std::string_view);
+COART_PRECOMPILED_PREP template Eigen::VectorXd channel_weights<>(const Eigen::MatrixXd&,
+                                                                  const std::vector<std::string>&);
+#endif
 }  // namespace coart

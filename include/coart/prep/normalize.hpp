@@ -16,6 +16,7 @@
 ///     coart::MotionTrack moved = coart::normalize(track, f, model_frame);
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/phone/alignment.hpp>
 #include <coart/prep/motion_track.hpp>
 
@@ -162,4 +163,13 @@ MotionTrack normalize(MotionTrack t, const RecordingFrame& from, const Recording
   return t;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_PREP template RecordingFrame recording_frame<>(const MotionTrack&,
+                                                                 const PhoneSequence&,
+                                                                 const NormalizeOptions&);
+COART_PRECOMPILED_PREP template RecordingFrame average_frame<>(const std::vector<RecordingFrame>&);
+COART_PRECOMPILED_PREP template MotionTrack normalize<>(MotionTrack, const RecordingFrame&,
+                                                        const RecordingFrame&);
+#endif
 }  // namespace coart

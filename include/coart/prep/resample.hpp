@@ -4,6 +4,7 @@
 /// (NaN stays NaN where either neighbour is missing). The first output frame is at the first
 /// input time; frames run while they stay inside the input span.
 
+#include <coart/core/precompiled.hpp>
 #include <coart/prep/motion_track.hpp>
 
 #include <cmath>
@@ -39,4 +40,8 @@ MotionTrack resample(const MotionTrack& in, double rate) {
   return out;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_PREP template MotionTrack resample<>(const MotionTrack&, double);
+#endif
 }  // namespace coart

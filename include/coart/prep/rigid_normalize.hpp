@@ -25,6 +25,7 @@
 ///     auto r = coart::remove_head_motion(track, coart::parse_head_motion("auto"));
 ///     // r.markers: the rigid markers used (none: r.track is the track, unchanged)
 
+#include <coart/core/precompiled.hpp>
 #include <coart/core/text.hpp>
 #include <coart/prep/motion_track.hpp>
 
@@ -304,4 +305,11 @@ HeadMotionResult remove_head_motion(const MotionTrack& t, const HeadMotionOption
   return out;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_PREP template RigidResult rigid_normalize<>(const MotionTrack&,
+                                                              const RigidOptions&);
+COART_PRECOMPILED_PREP template HeadMotionResult remove_head_motion<>(const MotionTrack&,
+                                                                      const HeadMotionOptions&);
+#endif
 }  // namespace coart

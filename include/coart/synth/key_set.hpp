@@ -20,6 +20,7 @@
 #include <coart/core/blend_matrix.hpp>
 #include <coart/core/concepts.hpp>
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/model/data_key_shapes.hpp>
 
 #define COART_DETAIL_INSIDE
@@ -541,4 +542,9 @@ std::vector<Mesh> mesh_key_shapes(const KeySet& keys, const Mesh& neutral,
   return detail::mesh_deltas(keys, neutral, names, shapes, missing);
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_SYNTH template KeySet KeySet::from_model<>(const ModelInfo&, KeySet::Kind,
+                                                             const std::string&);
+#endif
 }  // namespace coart

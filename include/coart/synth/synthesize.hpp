@@ -19,6 +19,7 @@
 ///     coart::AnimationOf<ArkitMouth> m = coart::synthesize(model, phones, mouth, {.fps = 60});
 ///     float jaw = m.frames[0].jawOpen;
 
+#include <coart/core/precompiled.hpp>
 #include <coart/model/midpoint_samples.hpp>
 #include <coart/phone/alignment.hpp>
 #include <coart/prep/motion_track.hpp>
@@ -332,4 +333,14 @@ AnimationOf<K> synthesize(Planner<M, Policy, S>& planner, const PhoneSequence& p
   return a;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+#define COART_DETAIL_INSTANCES(D, N, part)                                       \
+  COART_PRECOMPILED_MODELS(part)                                                 \
+  template Animation synthesize<Model<Degree<D>, MaxOrder<N>>>(                  \
+      const Model<Degree<D>, MaxOrder<N>>&, const PhoneSequence&, const KeySet&, \
+      const SynthOptions&, std::span<const KeyOverride>);
+COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
+#undef COART_DETAIL_INSTANCES
+#endif
 }  // namespace coart

@@ -18,6 +18,7 @@
 
 #include <coart/core/error.hpp>
 #include <coart/core/nnls.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/model/data_key_shapes.hpp>
 
 #include <Eigen/Core>
@@ -131,4 +132,11 @@ VisemeFit fit_visemes(const VisemeKeys& k, const std::vector<std::string>& chann
   return fit;
 }
 
+#ifdef COART_PRECOMPILED
+// Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_SYNTH template VisemeKeys oculus_viseme_keys<>(const ModelInfo&);
+COART_PRECOMPILED_SYNTH template VisemeFit fit_visemes<>(const VisemeKeys&,
+                                                         const std::vector<std::string>&,
+                                                         const Eigen::MatrixXd&);
+#endif
 }  // namespace coart

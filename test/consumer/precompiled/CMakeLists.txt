@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(consumer_precompiled LANGUAGES CXX)
+find_package(coart 0.1 CONFIG REQUIRED)
+add_executable(consumer ../precompiled.cpp)
+target_link_libraries(consumer PRIVATE coart::precompiled)
