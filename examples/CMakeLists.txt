@@ -21,23 +21,26 @@ endif()
 
 # The coart tool: its command files, and its model-type parts (learn_<part>.cpp, eval_<part>.cpp:
 # the model types of order N and degrees 1..4; *_high: degrees 5..8) so that no source is large.
-set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp
-                          coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
-set(COART_TOOL_COMMANDS_B coart/synth.cpp coart/rig.cpp coart/say.cpp coart/report.cpp
-                          coart/align.cpp coart/preview.cpp)
+set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp)
+set(COART_TOOL_COMMANDS_B coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
+set(COART_TOOL_COMMANDS_C coart/synth.cpp coart/rig.cpp coart/say.cpp)
+set(COART_TOOL_COMMANDS_D coart/report.cpp coart/align.cpp coart/preview.cpp)
 set(COART_TOOL_PARTS order2 order2_high order3 order3_high order4 order4_high)
 set(COART_TOOL_PART_SOURCES)
 foreach(part IN LISTS COART_TOOL_PARTS)
   list(APPEND COART_TOOL_PART_SOURCES coart/learn_${part}.cpp coart/eval_${part}.cpp)
 endforeach()
-add_executable(coart_tool ${COART_TOOL_COMMANDS_A} ${COART_TOOL_COMMANDS_B} ${COART_TOOL_PART_SOURCES})
+add_executable(coart_tool ${COART_TOOL_COMMANDS_A} ${COART_TOOL_COMMANDS_B} ${COART_TOOL_COMMANDS_C}
+                          ${COART_TOOL_COMMANDS_D} ${COART_TOOL_PART_SOURCES})
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
-# Unity groups: the command files in two translation units (they share the tool's headers), and
+# Unity groups: the command files in four translation units (they share the tool's headers), and
 # each part's learn and eval files in one (the same model types).
 if(COART_UNITY_BUILD)
   set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set_source_files_properties(${COART_TOOL_COMMANDS_A} PROPERTIES UNITY_GROUP commands_a)
   set_source_files_properties(${COART_TOOL_COMMANDS_B} PROPERTIES UNITY_GROUP commands_b)
+  set_source_files_properties(${COART_TOOL_COMMANDS_C} PROPERTIES UNITY_GROUP commands_c)
+  set_source_files_properties(${COART_TOOL_COMMANDS_D} PROPERTIES UNITY_GROUP commands_d)
   foreach(part IN LISTS COART_TOOL_PARTS)
     set_source_files_properties(coart/learn_${part}.cpp coart/eval_${part}.cpp PROPERTIES UNITY_GROUP ${part})
   endforeach()

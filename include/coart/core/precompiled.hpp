@@ -34,35 +34,55 @@
 #ifndef COART_PRECOMPILED_SYNTH
 #define COART_PRECOMPILED_SYNTH extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_ORDER2_LOW
-#define COART_PRECOMPILED_MODELS_ORDER2_LOW extern
+#ifndef COART_PRECOMPILED_MODELS_O2_D12
+#define COART_PRECOMPILED_MODELS_O2_D12 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_ORDER2_HIGH
-#define COART_PRECOMPILED_MODELS_ORDER2_HIGH extern
+#ifndef COART_PRECOMPILED_MODELS_O2_D34
+#define COART_PRECOMPILED_MODELS_O2_D34 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_ORDER3_LOW
-#define COART_PRECOMPILED_MODELS_ORDER3_LOW extern
+#ifndef COART_PRECOMPILED_MODELS_O2_D56
+#define COART_PRECOMPILED_MODELS_O2_D56 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_ORDER3_HIGH
-#define COART_PRECOMPILED_MODELS_ORDER3_HIGH extern
+#ifndef COART_PRECOMPILED_MODELS_O2_D78
+#define COART_PRECOMPILED_MODELS_O2_D78 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_ORDER4_LOW
-#define COART_PRECOMPILED_MODELS_ORDER4_LOW extern
+#ifndef COART_PRECOMPILED_MODELS_O3_D12
+#define COART_PRECOMPILED_MODELS_O3_D12 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_ORDER4_HIGH
-#define COART_PRECOMPILED_MODELS_ORDER4_HIGH extern
+#ifndef COART_PRECOMPILED_MODELS_O3_D34
+#define COART_PRECOMPILED_MODELS_O3_D34 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_O3_D56
+#define COART_PRECOMPILED_MODELS_O3_D56 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_O3_D78
+#define COART_PRECOMPILED_MODELS_O3_D78 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_O4_D12
+#define COART_PRECOMPILED_MODELS_O4_D12 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_O4_D34
+#define COART_PRECOMPILED_MODELS_O4_D34 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_O4_D56
+#define COART_PRECOMPILED_MODELS_O4_D56 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_O4_D78
+#define COART_PRECOMPILED_MODELS_O4_D78 extern
 #endif
 
-/// X(D, N, part) for each precompiled model type Model<Degree<D>, MaxOrder<N>>: degrees 1..4 and
-/// 5..8 of each order 2..4 are the six parts (one library source each, built in parallel).
-#define COART_PRECOMPILED_MODEL_GRID(X)                                                            \
-  X(1, 2, ORDER2_LOW)                                                                              \
-  X(2, 2, ORDER2_LOW) X(3, 2, ORDER2_LOW) X(4, 2, ORDER2_LOW) X(5, 2, ORDER2_HIGH)                 \
-      X(6, 2, ORDER2_HIGH) X(7, 2, ORDER2_HIGH) X(8, 2, ORDER2_HIGH) X(1, 3, ORDER3_LOW)           \
-          X(2, 3, ORDER3_LOW) X(3, 3, ORDER3_LOW) X(4, 3, ORDER3_LOW) X(5, 3, ORDER3_HIGH)         \
-              X(6, 3, ORDER3_HIGH) X(7, 3, ORDER3_HIGH) X(8, 3, ORDER3_HIGH) X(1, 4, ORDER4_LOW)   \
-                  X(2, 4, ORDER4_LOW) X(3, 4, ORDER4_LOW) X(4, 4, ORDER4_LOW) X(5, 4, ORDER4_HIGH) \
-                      X(6, 4, ORDER4_HIGH) X(7, 4, ORDER4_HIGH) X(8, 4, ORDER4_HIGH)
+/// X(D, N, part) for each precompiled model type Model<Degree<D>, MaxOrder<N>>. The twelve parts
+/// (order N, two degrees each: O3_D12 is order 3, degrees 1 and 2) are one library source each,
+/// built in parallel.
+// clang-format off
+#define COART_PRECOMPILED_MODEL_GRID(X)                                        \
+  X(1, 2, O2_D12) X(2, 2, O2_D12) X(3, 2, O2_D34) X(4, 2, O2_D34)              \
+  X(5, 2, O2_D56) X(6, 2, O2_D56) X(7, 2, O2_D78) X(8, 2, O2_D78)              \
+  X(1, 3, O3_D12) X(2, 3, O3_D12) X(3, 3, O3_D34) X(4, 3, O3_D34)              \
+  X(5, 3, O3_D56) X(6, 3, O3_D56) X(7, 3, O3_D78) X(8, 3, O3_D78)              \
+  X(1, 4, O4_D12) X(2, 4, O4_D12) X(3, 4, O4_D34) X(4, 4, O4_D34)              \
+  X(5, 4, O4_D56) X(6, 4, O4_D56) X(7, 4, O4_D78) X(8, 4, O4_D78)
+// clang-format on
 
 /// The prefix of the instantiations for the types of `part`.
 #define COART_PRECOMPILED_MODELS(part) COART_PRECOMPILED_MODELS_##part
