@@ -34,54 +34,36 @@
 #ifndef COART_PRECOMPILED_SYNTH
 #define COART_PRECOMPILED_SYNTH extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O2_D12
-#define COART_PRECOMPILED_MODELS_O2_D12 extern
+#ifndef COART_PRECOMPILED_MODELS_O2_D1_4
+#define COART_PRECOMPILED_MODELS_O2_D1_4 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O2_D34
-#define COART_PRECOMPILED_MODELS_O2_D34 extern
+#ifndef COART_PRECOMPILED_MODELS_O2_D5_8
+#define COART_PRECOMPILED_MODELS_O2_D5_8 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O2_D56
-#define COART_PRECOMPILED_MODELS_O2_D56 extern
+#ifndef COART_PRECOMPILED_MODELS_O3_D1_4
+#define COART_PRECOMPILED_MODELS_O3_D1_4 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O2_D78
-#define COART_PRECOMPILED_MODELS_O2_D78 extern
+#ifndef COART_PRECOMPILED_MODELS_O3_D5_8
+#define COART_PRECOMPILED_MODELS_O3_D5_8 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D12
-#define COART_PRECOMPILED_MODELS_O3_D12 extern
+#ifndef COART_PRECOMPILED_MODELS_O4_D1_4
+#define COART_PRECOMPILED_MODELS_O4_D1_4 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D34
-#define COART_PRECOMPILED_MODELS_O3_D34 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D56
-#define COART_PRECOMPILED_MODELS_O3_D56 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D78
-#define COART_PRECOMPILED_MODELS_O3_D78 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D12
-#define COART_PRECOMPILED_MODELS_O4_D12 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D34
-#define COART_PRECOMPILED_MODELS_O4_D34 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D56
-#define COART_PRECOMPILED_MODELS_O4_D56 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D78
-#define COART_PRECOMPILED_MODELS_O4_D78 extern
+#ifndef COART_PRECOMPILED_MODELS_O4_D5_8
+#define COART_PRECOMPILED_MODELS_O4_D5_8 extern
 #endif
 
-/// X(D, N, part) for each precompiled model type Model<Degree<D>, MaxOrder<N>>. The twelve parts
-/// (order N, two degrees each: O3_D12 is order 3, degrees 1 and 2) are one library source each,
+/// X(D, N, part) for each precompiled model type Model<Degree<D>, MaxOrder<N>>. The six parts
+/// (order N, degrees 1-4 or 5-8: O3_D1_4 is order 3, degrees 1 to 4) are one library source each,
 /// built in parallel.
 // clang-format off
 #define COART_PRECOMPILED_MODEL_GRID(X)                                        \
-  X(1, 2, O2_D12) X(2, 2, O2_D12) X(3, 2, O2_D34) X(4, 2, O2_D34)              \
-  X(5, 2, O2_D56) X(6, 2, O2_D56) X(7, 2, O2_D78) X(8, 2, O2_D78)              \
-  X(1, 3, O3_D12) X(2, 3, O3_D12) X(3, 3, O3_D34) X(4, 3, O3_D34)              \
-  X(5, 3, O3_D56) X(6, 3, O3_D56) X(7, 3, O3_D78) X(8, 3, O3_D78)              \
-  X(1, 4, O4_D12) X(2, 4, O4_D12) X(3, 4, O4_D34) X(4, 4, O4_D34)              \
-  X(5, 4, O4_D56) X(6, 4, O4_D56) X(7, 4, O4_D78) X(8, 4, O4_D78)
+  X(1, 2, O2_D1_4) X(2, 2, O2_D1_4) X(3, 2, O2_D1_4) X(4, 2, O2_D1_4)          \
+  X(5, 2, O2_D5_8) X(6, 2, O2_D5_8) X(7, 2, O2_D5_8) X(8, 2, O2_D5_8)          \
+  X(1, 3, O3_D1_4) X(2, 3, O3_D1_4) X(3, 3, O3_D1_4) X(4, 3, O3_D1_4)          \
+  X(5, 3, O3_D5_8) X(6, 3, O3_D5_8) X(7, 3, O3_D5_8) X(8, 3, O3_D5_8)          \
+  X(1, 4, O4_D1_4) X(2, 4, O4_D1_4) X(3, 4, O4_D1_4) X(4, 4, O4_D1_4)          \
+  X(5, 4, O4_D5_8) X(6, 4, O4_D5_8) X(7, 4, O4_D5_8) X(8, 4, O4_D5_8)
 // clang-format on
 
 /// The prefix of the instantiations for the types of `part`.

@@ -1,6 +1,6 @@
 // coart::precompiled: learning, the model file, key-shape solving, evaluation and synthesis for
-// the model types of max order 3 and degrees 7 and 8 (core/precompiled.hpp).
-#define COART_PRECOMPILED_MODELS_O3_D78
+// the model types of max order 2 and degrees 1 to 4 (core/precompiled.hpp).
+#define COART_PRECOMPILED_MODELS_O2_D1_4
 
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/model_file.hpp>
