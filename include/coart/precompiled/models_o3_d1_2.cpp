@@ -1,6 +1,6 @@
 // coart::precompiled: learning, the model file, key-shape solving, evaluation and synthesis for
-// the model types of max order 3 and degrees 5 to 8 (core/precompiled.hpp).
-#define COART_PRECOMPILED_MODELS_O3_D5_8
+// the model types of max order 3 and degrees 1 and 2 (core/precompiled.hpp).
+#define COART_PRECOMPILED_MODELS_O3_D1_2
 
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/model_file.hpp>

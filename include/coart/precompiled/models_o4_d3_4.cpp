@@ -1,6 +1,6 @@
 // coart::precompiled: learning, the model file, key-shape solving, evaluation and synthesis for
-// the model types of max order 3 and degrees 1 to 4 (core/precompiled.hpp).
-#define COART_PRECOMPILED_MODELS_O3_D1_4
+// the model types of max order 4 and degrees 3 and 4 (core/precompiled.hpp).
+#define COART_PRECOMPILED_MODELS_O4_D3_4
 
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/model_file.hpp>
