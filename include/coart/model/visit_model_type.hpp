@@ -30,7 +30,8 @@
 
 namespace coart {
 
-/// The degrees and orders that visit_model_type instantiates.
+/// The degrees and orders that visit_model_type instantiates (and coart::precompiled compiles:
+/// COART_PRECOMPILED_MODEL_GRID in core/precompiled.hpp lists the same grid).
 inline constexpr int model_degree_min = 1, model_degree_max = 8;
 inline constexpr int model_order_min = 2, model_order_max = 4;
 

@@ -1,9 +1,5 @@
-// coart::precompiled: learning, the model file, key-shape solving, evaluation and synthesis for
-// the model types of max order 2 and degrees 1 to 4 (core/precompiled.hpp).
+// coart::precompiled: learning, the model file, key-shape solving, evaluation and synthesis
+// (model_types.inc) for the model types of max order 2 and degrees 1 to 4 (core/precompiled.hpp).
 #define COART_PRECOMPILED_MODELS_O2_D1_4
 
-#include <coart/eval/evaluate.hpp>
-#include <coart/io/model_file.hpp>
-#include <coart/learn/learner.hpp>
-#include <coart/learn/solve_key_shapes.hpp>
-#include <coart/synth/synthesize.hpp>
+#include "model_types.inc"
