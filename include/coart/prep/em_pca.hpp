@@ -205,10 +205,10 @@ Pca weighted_pca(const Eigen::MatrixXd& data, const Eigen::VectorXd& weights,
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
 COART_PRECOMPILED_PCA template Eigen::MatrixXd em_pca_subspace<>(const Eigen::MatrixXd&,
-                                                                  Eigen::Index, const PcaOptions&,
-                                                                  int&);
+                                                                 Eigen::Index, const PcaOptions&,
+                                                                 int&);
 COART_PRECOMPILED_PCA template Pca em_pca<>(const Eigen::MatrixXd&, const PcaOptions&);
 COART_PRECOMPILED_PCA template Pca weighted_pca<>(const Eigen::MatrixXd&, const Eigen::VectorXd&,
-                                                   const PcaOptions&);
+                                                  const PcaOptions&);
 #endif
 }  // namespace coart
