@@ -13,10 +13,10 @@
 ///
 /// How it works: each header that takes part ends with the explicit instantiations of its
 /// functions, each prefixed by the macro of its group (COART_PRECOMPILED_IO, _PCA, _PREP, _LEARN,
-/// _EVAL, _SYNTH; for the model types, COART_PRECOMPILED_MODELS_<part> of the part in
-/// COART_PRECOMPILED_MODEL_GRID). Each library source defines its groups' macros empty before it
-/// includes anything, which makes the list there instantiation definitions; everywhere else they
-/// are `extern`, which makes it declarations.
+/// _EVAL, _SYNTH; for the model types of COART_PRECOMPILED_MODEL_GRID,
+/// COART_PRECOMPILED_MODELS(function, order)). Each library source defines its groups' macros empty
+/// before it includes anything, which makes the list there instantiation definitions; everywhere
+/// else they are `extern`, which makes it declarations.
 
 #ifdef COART_PRECOMPILED
 #ifndef COART_PRECOMPILED_IO
@@ -37,50 +37,65 @@
 #ifndef COART_PRECOMPILED_SYNTH
 #define COART_PRECOMPILED_SYNTH extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O2_D1_4
-#define COART_PRECOMPILED_MODELS_O2_D1_4 extern
+#ifndef COART_PRECOMPILED_MODELS_LEARN_O2
+#define COART_PRECOMPILED_MODELS_LEARN_O2 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O2_D5_8
-#define COART_PRECOMPILED_MODELS_O2_D5_8 extern
+#ifndef COART_PRECOMPILED_MODELS_LEARN_O3
+#define COART_PRECOMPILED_MODELS_LEARN_O3 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D1_2
-#define COART_PRECOMPILED_MODELS_O3_D1_2 extern
+#ifndef COART_PRECOMPILED_MODELS_LEARN_O4
+#define COART_PRECOMPILED_MODELS_LEARN_O4 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D3_4
-#define COART_PRECOMPILED_MODELS_O3_D3_4 extern
+#ifndef COART_PRECOMPILED_MODELS_BYTES_O2
+#define COART_PRECOMPILED_MODELS_BYTES_O2 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D5_6
-#define COART_PRECOMPILED_MODELS_O3_D5_6 extern
+#ifndef COART_PRECOMPILED_MODELS_BYTES_O3
+#define COART_PRECOMPILED_MODELS_BYTES_O3 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O3_D7_8
-#define COART_PRECOMPILED_MODELS_O3_D7_8 extern
+#ifndef COART_PRECOMPILED_MODELS_BYTES_O4
+#define COART_PRECOMPILED_MODELS_BYTES_O4 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D1_2
-#define COART_PRECOMPILED_MODELS_O4_D1_2 extern
+#ifndef COART_PRECOMPILED_MODELS_SOLVE_O2
+#define COART_PRECOMPILED_MODELS_SOLVE_O2 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D3_4
-#define COART_PRECOMPILED_MODELS_O4_D3_4 extern
+#ifndef COART_PRECOMPILED_MODELS_SOLVE_O3
+#define COART_PRECOMPILED_MODELS_SOLVE_O3 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D5_6
-#define COART_PRECOMPILED_MODELS_O4_D5_6 extern
+#ifndef COART_PRECOMPILED_MODELS_SOLVE_O4
+#define COART_PRECOMPILED_MODELS_SOLVE_O4 extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_O4_D7_8
-#define COART_PRECOMPILED_MODELS_O4_D7_8 extern
+#ifndef COART_PRECOMPILED_MODELS_EVAL_O2
+#define COART_PRECOMPILED_MODELS_EVAL_O2 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_EVAL_O3
+#define COART_PRECOMPILED_MODELS_EVAL_O3 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_EVAL_O4
+#define COART_PRECOMPILED_MODELS_EVAL_O4 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_SYNTH_O2
+#define COART_PRECOMPILED_MODELS_SYNTH_O2 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_SYNTH_O3
+#define COART_PRECOMPILED_MODELS_SYNTH_O3 extern
+#endif
+#ifndef COART_PRECOMPILED_MODELS_SYNTH_O4
+#define COART_PRECOMPILED_MODELS_SYNTH_O4 extern
 #endif
 
-/// X(D, N, part) for each precompiled model type Model<Degree<D>, MaxOrder<N>>. Each part is one
-/// library source (built in parallel): order 2 in two parts of four degrees (O2_D1_4 is order 2,
-/// degrees 1 to 4), orders 3 and 4, which take longer, in four parts of two.
+/// X(D, N) for each precompiled model type Model<Degree<D>, MaxOrder<N>>.
 // clang-format off
 #define COART_PRECOMPILED_MODEL_GRID(X)                                        \
-  X(1, 2, O2_D1_4) X(2, 2, O2_D1_4) X(3, 2, O2_D1_4) X(4, 2, O2_D1_4)          \
-  X(5, 2, O2_D5_8) X(6, 2, O2_D5_8) X(7, 2, O2_D5_8) X(8, 2, O2_D5_8)          \
-  X(1, 3, O3_D1_2) X(2, 3, O3_D1_2) X(3, 3, O3_D3_4) X(4, 3, O3_D3_4)          \
-  X(5, 3, O3_D5_6) X(6, 3, O3_D5_6) X(7, 3, O3_D7_8) X(8, 3, O3_D7_8)          \
-  X(1, 4, O4_D1_2) X(2, 4, O4_D1_2) X(3, 4, O4_D3_4) X(4, 4, O4_D3_4)          \
-  X(5, 4, O4_D5_6) X(6, 4, O4_D5_6) X(7, 4, O4_D7_8) X(8, 4, O4_D7_8)
+  X(1, 2) X(2, 2) X(3, 2) X(4, 2) X(5, 2) X(6, 2) X(7, 2) X(8, 2)              \
+  X(1, 3) X(2, 3) X(3, 3) X(4, 3) X(5, 3) X(6, 3) X(7, 3) X(8, 3)              \
+  X(1, 4) X(2, 4) X(3, 4) X(4, 4) X(5, 4) X(6, 4) X(7, 4) X(8, 4)
 // clang-format on
 
-/// The prefix of the instantiations for the types of `part`.
-#define COART_PRECOMPILED_MODELS(part) COART_PRECOMPILED_MODELS_##part
+/// The prefix of the instantiations of function `fn` (LEARN: learn; BYTES: model_to_bytes and
+/// model_from_bytes; SOLVE: solve_key_shapes; EVAL: evaluate; SYNTH: synthesize) for the model
+/// types of max order `n`. Each library source compiles one function for every type (bytes: one
+/// order): the types of one function share most of their instantiations (the n-gram tables and
+/// relations of each order, the planner, the renderer), so that split builds in half the time of
+/// a split by type.
+#define COART_PRECOMPILED_MODELS(fn, n) COART_PRECOMPILED_MODELS_##fn##_O##n
 #endif

@@ -396,8 +396,8 @@ COART_PRECOMPILED_EVAL template EvalResult detail::evaluate_with<>(const ModelIn
                                                                    const detail::LearnedBlend&);
 COART_PRECOMPILED_EVAL template CohenMassaro fit_cohen_massaro<>(
     const std::vector<Eigen::MatrixXd>&, const std::vector<Utterance>&, const Eigen::MatrixXd&);
-#define COART_DETAIL_INSTANCES(D, N, part)                                            \
-  COART_PRECOMPILED_MODELS(part)                                                      \
+#define COART_DETAIL_INSTANCES(D, N)                                                  \
+  COART_PRECOMPILED_MODELS(EVAL, N)                                                   \
   template EvalResult evaluate<Model<Degree<D>, MaxOrder<N>>>(                        \
       const Model<Degree<D>, MaxOrder<N>>&, const MotionTrack&, const PhoneSequence&, \
       const EvalOptions&);

@@ -715,11 +715,11 @@ COART_PRECOMPILED_IO template void detail::read_channel_range<>(ByteReader&, Mod
                                                                 const std::string&);
 COART_PRECOMPILED_IO template void detail::read_recording_frame<>(ByteReader&, ModelInfo&,
                                                                   const std::string&);
-#define COART_DETAIL_INSTANCES(D, N, part)                                                \
-  COART_PRECOMPILED_MODELS(part)                                                          \
+#define COART_DETAIL_INSTANCES(D, N)                                                      \
+  COART_PRECOMPILED_MODELS(BYTES, N)                                                      \
   template std::string model_to_bytes<Model<Degree<D>, MaxOrder<N>>>(                     \
       const Model<Degree<D>, MaxOrder<N>>&);                                              \
-  COART_PRECOMPILED_MODELS(part)                                                          \
+  COART_PRECOMPILED_MODELS(BYTES, N)                                                      \
   template Model<Degree<D>, MaxOrder<N>> model_from_bytes<Model<Degree<D>, MaxOrder<N>>>( \
       std::string_view, const std::string&);
 COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)

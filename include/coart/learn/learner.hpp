@@ -245,8 +245,8 @@ double mean_relation_error(const M& model) {
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
-#define COART_DETAIL_INSTANCES(D, N, part)                                     \
-  COART_PRECOMPILED_MODELS(part)                                               \
+#define COART_DETAIL_INSTANCES(D, N)                                           \
+  COART_PRECOMPILED_MODELS(LEARN, N)                                           \
   template Model<Degree<D>, MaxOrder<N>> learn<Model<Degree<D>, MaxOrder<N>>>( \
       const std::vector<Utterance>&, const LearnOptions&);
 COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)

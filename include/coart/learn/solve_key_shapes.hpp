@@ -76,8 +76,8 @@ Eigen::MatrixXd solve_key_shapes(const M& model, const Dataset& ds, double lag,
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
-#define COART_DETAIL_INSTANCES(D, N, part)                                  \
-  COART_PRECOMPILED_MODELS(part)                                            \
+#define COART_DETAIL_INSTANCES(D, N)                                        \
+  COART_PRECOMPILED_MODELS(SOLVE, N)                                        \
   template Eigen::MatrixXd solve_key_shapes<Model<Degree<D>, MaxOrder<N>>>( \
       const Model<Degree<D>, MaxOrder<N>>&, const Dataset&, double, const SolveKeyOptions&);
 COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)

@@ -335,8 +335,8 @@ AnimationOf<K> synthesize(Planner<M, Policy, S>& planner, const PhoneSequence& p
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
-#define COART_DETAIL_INSTANCES(D, N, part)                                       \
-  COART_PRECOMPILED_MODELS(part)                                                 \
+#define COART_DETAIL_INSTANCES(D, N)                                             \
+  COART_PRECOMPILED_MODELS(SYNTH, N)                                             \
   template Animation synthesize<Model<Degree<D>, MaxOrder<N>>>(                  \
       const Model<Degree<D>, MaxOrder<N>>&, const PhoneSequence&, const KeySet&, \
       const SynthOptions&, std::span<const KeyOverride>);

@@ -1,0 +1,6 @@
+// coart::precompiled: the model file (model_to_bytes, model_from_bytes) for the model types of
+// max order 2 and 3 (COART_PRECOMPILED_MODEL_GRID in core/precompiled.hpp).
+#define COART_PRECOMPILED_MODELS_BYTES_O2
+#define COART_PRECOMPILED_MODELS_BYTES_O3
+
+#include <coart/io/model_file.hpp>

@@ -1,5 +1,0 @@
-// coart::precompiled: learning, the model file, key-shape solving, evaluation and synthesis
-// (model_types.inc) for the model types of max order 3 and degrees 1 and 2 (core/precompiled.hpp).
-#define COART_PRECOMPILED_MODELS_O3_D1_2
-
-#include "model_types.inc"

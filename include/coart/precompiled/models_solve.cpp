@@ -1,0 +1,7 @@
+// coart::precompiled: solve_key_shapes<M> for every precompiled model type
+// (COART_PRECOMPILED_MODEL_GRID in core/precompiled.hpp).
+#define COART_PRECOMPILED_MODELS_SOLVE_O2
+#define COART_PRECOMPILED_MODELS_SOLVE_O3
+#define COART_PRECOMPILED_MODELS_SOLVE_O4
+
+#include <coart/learn/solve_key_shapes.hpp>
