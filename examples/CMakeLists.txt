@@ -19,31 +19,24 @@ if(COART_BUILD_TESTS)
   set_tests_properties(example/synthesize PROPERTIES LABELS example)
 endif()
 
-# The coart tool: its command files, and its model-type parts (learn_<part>.cpp, eval_<part>.cpp:
-# the model types of order N and degrees 1..4; *_high: degrees 5..8) so that no source is large.
+# The coart tool: its command files, and the functions that take a model type (models_<what>.cpp:
+# learning, evaluation and synthesis for every type, each in its own source, see models.hpp).
 set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp)
 set(COART_TOOL_COMMANDS_B coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
 set(COART_TOOL_COMMANDS_C coart/synth.cpp coart/rig.cpp coart/say.cpp)
 set(COART_TOOL_COMMANDS_D coart/report.cpp coart/align.cpp coart/preview.cpp)
-set(COART_TOOL_PARTS order2 order2_high order3 order3_high order4 order4_high)
-set(COART_TOOL_PART_SOURCES)
-foreach(part IN LISTS COART_TOOL_PARTS)
-  list(APPEND COART_TOOL_PART_SOURCES coart/learn_${part}.cpp coart/eval_${part}.cpp)
-endforeach()
 add_executable(coart_tool ${COART_TOOL_COMMANDS_A} ${COART_TOOL_COMMANDS_B} ${COART_TOOL_COMMANDS_C}
-                          ${COART_TOOL_COMMANDS_D} ${COART_TOOL_PART_SOURCES})
+                          ${COART_TOOL_COMMANDS_D} coart/models_learn.cpp coart/models_eval.cpp
+                          coart/models_synth.cpp)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
-# Unity groups: the command files in four translation units (they share the tool's headers), and
-# each part's learn and eval files in one (the same model types).
+# Unity groups: the command files in four translation units (they share the tool's headers); each
+# models_<what>.cpp alone.
 if(COART_UNITY_BUILD)
   set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set_source_files_properties(${COART_TOOL_COMMANDS_A} PROPERTIES UNITY_GROUP commands_a)
   set_source_files_properties(${COART_TOOL_COMMANDS_B} PROPERTIES UNITY_GROUP commands_b)
   set_source_files_properties(${COART_TOOL_COMMANDS_C} PROPERTIES UNITY_GROUP commands_c)
   set_source_files_properties(${COART_TOOL_COMMANDS_D} PROPERTIES UNITY_GROUP commands_d)
-  foreach(part IN LISTS COART_TOOL_PARTS)
-    set_source_files_properties(coart/learn_${part}.cpp coart/eval_${part}.cpp PROPERTIES UNITY_GROUP ${part})
-  endforeach()
 endif()
 # The default model and rig: share/coart beside an installed tool (found from the executable, so
 # a moved prefix works), the source tree's assets for the tool in its build tree.

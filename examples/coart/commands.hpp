@@ -101,23 +101,6 @@ Dataset build_inputs(const InputOptions& o, const std::vector<TakeInput>& takes)
 /// The lag: a number, or "auto" (searched on the dataset; returns the search too).
 double resolve_lag(const InputOptions& o, const Dataset& ds, nlohmann::json* report);
 
-/// The tool's model types in six parts, each compiled in its own translation units
-/// (learn_order2.cpp, learn_order2_high.cpp, .., eval_order2.cpp, ..): they build in parallel and
-/// none holds more than four degrees. The functions below come in six, one per part, in this
-/// order; ToolParts::of(degree, order) picks one.
-using ToolParts = ModelTypeParts<ModelTypes<1, 4, 2, 2>, ModelTypes<5, 8, 2, 2>,  //
-                                 ModelTypes<1, 4, 3, 3>, ModelTypes<5, 8, 3, 3>,  //
-                                 ModelTypes<1, 4, 4, 4>, ModelTypes<5, 8, 4, 4>>;
-template <std::size_t I>
-using ToolPart = ToolParts::Part<I>;
-
-/// fns[part](job) for the part that holds (degree, order).
-template <class F, class Job>
-auto call_by_part(const std::array<F, ToolParts::size>& fns, int degree, int order,
-                  const Job& job) {
-  return fns[ToolParts::of(degree, order)](job);
-}
-
 struct LearnJob {
   const Dataset* dataset = nullptr;
   double lag = 0;
@@ -126,16 +109,9 @@ struct LearnJob {
 };
 /// Learn with the job's degree and order, save, return a summary.
 nlohmann::json learn_any(const LearnJob&);
-/// learn_any for one part of the model types.
-nlohmann::json learn_order2(const LearnJob&);
-nlohmann::json learn_order3(const LearnJob&);
-nlohmann::json learn_order4(const LearnJob&);
 /// One row of coart sweep: learn the job's degree and order (sweep_row, no key shapes or
 /// blends), with the size of its model file in SweepRow::bytes.
 SweepRow sweep_any(const LearnJob&);
-SweepRow sweep_order2(const LearnJob&);
-SweepRow sweep_order3(const LearnJob&);
-SweepRow sweep_order4(const LearnJob&);
 /// A model file read once: its bytes, where it came from, and its header's degree and order.
 struct ModelJob {
   std::string model_bytes, model_path;
@@ -144,14 +120,6 @@ struct ModelJob {
   /// Read `path` ("" = the bundled default model) and its header.
   void load_model(const std::string& path);
 };
-
-/// fns[part](job) for the part that holds the model file's degree and order (ParseError naming the
-/// file for an order the tool does not compile: check_model_file_type).
-template <class F, class Job>
-auto call_by_part(const std::array<F, ToolParts::size>& fns, const Job& job) {
-  check_model_file_type(job.degree, job.max_order, job.model_path);
-  return call_by_part(fns, job.degree, job.max_order, job);
-}
 
 struct EvalJob : ModelJob {
   MotionTrack motion;
@@ -167,10 +135,6 @@ struct EvalJob : ModelJob {
 nlohmann::json eval_json(const EvalResult& r, KeySource keys);
 /// Evaluate with the model file's order: the JSON of coart eval --json.
 nlohmann::json run_eval(const EvalJob& job);
-/// Evaluate a model of order N on held-out data: the JSON of `coart eval --json`.
-nlohmann::json eval_order2(const EvalJob&);
-nlohmann::json eval_order3(const EvalJob&);
-nlohmann::json eval_order4(const EvalJob&);
 struct SynthJob : ModelJob {
   PhoneSequence phones;
   std::string keys = "model";  ///< model (solved if present), means, or a key-set JSON file
@@ -224,30 +188,7 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
                                const OutputOptions& o);
 /// A file of the bundled default assets (examples/assets).
 std::string default_asset(const std::string& name);
-SynthResult synth_order2(const SynthJob&);
-SynthResult synth_order3(const SynthJob&);
-SynthResult synth_order4(const SynthJob&);
-/// Describe a model file of order N.
-nlohmann::json info_order2(const ModelJob&);
-nlohmann::json info_order3(const ModelJob&);
-nlohmann::json info_order4(const ModelJob&);
-
-/// The degrees 5..8 of each order, in their own translation units (learn_order2_high.cpp ..,
-/// eval_order2_high.cpp ..); the functions above take the degrees 1..4.
-SweepRow sweep_order2_high(const LearnJob&);
-SweepRow sweep_order3_high(const LearnJob&);
-SweepRow sweep_order4_high(const LearnJob&);
-nlohmann::json learn_order2_high(const LearnJob&);
-nlohmann::json learn_order3_high(const LearnJob&);
-nlohmann::json learn_order4_high(const LearnJob&);
-nlohmann::json info_order2_high(const ModelJob&);
-nlohmann::json info_order3_high(const ModelJob&);
-nlohmann::json info_order4_high(const ModelJob&);
-nlohmann::json eval_order2_high(const EvalJob&);
-nlohmann::json eval_order3_high(const EvalJob&);
-nlohmann::json eval_order4_high(const EvalJob&);
-SynthResult synth_order2_high(const SynthJob&);
-SynthResult synth_order3_high(const SynthJob&);
-SynthResult synth_order4_high(const SynthJob&);
+/// Describe a model file (the JSON of `coart info --json`).
+nlohmann::json info_any(const ModelJob& job);
 
 }  // namespace coart::tool

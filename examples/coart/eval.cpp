@@ -113,12 +113,6 @@ Action add_eval(CLI::App& app) {
   };
 }
 
-nlohmann::json run_eval(const EvalJob& job) {
-  return call_by_part(std::array{eval_order2, eval_order2_high, eval_order3, eval_order3_high,
-                                 eval_order4, eval_order4_high},
-                      job);
-}
-
 }  // namespace coart::tool
 
 namespace coart::tool {

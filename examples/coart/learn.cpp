@@ -45,18 +45,6 @@ void progress_done() {
   if (stderr_is_terminal()) std::fprintf(stderr, "\r\033[K");
 }
 
-nlohmann::json learn_any(const LearnJob& job) {
-  return call_by_part(std::array{learn_order2, learn_order2_high, learn_order3, learn_order3_high,
-                                 learn_order4, learn_order4_high},
-                      job.recipe.degree, job.recipe.order, job);
-}
-
-SweepRow sweep_any(const LearnJob& job) {
-  return call_by_part(std::array{sweep_order2, sweep_order2_high, sweep_order3, sweep_order3_high,
-                                 sweep_order4, sweep_order4_high},
-                      job.recipe.degree, job.recipe.order, job);
-}
-
 Action add_learn(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("learn", "Learn a co-articulation model from motion + alignment pairs");
@@ -185,10 +173,7 @@ Action add_info(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     ModelJob job;
     job.load_model(*path);
-    const nlohmann::json j =
-        call_by_part(std::array{info_order2, info_order2_high, info_order3, info_order3_high,
-                                info_order4, info_order4_high},
-                     job);
+    const nlohmann::json j = info_any(job);
     if (*json) {
       std::cout << dump_json(j, 2) << "\n";
       return 0;

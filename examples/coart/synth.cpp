@@ -51,12 +51,6 @@ std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job) {
   };
 }
 
-SynthResult run_synth(const SynthJob& job) {
-  return call_by_part(std::array{synth_order2, synth_order2_high, synth_order3, synth_order3_high,
-                                 synth_order4, synth_order4_high},
-                      job);
-}
-
 std::string default_asset(const std::string& name) {
   namespace fs = std::filesystem;
   std::vector<fs::path> dirs;

@@ -1,11 +1,10 @@
-// Learning, describing, evaluating and synthesizing with the models of one part of the tool's
-// model types (ToolParts in commands.hpp: one order, four degrees): included by learn_order2.cpp
-// .. learn_order4.cpp (learn, sweep, info; degrees 1..4) and learn_order2_high.cpp .. (degrees
-// 5..8), eval_order2.cpp .. eval_order4.cpp and eval_order2_high.cpp .. (eval, synth), so that
-// the instantiations build in parallel. The library's dispatchers (model/visit_model_type.hpp,
-// io/visit_model_file.hpp) pick the type within the part. The library's own functions (learning,
-// the model file, evaluation, synthesis, for every type) come compiled from coart::precompiled;
-// what is instantiated here is the tool's glue.
+// The tool's functions that take a model type: learning, describing, evaluating and
+// synthesizing for every supported type (AllModelTypes), each function in its own translation
+// unit (models_learn.cpp: learn, sweep, info; models_eval.cpp; models_synth.cpp) so that they
+// build in parallel, and the types of one function share their instantiations. The library's
+// dispatchers (model/visit_model_type.hpp, io/visit_model_file.hpp) pick the type at run time.
+// The library's own functions (learning, the model file, evaluation, synthesis, for every type)
+// come compiled from coart::precompiled; what is instantiated here is the tool's glue.
 #pragma once
 
 #include "commands.hpp"
@@ -73,9 +72,9 @@ inline LearnOptions learn_options_with_progress(const LearnRecipe& r) {
   return o;
 }
 
-template <class Part>
+template <class Types>
 nlohmann::json learn_part(const LearnJob& job) {
-  return Part::visit(job.recipe.degree, job.recipe.order, [&]<class M>() {
+  return Types::visit(job.recipe.degree, job.recipe.order, [&]<class M>() {
     M m = learn<M>(job.dataset->utterances(job.lag), learn_options_with_progress(job.recipe));
     progress_done();
     m.info.lag = job.lag;
@@ -125,17 +124,17 @@ nlohmann::json learn_part(const LearnJob& job) {
   });
 }
 
-template <class Part>
+template <class Types>
 SweepRow sweep_part(const LearnJob& job) {
-  return Part::visit(job.recipe.degree, job.recipe.order, [&]<class M>() {
+  return Types::visit(job.recipe.degree, job.recipe.order, [&]<class M>() {
     return sweep_row<M>(job.dataset->utterances(job.lag), learn_options_with_progress(job.recipe),
                         [](SweepRow& row, const M& m) { row.bytes = model_to_bytes(m).size(); });
   });
 }
 
-template <class Part>
+template <class Types>
 nlohmann::json info_part(const ModelJob& job) {
-  return visit_model_file<Part>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
+  return visit_model_file<Types>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     check_model_phones(m.info, job.model_path);
     M bare = m;
     bare.info.key_shapes.reset();
@@ -190,9 +189,9 @@ nlohmann::json report_data(const M& m, const EvalResult& r,
   return {{"times", r.times}, {"trajectories", traj}, {"ngrams", ngrams}};
 }
 
-template <class Part>
+template <class Types>
 nlohmann::json eval_part(const EvalJob& job) {
-  return visit_model_file<Part>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
+  return visit_model_file<Types>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     check_model_phones(m.info, job.model_path);
     EvalOptions o;
     o.range_start = job.range_start;
@@ -224,10 +223,10 @@ inline bool zero_is_rest(const std::vector<std::string>& channels) {
   return !channels.empty();
 }
 
-template <class Part>
+template <class Types>
 SynthResult synth_part(const SynthJob& job) {
   SynthResult out;
-  out.summary = visit_model_file<Part>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
+  out.summary = visit_model_file<Types>(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     check_model_phones(m.info, job.model_path);
     const ModelInfo::Blend* dom = job.method == "ngram" || (job.method == "auto" && job.paper)
                                       ? nullptr
