@@ -1,5 +1,14 @@
-// A user's program: includes coart, fits a curve, solves an NNLS, blends key shapes.
+// A user's program: includes coart, fits a curve, solves an NNLS, blends key shapes. With
+// COART_CONSUMER_CORE (the add_subdirectory and FetchContent builds, which check how coart is
+// found, not what it compiles) only the headers it uses; otherwise the umbrella header.
+#ifdef COART_CONSUMER_CORE
+#include <coart/core/concepts.hpp>
+#include <coart/core/nnls.hpp>
+#include <coart/core/polynomial.hpp>
+#include <coart/version.hpp>
+#else
 #include <coart/coart.hpp>
+#endif
 
 #include <cstdio>
 #include <vector>
