@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace {
@@ -25,6 +26,18 @@ std::string error_of(F&& f) {
   return "";
 }
 }  // namespace
+
+TEST_CASE("every spelling of a model's options is one type, the one visit_model_type visits") {
+  using coart::Degree, coart::MaxOrder, coart::Model;
+  static_assert(std::is_same_v<Model<MaxOrder<4>, Degree<2>>, Model<Degree<2>, MaxOrder<4>>>);
+  static_assert(std::is_same_v<Model<>, Model<Degree<3>, MaxOrder<3>>>);
+  static_assert(std::is_same_v<Model<MaxOrder<2>>, coart::DiphoneModel>);
+  static_assert(std::is_same_v<Model<Degree<5>>, coart::BasicModel<5, 3>>);
+  bool same = false;
+  coart::visit_model_type(
+      2, 4, [&]<class M>() { same = std::is_same_v<M, Model<MaxOrder<4>, Degree<2>>>; });
+  CHECK(same);
+}
 
 TEST_CASE("visit_model_type calls the visitor with Model<Degree<d>, MaxOrder<n>> for every pair") {
   int calls = 0;

@@ -12,6 +12,10 @@
 ///     coart::Model<coart::MaxOrder<4>, coart::Degree<5>> m;   // order does not matter
 ///     m.table<3>().find({aa, k, t});                           // a triphone entry or nullptr
 ///
+/// Model is an alias: every spelling of one configuration (the options in any order, a default
+/// given or left out) is the same type, BasicModel<degree, max order>, so that a function of the
+/// model is compiled once for it (and, with coart::precompiled, comes from the library).
+///
 /// The tables are a Boost.Hana tuple of NgramTable<n, D>, n = 2..N, built from
 /// hana::range_c<int, 2, N + 1>; nothing Hana appears in the public signatures.
 
@@ -141,15 +145,14 @@ struct ModelInfo {
   VisemeId class_of_phone(PhoneId p) const { return class_of.at(p); }
 };
 
-template <ModelOption... Opts>
-class Model {
+/// The model of polynomial degree Deg and max order MaxN (Model<Degree<Deg>, MaxOrder<MaxN>>).
+template <int Deg, int MaxN>
+class BasicModel {
  public:
-  static constexpr int degree = detail::option_value<detail::is_degree, 3, Opts...>();
-  static constexpr int max_order = detail::option_value<detail::is_max_order, 3, Opts...>();
-  static_assert(detail::option_count<detail::is_degree, Opts...>() <= 1,
-                "coart: MODEL_TAKES_ONE_DEGREE_OPTION");
-  static_assert(detail::option_count<detail::is_max_order, Opts...>() <= 1,
-                "coart: MODEL_TAKES_ONE_MAX_ORDER_OPTION");
+  static constexpr int degree = Deg;
+  static constexpr int max_order = MaxN;
+  static_assert(Deg >= 1 && Deg <= 8, "coart: DEGREE_MUST_BE_BETWEEN_1_AND_8");
+  static_assert(MaxN >= 2 && MaxN <= 6, "coart: MAX_ORDER_MUST_BE_BETWEEN_2_AND_6");
 
   template <int N>
   using Table = NgramTable<N, degree>;
@@ -216,6 +219,21 @@ class Model {
   Tables class_tables_{};
   Pooled pooled_{};
 };
+
+namespace detail {
+template <ModelOption... Opts>
+struct model_of {
+  static_assert(option_count<is_degree, Opts...>() <= 1, "coart: MODEL_TAKES_ONE_DEGREE_OPTION");
+  static_assert(option_count<is_max_order, Opts...>() <= 1,
+                "coart: MODEL_TAKES_ONE_MAX_ORDER_OPTION");
+  using type =
+      BasicModel<option_value<is_degree, 3, Opts...>(), option_value<is_max_order, 3, Opts...>()>;
+};
+}  // namespace detail
+
+/// The model of the options Opts (Degree<D>, MaxOrder<N>; in any order, each at most once).
+template <ModelOption... Opts>
+using Model = typename detail::model_of<Opts...>::type;
 
 using DiphoneModel = Model<Degree<3>, MaxOrder<2>>;
 using TriphoneModel = Model<Degree<3>, MaxOrder<3>>;
