@@ -115,7 +115,9 @@ coart_compile_fail(model_two_degrees model/model_two_degrees_compile_fail.cpp
                    "coart: MODEL_TAKES_ONE_DEGREE_OPTION" NO_SECOND_ERROR)
 
 # --- Consumer builds: add_subdirectory, FetchContent from a local path, install + find_package.
+# Release with this build's Release flags (scripts/test's -O1; CMake's -O3 by default).
 set(_consumer_args -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release
+                   "-DCMAKE_CXX_FLAGS_RELEASE=${CMAKE_CXX_FLAGS_RELEASE}"
                    -DCOART_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 set(_consumer_bin "${CMAKE_CURRENT_BINARY_DIR}/consumer")
 foreach(kind add_subdirectory fetchcontent)

@@ -6,11 +6,22 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <type_traits>
+#include <utility>
 
 namespace {
+// nnls<N> of a runtime system, its solution as a dynamic vector: the checks below are compiled
+// once, not once per N.
+struct Solved {
+  Eigen::VectorXd x;
+  double residual;
+  bool converged;
+};
+using Solver = Solved (*)(const Eigen::MatrixXd&, const Eigen::VectorXd&);
 template <int N>
-using Unknowns = std::integral_constant<int, N>;
+Solved solve(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
+  const auto r = coart::nnls<N>(a, b);
+  return {r.x, r.residual, r.converged};
+}
 
 // The oracle: every support set S, the unconstrained least squares on A_S, the best feasible one.
 double brute_force_objective(const Eigen::MatrixXd& a, const Eigen::VectorXd& b) {
@@ -27,44 +38,46 @@ double brute_force_objective(const Eigen::MatrixXd& a, const Eigen::VectorXd& b)
   return best;
 }
 
-template <int N>
-void check_kkt(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const coart::NnlsResult<N>& r) {
+void check_kkt(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Solved& r) {
   CHECK(r.converged);
   CHECK(r.x.minCoeff() >= 0);
   const Eigen::VectorXd w = a.transpose() * (b - a * r.x);  // -gradient / 2
   const double scale = 1e-9 * (1 + a.norm() * b.norm());
-  for (int j = 0; j < N; ++j) {
+  for (Eigen::Index j = 0; j < r.x.size(); ++j) {
     CHECK(w[j] <= scale);                               // no descent direction into x_j > 0
     if (r.x[j] > 1e-9) CHECK(std::abs(w[j]) <= scale);  // stationary on the support
   }
 }
 }  // namespace
 
-TEST_CASE_TEMPLATE("NNLS equals brute-force enumeration of active sets on random systems", N,
-                   Unknowns<1>, Unknowns<2>, Unknowns<3>, Unknowns<4>, Unknowns<5>, Unknowns<6>,
-                   Unknowns<8>) {
-  constexpr int n = N::value;
-  std::mt19937 rng(1234 + n);
-  std::normal_distribution<double> g(0, 1);
-  std::uniform_int_distribution<int> rows(1, 30);
-  const int trials = n <= 4 ? 3000 : 600;
-  int mismatches = 0;
-  for (int trial = 0; trial < trials; ++trial) {
-    const int k = rows(rng);  // includes K < N
-    Eigen::MatrixXd a(k, n);
-    Eigen::VectorXd b(k);
-    for (int i = 0; i < k; ++i) {
-      b[i] = g(rng);
-      for (int j = 0; j < n; ++j) a(i, j) = g(rng);
+TEST_CASE("NNLS equals brute-force enumeration of active sets on random systems") {
+  const std::pair<int, Solver> solvers[] = {{1, solve<1>}, {2, solve<2>}, {3, solve<3>},
+                                            {4, solve<4>}, {5, solve<5>}, {6, solve<6>},
+                                            {8, solve<8>}};
+  for (const auto& [n, nnls] : solvers) {
+    CAPTURE(n);
+    std::mt19937 rng(static_cast<unsigned>(1234 + n));
+    std::normal_distribution<double> g(0, 1);
+    std::uniform_int_distribution<int> rows(1, 30);
+    const int trials = n <= 4 ? 3000 : 600;
+    int mismatches = 0;
+    for (int trial = 0; trial < trials; ++trial) {
+      const int k = rows(rng);  // includes K < N
+      Eigen::MatrixXd a(k, n);
+      Eigen::VectorXd b(k);
+      for (int i = 0; i < k; ++i) {
+        b[i] = g(rng);
+        for (int j = 0; j < n; ++j) a(i, j) = g(rng);
+      }
+      if (trial % 5 == 1) a = a.cwiseAbs();  // the co-articulation case: b near the cone
+      if (trial % 5 == 1) b = a * Eigen::VectorXd::Random(n).cwiseAbs() + 0.1 * b;
+      const Solved r = nnls(a, b);
+      const double brute = brute_force_objective(a, b);
+      if (std::abs(r.residual - brute) > 1e-9 * (1 + brute)) ++mismatches;
+      check_kkt(a, b, r);
     }
-    if (trial % 5 == 1) a = a.cwiseAbs();  // the co-articulation case: b near the cone
-    if (trial % 5 == 1) b = a * Eigen::VectorXd::Random(n).cwiseAbs() + 0.1 * b;
-    const auto r = coart::nnls<n>(a, b);
-    const double brute = brute_force_objective(a, b);
-    if (std::abs(r.residual - brute) > 1e-9 * (1 + brute)) ++mismatches;
-    check_kkt<n>(a, b, r);
+    CHECK(mismatches == 0);
   }
-  CHECK(mismatches == 0);
 }
 
 TEST_CASE("NNLS known answers") {
