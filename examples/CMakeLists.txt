@@ -118,7 +118,7 @@ if(COART_BUILD_TESTS)
                    -DVALIDATE=${PROJECT_SOURCE_DIR}/scripts/gltf-validate.cjs -DCHROMIUM=${COART_CHROMIUM}
                    -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
                    -P ${PROJECT_SOURCE_DIR}/test/tool/check_outputs.cmake)
-  set_tests_properties(tool/outputs_glb_say_report PROPERTIES LABELS tool)
+  set_tests_properties(tool/outputs_glb_say_report PROPERTIES LABELS tool COST 10)
   if(TARGET coart_player AND COART_NODE AND COART_CHROMIUM)
     add_test(NAME tool/preview_player
              COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
@@ -128,7 +128,9 @@ if(COART_BUILD_TESTS)
                      -DRIG=${CMAKE_CURRENT_SOURCE_DIR}/assets/ict-mouth.glb
                      -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/assets/default.coart
                      -P ${PROJECT_SOURCE_DIR}/test/tool/check_preview.cmake)
-    set_tests_properties(tool/preview_player PROPERTIES LABELS tool)
+    # COST: ctest starts the longest tests first (a fresh build has no timings of its own yet), so
+    # that none is left running alone at the end
+    set_tests_properties(tool/preview_player PROPERTIES LABELS tool COST 30)
   endif()
   add_test(NAME tool/rig_targets_visemes_cues
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_RIGS=$<TARGET_FILE:coart_make_test_rigs>

@@ -26,6 +26,8 @@ foreach(test_file IN LISTS COART_UNIT_TESTS)
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(unit/${test_name} PROPERTIES LABELS unit)
 endforeach()
+# ctest starts the longest tests first (COST; a fresh build has no timings of its own yet)
+set_tests_properties(unit/learn/fit_blends PROPERTIES COST 20)
 
 # --- coart/audio (libsndfile, libsamplerate, PocketSphinx): its own runner, so the rest of the unit
 # tests do not link the C libraries.
@@ -41,6 +43,7 @@ foreach(test_file IN LISTS COART_AUDIO_TESTS)
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(unit/${test_name} PROPERTIES LABELS "unit;audio")
 endforeach()
+set_tests_properties(unit/audio/sphinx PROPERTIES COST 15)
 
 # --- Each public header compiles on its own (generated translation units; the build is the check).
 if(COART_HEADER_CHECKS)
@@ -142,5 +145,6 @@ foreach(kind IN LISTS _consumer_kinds)
                    -DBINARY=${_consumer_bin}/${kind}
                    "-DARGS=${_consumer_args};-DCMAKE_PREFIX_PATH=${_consumer_bin}/prefix"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/build_and_run.cmake)
-  set_tests_properties(consumer/${kind} PROPERTIES FIXTURES_REQUIRED coart_installed LABELS consumer)
+  set_tests_properties(consumer/${kind} PROPERTIES FIXTURES_REQUIRED coart_installed LABELS consumer
+                                                   COST 20)
 endforeach()
