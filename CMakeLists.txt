@@ -89,8 +89,8 @@ target_compile_definitions(coart_dev_flags INTERFACE COART_ENABLE_ASSERTS)
 # IGL_STATIC_LIBRARY is the model; coart/core/precompiled.hpp says how). The sources are beside
 # the headers, in include/coart/precompiled/: one for the readers and writers, one for PCA, one
 # for the rest of preprocessing, one for learning, one for evaluation and synthesis, and for the
-# model types one for each function (the model file: two), so that they build in parallel. coart_dev_lib is what coart's
-# own targets link.
+# model types one for each function (the model file: two), so that they build in parallel.
+# coart_dev_lib is what coart's own targets link.
 if(COART_PRECOMPILED)
   file(GLOB COART_PRECOMPILED_SOURCES CONFIGURE_DEPENDS
        "${CMAKE_CURRENT_SOURCE_DIR}/include/coart/precompiled/*.cpp")

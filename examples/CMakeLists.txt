@@ -20,7 +20,7 @@ if(COART_BUILD_TESTS)
 endif()
 
 # The coart tool: its command files, and the functions that take a model type (models_<what>.cpp:
-# learning, evaluation and synthesis for every type, each in its own source, see models.hpp).
+# learning, evaluation and synthesis for every type, each function in its own source).
 set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp)
 set(COART_TOOL_COMMANDS_B coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
 set(COART_TOOL_COMMANDS_C coart/synth.cpp coart/rig.cpp coart/say.cpp)

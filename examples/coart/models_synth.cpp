@@ -1,6 +1,104 @@
-// synth for every model type (models.hpp).
-#include "models.hpp"
+// `coart synth` for every model type: the tool's functions that take a model type are one a source
+// (models_learn.cpp, models_eval.cpp, models_synth.cpp), so that they build in parallel and the
+// types of one function share their instantiations. visit_model_type / visit_model_file pick the
+// type at run time; the library's own functions come compiled from coart::precompiled, what is
+// instantiated here is the tool's glue.
+#include "commands.hpp"
+
+#include <coart/io/key_set_json.hpp>
+#include <coart/io/visit_model_file.hpp>
+#include <coart/synth/synthesize.hpp>
 
 namespace coart::tool {
-SynthResult run_synth(const SynthJob& job) { return synth_part<AllModelTypes>(job); }
+namespace {
+/// Do all-zero channel values mean the neutral face (blendshape weights, FLAME parameters), so that
+/// silence can hold them? Not for markers or EMA coils (positions).
+bool zero_is_rest(const std::vector<std::string>& channels) {
+  for (const auto& c : channels) {
+    const bool blendshape = c.rfind("jaw", 0) == 0 || c.rfind("mouth", 0) == 0 ||
+                            c.rfind("cheek", 0) == 0 || c.rfind("expr", 0) == 0 ||
+                            c.rfind("tongue", 0) == 0;
+    const bool point = c.size() > 2 && c[c.size() - 2] == '.' && c.rfind("jaw.", 0) != 0;
+    if (!blendshape || point) return false;
+  }
+  return !channels.empty();
+}
+}  // namespace
+
+SynthResult run_synth(const SynthJob& job) {
+  SynthResult out;
+  out.summary = visit_model_file(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
+    check_model_phones(m.info, job.model_path);
+    const ModelInfo::Blend* dom = job.method == "ngram" || (job.method == "auto" && job.paper)
+                                      ? nullptr
+                                      : m.info.blend("dominance");
+    if (job.method == "dominance" && !dom)
+      throw OptionError(job.model_path +
+                        ": --method dominance, but the model has no learned "
+                        "dominance blend (coart learn --preset best makes one)");
+    KeySetFile keys;
+    if (job.keys == "model" || job.keys == "solved" || job.keys == "means") {
+      const bool solved = job.keys != "means" && !job.paper;
+      keys.key_set = KeySet::from_model(m.info, solved ? KeySet::Kind::solved : KeySet::Kind::means,
+                                        dom ? "dominance" : "");
+    } else {
+      keys = read_key_set_json(job.keys, m.info);
+    }
+    const bool model_keys = job.keys == "model" || job.keys == "solved";
+    // articulation: the model's calibrated default belongs to its dominance blend's keys
+    const double art = job.articulation >= 0             ? job.articulation
+                       : dom && model_keys && !job.paper ? dom->articulation
+                                                         : 1.0;
+    if (art != 1 || job.jaw != 1 || job.lips != 1) {
+      Eigen::VectorXd g(static_cast<Eigen::Index>(keys.key_set.channels.size()));
+      for (std::size_t c = 0; c < keys.key_set.channels.size(); ++c)
+        g[static_cast<Eigen::Index>(c)] =
+            art * (starts_with_ci(keys.key_set.channels[c], "jaw") ? job.jaw : job.lips);
+      keys.key_set.articulate(g);
+    }
+    if (job.rest == "zero" || (job.rest == "auto" && job.keys != "means" &&
+                               zero_is_rest(keys.key_set.channels) && model_keys)) {
+      // silence holds the rig's neutral, not the capture's rest
+      keys.key_set.set_rest(Eigen::VectorXd::Zero(keys.key_set.phone_keys.cols()));
+    }
+    for (const auto& [name, gain] : job.gains) try {
+        keys.key_set.set_gain(name, gain, m.info);
+      } catch (const OptionError& e) {
+        throw OptionError("--gain " + std::string(e.what()).substr(7));
+      }
+    SynthOptions o;
+    o.fps = job.fps;
+    o.max_frames = job.max_frames;
+    o.lag = job.lag_from_model ? m.info.lag : job.lag;
+    if (job.paper) o.plan = PlanOptions::paper();
+    if (dom) o.dominance = dom->dominance;
+    out.animation = synthesize(m, job.phones, keys.key_set, o, keys.overrides);
+    out.phones = m.info.phones;
+    out.timed_phones = job.phones;
+    if (m.info.key_shapes) try {
+        out.visemes = oculus_viseme_keys(m.info);
+      } catch (const OptionError&) {  // other viseme classes: no Oculus visemes
+      }
+    return nlohmann::json{{"frames", out.animation.times.size()},
+                          {"fps", o.fps},
+                          {"lag", o.lag},
+                          {"samples", out.animation.samples},
+                          {"channels", out.animation.channels.size()},
+                          {"model", job.model_path},
+                          {"keys", keys.key_set.source},
+                          {"method", dom ? "dominance" : "ngram"},
+                          {"articulation", art},
+                          {"jaw", job.jaw},
+                          {"lips", job.lips},
+                          {"rest", keys.key_set.phone_keys.row(0).isZero() ? "zero" : "capture"},
+                          {"unresolved_phones", keys.unresolved},
+                          {"coverage",
+                           {{"exact", out.animation.coverage[0]},
+                            {"class", out.animation.coverage[1]},
+                            {"pooled", out.animation.coverage[2]},
+                            {"linear", out.animation.coverage[3]}}}};
+  });
+  return out;
+}
+
 }  // namespace coart::tool

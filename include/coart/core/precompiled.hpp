@@ -37,50 +37,20 @@
 #ifndef COART_PRECOMPILED_SYNTH
 #define COART_PRECOMPILED_SYNTH extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_LEARN_O2
-#define COART_PRECOMPILED_MODELS_LEARN_O2 extern
+#ifndef COART_PRECOMPILED_MODELS_LEARN
+#define COART_PRECOMPILED_MODELS_LEARN(n) extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_LEARN_O3
-#define COART_PRECOMPILED_MODELS_LEARN_O3 extern
+#ifndef COART_PRECOMPILED_MODELS_BYTES
+#define COART_PRECOMPILED_MODELS_BYTES(n) extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_LEARN_O4
-#define COART_PRECOMPILED_MODELS_LEARN_O4 extern
+#ifndef COART_PRECOMPILED_MODELS_SOLVE
+#define COART_PRECOMPILED_MODELS_SOLVE(n) extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_BYTES_O2
-#define COART_PRECOMPILED_MODELS_BYTES_O2 extern
+#ifndef COART_PRECOMPILED_MODELS_EVAL
+#define COART_PRECOMPILED_MODELS_EVAL(n) extern
 #endif
-#ifndef COART_PRECOMPILED_MODELS_BYTES_O3
-#define COART_PRECOMPILED_MODELS_BYTES_O3 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_BYTES_O4
-#define COART_PRECOMPILED_MODELS_BYTES_O4 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SOLVE_O2
-#define COART_PRECOMPILED_MODELS_SOLVE_O2 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SOLVE_O3
-#define COART_PRECOMPILED_MODELS_SOLVE_O3 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SOLVE_O4
-#define COART_PRECOMPILED_MODELS_SOLVE_O4 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_EVAL_O2
-#define COART_PRECOMPILED_MODELS_EVAL_O2 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_EVAL_O3
-#define COART_PRECOMPILED_MODELS_EVAL_O3 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_EVAL_O4
-#define COART_PRECOMPILED_MODELS_EVAL_O4 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SYNTH_O2
-#define COART_PRECOMPILED_MODELS_SYNTH_O2 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SYNTH_O3
-#define COART_PRECOMPILED_MODELS_SYNTH_O3 extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SYNTH_O4
-#define COART_PRECOMPILED_MODELS_SYNTH_O4 extern
+#ifndef COART_PRECOMPILED_MODELS_SYNTH
+#define COART_PRECOMPILED_MODELS_SYNTH(n) extern
 #endif
 
 /// X(D, N) for each precompiled model type Model<Degree<D>, MaxOrder<N>>.
@@ -93,9 +63,10 @@
 
 /// The prefix of the instantiations of function `fn` (LEARN: learn; BYTES: model_to_bytes and
 /// model_from_bytes; SOLVE: solve_key_shapes; EVAL: evaluate; SYNTH: synthesize) for the model
-/// types of max order `n`. Each library source compiles one function for every type (bytes: one
-/// order): the types of one function share most of their instantiations (the n-gram tables and
-/// relations of each order, the planner, the renderer), so that split builds in half the time of
-/// a split by type.
-#define COART_PRECOMPILED_MODELS(fn, n) COART_PRECOMPILED_MODELS_##fn##_O##n
+/// types of max order `n`: COART_PRECOMPILED_MODELS_<fn>(n), `extern` unless a library source
+/// defines it. Each library source compiles one function for every type (the model file: some
+/// orders), because the types of one function share most of their instantiations (the n-gram
+/// tables and relations of each order, the planner, the renderer): that split builds in half the
+/// time of a split by type.
+#define COART_PRECOMPILED_MODELS(fn, n) COART_PRECOMPILED_MODELS_##fn(n)
 #endif

@@ -149,10 +149,8 @@ struct ModelInfo {
 template <int Deg, int MaxN>
 class BasicModel {
  public:
-  static constexpr int degree = Deg;
-  static constexpr int max_order = MaxN;
-  static_assert(Deg >= 1 && Deg <= 8, "coart: DEGREE_MUST_BE_BETWEEN_1_AND_8");
-  static_assert(MaxN >= 2 && MaxN <= 6, "coart: MAX_ORDER_MUST_BE_BETWEEN_2_AND_6");
+  static constexpr int degree = Degree<Deg>::value;  // the options check the ranges
+  static constexpr int max_order = MaxOrder<MaxN>::value;
 
   template <int N>
   using Table = NgramTable<N, degree>;

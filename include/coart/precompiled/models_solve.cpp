@@ -1,7 +1,5 @@
 // coart::precompiled: solve_key_shapes<M> for every precompiled model type
 // (COART_PRECOMPILED_MODEL_GRID in core/precompiled.hpp).
-#define COART_PRECOMPILED_MODELS_SOLVE_O2
-#define COART_PRECOMPILED_MODELS_SOLVE_O3
-#define COART_PRECOMPILED_MODELS_SOLVE_O4
+#define COART_PRECOMPILED_MODELS_SOLVE(n)  // every order
 
 #include <coart/learn/solve_key_shapes.hpp>
