@@ -27,6 +27,7 @@ namespace coart {
 struct EvalResult;
 enum class KeySource;
 struct SweepRow;
+struct LandmarkNormalizeResult;
 }  // namespace coart
 
 namespace coart::tool {
@@ -49,7 +50,12 @@ Action add_align(CLI::App& app);
 Action add_animate(CLI::App& app);
 
 /// A motion file: coart::read_motion, and `.npz` (NumPy zip) through libzip when the tool has it.
-MotionTrack read_motion_file(const std::string& path);
+/// Face landmark tracks come with the head's motion removed (normalize_landmarks; its report in
+/// `head` when given) unless `raw_landmarks`.
+MotionTrack read_motion_file(const std::string& path, bool raw_landmarks = false,
+                             LandmarkNormalizeResult* head = nullptr);
+/// --raw-landmarks: keep the head motion of face landmark tracks.
+void add_raw_landmarks(CLI::App* cmd, bool& raw);
 
 /// A numeric option within [lo, hi]. Unlike CLI::Range it refuses NaN, and its message prints the
 /// limits short ("1.79769e+308", not 309 digits).
@@ -79,6 +85,8 @@ void progress_done();
 /// (read_takes applies the preset after parsing).
 struct InputOptions {
   std::vector<std::string> motion, align, range;
+  std::vector<std::string> lists, folders;      ///< --list files, --folder folders of recordings
+  bool raw_landmarks = false;                   ///< --raw-landmarks
   std::string channels = arkit_mouth_channels;  ///< without --channels: by the first motion
   std::string lag = "auto";
   int dims = 0;
@@ -124,6 +132,7 @@ struct ModelJob {
 struct EvalJob : ModelJob {
   MotionTrack motion;
   PhoneSequence phones;
+  std::vector<TakeInput> recordings;  ///< a held-out set (evaluate_set) instead of one motion
   double range_start = -INFINITY, range_end = INFINITY;
   std::string keys = "preset";  ///< data, solved, oracle, or preset (solved when best and present)
   bool paper = false;           ///< paper-faithful planning: no class or pooled back-off

@@ -10,6 +10,7 @@
 
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/read.hpp>
+#include <coart/io/recording_list.hpp>
 
 #include <unistd.h>
 #include <cstdio>
@@ -33,10 +34,25 @@ Action add_eval(CLI::App& app) {
   auto aperture = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--motion", *motion, "Held-out motion file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
+  auto lists = std::make_shared<std::vector<std::string>>();
+  auto folders = std::make_shared<std::vector<std::string>>();
+  auto raw = std::make_shared<bool>(false);
+  auto* mo = cmd->add_option("--motion", *motion, "Held-out motion file")->check(CLI::ExistingFile);
+  auto* al = cmd->add_option("--align", *align, "Its alignment")->check(CLI::ExistingFile);
+  mo->needs(al);
+  al->needs(mo);
+  cmd->add_option("--list", *lists,
+                  "A held-out set: a list file of recordings, one a line: MOTION ALIGNMENT "
+                  "[START:END]; scored as one (frame-weighted, the bootstrap resampling whole "
+                  "recordings); repeatable")
+      ->check(CLI::ExistingFile)
+      ->excludes(mo);
+  cmd->add_option("--folder", *folders,
+                  "A held-out set: a folder of recordings (motion + alignment of the same stem); "
+                  "repeatable")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(mo);
+  add_raw_landmarks(cmd, *raw);
   cmd->add_option("--range", *range, "START:END seconds to score (alignment time), e.g. 39.9:51");
   cmd->add_option("--keys", *keys,
                   "Key shapes: data (the model's phone means, every method), solved (every "
@@ -58,12 +74,28 @@ Action add_eval(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     EvalJob job;
     job.load_model(*model);
-    job.motion = read_motion_file(*motion);
-    job.phones = read_alignment(*align);
-    job.aperture = *aperture;
-    if (!range->empty()) {
-      std::tie(job.range_start, job.range_end) = parse_range(*range);
+    if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);
+    if (!motion->empty()) {
+      job.motion = read_motion_file(*motion, *raw);
+      job.phones = read_alignment(*align);
+    } else {
+      std::vector<RecordingPaths> set;
+      for (const auto& l : *lists)
+        for (auto& r : read_recording_list(l)) set.push_back(std::move(r));
+      for (const auto& d : *folders)
+        for (auto& r : find_recordings(d)) set.push_back(std::move(r));
+      if (set.empty()) throw OptionError("eval: give --motion and --align, --list or --folder");
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        progress("reading " + std::to_string(i + 1) + "/" + std::to_string(set.size()) + " " +
+                 set[i].motion);
+        job.recordings.push_back({read_motion_file(set[i].motion, *raw),
+                                  read_alignment(set[i].alignment),
+                                  std::max(set[i].range_start, job.range_start),
+                                  std::min(set[i].range_end, job.range_end)});
+      }
+      progress_done();
     }
+    job.aperture = *aperture;
     job.keys = *keys;
     job.paper = *preset == "paper";
     const nlohmann::json j = run_eval(job);
@@ -94,9 +126,13 @@ Action add_eval(CLI::App& app) {
                   num(m["range_ratio"]), 100 * num(m["closure_hit_rate"]));
     }
     if (j.contains("differences")) {
-      std::printf("  differences (paired bootstrap, %.0f%%, %.1f s blocks):\n",
-                  100 * j["bootstrap"]["level"].get<double>(),
-                  j["bootstrap"]["block_seconds"].get<double>());
+      const auto& b = j["bootstrap"];
+      const std::string unit =
+          b["unit"] == "recording"
+              ? std::to_string(b["blocks"].get<std::size_t>()) + " recordings resampled"
+              : format_number(b["block_seconds"].get<double>()) + " s blocks";
+      std::printf("  differences (paired bootstrap, %.0f%%, %s):\n", 100 * b["level"].get<double>(),
+                  unit.c_str());
       for (const auto& [name, d] : j["differences"].items()) {
         if (d["rmse"].is_null()) continue;
         std::printf("    %-34s RMSE %+.4f [%+.4f, %+.4f]   corr %+.3f [%+.3f, %+.3f]\n",
@@ -159,6 +195,7 @@ nlohmann::json eval_json(const EvalResult& r, KeySource keys) {
     methods[mr.name] = j;
   }
   nlohmann::json j{{"frames", r.learned.frames},
+                   {"recordings", r.recordings.size()},
                    {"keys", key_names[static_cast<int>(keys)]},
                    {"phones", r.phones},
                    {"aperture", r.aperture},
@@ -170,15 +207,23 @@ nlohmann::json eval_json(const EvalResult& r, KeySource keys) {
                      {"linear", r.coverage[3]}}}};
   if (r.bootstrap) {
     const auto& b = *r.bootstrap;
-    j["bootstrap"] = {{"block_seconds", static_cast<double>(b.block_frames) / r.fps},
+    j["bootstrap"] = {{"unit", b.block_frames == 0 ? "recording" : "block"},
+                      {"block_seconds", static_cast<double>(b.block_frames) / r.fps},
                       {"blocks", b.blocks},
                       {"resamples", b.resamples},
                       {"level", b.level}};
     nlohmann::json diffs = nlohmann::json::object();
-    for (const char* a : {"learned", "dominance"}) {
+    // the learned methods against every other (the baselines, and with context keys the
+    // baselines with the same keys)
+    static constexpr const char* learned[] = {"learned", "dominance", "learned_context",
+                                              "dominance_context"};
+    auto is_learned = [](const std::string& n) {
+      return std::find(std::begin(learned), std::end(learned), n) != std::end(learned);
+    };
+    for (const char* a : learned) {
       if (!r.method(a)) continue;
       for (const auto& other : r.methods) {
-        if (other.name == a || other.name == "learned" || other.name == "dominance") continue;
+        if (is_learned(other.name)) continue;
         nlohmann::json d = nlohmann::json::object();
         for (Metric k : all)
           d[metric_name(k)] = interval(b.diff(r.method_index(a), r.method_index(other.name), k));
@@ -217,16 +262,19 @@ Action add_cv(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--key-ridge", o->recipe.key_ridge, "As for learn (default: cross-validated)")
       ->check(finite_non_negative());
-  cmd->add_option("--folds", *folds, "Contiguous time blocks per take")
+  cmd->add_option("--folds", *folds,
+                  "Folds: contiguous time blocks per take, or with --by-take "
+                  "groups of takes")
       ->check(finite_range(2, 50))
       ->capture_default_str();
-  cmd->add_flag("--by-take", *by_take, "Leave one take out instead (needs two takes or more)");
+  cmd->add_flag("--by-take", *by_take,
+                "Hold out whole takes instead: take i in fold i % --folds (without --folds one "
+                "take a fold, at most 10 folds); needs two takes or more");
   cmd->add_flag("--json", *json, "Print JSON");
   return [cmd, o, folds, by_take, json]() {
     if (!cmd->parsed()) return -1;
     const std::vector<TakeInput> takes = read_takes(*o);
-    if (*by_take && takes.size() < 2)
-      throw OptionError("--by-take needs two --motion/--align pairs or more");
+    if (*by_take && takes.size() < 2) throw OptionError("--by-take needs two recordings or more");
     // each take's span: its range, clipped to its phones (alignment time)
     std::vector<std::pair<double, double>> span;
     for (const auto& t : takes) {
@@ -237,7 +285,12 @@ Action add_cv(CLI::App& app) {
       if (!(a < b)) throw OptionError(t.phones.source + ": no phones inside the range");
       span.emplace_back(a, b);
     }
-    const int k = *by_take ? static_cast<int>(takes.size()) : *folds;
+    // --by-take: whole takes held out, take i in fold i % k (k = --folds when given, else one
+    // take a fold up to 10); else each take cut into k contiguous time blocks
+    const bool folds_given = cmd->get_option("--folds")->count() > 0;
+    const int k = !*by_take     ? *folds
+                  : folds_given ? std::min(*folds, static_cast<int>(takes.size()))
+                                : std::min(10, static_cast<int>(takes.size()));
     const std::string tmp = std::filesystem::temp_directory_path().string() + "/coart-cv-" +
                             std::to_string(::getpid()) + ".coart";
     nlohmann::json rows = nlohmann::json::array();
@@ -246,42 +299,50 @@ Action add_cv(CLI::App& app) {
     for (int f = 0; f < k; ++f) {
       progress("fold " + std::to_string(f + 1) + "/" + std::to_string(k));
       std::vector<TakeInput> train;
-      std::vector<std::tuple<std::size_t, double, double>> test;  // take, start, end
+      std::vector<std::vector<TakeInput>> tests;  // each scored as one set
+      std::vector<nlohmann::json> where;
       for (std::size_t i = 0; i < takes.size(); ++i) {
         const auto [a, b] = span[i];
         if (*by_take) {
-          if (static_cast<int>(i) == f)
-            test.emplace_back(i, a, b);
-          else
+          if (static_cast<int>(i % static_cast<std::size_t>(k)) != f) {
             train.push_back(takes[i]);
+            continue;
+          }
+          if (tests.empty()) tests.emplace_back(), where.push_back(nlohmann::json::array());
+          tests.back().push_back({takes[i].motion, takes[i].phones, a, b});
+          where.back().push_back(i);
           continue;
         }
         const double e0 = a + (b - a) * f / k, e1 = a + (b - a) * (f + 1) / k;
-        test.emplace_back(i, e0, e1);
+        tests.push_back({{takes[i].motion, takes[i].phones, e0, e1}});
+        where.push_back({{"take", i}, {"start", e0}, {"end", e1}});
         if (f > 0) train.push_back({takes[i].motion, takes[i].phones, a, e0});
         if (f + 1 < k) train.push_back({takes[i].motion, takes[i].phones, e1, b});
       }
       const Dataset ds = build_inputs(*o, train);
       const double lag = resolve_lag(*o, ds, nullptr);
       learn_any(LearnJob{&ds, lag, o->recipe, tmp});
-      for (const auto& [i, e0, e1] : test) {
+      for (std::size_t t = 0; t < tests.size(); ++t) {
         EvalJob ej;
         ej.load_model(tmp);
-        ej.motion = takes[i].motion;
-        ej.phones = takes[i].phones;
-        ej.range_start = e0;
-        ej.range_end = e1;
         ej.paper = o->preset == "paper";
+        if (tests[t].size() == 1) {
+          ej.motion = tests[t][0].motion;
+          ej.phones = tests[t][0].phones;
+          ej.range_start = tests[t][0].range_start;
+          ej.range_end = tests[t][0].range_end;
+        } else {
+          ej.recordings = tests[t];
+        }
         nlohmann::json r = run_eval(ej);
         const double n = r["frames"].get<double>();
         frames += n;
-        nlohmann::json row = {{"fold", f},
-                              {"take", i},
-                              {"start", e0},
-                              {"end", e1},
-                              {"lag", lag},
-                              {"frames", n},
-                              {"methods", nlohmann::json::object()}};
+        nlohmann::json row = {
+            {"fold", f}, {"lag", lag}, {"frames", n}, {"methods", nlohmann::json::object()}};
+        if (*by_take)
+          row["takes"] = where[t];
+        else
+          row.update(where[t]);
         for (const auto& [name, m] : r["methods"].items()) {
           const double rm = m["rmse"].get<double>(), co = m["corr"].get<double>();
           sums[name].first += rm * rm * n;
@@ -303,10 +364,14 @@ Action add_cv(CLI::App& app) {
       return 0;
     }
     std::printf("%d folds (%s), %s preset; RMSE / corr per held-out block\n", k,
-                *by_take ? "one take each" : "contiguous time blocks", o->preset.c_str());
+                *by_take ? "whole takes" : "contiguous time blocks", o->preset.c_str());
     for (const auto& row : rows) {
-      std::printf("  take %zu %6.1f-%6.1f s:", row["take"].get<std::size_t>(),
-                  row["start"].get<double>(), row["end"].get<double>());
+      if (row.contains("takes"))
+        std::printf("  fold %d, %zu take%s:", row["fold"].get<int>(), row["takes"].size(),
+                    row["takes"].size() == 1 ? "" : "s");
+      else
+        std::printf("  take %zu %6.1f-%6.1f s:", row["take"].get<std::size_t>(),
+                    row["start"].get<double>(), row["end"].get<double>());
       for (const auto& [name, m] : row["methods"].items())
         std::printf("  %s %.4f/%.3f", name.c_str(), m["rmse"].get<double>(),
                     m["corr"].get<double>());

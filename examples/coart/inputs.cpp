@@ -9,6 +9,7 @@
 #undef COART_DETAIL_INSIDE
 
 #include <coart/io/read.hpp>
+#include <coart/io/recording_list.hpp>
 #include <coart/prep/rigid_normalize.hpp>
 
 #include <unistd.h>
@@ -23,11 +24,19 @@ namespace coart::tool {
 
 void add_input_options(CLI::App* cmd, InputOptions& o) {
   o.cmd = cmd;
-  cmd->add_option("--motion", o.motion,
-                  "Motion file (.json .csv .trc .c3d .ema .est .npy .npz); repeat, one per --align")
-      ->required();
-  cmd->add_option("--align", o.align, "Alignment of the motion before it (.TextGrid .lab ...)")
-      ->required();
+  cmd->add_option(
+      "--motion", o.motion,
+      "Motion file (.json .csv .trc .c3d .ema .est .npy .npz); repeat, one per --align");
+  cmd->add_option("--align", o.align, "Alignment of the motion before it (.TextGrid .lab ...)");
+  cmd->add_option("--list", o.lists,
+                  "A list file of recordings, one a line: MOTION ALIGNMENT [START:END] (paths "
+                  "relative to the list); repeatable")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--folder", o.folders,
+                  "A folder of recordings: each motion file with the alignment of the same stem "
+                  "(searched recursively); repeatable")
+      ->check(CLI::ExistingDirectory);
+  add_raw_landmarks(cmd, o.raw_landmarks);
   cmd->add_option(
       "--range", o.range,
       "START:END seconds of the input pair before it to use (alignment time), e.g. 0:39.9");
@@ -87,6 +96,15 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                 "Scale each method's keys per channel by the gain cross-validation fits (blended "
                 "keys keep only part of the motion); off by default: it did not carry to "
                 "held-out blocks under coart cv");
+  cmd->add_option("--articulation-cost", o.recipe.articulation_cost,
+                  "The largest cross-validated RMSE cost the default articulation may add to the "
+                  "best fit (0.2 = 20%): where reaching --range-target costs more, it reaches less")
+      ->check(finite_range(0, 10))
+      ->capture_default_str();
+  cmd->add_flag("--context-keys,!--no-context-keys", o.recipe.context,
+                "Learn context-dependent key offsets (each phone's key moved by its neighbours, "
+                "shrunk by count; kept when cross-validation says they help); on under --preset "
+                "best");
   cmd->add_option("--range-target", o.recipe.range_target,
                   "The cross-validated range ratio (std of prediction / std of capture) that "
                   "synthesis's default articulation aims at")
@@ -128,6 +146,8 @@ void apply_preset(InputOptions& o) {
   keep("--dominance", &LearnRecipe::dominance);
   keep("--gain-fit", &LearnRecipe::gain);
   keep("--range-target", &LearnRecipe::range_target);
+  keep("--articulation-cost", &LearnRecipe::articulation_cost);
+  keep("--context-keys", &LearnRecipe::context);
 }
 }  // namespace
 
@@ -146,18 +166,29 @@ std::vector<TakeInput> read_takes(InputOptions& o) {
       ranges[pairs - 1] = parse_range(o.range.at(next_range++));
     }
   }
+  std::vector<RecordingPaths> inputs;
+  for (std::size_t i = 0; i < o.motion.size(); ++i)
+    inputs.push_back({o.motion[i], o.align[i], ranges[i].first, ranges[i].second});
+  for (const auto& l : o.lists)
+    for (auto& r : read_recording_list(l)) inputs.push_back(std::move(r));
+  for (const auto& d : o.folders)
+    for (auto& r : find_recordings(d)) inputs.push_back(std::move(r));
+  if (inputs.empty())
+    throw OptionError("no recordings: give --motion/--align pairs, --list or --folder");
   const HeadMotionOptions head = parse_head_motion(o.rigid);
   std::vector<TakeInput> takes;
-  for (std::size_t i = 0; i < o.motion.size(); ++i) {
-    progress("reading " + o.motion[i]);
-    TakeInput t{read_motion_file(o.motion[i]), read_alignment(o.align[i]), ranges[i].first,
-                ranges[i].second};
-    check_overlap(t, o.motion[i], o.align[i]);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const RecordingPaths& in = inputs[i];
+    progress("reading " + std::to_string(i + 1) + "/" + std::to_string(inputs.size()) + " " +
+             in.motion);
+    TakeInput t{read_motion_file(in.motion, o.raw_landmarks), read_alignment(in.alignment),
+                in.range_start, in.range_end};
+    check_overlap(t, in.motion, in.alignment);
     if (head.mode != HeadMotionOptions::Mode::keep) {  // --rigid
       HeadMotionResult h = remove_head_motion(t.motion, head);
       if (h.markers.empty())
         std::fprintf(stderr, "coart: note: %s: no rigid markers found; the head's motion is kept\n",
-                     o.motion[i].c_str());
+                     in.motion.c_str());
       t.motion = std::move(h.track);
     }
     takes.push_back(std::move(t));

@@ -8,6 +8,7 @@
 
 #include <coart/io/obj_blendshapes.hpp>
 #include <coart/io/read.hpp>
+#include <coart/prep/landmark_normalize.hpp>
 #ifdef COART_HAVE_NPZ
 #include <coart/io/npz.hpp>
 #endif
@@ -21,28 +22,49 @@
 
 namespace coart::tool {
 
-MotionTrack read_motion_file(const std::string& path) {
+MotionTrack read_motion_file(const std::string& path, bool raw_landmarks,
+                             LandmarkNormalizeResult* head) {
   const auto ext = extension_of(path);
 #ifdef COART_HAVE_NPZ
   if (equals_ci(ext, "npz") || equals_ci(ext, "npy")) return read_npz_motion(path);
 #endif
-  return read_motion(path);
+  MotionTrack t = read_motion(path);
+  if (raw_landmarks || !is_landmark_track(t)) return t;
+  LandmarkNormalizeResult r = normalize_landmarks(t);
+  t = std::move(r.track);
+  if (head) *head = std::move(r);
+  return t;
+}
+
+void add_raw_landmarks(CLI::App* cmd, bool& raw) {
+  cmd->add_flag("--raw-landmarks", raw,
+                "Keep the head motion of face landmark tracks (by default each frame is mapped "
+                "onto the recording's head by the skull points: docs/formats.md)");
 }
 
 namespace {
 
-nlohmann::json inspect_motion(const std::string& path) {
-  const MotionTrack t = read_motion_file(path);
-  return {{"file", path},
-          {"kind", "motion"},
-          {"format", t.format},
-          {"frames", t.frames()},
-          {"rate", t.rate},
-          {"duration", t.duration()},
-          {"start", t.times.empty() ? 0.0 : t.times.front()},
-          {"channel_count", t.channel_count()},
-          {"channels", t.channels},
-          {"missing_values", t.missing_count()}};
+nlohmann::json inspect_motion(const std::string& path, bool raw_landmarks) {
+  LandmarkNormalizeResult head;
+  const MotionTrack t = read_motion_file(path, raw_landmarks, &head);
+  nlohmann::json j = {{"file", path},
+                      {"kind", "motion"},
+                      {"format", t.format},
+                      {"frames", t.frames()},
+                      {"rate", t.rate},
+                      {"duration", t.duration()},
+                      {"start", t.times.empty() ? 0.0 : t.times.front()},
+                      {"channel_count", t.channel_count()},
+                      {"channels", t.channels},
+                      {"missing_values", t.missing_count()}};
+  if (head.frames_fitted > 0)
+    j["head_motion_removed"] = {{"frames", head.frames_fitted},
+                                {"rotation_max_deg", head.rotation_max_deg},
+                                {"scale_min", head.scale_min},
+                                {"scale_max", head.scale_max},
+                                {"skull_motion_rms", head.skull_motion_rms},
+                                {"residual_rms", head.residual_rms}};
+  return j;
 }
 
 nlohmann::json inspect_alignment(const std::string& path) {
@@ -91,6 +113,16 @@ void print_text(const nlohmann::json& j) {
     std::printf("  channels  %lld: %s\n", j["channel_count"].get<long long>(), names.c_str());
     if (j["missing_values"].get<long long>() > 0)
       std::printf("  missing   %lld values\n", j["missing_values"].get<long long>());
+    if (j.contains("head_motion_removed")) {
+      const auto& h = j["head_motion_removed"];
+      std::printf(
+          "  head      motion removed from %lld frames: rotation up to %.1f deg, scale "
+          "%.3f-%.3f, skull points moved %.2f units RMS (fit residual %.2f; 100 units "
+          "= the outer eye corners' distance)\n",
+          h["frames"].get<long long>(), h["rotation_max_deg"].get<double>(),
+          h["scale_min"].get<double>(), h["scale_max"].get<double>(),
+          h["skull_motion_rms"].get<double>(), h["residual_rms"].get<double>());
+    }
   } else if (j["kind"] == "alignment") {
     std::printf("  phones    %zu (%zu distinct, %s labels), %.3f-%.3f s\n",
                 j["phones"].get<std::size_t>(), j["distinct_phones"].get<std::size_t>(),
@@ -124,7 +156,9 @@ Action add_inspect(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", *json, "Print one JSON array, one object per file");
-  return [cmd, files, json]() {
+  auto raw = std::make_shared<bool>(false);
+  add_raw_landmarks(cmd, *raw);
+  return [cmd, files, json, raw]() {
     if (!cmd->parsed()) return -1;
     nlohmann::json all = nlohmann::json::array();
     int status = 0;
@@ -137,7 +171,7 @@ Action add_inspect(CLI::App& app) {
         else if (file_kind(f) == FileKind::alignment)
           j = inspect_alignment(f);
         else
-          j = inspect_motion(f);
+          j = inspect_motion(f, *raw);
         if (*json)
           all.push_back(j);
         else

@@ -67,7 +67,8 @@ nlohmann::json run_eval(const EvalJob& job) {
                                                           : KeySource::data;
     if (job.paper) o.plan = PlanOptions::paper();
     o.aperture = job.aperture;
-    const EvalResult r = evaluate(m, job.motion, job.phones, o);
+    const EvalResult r = job.recordings.empty() ? evaluate(m, job.motion, job.phones, o)
+                                                : evaluate_set(m, job.recordings, o);
     nlohmann::json j = eval_json(r, o.keys);
     if (job.report) j["report"] = report_data(m, r, job.report_channels);
     return j;

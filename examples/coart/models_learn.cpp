@@ -8,6 +8,7 @@
 #include <coart/eval/evaluate.hpp>  // fit_cohen_massaro
 #include <coart/io/model_json.hpp>
 #include <coart/io/visit_model_file.hpp>
+#include <coart/learn/context_keys.hpp>
 #include <coart/learn/degree_sweep.hpp>
 #include <coart/learn/fit_blends.hpp>
 #include <coart/learn/key_shapes.hpp>
@@ -53,6 +54,9 @@ nlohmann::json describe(const M& m, std::size_t bytes) {
   if (m.info.key_shapes) {
     j["channels"] = m.info.key_shapes->channels;
     j["key_shape_bytes"] = 4 * m.info.key_shapes->means.size();
+    if (!m.info.key_shapes->context.empty())
+      j["context_keys"] = {{"lambda", m.info.key_shapes->context.shrink},
+                           {"contexts", m.info.key_shapes->context.keys.size()}};
   }
   return j;
 }
@@ -108,12 +112,32 @@ nlohmann::json learn_any(const LearnJob& job) {
       m.info.key_shapes->solved_ridge = bf.ridge;
       progress_done();
     }
+    nlohmann::json context;
+    if (job.recipe.context) {
+      progress("choosing the context keys' shrinkage");
+      std::vector<std::pair<double, double>> errors;
+      const double lambda =
+          choose_context_shrink(*job.dataset, job.lag, m.info.phones.size(), {}, &errors);
+      nlohmann::json search = nlohmann::json::array();
+      for (const auto& [l, e] : errors)
+        search.push_back(
+            {{"lambda", std::isinf(l) ? nlohmann::json("none") : nlohmann::json(l)}, {"rmse", e}});
+      context = {{"search", search}};
+      if (std::isfinite(lambda)) {
+        m.info.key_shapes->context =
+            learn_context_keys(*job.dataset, job.lag, m.info.phones.size(), lambda);
+        context["lambda"] = lambda;
+        context["contexts"] = m.info.key_shapes->context.keys.size();
+      }
+      progress_done();
+    }
     const std::string bytes = model_to_bytes(m);
     if (!job.out.empty()) write_file_atomically(job.out, bytes);
     nlohmann::json j = describe(m, bytes.size());
     j["bytes_without_key_shapes"] = curve_bytes;
     if (!ridge_search.is_null()) j["key_ridge_search"] = ridge_search;
     if (!exponent.is_null()) j["dominance_exponent_search"] = exponent;
+    if (!context.is_null()) j["context_keys"] = context;
     return j;
   });
 }

@@ -15,12 +15,14 @@
 #include <coart/io/json.hpp>
 #include <coart/io/key_set_json.hpp>
 #include <coart/io/label_file.hpp>
+#include <coart/io/landmarks_csv.hpp>
 #include <coart/io/live_link_csv.hpp>
 #include <coart/io/model_file.hpp>
 #include <coart/io/model_json.hpp>
 #include <coart/io/npy.hpp>
 #include <coart/io/output_set.hpp>
 #include <coart/io/read.hpp>
+#include <coart/io/recording_list.hpp>
 #include <coart/io/rhubarb.hpp>
 #include <coart/io/rig_targets.hpp>
 #include <coart/io/target_key.hpp>

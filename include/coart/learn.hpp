@@ -10,12 +10,14 @@
 
 #include <coart/prep/em_pca.hpp>
 #include <coart/prep/fill_gaps.hpp>
+#include <coart/prep/landmark_normalize.hpp>
 #include <coart/prep/motion_track.hpp>
 #include <coart/prep/normalize.hpp>
 #include <coart/prep/resample.hpp>
 #include <coart/prep/rigid_normalize.hpp>
 
 #include <coart/learn/blend_keys.hpp>
+#include <coart/learn/context_keys.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/degree_sweep.hpp>
 #include <coart/learn/fit_blends.hpp>

@@ -226,3 +226,36 @@ TEST_CASE("2000 resamples of 650 x 28 frames and 4 methods: the worst method is 
   CHECK(b.methods() == 4);
   CHECK(b.diff(0, 3, Metric::rmse).hi < 0);
 }
+
+TEST_CASE("bootstrap by segments: whole recordings resampled, their count kept") {
+  // 12 recordings of 90 frames; method 0 errs by 0.05 in every frame, method 1 by 0.02 in the
+  // first six recordings and 0.08 in the last six
+  std::vector<Eigen::Index> rows;
+  const Eigen::MatrixXd t = arkit_track(12 * 90, 4, 60, &rows);
+  Eigen::MatrixXd a = t.array() + 0.05, b = t;
+  b.topRows(6 * 90).array() += 0.02;
+  b.bottomRows(6 * 90).array() += 0.08;
+  coart::BootstrapOptions o;
+  for (Eigen::Index s = 0; s < 12; ++s) o.segments.push_back(90 * s);
+  const auto r = coart::bootstrap(t, {a, b}, 60, rows, arkit_aperture(), o);
+  CHECK(r.blocks == 12);
+  CHECK(r.block_frames == 0);
+  // every recording of method 0 is alike: any resample has its RMSE
+  CHECK(r.at(0, Metric::rmse).lo == doctest::Approx(0.05));
+  CHECK(r.at(0, Metric::rmse).hi == doctest::Approx(0.05));
+  // method 1: RMSE sqrt((0.02^2 + 0.08^2) / 2) = 0.0583, its interval from the mix of
+  // recordings drawn (all easy: 0.02, all hard: 0.08)
+  const auto& m1 = r.at(1, Metric::rmse);
+  CHECK(m1.estimate == doctest::Approx(std::sqrt((0.02 * 0.02 + 0.08 * 0.08) / 2)));
+  CHECK(m1.lo > 0.02);
+  CHECK(m1.lo < 0.05);
+  CHECK(m1.hi > 0.065);
+  CHECK(m1.hi < 0.08);
+  // the difference covers 0 (method 1 wins half the recordings, loses the other half)
+  CHECK(r.diff(1, 0, Metric::rmse).lo < 0);
+  CHECK(r.diff(1, 0, Metric::rmse).hi > 0);
+  o.segments = {0, 500, 400};
+  CHECK_THROWS_AS(coart::bootstrap(t, {a, b}, 60, rows, arkit_aperture(), o), coart::OptionError);
+  o.segments = {0};
+  CHECK_THROWS_AS(coart::bootstrap(t, {a, b}, 60, rows, arkit_aperture(), o), coart::OptionError);
+}

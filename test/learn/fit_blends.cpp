@@ -198,10 +198,18 @@ TEST_CASE("cross_validate_gain finds the scale that keys pulled to a shrunken pr
   CHECK(g.solved_range_ratio == doctest::Approx((0.5 + 0.25 + 1) / 3).epsilon(1e-3));
   CHECK(g.articulation == 1);  // already past the 0.8 target
   CHECK(g.solved_articulation == doctest::Approx(0.8 / ((0.5 + 0.25 + 1) / 3)).epsilon(1e-3));
-  // a target above what the fit keeps asks for more motion
+  // a target above what the fit keeps asks for more motion (no cost cap)
   const coart::GainFit more =
-      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5);
+      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5, 10.0);
   CHECK(more.articulation == doctest::Approx(1.5).epsilon(1e-3));
+  CHECK(g.solved_articulation_cost < 1.0);  // articulating the shrunken keys helps here
+  // far more motion than the keys keep overshoots the full-motion channel 2: the default cap
+  // stops where the held-out RMSE is 1.2 times the fit's
+  const coart::GainFit capped =
+      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 3.0);
+  CHECK(capped.solved_articulation > 1.5);
+  CHECK(capped.solved_articulation < 3.0 / g.solved_range_ratio);
+  CHECK(capped.solved_articulation_cost == doctest::Approx(1.2).epsilon(1e-6));
   // scale_about applies a gain about the origin
   const Eigen::MatrixXd scaled = coart::scale_about(prior, origin, g.gain);
   CHECK((scaled - truth).cwiseAbs().maxCoeff() < 1e-6);

@@ -38,6 +38,10 @@
 /// Deterministic: a std::mt19937_64 seeded with `seed`, uniform draws by rejection (the same
 /// numbers on every standard library).
 ///
+/// With BootstrapOptions::segments the unit of resampling is a segment (a recording): a cluster
+/// bootstrap, right when the recordings are independent and each is short, as a corpus of
+/// sentences is.
+///
 /// Throws what compute_metrics throws, DimensionError when the predictions differ in shape from
 /// the truth, and OptionError for no predictions, block_seconds <= 0, fewer than 2 whole blocks
 /// in the frames (F < 2 L), no resamples, or a level outside (0, 1).
@@ -75,6 +79,11 @@ struct BootstrapOptions {
   std::uint64_t seed = 1;
   double level = 0.95;      ///< confidence level of the percentile intervals
   MetricOptions metrics{};  ///< closure level and tolerance
+  /// Resample whole segments instead of moving blocks: the first frame of each segment (the
+  /// recordings of a held-out set laid end to end), ascending, the first 0. A resample draws as
+  /// many segments as there are, uniformly with replacement, and concatenates them (its length
+  /// varies); block_seconds is then unused. Needs 2 segments or more.
+  std::vector<Eigen::Index> segments;
 };
 
 /// A point estimate and its percentile interval [lo, hi].
@@ -178,13 +187,25 @@ BootstrapResult bootstrap(const Eigen::MatrixXd& truth,
                       std::to_string(o.level));
   const Eigen::Index F = truth.rows(), C = truth.cols();
   const auto M = static_cast<Eigen::Index>(predictions.size());
-  const Eigen::Index L = std::max<Eigen::Index>(1, std::lround(o.block_seconds * fps));
-  if (F < 2 * L)
+  const auto& seg = o.segments;
+  const bool by_segment = !seg.empty();
+  if (by_segment) {
+    if (seg.size() < 2) throw OptionError("bootstrap: fewer than 2 segments to resample");
+    for (std::size_t i = 0; i < seg.size(); ++i)
+      if ((i == 0 && seg[0] != 0) || (i > 0 && !(seg[i] > seg[i - 1])) || seg[i] >= F)
+        throw OptionError("bootstrap: segment " + std::to_string(i) + " starts at frame " +
+                          std::to_string(seg[i]) +
+                          ": segments must start at 0, ascend and lie inside the frames");
+  }
+  const Eigen::Index L =
+      by_segment ? F : std::max<Eigen::Index>(1, std::lround(o.block_seconds * fps));
+  if (!by_segment && F < 2 * L)
     throw OptionError("bootstrap: " + std::to_string(F) + " frames hold fewer than 2 blocks of " +
                       std::to_string(L) + " frames (" + std::to_string(o.block_seconds) + " s)");
-  const Eigen::Index K = (F + L - 1) / L, last_len = F - (K - 1) * L;
+  const Eigen::Index K = by_segment ? static_cast<Eigen::Index>(seg.size()) : (F + L - 1) / L,
+                     last_len = F - (K - 1) * L;
   res.frames = static_cast<size_t>(F);
-  res.block_frames = static_cast<size_t>(L);
+  res.block_frames = by_segment ? 0 : static_cast<size_t>(L);
   res.blocks = static_cast<size_t>(K);
   res.resamples = o.resamples;
   res.level = o.level;
@@ -255,14 +276,22 @@ BootstrapResult bootstrap(const Eigen::MatrixXd& truth,
   };
   std::mt19937_64 rng(o.seed);
   Eigen::RowVectorXd acc(W), jacc(1 + M);
-  const auto n = static_cast<double>(F);
   for (size_t r = 0; r < R; ++r) {
     acc.setZero();
     jacc.setZero();
+    double n = 0;  // frames in this resample
     for (Eigen::Index b = 0; b < K; ++b) {
-      const auto s = static_cast<Eigen::Index>(
-          detail::uniform_below(rng, static_cast<std::uint64_t>(F - L + 1)));
-      const Eigen::Index len = b + 1 < K ? L : last_len;
+      Eigen::Index s, len;
+      if (by_segment) {
+        const auto i = detail::uniform_below(rng, seg.size());
+        s = seg[i];
+        len = (i + 1 < seg.size() ? seg[i + 1] : F) - s;
+      } else {
+        s = static_cast<Eigen::Index>(
+            detail::uniform_below(rng, static_cast<std::uint64_t>(F - L + 1)));
+        len = b + 1 < K ? L : last_len;
+      }
+      n += static_cast<double>(len);
       const double *hi = prefix.data() + (s + len) * W, *lo = prefix.data() + s * W;
       double* a = acc.data();
       for (Eigen::Index w = 0; w < W; ++w) a[w] += hi[w] - lo[w];

@@ -13,6 +13,8 @@
 /// | `cohen_massaro`        | Cohen-Massaro at full strength (per-class dominance), when the  |
 /// |                        | model has it; else the shared one                               |
 /// | `cohen_massaro_shared` | one dominance for every phone (the classic baseline)            |
+/// | `<method>_context`     | a method with context-dependent keys (model/context_keys.hpp),  |
+/// |                        | when the model has them: its keys plus the context offsets      |
 ///
 /// Key shapes: `data` = the model's phone means (training samples), reconstructed through the
 /// training PCA so that truncation counts (a phone never seen in training takes its viseme class's
@@ -31,6 +33,7 @@
 #include <coart/eval/bootstrap.hpp>
 #include <coart/eval/channel_metrics.hpp>
 #include <coart/eval/cohen_massaro.hpp>
+#include <coart/learn/dataset.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/relations.hpp>
 #include <coart/model/midpoint_samples.hpp>
@@ -88,7 +91,10 @@ struct EvalResult {
   std::vector<double> times;                                  ///< the scored frames
   Eigen::MatrixXd truth, pred_learned, pred_linear, pred_cm;  ///< #scored frames by #C
   std::vector<std::string> channels;
-  std::string aperture;  ///< the lip aperture the bilabial score read
+  std::string aperture;                     ///< the lip aperture the bilabial score read
+  std::vector<Eigen::Index> bilabial_rows;  ///< scored frames nearest a P, B or M sample
+  /// The first scored frame of each recording (evaluate_set; one recording: {0}).
+  std::vector<Eigen::Index> recordings{0};
 };
 
 namespace detail {
@@ -152,8 +158,30 @@ Eigen::Index take_scored_frames(const MotionTrack& m, const std::vector<double>&
   const Eigen::Index n = last - first + 1;
   r.times.assign(m.times.begin() + first, m.times.begin() + last + 1);
   r.truth = m.values.middleRows(first, n);
-  if (!r.truth.allFinite()) throw NumericError(source + ": missing values inside the scored span");
+  Eigen::Index complete = 0;
+  for (Eigen::Index f = 0; f < n; ++f) complete += r.truth.row(f).allFinite();
+  if (complete < 2) throw NumericError(source + ": no complete frames inside the scored span");
   return n;
+}
+
+/// Frames the capture misses (a gap too long to fill: no face tracked) are not scored: the rows
+/// of r.truth with a missing value leave r.times, r.truth and every method's prediction.
+inline void drop_missing_frames(EvalResult& r) {
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index f = 0; f < r.truth.rows(); ++f)
+    if (r.truth.row(f).allFinite()) keep.push_back(f);
+  if (static_cast<Eigen::Index>(keep.size()) == r.truth.rows()) return;
+  auto rows = [&](const Eigen::MatrixXd& x) {
+    Eigen::MatrixXd y(static_cast<Eigen::Index>(keep.size()), x.cols());
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      y.row(static_cast<Eigen::Index>(i)) = x.row(keep[i]);
+    return y;
+  };
+  r.truth = rows(r.truth);
+  for (auto& m : r.methods) m.pred = rows(m.pred);
+  std::vector<double> times;
+  for (Eigen::Index f : keep) times.push_back(r.times[static_cast<std::size_t>(f)]);
+  r.times = std::move(times);
 }
 
 /// The index of the time in `times` (increasing, not empty) nearest `t`.
@@ -172,15 +200,19 @@ struct SampleKeySource {
   const std::vector<PhoneId>* ids;  ///< #S
   Eigen::Index phone_count;         ///< the model's phones
   Eigen::MatrixXd oracle, phone_means;
+  Eigen::MatrixXd context;  ///< #S by #C context offsets (model/context_keys.hpp), or empty
 
-  std::pair<Eigen::MatrixXd, std::string> keys_for(const Eigen::MatrixXd& solved) const {
+  /// The keys of every sample; with `in_context`, plus the context offsets ("+context").
+  std::pair<Eigen::MatrixXd, std::string> keys_for(const Eigen::MatrixXd& solved,
+                                                   bool in_context = false) const {
     if (source == KeySource::oracle) return {oracle, "oracle"};
     const bool use = source == KeySource::solved && solved.rows() == phone_count;
     const Eigen::MatrixXd& phone_keys = use ? solved : phone_means;
     Eigen::MatrixXd k(static_cast<Eigen::Index>(ids->size()), phone_keys.cols());
     for (std::size_t i = 0; i < ids->size(); ++i)
       k.row(static_cast<Eigen::Index>(i)) = phone_keys.row((*ids)[i]);
-    return {k, use ? "solved" : "data"};
+    if (in_context) k += context;
+    return {k, std::string(use ? "solved" : "data") + (in_context ? "+context" : "")};
   }
 };
 
@@ -197,7 +229,12 @@ SampleKeySource sample_key_source(const ModelInfo& info, const MidpointSamples& 
       centred.row(static_cast<Eigen::Index>(i)) =
           r.truth.row(nearest_frame(r.times, s.times[i])) - mu;
     k.oracle = pca_reconstruct(ks, centred);
+    for (std::size_t i = 0; i < s.times.size(); ++i)  // a sample where the capture has a gap
+      if (!k.oracle.row(static_cast<Eigen::Index>(i)).allFinite())
+        k.oracle.row(static_cast<Eigen::Index>(i)) = k.phone_means.row(s.phones[i]);
   }
+  if (!ks.context.empty() && source != KeySource::oracle)
+    k.context = ks.context.sample_offsets(s.phones, PhoneSet::silence());
   if (source == KeySource::solved &&
       ks.solved.rows() != static_cast<Eigen::Index>(info.phones.size()))
     throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
@@ -226,13 +263,18 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
   // Blend about the training mean: the curves were learned on centred PCA coefficients, so a
   // weight sum below 1 means "toward the mean face", not toward all-zero channels.
   const Eigen::VectorXd& origin = ks.pca_mean;
+  // with context keys in the model, each method a second time with them ("<name>_context")
+  std::vector<MethodResult> in_context;
   auto add = [&](std::string name, const BlendMatrix& w, const Eigen::MatrixXd& solved) {
-    auto [k, source] = keys.keys_for(solved);
-    MethodResult mr;
-    mr.name = std::move(name);
-    mr.keys = source;
-    mr.pred = w.apply(k, origin);
-    r.methods.push_back(std::move(mr));
+    for (bool context : {false, true}) {
+      if (context && keys.context.size() == 0) break;
+      auto [k, source] = keys.keys_for(solved, context);
+      MethodResult mr;
+      mr.name = context ? name + "_context" : name;
+      mr.keys = source;
+      mr.pred = w.apply(k, origin);
+      (context ? in_context : r.methods).push_back(std::move(mr));
+    }
   };
   const DominanceSamples ds = evaluation_dominance_samples(info, s);
   add("learned", learned(st, s.phones, r.times, r.coverage), ks.solved);  // the learned curves
@@ -266,6 +308,7 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
   if (full)
     add("cohen_massaro_shared", (shared_solved ? sh->dominance : shared).blend(ds, r.times),
         sh ? sh->keys : none);
+  for (auto& mr : in_context) r.methods.push_back(std::move(mr));
 }
 
 /// Every method's scores and metrics over the n scored frames, the named shortcuts, and the
@@ -280,6 +323,7 @@ void score_methods(const ModelInfo& info, const MidpointSamples& s, Eigen::Index
     if (name == "P" || name == "B" || name == "M")
       bilabial.push_back(nearest_frame(r.times, s.times[i]));
   }
+  r.bilabial_rows = bilabial;
   r.fps = n > 1 ? static_cast<double>(n - 1) / (r.times.back() - r.times.front()) : 60.0;
   std::vector<Eigen::MatrixXd> preds;
   for (auto& mr : r.methods) {
@@ -315,10 +359,11 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
   r.aperture = ap.expression;
   const MidpointSamples s = evaluation_samples(info, phones, m.times, o);
   r.phones = s.times.size();
-  const Eigen::Index n = take_scored_frames(m, s.times, motion.source, r);
+  take_scored_frames(m, s.times, motion.source, r);
   const SampleKeySource keys = sample_key_source(info, s, r, o.keys);
   predict_methods(info, s, o, keys, learned, r);
-  score_methods(info, s, n, ap, o, r);
+  drop_missing_frames(r);
+  score_methods(info, s, r.truth.rows(), ap, o, r);
   return r;
 }
 }  // namespace detail
@@ -344,6 +389,89 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
         }
         return w;
       });
+}
+
+namespace detail {
+/// Recordings evaluated one by one, laid end to end as one result (see evaluate_set).
+template <class = void>
+EvalResult combine_evaluations(std::vector<EvalResult> parts, const ModelInfo& info,
+                               const EvalOptions& o) {
+  if (parts.size() < 2) throw OptionError("evaluate: a set needs two recordings or more");
+  EvalResult r;
+  r.channels = parts[0].channels;
+  r.aperture = parts[0].aperture;
+  r.fps = parts[0].fps;
+  r.recordings.clear();
+  Eigen::Index rows = 0;
+  for (const auto& p : parts) rows += p.truth.rows();
+  r.truth.resize(rows, parts[0].truth.cols());
+  for (const auto& m : parts[0].methods) {
+    r.methods.push_back({m.name, m.keys, Eigen::MatrixXd(rows, m.pred.cols()), {}, {}});
+  }
+  Eigen::Index at = 0;
+  double phones = 0;
+  for (const auto& p : parts) {
+    const Eigen::Index n = p.truth.rows();
+    r.recordings.push_back(at);
+    r.truth.middleRows(at, n) = p.truth;
+    for (std::size_t i = 0; i < r.methods.size(); ++i)
+      r.methods[i].pred.middleRows(at, n) = p.methods.at(i).pred;
+    for (Eigen::Index b : p.bilabial_rows) r.bilabial_rows.push_back(at + b);
+    const double shift = r.times.empty() ? 0 : r.times.back() + 1 / r.fps - p.times.front();
+    for (double t : p.times) r.times.push_back(t + shift);
+    for (std::size_t k = 0; k < 4; ++k)
+      r.coverage[k] += p.coverage[k] * static_cast<double>(p.phones);
+    phones += static_cast<double>(p.phones);
+    r.phones += p.phones;
+    at += n;
+  }
+  for (auto& c : r.coverage) c /= phones > 0 ? phones : 1;
+  const Aperture ap = o.aperture.empty() ? Aperture::for_channels(r.channels)
+                                         : Aperture::parse(o.aperture, r.channels);
+  std::vector<Eigen::MatrixXd> preds;
+  for (auto& mr : r.methods) {
+    mr.scores = score(mr.pred, r.truth, 0, rows - 1, r.bilabial_rows, ap);
+    mr.metrics = compute_metrics(mr.pred, r.truth, r.fps, r.bilabial_rows, ap, o.boot.metrics,
+                                 info.key_shapes->channels);
+    preds.push_back(mr.pred);
+  }
+  r.learned = r.method("learned")->scores;
+  r.linear = r.method("linear")->scores;
+  r.cohen_massaro = r.method("cohen_massaro")->scores;
+  r.pred_learned = r.method("learned")->pred;
+  r.pred_linear = r.method("linear")->pred;
+  r.pred_cm = r.method("cohen_massaro")->pred;
+  if (o.bootstrap) {
+    BootstrapOptions b = o.boot;
+    b.segments = r.recordings;
+    r.bootstrap = coart::bootstrap(r.truth, preds, r.fps, r.bilabial_rows, ap, b);
+  }
+  return r;
+}
+}  // namespace detail
+
+/// A held-out set of recordings scored as one: each recording evaluated alone (its own frames,
+/// samples and normalization; TakeInput's range), their scored frames laid end to end. The
+/// metrics are over all frames (frame-weighted); the paired bootstrap resamples whole
+/// recordings (BootstrapOptions::segments). EvalResult::recordings holds where each begins.
+/// Throws what evaluate() throws, naming the recording.
+template <class M>
+EvalResult evaluate_set(const M& model, const std::vector<TakeInput>& recordings,
+                        const EvalOptions& o = {}) {
+  if (recordings.empty()) throw OptionError("evaluate: no recordings");
+  EvalOptions one = o;
+  one.range_start = recordings[0].range_start;
+  one.range_end = recordings[0].range_end;
+  if (recordings.size() == 1)
+    return evaluate(model, recordings[0].motion, recordings[0].phones, one);
+  one.bootstrap = false;
+  std::vector<EvalResult> parts;
+  for (const auto& t : recordings) {
+    one.range_start = t.range_start;
+    one.range_end = t.range_end;
+    parts.push_back(evaluate(model, t.motion, t.phones, one));
+  }
+  return detail::combine_evaluations(std::move(parts), model.info, o);
 }
 
 /// Fit Cohen-Massaro's theta and c on training utterances (lag applied) with the given phone
@@ -394,6 +522,9 @@ COART_PRECOMPILED_EVAL template EvalResult detail::evaluate_with<>(const ModelIn
                                                                    const PhoneSequence&,
                                                                    const EvalOptions&,
                                                                    const detail::LearnedBlend&);
+COART_PRECOMPILED_EVAL template EvalResult detail::combine_evaluations<>(std::vector<EvalResult>,
+                                                                         const ModelInfo&,
+                                                                         const EvalOptions&);
 COART_PRECOMPILED_EVAL template CohenMassaro fit_cohen_massaro<>(
     const std::vector<Eigen::MatrixXd>&, const std::vector<Utterance>&, const Eigen::MatrixXd&);
 #define COART_DETAIL_INSTANCES(D, N)                                                  \

@@ -49,8 +49,9 @@ struct Aperture {
     return std::sqrt(s);
   }
 
-  /// ARKit (jawOpen - mouthClose), else lip points `ul`/`ll` (EMA, markers), else FLAME jaw
-  /// opening (`jaw.x`, radians); throws when none.
+  /// ARKit (jawOpen - mouthClose), else lip points `ul`/`ll` (EMA, markers) or the inner-lip
+  /// midpoints `lip62`/`lip66` (68-point face landmarks), else FLAME jaw opening (`jaw.x`,
+  /// radians); throws when none.
   static Aperture for_channels(const std::vector<std::string>& channels) {
     auto find = [&](const std::string& n) -> Eigen::Index {
       for (std::size_t i = 0; i < channels.size(); ++i)
@@ -67,8 +68,8 @@ struct Aperture {
     ap.kind = distance;
     std::string upper_name, lower_name;
     for (const char* axis : {".x", ".y", ".z"}) {
-      for (const char* upper : {"ul", "UL", "ULip", "UpperLip"})
-        for (const char* lower : {"ll", "LL", "LLip", "LowerLip"})
+      for (const char* upper : {"ul", "UL", "ULip", "UpperLip", "lip62"})
+        for (const char* lower : {"ll", "LL", "LLip", "LowerLip", "lip66"})
           if (find(std::string(upper) + axis) >= 0 && find(std::string(lower) + axis) >= 0 &&
               ap.a.size() == static_cast<std::size_t>(axis[1] - 'x')) {
             ap.a.push_back(find(std::string(upper) + axis));
@@ -88,7 +89,8 @@ struct Aperture {
       return ap;
     }
     throw OptionError(
-        "lip aperture: no jawOpen/mouthClose, no ul/ll lip channels and no jaw.x (give an "
+        "lip aperture: no jawOpen/mouthClose, no ul/ll or lip62/lip66 lip points and no jaw.x "
+        "(give an "
         "expression: Aperture::parse, coart eval --aperture)");
   }
 

@@ -26,6 +26,9 @@
 ///     version 5: u8 has_range (0 without key shapes); if 1: C x f32 lo, C x f32 hi
 ///     version 6: u8 centre (0 not normalized or no key shapes, 2 mean, 3 rest); if not 0:
 ///       C x f64 offset, C x f64 scale (the training recordings' frame, prep/normalize.hpp)
+///     version 7: u8 has_context (0 without key shapes); if 1: f64 lambda, u32 T contexts, each
+///       3 x u16 (left, phone, right; 0xFFFF = any), u32 count, C x f32 offset
+///       (model/context_keys.hpp)
 ///     u32 CRC-32 (IEEE) of every byte before it
 ///
 /// Loading checks the magic, the version, every count against the bytes left, and the checksum,
@@ -49,7 +52,7 @@
 
 namespace coart {
 
-inline constexpr std::uint32_t model_file_version = 6;
+inline constexpr std::uint32_t model_file_version = 7;
 inline constexpr std::uint32_t model_file_oldest_version = 1;
 inline constexpr char model_file_magic[9] = "COARTMDL";
 
@@ -416,6 +419,21 @@ std::string model_to_bytes(const M& m) {
   w.put<std::uint8_t>(framed ? static_cast<std::uint8_t>(info.key_shapes->frame.centre) : 0);
   for (const auto* v : {&info.key_shapes->frame.offset, &info.key_shapes->frame.scale})
     for (Eigen::Index c = 0; framed && c < v->size(); ++c) w.put<double>((*v)[c]);
+  const ContextKeys* context =
+      info.key_shapes && !info.key_shapes->context.empty() ? &info.key_shapes->context : nullptr;
+  w.put<std::uint8_t>(context ? 1 : 0);  // version 7
+  if (context) {
+    context->validate(info.phones.size(),
+                      static_cast<Eigen::Index>(info.key_shapes->channels.size()));
+    w.put<double>(context->shrink);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(context->keys.size()));
+    for (std::size_t i = 0; i < context->keys.size(); ++i) {
+      for (std::uint16_t v : context->keys[i]) w.put<std::uint16_t>(v);
+      w.put<std::uint32_t>(context->counts[i]);
+      for (Eigen::Index c = 0; c < context->offsets.cols(); ++c)
+        w.put<float>(static_cast<float>(context->offsets(static_cast<Eigen::Index>(i), c)));
+    }
+  }
   w.put<std::uint32_t>(detail::crc32(w.bytes));
   return w.bytes;
 }
@@ -633,6 +651,33 @@ void read_recording_frame(ByteReader& r, ModelInfo& info, const std::string& sou
                            "' must be > 0");
   }
 }
+
+/// Version 7: the context-dependent key offsets (0: none).
+template <class = void>
+void read_context_keys(ByteReader& r, ModelInfo& info, const std::string& source) {
+  if (r.get<std::uint8_t>("the context-key flag") == 0) return;
+  require_key_shapes(info, r, source, "context keys");
+  ContextKeys& ck = info.key_shapes->context;
+  ck.shrink = r.finite<double>("the context-key lambda");
+  const std::size_t n = r.get<std::uint32_t>("the context count");
+  const std::size_t c = info.key_shapes->channels.size();
+  r.count(n, 3 * 2 + 4 + 4 * c, "the context keys");
+  ck.offsets.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(c));
+  for (std::size_t i = 0; i < n; ++i) {
+    ContextKeys::Key k;
+    for (auto& v : k) v = r.get<std::uint16_t>("a context phone");
+    ck.keys.push_back(k);
+    ck.counts.push_back(r.get<std::uint32_t>("a context count"));
+    for (std::size_t j = 0; j < c; ++j)
+      ck.offsets(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          r.finite<float>("a context offset");
+  }
+  try {
+    ck.validate(info.phones.size(), static_cast<Eigen::Index>(c));
+  } catch (const DimensionError& e) {
+    throw ParseError(Location::at_byte(source, r.pos()), std::string(e.what()).substr(7));
+  }
+}
 }  // namespace detail
 
 template <class M>
@@ -674,6 +719,7 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
   }
   if (h.version >= 5) detail::read_channel_range(r, info, source);
   if (h.version >= 6) detail::read_recording_frame(r, info, source);
+  if (h.version >= 7) detail::read_context_keys(r, info, source);
   if (r.pos() != bytes.size() - 4)
     throw ParseError(
         Location::at_byte(source, r.pos()),
@@ -715,6 +761,8 @@ COART_PRECOMPILED_IO template void detail::read_channel_range<>(ByteReader&, Mod
                                                                 const std::string&);
 COART_PRECOMPILED_IO template void detail::read_recording_frame<>(ByteReader&, ModelInfo&,
                                                                   const std::string&);
+COART_PRECOMPILED_IO template void detail::read_context_keys<>(ByteReader&, ModelInfo&,
+                                                               const std::string&);
 #define COART_DETAIL_INSTANCES(D, N)                                                      \
   COART_PRECOMPILED_MODELS(BYTES, N)                                                      \
   template std::string model_to_bytes<Model<Degree<D>, MaxOrder<N>>>(                     \

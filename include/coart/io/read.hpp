@@ -7,6 +7,7 @@
 /// |-----------|--------------------------------------|-----------------------|
 /// | motion    | BEAT JSON                            | .json                 |
 /// | motion    | blendshape CSV, Live Link Face CSV   | .csv                  |
+/// | motion    | face landmarks CSV (OpenFace, plain) | .csv                  |
 /// | motion    | TRC markers                          | .trc                  |
 /// | motion    | C3D markers                          | .c3d                  |
 /// | motion    | MOCHA EST (ASCII, binary), .ema      | .ema .est             |
@@ -24,6 +25,7 @@
 #include <coart/io/c3d.hpp>
 #include <coart/io/est.hpp>
 #include <coart/io/label_file.hpp>
+#include <coart/io/landmarks_csv.hpp>
 #include <coart/io/npy.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/io/trc.hpp>
@@ -52,7 +54,12 @@ template <class = void>
 MotionTrack read_motion(const std::string& path) {
   const auto ext = detail::extension_of(path);
   if (detail::equals_ci(ext, "json")) return read_beat_json(path);
-  if (detail::equals_ci(ext, "csv")) return read_blendshape_csv(path);
+  if (detail::equals_ci(ext, "csv")) {
+    const std::string data = detail::read_file(path);
+    const std::string_view head = std::string_view(data).substr(0, data.find_first_of("\r\n"));
+    return is_landmark_csv_header(head) ? parse_landmarks_csv(data, path)
+                                        : parse_blendshape_csv(data, path);
+  }
   if (detail::equals_ci(ext, "trc")) return read_trc(path);
   if (detail::equals_ci(ext, "c3d")) return read_c3d(path);
   if (detail::equals_ci(ext, "ema") || detail::equals_ci(ext, "est")) return read_est(path);

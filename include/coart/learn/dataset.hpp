@@ -29,9 +29,13 @@ inline constexpr const char* arkit_mouth_channels = "jaw*,mouth*,cheekPuff*";
 /// FLAME face parameters (BEAT2 .npz): every expression coefficient and the jaw rotation.
 inline constexpr const char* flame_channels = "expr*,jaw.*";
 
-/// The default selection for a track: FLAME's when it has `jaw.x` and `expr*` channels and no
-/// ARKit mouth channel, else the ARKit mouth channels.
+/// The mouth points of 68-point face landmarks (io/landmarks_csv.hpp): outer and inner lip.
+inline constexpr const char* landmark_mouth_channels = "lip*";
+
+/// The default selection for a track: the mouth points of face landmarks; FLAME's when it has
+/// `jaw.x` and `expr*` channels and no ARKit mouth channel; else the ARKit mouth channels.
 inline std::string default_channels(const MotionTrack& t) {
+  if (t.channel_index("lip48.x") >= 0) return landmark_mouth_channels;
   bool arkit = false, expr = false;
   for (const auto& c : t.channels) {
     arkit = arkit || detail::glob_match_ci("mouth*", c) || c == "jawOpen";

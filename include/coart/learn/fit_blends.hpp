@@ -139,6 +139,9 @@ struct GainFit {
   double solved_range_ratio = 0;  ///< the same without `gain` (the keys as solved)
   double articulation = 1;        ///< the further gain (>= 1) that brings range_ratio to the target
   double solved_articulation = 1;  ///< the same for solved_range_ratio
+  /// The cross-validated RMSE of each articulated output over that of the fit it articulates
+  /// (1 = no cost), after the cost cap.
+  double articulation_cost = 1, solved_articulation_cost = 1;
 };
 
 /// Blended keys solved on the training folds keep only part of the motion on the held-out one:
@@ -148,11 +151,14 @@ struct GainFit {
 /// of the prediction about the origin that fits those frames best (least squares, in [0, 5]), so
 /// origin + gain (pred - origin) is the RMSE-optimal output. `articulation` is the further
 /// uniform gain that makes the held-out range ratio (std of prediction / std of capture) reach
-/// `range_target`: more motion for a small loss in RMSE.
+/// `range_target`: more motion for a small loss in RMSE, capped so that the held-out RMSE grows by
+/// at most `max_cost` (0.2: 20%) over the fit's own: data whose motion the blend cannot place
+/// (jittery tracking, a corpus of many speakers) get less articulation rather than a large error.
 template <class BlendOf>
 GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& blend_of,
                             const Eigen::MatrixXd& prior, const Eigen::VectorXd& origin,
-                            double ridge, int folds = 4, double range_target = 0.9) {
+                            double ridge, int folds = 4, double range_target = 0.9,
+                            double max_cost = 0.2) {
   if (folds < 2) throw OptionError("cross-validating the gain: at least 2 folds");
   const Eigen::Index C = origin.size();
   Eigen::ArrayXd sdy = Eigen::ArrayXd::Zero(C), sdd = sdy, sd = sdy, sy = sdy, syy = sdy;
@@ -191,11 +197,31 @@ GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& ble
   }
   g.range_ratio = moving ? rr / moving : 0;
   g.solved_range_ratio = moving ? rr_solved / moving : 0;
-  auto articulation = [&](double ratio) {
-    return ratio > 0 ? std::clamp(range_target / ratio, 1.0, 5.0) : 1.0;
+  // held-out squared error of origin + a k (pred - origin), k the per-channel gain or 1:
+  // a^2 A - 2 a B + S, a convex quadratic in a
+  auto quadratic = [&](bool with_gain) {
+    std::array<double, 3> q{};
+    for (Eigen::Index c = 0; c < C; ++c) {
+      const double k = with_gain ? g.gain[c] : 1.0;
+      q[0] += k * k * sdd[c], q[1] += k * sdy[c], q[2] += syy[c];
+    }
+    return q;
   };
-  g.articulation = articulation(g.range_ratio);
-  g.solved_articulation = articulation(g.solved_range_ratio);
+  auto articulation = [&](double ratio, bool with_gain, double& cost) {
+    double a = ratio > 0 ? std::clamp(range_target / ratio, 1.0, 5.0) : 1.0;
+    const auto [A, B, S] = quadratic(with_gain);
+    const double base = A - 2 * B + S;  // a = 1
+    auto se = [&](double x) { return x * x * A - 2 * x * B + S; };
+    const double limit = (1 + max_cost) * (1 + max_cost) * base;
+    if (A > 0 && base > 0 && se(a) > limit) {  // the larger root of se(x) = limit
+      const double disc = B * B - A * (S - limit);
+      a = std::clamp(disc > 0 ? (B + std::sqrt(disc)) / A : 1.0, 1.0, a);
+    }
+    cost = base > 0 ? std::sqrt(se(a) / base) : 1.0;
+    return a;
+  };
+  g.articulation = articulation(g.range_ratio, true, g.articulation_cost);
+  g.solved_articulation = articulation(g.solved_range_ratio, false, g.solved_articulation_cost);
   return g;
 }
 
@@ -215,6 +241,7 @@ struct BlendFitOptions {
   int iterations = 10;              ///< optimizer iterations per fit
   bool gain = false;                ///< apply each method's output gain (cross_validate_gain)
   double range_target = 0.9;        ///< the held-out range ratio the articulation aims at
+  double articulation_cost = 0.2;   ///< the largest held-out RMSE cost of the articulation
   std::function<void(const std::string&)> progress;  ///< called before each fit
 };
 
@@ -297,8 +324,8 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   // each method's output gain, by cross-validation with the method's own blending
   auto fit_gain = [&](ModelInfo::Blend& bl, auto&& blend_of) {
     say("cross-validating the output gain of " + bl.name);
-    GainFit g =
-        cross_validate_gain(pieces, blend_of, means, origin, fit.ridge, o.folds, o.range_target);
+    GainFit g = cross_validate_gain(pieces, blend_of, means, origin, fit.ridge, o.folds,
+                                    o.range_target, o.articulation_cost);
     if (!o.gain) {  // the keys as solved, articulated from the range ratio they keep
       g.gain.setOnes();
       g.range_ratio = g.solved_range_ratio;

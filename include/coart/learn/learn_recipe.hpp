@@ -19,8 +19,9 @@
 ///   - "best": lambda 5; key shapes solved for every method's own blending with one ridge chosen
 ///     by 4-fold cross-validation; the baselines and the learned dominance blend fitted beside the
 ///     curves (blend shrink 0.1, no extra dominance features, no output gain, articulation aimed at
-///     a range ratio of 0.9). The best settings measured (docs/evaluation.md).
-///   - "paper": lambda 0 and no blends or solved key shapes: the paper's curves alone.
+///     a range ratio of 0.9); context-dependent key offsets when cross-validation says they
+///     help. The best settings measured (docs/evaluation.md).
+///   - "paper": lambda 0 and no blends, solved or context keys: the paper's curves alone.
 /// Both: cubic curves (degree 3), orders 2..3.
 
 #include <coart/core/error.hpp>
@@ -46,6 +47,11 @@ struct LearnRecipe {
   std::string dominance = "none";  ///< what the learned dominance learns (dominance_features)
   bool gain = false;               ///< apply each blend's cross-validated output gain
   double range_target = 0.9;       ///< the held-out range ratio the articulation aims at
+  double articulation_cost = 0.2;  ///< at most this cross-validated RMSE cost (0.2 = 20%)
+  /// Learn context-dependent key offsets (learn/context_keys.hpp), their shrinkage chosen by
+  /// cross-validation over the training recordings (kept only when they predict held-out
+  /// samples better than the phone means). Needs key shapes.
+  bool context = true;
 
   /// Does the recipe solve key shapes and fit the blends (key_ridge != 0)?
   bool fits_blends() const { return key_ridge != 0; }
@@ -62,6 +68,7 @@ inline LearnRecipe learn_recipe(std::string_view name) {
   if (name == "paper") {
     r.shrink = 0;
     r.key_ridge = 0;
+    r.context = false;
     return r;
   }
   throw OptionError("unknown learning preset '" + std::string(name) + "': expected paper or best");
@@ -117,6 +124,7 @@ Options blend_fit_options(const LearnRecipe& r) {
   o.shrink = r.blend_shrink;
   o.gain = r.gain;
   o.range_target = r.range_target;
+  o.articulation_cost = r.articulation_cost;
   set_dominance_features(o, r.dominance);
   return o;
 }

@@ -19,6 +19,7 @@
 /// The tables are a Boost.Hana tuple of NgramTable<n, D>, n = 2..N, built from
 /// hana::range_c<int, 2, N + 1>; nothing Hana appears in the public signatures.
 
+#include <coart/model/context_keys.hpp>
 #include <coart/model/dominance.hpp>
 #include <coart/model/ngram_table.hpp>
 #include <coart/phone/phone_set.hpp>
@@ -114,6 +115,9 @@ struct ModelInfo {
     /// Where the training recordings were moved to (prep/normalize.hpp; empty: not normalized):
     /// held-out recordings are moved there too before they are scored. Model file version 6.
     RecordingFrame frame;
+    /// Context-dependent offsets of the key shapes (model/context_keys.hpp; empty = none), in
+    /// these channels. Model file version 7.
+    ContextKeys context;
   };
   std::optional<KeyShapes> key_shapes;
 

@@ -3,6 +3,7 @@
 #define COART_PRECOMPILED_LEARN
 
 #include <coart/learn/blend_keys.hpp>
+#include <coart/learn/context_keys.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/fit_blends.hpp>
 #include <coart/learn/fit_dominance.hpp>

@@ -41,6 +41,10 @@ struct MotionTrack {
   /// next (prep/normalize.hpp centres them per recording); false for blendshape weights and face
   /// parameters, whose 0 is the neutral face in every recording.
   bool per_recording_origin = false;
+  /// With per_recording_origin: centre each recording on its rest pose (the mean over its
+  /// silences) rather than its mean by default. True for tracked face landmarks, whose
+  /// recordings start and end at rest and whose mean depends on what is said.
+  bool rest_origin = false;
 
   /// The description of this track (channels, units, rate, source, format, origin kind) with
   /// no frames: where a function that makes new frames from it starts, so none is forgotten.
@@ -52,6 +56,7 @@ struct MotionTrack {
     t.source = source;
     t.format = format;
     t.per_recording_origin = per_recording_origin;
+    t.rest_origin = rest_origin;
     t.values.resize(0, values.cols());
     return t;
   }

@@ -10,7 +10,8 @@
 ///     x' = (x - centre_r) / scale_r * scale + centre        per channel, recording r
 ///
 /// Blendshape weights and FLAME parameters share an origin (0 = the neutral face) and are left
-/// as they are by default (Centre::automatic: mean for MotionTrack::per_recording_origin tracks).
+/// as they are by default (Centre::automatic: mean for MotionTrack::per_recording_origin tracks,
+/// rest for those with MotionTrack::rest_origin: tracked face landmarks).
 ///
 ///     coart::RecordingFrame f = coart::recording_frame(track, phones, {coart::Centre::mean});
 ///     coart::MotionTrack moved = coart::normalize(track, f, model_frame);
@@ -74,8 +75,10 @@ template <class = void>
 RecordingFrame recording_frame(const MotionTrack& t, const PhoneSequence& phones,
                                const NormalizeOptions& o) {
   RecordingFrame f;
-  f.centre = o.centre == Centre::automatic ? (t.per_recording_origin ? Centre::mean : Centre::none)
-                                           : o.centre;
+  f.centre = o.centre != Centre::automatic ? o.centre
+             : !t.per_recording_origin     ? Centre::none
+             : t.rest_origin               ? Centre::rest
+                                           : Centre::mean;
   if (f.centre == Centre::none) return f;
   const Eigen::Index C = t.channel_count();
   // per channel: the count, sum and sum of squares of the finite values of the frames `keep` takes
