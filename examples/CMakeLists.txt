@@ -98,6 +98,11 @@ if(COART_BUILD_TESTS)
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/flame_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_flame.cmake)
     set_tests_properties(tool/flame_npz_learn_eval PROPERTIES LABELS tool)
   endif()
+  # the GRID claims on a bundled subset (learns from 200 sentences: not under the sanitizers)
+  add_test(NAME tool/grid_claims
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/grid_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_grid.cmake)
+  set_tests_properties(tool/grid_claims PROPERTIES LABELS "tool;claims" COST 30)
   add_test(NAME tool/align_animate_speech
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/align_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_align.cmake)

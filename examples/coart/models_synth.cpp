@@ -5,6 +5,8 @@
 // instantiated here is the tool's glue.
 #include "commands.hpp"
 
+#include <coart/synth/context_overrides.hpp>
+
 #include <coart/io/key_set_json.hpp>
 #include <coart/io/visit_model_file.hpp>
 #include <coart/synth/synthesize.hpp>
@@ -49,8 +51,9 @@ SynthResult run_synth(const SynthJob& job) {
     const double art = job.articulation >= 0             ? job.articulation
                        : dom && model_keys && !job.paper ? dom->articulation
                                                          : 1.0;
+    Eigen::VectorXd g;  // the articulation gain of each channel
     if (art != 1 || job.jaw != 1 || job.lips != 1) {
-      Eigen::VectorXd g(static_cast<Eigen::Index>(keys.key_set.channels.size()));
+      g.resize(static_cast<Eigen::Index>(keys.key_set.channels.size()));
       for (std::size_t c = 0; c < keys.key_set.channels.size(); ++c)
         g[static_cast<Eigen::Index>(c)] =
             art * (starts_with_ci(keys.key_set.channels[c], "jaw") ? job.jaw : job.lips);
@@ -66,6 +69,11 @@ SynthResult run_synth(const SynthJob& job) {
       } catch (const OptionError& e) {
         throw OptionError("--gain " + std::string(e.what()).substr(7));
       }
+    // the model's context-dependent keys, with its own key shapes
+    const bool context =
+        model_keys && !job.paper && m.info.key_shapes && !m.info.key_shapes->context.empty();
+    if (context)
+      keys.overrides = context_overrides(keys.key_set, m.info.key_shapes->context, job.phones, g);
     SynthOptions o;
     o.fps = job.fps;
     o.max_frames = job.max_frames;
@@ -87,6 +95,7 @@ SynthResult run_synth(const SynthJob& job) {
                           {"model", job.model_path},
                           {"keys", keys.key_set.source},
                           {"method", dom ? "dominance" : "ngram"},
+                          {"context_keys", context},
                           {"articulation", art},
                           {"jaw", job.jaw},
                           {"lips", job.lips},

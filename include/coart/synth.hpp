@@ -24,6 +24,7 @@
 #include <coart/model/ngram_table.hpp>
 #include <coart/model/visit_model_type.hpp>
 
+#include <coart/synth/context_overrides.hpp>
 #include <coart/synth/key_set.hpp>
 #include <coart/synth/planner.hpp>
 #include <coart/synth/render.hpp>

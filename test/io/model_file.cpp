@@ -72,7 +72,7 @@ TEST_CASE("model files: another version, a truncated file, a flipped byte, the w
   const std::vector<coart_test::Malformed> cases = {
       {"empty", "", "byte 0: not a coart model file"},
       {"not a model", "hello world, this is text", "not a coart model file"},
-      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 6"},
+      {"another version", v2, "byte 8: model file version 9; this coart reads versions 1 to 7"},
       {"degree byte 0", degree0, "byte 12: the degree byte is 0; a model's degree is 1 to 8"},
       {"truncated", bytes.substr(0, bytes.size() - 100), "checksum mismatch"},
       {"flipped byte", flipped, "checksum mismatch"},
@@ -106,10 +106,12 @@ TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
   // A version-2 file is the version-3 layout without the solved-key-shape flag byte; version 3
   // is version 4 without its blends (f64 ridge, u8 count); version 4 is version 5 without the
   // channel-range flag (and without gain flags, which only blends with keys have); version 5 is
-  // version 6 without the normalization byte.
+  // version 6 without the normalization byte; version 6 is version 7 without the context flag.
   auto m = synthetic_model();
   m.info.key_shapes->solved.resize(0, 0);
   std::string bytes = coart::model_to_bytes(m);
+  REQUIRE(bytes[bytes.size() - 5] == 0);  // no context keys: version 7 ends with that flag
+  bytes.erase(bytes.size() - 5, 1);
   REQUIRE(bytes[bytes.size() - 5] == 0);  // not normalized: version 6 ends with that byte
   bytes.erase(bytes.size() - 5, 1);
   REQUIRE(bytes[bytes.size() - 5] == 0);  // no channel range: version 5 ends with its flag
@@ -299,4 +301,31 @@ TEST_CASE("CRC-valid model files with bad fields are refused, naming the field")
     CHECK(message.rfind("coart: bad.coart: ", 0) == 0);
     CHECK(message.find(c.expect) != std::string::npos);
   }
+}
+
+TEST_CASE("version-7 model files carry context keys; a bad context table is refused") {
+  using K = coart::ContextKeys::Key;
+  auto m = synthetic_model();
+  const auto C = static_cast<Eigen::Index>(m.info.key_shapes->channels.size());
+  coart::ContextKeys& ck = m.info.key_shapes->context;
+  ck.shrink = 10;
+  ck.keys = {K{1, 2, coart::ContextKeys::any}, K{1, 2, 3}};
+  ck.counts = {7, 3};
+  ck.offsets = Eigen::MatrixXd::Constant(2, C, 0.25);
+  ck.offsets(1, 0) = -0.5;
+  const std::string bytes = coart::model_to_bytes(m);
+  const auto back = coart::model_from_bytes<coart::TriphoneModel>(bytes, "m.coart");
+  const coart::ContextKeys& b = back.info.key_shapes->context;
+  CHECK(b.shrink == 10);
+  CHECK(b.keys == ck.keys);
+  CHECK(b.counts == ck.counts);
+  CHECK(b.offsets.isApprox(ck.offsets, 1e-6));
+  // a phone id beyond the phone set, with the checksum made right: refused, naming the field
+  std::string bad = bytes;
+  const std::size_t first_key = bad.size() - 4 - 2 * (3 * 2 + 4 + 4 * static_cast<std::size_t>(C));
+  bad[first_key + 2] = static_cast<char>(0xF0);  // the phone of the first context
+  const std::uint32_t crc = coart::detail::crc32(std::string_view(bad).substr(0, bad.size() - 4));
+  std::memcpy(bad.data() + bad.size() - 4, &crc, 4);
+  CHECK_THROWS_WITH_AS(coart::model_from_bytes<coart::TriphoneModel>(bad, "m.coart"),
+                       doctest::Contains("context keys"), coart::ParseError);
 }
