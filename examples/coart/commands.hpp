@@ -7,7 +7,6 @@
 #include <coart/learn/learn_recipe.hpp>
 #include <coart/model/visit_model_type.hpp>
 #include <coart/synth/synthesize.hpp>
-#include <coart/synth/visemes.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -158,8 +157,7 @@ struct SynthResult {
   Animation animation;
   std::vector<std::string> phones;  ///< the model's phone set (weights refer to it)
   nlohmann::json summary;
-  std::optional<VisemeKeys> visemes;  ///< the model's Oculus viseme key shapes, when it has them
-  PhoneSequence timed_phones;         ///< the phones synthesized (kept with a .glb's animation)
+  PhoneSequence timed_phones;  ///< the phones synthesized (kept with a .glb's animation)
 };
 /// How an animation is written: the rig for .glb, the mapping of its targets, viseme weights
 /// instead of channels, and the layout of .csv/.json/.tsv outputs.

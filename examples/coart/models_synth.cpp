@@ -75,10 +75,6 @@ SynthResult run_synth(const SynthJob& job) {
     out.animation = synthesize(m, job.phones, keys.key_set, o, keys.overrides);
     out.phones = m.info.phones;
     out.timed_phones = job.phones;
-    if (m.info.key_shapes) try {
-        out.visemes = oculus_viseme_keys(m.info);
-      } catch (const OptionError&) {  // other viseme classes: no Oculus visemes
-      }
     return nlohmann::json{{"frames", out.animation.times.size()},
                           {"fps", o.fps},
                           {"lag", o.lag},

@@ -125,7 +125,8 @@ void add_output_options(CLI::App* cmd, OutputOptions& o) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--visemes", o.visemes,
                   "oculus: write the weights of the 15 Oculus visemes (viseme_sil .. viseme_U), "
-                  "fitted to the model's output, instead of its channels; none: the channels")
+                  "the blend weights of their phones, instead of the channels; none: the "
+                  "channels")
       ->check(CLI::IsMember({"none", "oculus"}))
       ->capture_default_str();
   cmd->add_option("--format", o.format,
@@ -157,9 +158,7 @@ AnimationWriteOptions write_options(const std::string& path, const OutputOptions
   return w;
 }
 
-AnimationSource source_of(const SynthResult& r) {
-  return {r.animation, r.phones, r.visemes ? &*r.visemes : nullptr, &r.timed_phones};
-}
+AnimationSource source_of(const SynthResult& r) { return {r.animation, r.phones, &r.timed_phones}; }
 
 std::string name_list(const std::vector<std::string>& names) {
   std::string s;

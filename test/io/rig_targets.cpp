@@ -87,6 +87,38 @@ TEST_CASE("an Oculus viseme rig takes the viseme curves; channel curves alone dr
                        coart::ParseError);
 }
 
+TEST_CASE("Oculus' own viseme spelling; a rig with some visemes takes the rest at the nearest") {
+  // curve v weighs 0.05 (v + 1): sil 0.05, PP 0.1, FF 0.15, ..., aa 0.55, ..., oh 0.7, ou 0.75
+  for (const char* n : {"PP", "viseme_pp", "ih", "viseme_I", "I", "ou", "U", "sil", "E"})
+    CHECK(coart::oculus_viseme_index(n).has_value());
+  CHECK(*coart::oculus_viseme_index("ih") == 12);
+  CHECK(*coart::oculus_viseme_index("viseme_U") == 14);
+  CHECK_FALSE(coart::oculus_viseme_index("jawOpen"));
+  // the 15 in Oculus' spelling are all driven
+  const std::string oculus =
+      coart::test::make_rig({{"face",
+                              {"sil", "PP", "FF", "TH", "DD", "kk", "CH", "SS", "nn", "RR", "aa",
+                               "E", "ih", "oh", "ou"}}});
+  const auto all = coart::animate_rig(oculus, "oculus.glb", curves(true));
+  CHECK(all.plan.matched() == 15);
+  const auto w15 = coart::test::animation_weights(all.glb, "coart", 0);
+  REQUIRE(w15.size() == 45);
+  CHECK(w15[12] == doctest::Approx(0.05 * 13));  // ih
+  // three visemes: FF falls to PP, the vowels to aa, the consonants with no fallback are left out
+  const std::string three = coart::test::make_rig({{"face", {"viseme_sil", "viseme_PP", "aa"}}});
+  const auto r = coart::animate_rig(three, "three.glb", curves(true));
+  CHECK(r.plan.matched() == 3);
+  CHECK(r.plan.report().find("FF -> PP") != std::string::npos);
+  CHECK(r.plan.report().find("ou -> aa") != std::string::npos);
+  CHECK(r.plan.report().find("DD -> none") != std::string::npos);
+  const auto w = coart::test::animation_weights(r.glb, "coart", 0);
+  REQUIRE(w.size() == 9);
+  CHECK(w[0] == doctest::Approx(0.05));        // sil
+  CHECK(w[1] == doctest::Approx(0.1 + 0.15));  // PP + FF
+  // aa, and RR, E, ih, oh, ou (RR -> ou oh aa: the first the rig has is aa)
+  CHECK(w[2] == doctest::Approx(0.05 * (11 + 10 + 12 + 13 + 14 + 15)));
+}
+
 TEST_CASE("a rig with both ARKit and viseme targets is driven by the channels only") {
   auto meshes = coart::test::arkit_two_meshes();
   const auto visemes_mesh = coart::test::oculus_viseme_mesh();

@@ -1,4 +1,6 @@
 #include <coart/io/blendshape_csv.hpp>
+#include <coart/io/model_file.hpp>
+#include <coart/io/textgrid.hpp>
 #include <coart/io/write_animation.hpp>
 
 #include "../test_rigs.hpp"
@@ -170,7 +172,7 @@ TEST_CASE("write_animation: the rig .glb animated; a bad rig fails and leaves no
   o.rig = rig;
   {
     coart::OutputSet out;
-    const auto w = coart::write_animation(out, tmp / "a.glb", {a, key_names, nullptr, &phones}, o);
+    const auto w = coart::write_animation(out, tmp / "a.glb", {a, key_names, &phones}, o);
     out.commit();
     CHECK(w.format == coart::AnimationFormat::glb);
     CHECK(w.summary["rig"]["animated"] == 2);
@@ -182,8 +184,7 @@ TEST_CASE("write_animation: the rig .glb animated; a bad rig fails and leaves no
     CHECK(g.doc["animations"][0]["name"] == "coart");
     CHECK(g.doc["animations"][0]["extras"]["phones"].size() == 2);
     // the same bytes as animation_rig() gives
-    CHECK(coart::animation_rig({a, key_names, nullptr, &phones}, o).glb ==
-          coart::read_file(tmp / "a.glb"));
+    CHECK(coart::animation_rig({a, key_names, &phones}, o).glb == coart::read_file(tmp / "a.glb"));
   }
   const std::size_t before = tmp.files();
   coart::write_file_atomically(tmp / "broken.glb", "not a glb");
@@ -201,24 +202,96 @@ TEST_CASE("write_animation: the rig .glb animated; a bad rig fails and leaves no
                   coart::OptionError);
 }
 
-TEST_CASE("write_animation: Oculus viseme weights need viseme keys") {
+TEST_CASE("write_animation: Oculus viseme weights are the blend weights summed per class") {
   const Folder tmp;
   const coart::Animation a = test_animation();
   coart::AnimationWriteOptions o;
   o.oculus_visemes = true;
   coart::OutputSet out;
-  CHECK_THROWS_AS(coart::write_animation(out, tmp / "v.csv", {a, key_names}, o),
-                  coart::OptionError);
-  // viseme keys in the animation's channels: the 15 weights are written instead of the channels
-  coart::VisemeKeys k;
-  k.names.assign(coart::oculus_viseme_targets.begin(), coart::oculus_viseme_targets.end());
-  k.channels = a.channels;
-  k.keys = Eigen::MatrixXd::Zero(15, 2);
-  for (Eigen::Index v = 1; v < 15; ++v) k.keys.row(v) << 0.05 * static_cast<double>(v), 0.1;
-  const auto w = coart::write_animation(out, tmp / "v.csv", {a, key_names, &k}, o);
+  // the weights must name ARPAbet phones
+  CHECK_THROWS_AS(coart::write_animation(out, tmp / "v.csv", {a, {}}, o), coart::OptionError);
+  const std::vector<std::string> other{"sil", "AA", "mmm"};
+  CHECK_THROWS_WITH_AS(coart::write_animation(out, tmp / "v.csv", {a, other}, o),
+                       doctest::Contains("'mmm' is not an ARPAbet phone"), coart::OptionError);
+  // the 15 weights are written instead of the channels: aa = AA's weight, PP = M's
+  const auto w = coart::write_animation(out, tmp / "v.csv", {a, key_names}, o);
   out.commit();
   CHECK(w.summary["visemes"]["set"] == "oculus");
   const coart::MotionTrack t = coart::read_blendshape_csv(tmp / "v.csv");
-  CHECK(t.channels == k.names);
-  CHECK(t.frames() == 10);
+  CHECK(t.channels == std::vector<std::string>(coart::oculus_viseme_targets.begin(),
+                                               coart::oculus_viseme_targets.end()));
+  REQUIRE(t.frames() == 10);
+  CHECK(t.values(0, 10) == doctest::Approx(0.8));  // viseme_aa
+  CHECK(t.values(0, 1) == doctest::Approx(0.2));   // viseme_PP
+  CHECK(t.values(9, 10) == doctest::Approx(0.3));
+  CHECK(t.values(9, 1) == doctest::Approx(0.7));
+  CHECK(std::abs(t.values(0, 0)) < 1e-6);  // sil: nothing left
+  CHECK((t.values.array() >= 0).all());
+  CHECK((t.values.array() <= 1).all());
+}
+
+TEST_CASE("every writer's morph weights are in [0, 1], mouthClose at most jawOpen, after gains") {
+  // the bundled model on the bundled take, with gains far past the capture's range
+  const std::string root = std::string(COART_TEST_DATA) + "/../../examples/assets/";
+  const auto m = coart::model_from_bytes<coart::TriphoneModel>(
+      coart::read_file(root + "default.coart"), "default.coart");
+  const auto phones = coart::read_textgrid(std::string(COART_TEST_DATA) +
+                                           "/beat-reamey-26-103/26_reamey_0_103_103_head.TextGrid");
+  auto keys = coart::KeySet::from_model(m.info, coart::KeySet::Kind::solved, "dominance");
+  keys.articulate(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(keys.channels.size()), 3));
+  keys.set_rest(Eigen::VectorXd::Zero(keys.phone_keys.cols()));
+  keys.lo.resize(0);  // no training range: the rules of weights alone
+  keys.hi.resize(0);
+  keys.set_gain("M", 4, m.info);
+  keys.set_gain("class:aa", 3, m.info);
+  coart::SynthOptions so;
+  so.dominance = m.info.blend("dominance")->dominance;
+  const coart::Animation a = coart::synthesize(m, phones, keys, so);
+  auto column = [](const std::vector<std::string>& channels, const char* name) {
+    for (std::size_t c = 0; c < channels.size(); ++c)
+      if (coart::equals_ci(channels[c], name)) return static_cast<Eigen::Index>(c);
+    return Eigen::Index{-1};
+  };
+  auto check_rules = [&](const Eigen::MatrixXd& v, const std::vector<std::string>& channels,
+                         const char* what) {
+    CAPTURE(what);
+    REQUIRE(v.rows() == static_cast<Eigen::Index>(a.times.size()));
+    CHECK(v.minCoeff() >= 0);
+    CHECK(v.maxCoeff() <= 1);
+    const Eigen::Index close = column(channels, "mouthClose"), jaw = column(channels, "jawOpen");
+    REQUIRE(close >= 0);
+    REQUIRE(jaw >= 0);
+    CHECK((v.col(close).array() <= v.col(jaw).array() + 1e-6).all());
+  };
+  // the gains do reach the limits
+  CHECK(a.values.maxCoeff() == doctest::Approx(1));
+  check_rules(a.values, a.channels, "synthesis");
+  const Folder tmp;
+  const std::string rig = tmp / "rig.glb";
+  coart::write_file_atomically(rig, coart::test::make_rig({{"face", {"jawOpen", "mouthClose"}}}));
+  coart::OutputSet out;
+  coart::AnimationWriteOptions o;
+  coart::write_animation(out, tmp / "a.csv", {a, m.info.phones}, o);
+  coart::write_animation(out, tmp / "a.json", {a, m.info.phones}, o);
+  o.rig = rig;
+  coart::write_animation(out, tmp / "a.glb", {a, m.info.phones}, o);
+  o.layout = coart::AnimationLayout::live_link;
+  coart::write_animation(out, tmp / "ll.csv", {a, m.info.phones}, o);
+  out.commit();
+  const auto csv = coart::read_blendshape_csv(tmp / "a.csv");
+  check_rules(csv.values, csv.channels, "CSV");
+  const auto json = nlohmann::json::parse(coart::read_file(tmp / "a.json"));
+  Eigen::MatrixXd jv(static_cast<Eigen::Index>(json["frames"].size()), a.values.cols());
+  for (Eigen::Index f = 0; f < jv.rows(); ++f)
+    for (Eigen::Index c = 0; c < jv.cols(); ++c)
+      jv(f, c) = json["frames"][static_cast<std::size_t>(f)][static_cast<std::size_t>(c)];
+  check_rules(jv, json["channels"].get<std::vector<std::string>>(), "JSON");
+  const auto llf = coart::read_blendshape_csv(tmp / "ll.csv");
+  check_rules(llf.values, llf.channels, "Live Link Face CSV");
+  const auto glb = coart::test::animation_weights(coart::read_file(tmp / "a.glb"), "coart", 0);
+  REQUIRE(glb.size() == 2 * a.times.size());
+  Eigen::MatrixXd g(static_cast<Eigen::Index>(a.times.size()), 2);
+  for (Eigen::Index f = 0; f < g.rows(); ++f)
+    for (Eigen::Index t = 0; t < 2; ++t) g(f, t) = glb[static_cast<std::size_t>(2 * f + t)];
+  check_rules(g, {"jawOpen", "mouthClose"}, "glb");
 }

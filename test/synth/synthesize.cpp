@@ -217,7 +217,8 @@ TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays
 TEST_CASE("mesh key shapes through a rig render what the channel curves do on the rig") {
   using Mesh = Eigen::Matrix<float, Eigen::Dynamic, 3>;
   const auto& b = coart_test::beat_model();
-  const auto keys = coart::KeySet::from_model(b.model.info, coart::KeySet::Kind::means);
+  auto keys = coart::KeySet::from_model(b.model.info, coart::KeySet::Kind::means);
+  keys.weights = false;  // the rules of blendshape weights have no mesh counterpart either
   // a random rig: 50 vertices, one shape per channel but the last
   std::mt19937 rng(3);
   std::normal_distribution<float> g(0, 1);
@@ -306,4 +307,54 @@ TEST_CASE("key shapes of a struct, by channel name: the channel frames, offline 
   CHECK(missing == std::vector<std::string>{"tongueOut"});
   const auto t = coart::synthesize(b.model, phones, tongue, o);
   for (std::size_t f = 0; f < t.frames.size(); ++f) CHECK(t.frames[f].tongueOut == 0);
+}
+
+TEST_CASE("blendshape weights stay in [0, 1], mouthClose at most jawOpen; other channels do not") {
+  CHECK(coart::blendshape_weight_channels({"jawOpen", "mouthClose", "cheekPuff", "TongueOut"}));
+  CHECK(coart::blendshape_weight_channels({"eyeBlinkLeft", "browInnerUp", "noseSneerLeft"}));
+  CHECK_FALSE(coart::blendshape_weight_channels({}));
+  CHECK_FALSE(coart::blendshape_weight_channels({"jawOpen", "jaw.x"}));         // a marker
+  CHECK_FALSE(coart::blendshape_weight_channels({"jaw.0", "jaw.1", "expr0"}));  // FLAME
+  CHECK_FALSE(coart::blendshape_weight_channels({"pc0", "pc1"}));               // PCA
+  CHECK_FALSE(coart::blendshape_weight_channels({"mouth12", "mouth13"}));       // landmarks
+  CHECK_FALSE(coart::blendshape_weight_channels({"ul_x", "ll_y"}));             // EMA coils
+  const auto m = linear_model();
+  const auto phones = three_phones(m);
+  auto keys = two_channel_keys(m);
+  keys.channels = {"jawOpen", "mouthClose", "mouthPucker"};
+  keys.phone_keys = Eigen::MatrixXd::Zero(keys.phone_keys.rows(), 3);
+  keys.origin = Eigen::Vector3d::Zero();
+  const auto aa = phones.phones[1].id, mm = phones.phones[2].id;
+  keys.phone_keys.row(aa) << 0.9, 0.3, -0.2;  // times the gain 2: the jaw at 1.8
+  keys.phone_keys.row(mm) << 0.1, 0.6, 1.4;   // lips closed harder than the jaw opens
+  keys.gain[aa] = 2;
+  const coart::SynthOptions o = paper_100fps();
+  auto check_rules = [](const Eigen::MatrixXd& v) {
+    CHECK(v.minCoeff() >= 0);
+    CHECK(v.maxCoeff() <= 1);
+    CHECK((v.col(1).array() <= v.col(0).array()).all());
+  };
+  const auto a = coart::synthesize(m, phones, keys, o);
+  check_rules(a.values);
+  CHECK(a.values(30, 0) == doctest::Approx(1));    // AA: the jaw at most 1
+  CHECK(a.values(30, 2) == doctest::Approx(0));    // a negative weight is 0
+  CHECK(a.values(60, 1) == doctest::Approx(0.1));  // M: mouthClose down to jawOpen
+  CHECK(a.values(60, 2) == doctest::Approx(1));
+  // the same rules for key shapes of a struct (mouthClose before jawOpen)
+  const auto jaw = coart::key_set_of<Jaw>(keys);
+  const auto b = coart::synthesize(m, phones, jaw, o);
+  for (std::size_t f = 0; f < b.frames.size(); ++f) {
+    CHECK(b.frames[f].mouthClose == doctest::Approx(a.values(static_cast<Eigen::Index>(f), 1)));
+    CHECK(b.frames[f].jawOpen == doctest::Approx(a.values(static_cast<Eigen::Index>(f), 0)));
+  }
+  // marker coordinates are not weights: no clamp; nor where the key set says so
+  keys.channels = {"jaw.x", "lip.y", "lip.z"};
+  const auto c = coart::synthesize(m, phones, keys, o);
+  CHECK(c.values(30, 0) == doctest::Approx(1.8));
+  CHECK(c.values(60, 2) == doctest::Approx(1.4));
+  keys.channels = {"jawOpen", "mouthClose", "mouthPucker"};
+  keys.weights = false;
+  const auto d = coart::synthesize(m, phones, keys, o);
+  CHECK(d.values(30, 0) == doctest::Approx(1.8));
+  CHECK(d.values(60, 1) == doctest::Approx(0.6));
 }

@@ -1,7 +1,7 @@
 # ctest: driving the user's own character. The bundled model animates a two-mesh ARKit rig (every
 # mesh, the rig's own animation kept), a Ready Player Me viseme rig, and a rig without target
 # names through a mapping file; a rig nothing matches is an error with no output. --visemes oculus
-# writes the 15 viseme weights (and reports their reconstruction RMSE), --format livelink writes
+# writes the 15 viseme weights (the blend weights summed per class), --format livelink writes
 # Live Link Face CSV (read back by `coart inspect`), .tsv / --format rhubarb Rhubarb mouth cues.
 # Every .glb passes the Khronos validator.
 #   cmake -DCOART=<tool> -DMAKE_RIGS=<coart_make_test_rigs> -DDATA=<test/data> -DOUT=<dir>
@@ -50,7 +50,7 @@ if(NOT channels EQUAL 2)
   message(FATAL_ERROR "coart's animation drives ${channels} nodes, expected both meshes")
 endif()
 
-# Ready Player Me's Oculus visemes: all 15, from the viseme weights fitted to the curves
+# Ready Player Me's Oculus visemes: all 15, from the blend weights summed per viseme class
 synth_rig(${OUT}/rpm.glb 15 --rig ${OUT}/oculus-visemes.glb)
 if(NOT report MATCHES "through the viseme weights" OR report MATCHES "channels with no target")
   message(FATAL_ERROR "report: ${report}")
@@ -74,27 +74,24 @@ must_not_exist(${OUT}/never.glb)
 run(${NODE} ${VALIDATE} ${OUT}/arkit-two-mesh.glb ${OUT}/arkit.glb ${OUT}/rpm.glb ${OUT}/mapped.glb)
 message(STATUS "${last_output}")
 
-# --visemes oculus: 15 viseme curves; the fit's RMSE against the ARKit curves it came from
+# --visemes oculus: 15 viseme curves, the blend weights summed per viseme class
 run(${COART} synth --phones ${grid} --visemes oculus -o ${OUT}/visemes.csv --json)
-string(JSON rmse GET "${last_output}" visemes rmse)
-string(JSON rms GET "${last_output}" visemes rms)
+string(JSON from GET "${last_output}" visemes from)
 file(STRINGS ${OUT}/visemes.csv lines LIMIT_COUNT 2)
 list(GET lines 0 header)
 if(NOT header STREQUAL "time,viseme_sil,viseme_PP,viseme_FF,viseme_TH,viseme_DD,viseme_kk,viseme_CH,viseme_SS,viseme_nn,viseme_RR,viseme_aa,viseme_E,viseme_I,viseme_O,viseme_U")
   message(FATAL_ERROR "viseme CSV header: ${header}")
 endif()
-# measured on this take with the bundled model: docs/formats.md#oculus-visemes
-# (measured: RMSE 0.0287, curves RMS 0.165)
-if(NOT rmse LESS 0.035 OR NOT rms GREATER 0.1)
-  message(FATAL_ERROR "viseme reconstruction RMSE ${rmse} (curves RMS ${rms}): expected < 0.035")
+list(GET lines 1 first)
+if(NOT from STREQUAL "blend weights" OR NOT first MATCHES "^0,1,0,0,0,0,0,0,0,0,0,0,0,0,0,0$")
+  message(FATAL_ERROR "visemes from '${from}'; first frame '${first}' (expected sil = 1)")
 endif()
-message(STATUS "visemes: reconstruction RMSE ${rmse}, curves RMS ${rms}")
 run(${COART} synth --phones ${grid} --visemes oculus -o ${OUT}/visemes.json)
 file(READ ${OUT}/visemes.json vj)
 string(JSON vc LENGTH "${vj}" channels)
-string(JSON vr GET "${vj}" visemes rmse)
-if(NOT vc EQUAL 15 OR NOT vr EQUAL rmse)
-  message(FATAL_ERROR "viseme JSON: ${vc} channels, rmse ${vr}")
+string(JSON vf GET "${vj}" visemes from)
+if(NOT vc EQUAL 15 OR NOT vf STREQUAL from)
+  message(FATAL_ERROR "viseme JSON: ${vc} channels, from '${vf}'")
 endif()
 refuse("Live Link Face CSV holds ARKit blendshapes"
        ${COART} synth --phones ${grid} --visemes oculus --format livelink -o ${OUT}/never.csv)

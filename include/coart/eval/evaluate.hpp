@@ -36,6 +36,7 @@
 #include <coart/model/midpoint_samples.hpp>
 #include <coart/prep/fill_gaps.hpp>
 #include <coart/prep/normalize.hpp>
+#include <coart/synth/key_set.hpp>
 #include <coart/synth/render.hpp>
 
 #include <algorithm>
@@ -240,13 +241,15 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
   if (const auto* b = info.blend("dominance")) {
     add("dominance", b->dominance.blend(ds, r.times), b->keys);
     // the articulated default of synthesis: more motion than the RMSE-optimal fit, clamped to
-    // the training range
+    // the training range and, for blendshape weights, to their rules (KeySet::clamp)
     if (o.keys == KeySource::solved && r.methods.back().keys == "solved" && b->articulation != 1) {
       MethodResult mr = r.methods.back();
       mr.name = "dominance_articulated";
       mr.pred =
           scale_about(mr.pred, origin, Eigen::VectorXd::Constant(origin.size(), b->articulation));
       clamp_rows(mr.pred, ks.lo, ks.hi);
+      const WeightRules rules = weight_rules(ks.channels, blendshape_weight_channels(ks.channels));
+      for (Eigen::Index f = 0; f < mr.pred.rows(); ++f) rules.apply(mr.pred.row(f));
       r.methods.push_back(std::move(mr));
     }
   }

@@ -35,6 +35,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -204,22 +205,30 @@ inline std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span
 
 /// The cues of a synthesized animation (synth/synthesize.hpp's Animation: times, and per frame
 /// the weights of the phones' key shapes; `phones` names the model's phones): each frame shows
-/// the shape of its heaviest phone (X where it has none), until `end` seconds; in the shapes A-F
-/// and those of `extended`, as mouth_cues().
+/// the shape whose phones weigh most in it together (the blend weights summed per shape through
+/// rhubarb_shape(), as the Oculus visemes sum them per class; X where none weighs), until `end`
+/// seconds; in the shapes A-F and those of `extended`, as mouth_cues().
 template <class Animation>
 std::vector<MouthCue> animation_mouth_cues(const Animation& a, std::span<const std::string> phones,
                                            double end, std::string_view extended = "GHX") {
+  static constexpr std::string_view all = "ABCDEFGHX";
+  std::vector<int> shape_of;  // per phone, an index into `all`
+  for (const auto& p : phones) shape_of.push_back(static_cast<int>(all.find(rhubarb_shape(p))));
   std::vector<char> shapes;
   shapes.reserve(a.times.size());
   for (std::size_t f = 0; f < a.times.size(); ++f) {
-    char shape = 'X';
-    float best = 0;
+    std::array<float, all.size()> sum{};
     if (f + 1 < a.weight_begin.size())
       for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
-        if (a.weights[k].weight > best && a.weights[k].phone < phones.size()) {
-          best = a.weights[k].weight;
-          shape = rhubarb_shape(phones[a.weights[k].phone]);
-        }
+        if (a.weights[k].phone < shape_of.size())
+          sum[static_cast<std::size_t>(shape_of[a.weights[k].phone])] += a.weights[k].weight;
+    char shape = 'X';
+    float best = 0;
+    for (std::size_t s = 0; s < all.size(); ++s)
+      if (sum[s] > best) {
+        best = sum[s];
+        shape = all[s];
+      }
     shapes.push_back(shape);
   }
   return mouth_cues(a.times, shapes, end, extended);

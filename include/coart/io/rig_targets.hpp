@@ -7,8 +7,12 @@
 ///  - by name, tolerant of case, separators and side suffixes: `mouthSmile_L`, `MouthSmileLeft`,
 ///    `mouth_smile_left` and `Head.mouthSmileLeft` all match the curve `mouthSmileLeft`
 ///    (target_key()); a target `XLeft`/`XRight` with no curve of its own takes curve `X`;
-///    viseme targets as Ready Player Me and TalkingHead spell them (`viseme_PP`, `viseme_I`)
-///    match the viseme curves;
+///    viseme targets as Ready Player Me and TalkingHead spell them (`viseme_PP`, `viseme_I`), and
+///    as Oculus does (`PP`, `ih`, with or without `viseme_`), match the viseme curves; on a rig
+///    with only some of the 15 visemes, a viseme without a target drives the target of its
+///    nearest class instead (oculus_viseme_fallbacks, phone/viseme_map.hpp: FF -> PP, ou -> oh,
+///    ...), so that every phone still moves the mouth; one with none of its fallbacks is left out
+///    (the neutral face);
 ///  - or through a mapping file (parse_target_map()): a JSON object whose keys are target names,
 ///    or `MESH/INDEX` (mesh name or index, 0-based target index) for a rig without
 ///    `extras.targetNames`, and whose values are a curve name (`"jawOpen"`, a viseme `"PP"`), a
@@ -24,6 +28,7 @@
 #include <coart/core/error.hpp>
 #include <coart/core/precompiled.hpp>
 #include <coart/io/target_key.hpp>
+#include <coart/phone/viseme_map.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/json.hpp>
@@ -33,11 +38,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -204,6 +211,46 @@ inline std::optional<std::size_t> find_curve(const std::vector<std::string>& cur
     if (target_key(curves[c]) == key) return c;
   return std::nullopt;
 }
+
+/// On each mesh driven by viseme curves (secondary, matched by name), the visemes with no target
+/// of their own drive the target of their nearest class (oculus_viseme_fallbacks), noted.
+inline void add_viseme_fallbacks(TargetPlan& plan) {
+  for (auto& mt : plan.meshes) {
+    std::array<int, 15> target_of;
+    target_of.fill(-1);
+    bool any = false;
+    for (std::size_t t = 0; t < mt.targets.size(); ++t) {
+      const auto& d = mt.drive[t];
+      if (!d || d->by_map || d->terms.size() != 1 || d->terms[0].first < plan.secondary_from)
+        continue;
+      if (const auto v = oculus_viseme_index(plan.curves[d->terms[0].first])) {
+        target_of[*v] = static_cast<int>(t);
+        any = true;
+      }
+    }
+    if (!any) continue;
+    std::string moved;
+    for (std::size_t c = plan.secondary_from; c < plan.curves.size(); ++c) {
+      const auto v = oculus_viseme_index(plan.curves[c]);
+      if (!v || *v == 0 || target_of[*v] >= 0) continue;
+      const auto name = [](std::size_t k) { return std::string(oculus_viseme_names[k]); };
+      std::string to = "none";
+      std::istringstream fallbacks{std::string(oculus_viseme_fallbacks[*v])};
+      for (std::string f; fallbacks >> f;) {
+        const auto u = oculus_viseme_index(f);
+        if (u && target_of[*u] >= 0) {
+          mt.drive[static_cast<std::size_t>(target_of[*u])]->terms.emplace_back(c, 1.0);
+          to = name(*u);
+          break;
+        }
+      }
+      moved += (moved.empty() ? "" : ", ") + name(*v) + " -> " + to;
+    }
+    if (!moved.empty())
+      plan.notes.push_back(mt.name +
+                           ": visemes without a target take their nearest one's: " + moved);
+  }
+}
 }  // namespace detail
 
 /// Resolve every mesh of a glTF document (`doc`, from `source`) against `curves`, of which those
@@ -330,6 +377,9 @@ TargetPlan plan_targets(const nlohmann::json& doc, const std::string& source,
         if (mt.drive[t] || mt.targets[t].empty()) continue;
         const std::string key = target_key(mt.targets[t]);
         auto c = detail::find_curve(curves, from, to, key);
+        if (!c && from == plan.secondary_from)  // Oculus' spelling of a viseme: `PP`, `ih`
+          if (const auto v = oculus_viseme_index(mt.targets[t]))
+            c = detail::find_curve(curves, from, to, target_key(oculus_viseme_targets[*v]));
         for (const char* side : {"left", "right"})  // XLeft with no curve of its own takes X
           if (!c && key.size() > std::strlen(side) && key.ends_with(side))
             c = detail::find_curve(curves, from, to, key.substr(0, key.size() - std::strlen(side)));
@@ -341,9 +391,10 @@ TargetPlan plan_targets(const nlohmann::json& doc, const std::string& source,
     return n;
   };
   const std::size_t primary = by_name(0, plan.secondary_from);
-  if (primary == 0)
+  if (primary == 0) {
     by_name(plan.secondary_from, curves.size());
-  else if (plan.secondary_from < curves.size()) {
+    detail::add_viseme_fallbacks(plan);
+  } else if (plan.secondary_from < curves.size()) {
     std::size_t skipped = 0;
     for (const auto& mt : plan.meshes)
       for (std::size_t t = 0; t < mt.targets.size(); ++t)

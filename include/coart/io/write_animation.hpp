@@ -17,7 +17,8 @@
 ///   - rhubarb_json: AnimationLayout::rhubarb and `.json`; Rhubarb's JSON mouth cues.
 ///
 /// With `oculus_visemes`, the curves written (CSV, JSON, .glb) are the weights of the 15 Oculus
-/// visemes fitted to the animation's channels (synth/visemes.hpp) instead of the channels.
+/// visemes from the animation's blend weights (blend_visemes(), synth/visemes.hpp) instead of the
+/// channels.
 ///
 /// Example:
 ///     coart::OutputSet out;
@@ -80,8 +81,8 @@ enum class AnimationFormat {
 /// How an animation is written.
 struct AnimationWriteOptions {
   AnimationLayout layout = AnimationLayout::automatic;
-  /// Write the weights of the 15 Oculus visemes fitted to the channels instead of the channels
-  /// (needs AnimationSource::visemes).
+  /// Write the weights of the 15 Oculus visemes (from the blend weights over
+  /// AnimationSource::key_shapes, which must be ARPAbet phones) instead of the channels.
   bool oculus_visemes = false;
   std::string rhubarb_shapes = "GHX";  ///< Rhubarb's extended shapes the character has (G, H, X)
   std::string sound_file;              ///< Rhubarb JSON's `metadata.soundFile` ("" = none)
@@ -94,12 +95,10 @@ struct AnimationWriteOptions {
 struct AnimationSource {
   const Animation& animation;
   /// The names of the key shapes the animation's weights index (a model's phones): JSON's
-  /// `key_shapes`, and the phones Rhubarb's mouth shapes are chosen from.
+  /// `key_shapes`, the phones Rhubarb's mouth shapes are chosen from, and the phones whose
+  /// weights the Oculus visemes sum (for `oculus_visemes`, and for a .glb: its viseme curves
+  /// beside the channels, which drive a viseme rig's targets when none matches a channel).
   std::span<const std::string> key_shapes;
-  /// The key shapes of the Oculus visemes in the animation's channels (oculus_viseme_keys()), for
-  /// `oculus_visemes`, and for a .glb: its viseme curves beside the channels, which drive a
-  /// viseme rig's targets when none matches a channel.
-  const VisemeKeys* visemes = nullptr;
   /// The phones synthesized, kept in a .glb's animation (`animation.extras.phones`).
   const PhoneSequence* phones = nullptr;
 };
@@ -108,7 +107,7 @@ struct AnimationSource {
 struct AnimationWritten {
   AnimationFormat format = AnimationFormat::curves_csv;
   /// For a summary: "rig" (path, meshes, targets, animated, unused_channels) for a .glb,
-  /// "visemes" (set, rmse, rms) with oculus_visemes, "mouth_cues" (their count) for Rhubarb.
+  /// "visemes" (set, from) with oculus_visemes, "mouth_cues" (their count) for Rhubarb.
   nlohmann::json summary = nlohmann::json::object();
   std::string rig_report;                     ///< a .glb: which curve drives which target
   std::vector<std::string> dropped_channels;  ///< Live Link Face: channels with no column
@@ -167,7 +166,7 @@ nlohmann::json animation_json(const Animation& a, std::span<const std::string> k
 
 namespace detail {
 /// The rig `o.rig` animated by `values` over `channels`; with the viseme weights beside them
-/// when `!visemes_only` and the source has viseme keys that fit its channels.
+/// when `!visemes_only` and the source's key shapes are ARPAbet phones.
 template <class = void>
 AnimatedRig animation_rig(const AnimationSource& s, const std::vector<std::string>& channels,
                           const Eigen::MatrixXd& values, bool visemes_only,
@@ -178,14 +177,14 @@ AnimatedRig animation_rig(const AnimationSource& s, const std::vector<std::strin
   a.name = "coart";
   a.names = channels;
   a.weights = values.cast<float>();
-  if (!visemes_only && s.visemes) try {  // the visemes beside the channels, for a viseme rig
-      const VisemeFit v = fit_visemes(*s.visemes, r.channels, r.values);
+  if (!visemes_only && !s.key_shapes.empty()) try {  // beside the channels, for a viseme rig
+      const VisemeWeights v = blend_visemes(r, s.key_shapes);
       a.secondary_from = a.names.size();
       a.names.insert(a.names.end(), v.names.begin(), v.names.end());
       Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
       w << a.weights, v.weights.cast<float>();
       a.weights = std::move(w);
-    } catch (const OptionError&) {  // key shapes in other channels: no visemes
+    } catch (const OptionError&) {  // key shapes of other phones: no visemes
     }
   for (double t : r.times) a.times.push_back(static_cast<float>(t));
   if (s.phones)
@@ -205,8 +204,8 @@ inline nlohmann::json rig_summary(const AnimatedRig& rig, const std::string& pat
 }  // namespace detail
 
 /// The rig `o.rig` (with `o.target_map`) animated by the animation's channels, and beside them
-/// the Oculus viseme weights when `s.visemes` fits them (what write_animation() writes for a .glb
-/// without `oculus_visemes`). ParseError naming the rig when no target is driven.
+/// the Oculus viseme weights when its key shapes are ARPAbet phones (what write_animation()
+/// writes for a .glb without `oculus_visemes`). ParseError naming the rig when no target is driven.
 template <class = void>
 AnimatedRig animation_rig(const AnimationSource& s, const AnimationWriteOptions& o) {
   return detail::animation_rig(s, s.animation.channels, s.animation.values, false, o);
@@ -215,23 +214,25 @@ AnimatedRig animation_rig(const AnimationSource& s, const AnimationWriteOptions&
 /// Write `s` to `path` in animation_format(path, o) as one of the outputs of `out` (nothing is
 /// on disk under `path` before out.commit()). CSV is streamed, so a long take is not held twice
 /// in memory. Throws OptionError for a path the options do not fit or `oculus_visemes` without
-/// viseme keys, and the readers' errors (the rig, the target map) naming the file.
+/// ARPAbet key shapes, and the readers' errors (the rig, the target map) naming the file.
 template <class = void>
 AnimationWritten write_animation(OutputSet& out, const std::string& path, const AnimationSource& s,
                                  const AnimationWriteOptions& o) {
   AnimationWritten w;
   w.format = animation_format(path, o);
   const Animation& a = s.animation;
-  std::optional<VisemeFit> fit;
+  std::optional<VisemeWeights> fit;
   if (o.oculus_visemes) {
-    if (!s.visemes)
-      throw OptionError(path +
-                        ": Oculus viseme weights need a model with key shapes and the Oculus "
-                        "viseme classes");
-    fit = fit_visemes(*s.visemes, a.channels, a.values);
-    w.summary["visemes"] = {{"set", "oculus"}, {"rmse", fit->rmse}, {"rms", fit->rms}};
+    if (s.key_shapes.empty())
+      throw OptionError(path + ": Oculus viseme weights need the phones of the blend weights");
+    try {
+      fit = blend_visemes(a, s.key_shapes);
+    } catch (const Error& e) {
+      throw OptionError(path + ": " + std::string(e.what()).substr(7));
+    }
+    w.summary["visemes"] = {{"set", "oculus"}, {"from", "blend weights"}};
   }
-  // the curves written: the channels, or the viseme weights fitted to them
+  // the curves written: the channels, or the viseme weights of the blend
   const auto& channels = fit ? fit->names : a.channels;
   const Eigen::MatrixXd& values = fit ? fit->weights : a.values;
   auto track = [&] {  // as a MotionTrack (a copy), for the writers that take one

@@ -14,7 +14,10 @@
 #include <coart/core/error.hpp>
 #include <coart/phone/phone_set.hpp>
 
+#include <array>
+#include <cctype>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -102,5 +105,43 @@ class VisemeMap {
   std::vector<std::string> names_;
   std::vector<std::uint16_t> of_;
 };
+
+/// The Oculus 15 visemes as Ready Player Me and TalkingHead name their morph targets, in the
+/// order of VisemeMap::oculus15() (sil PP FF TH DD kk CH SS nn RR aa E ih oh ou).
+inline constexpr std::array<std::string_view, 15> oculus_viseme_targets = {
+    "viseme_sil", "viseme_PP", "viseme_FF", "viseme_TH", "viseme_DD",
+    "viseme_kk",  "viseme_CH", "viseme_SS", "viseme_nn", "viseme_RR",
+    "viseme_aa",  "viseme_E",  "viseme_I",  "viseme_O",  "viseme_U"};
+
+/// The Oculus 15 visemes as Oculus names them, in the same order.
+inline constexpr std::array<std::string_view, 15> oculus_viseme_names = {
+    "sil", "PP", "FF", "TH", "DD", "kk", "CH", "SS", "nn", "RR", "aa", "E", "ih", "oh", "ou"};
+
+/// Where an Oculus viseme goes on a rig that lacks it: its nearest classes, nearest first (indices
+/// into oculus_viseme_targets). A viseme none of whose fallbacks the rig has is left out, which is
+/// the neutral face (sil). PP -> FF, FF -> PP; TH -> DD SS nn; DD -> nn SS TH kk; kk -> DD nn ih;
+/// CH -> SS ih ou; SS -> DD ih CH; nn -> DD kk SS; RR -> ou oh aa; aa -> oh E; E -> ih aa;
+/// ih -> E aa; oh -> ou aa; ou -> oh RR aa.
+inline constexpr std::array<std::string_view, 15> oculus_viseme_fallbacks = {
+    "",         "FF",       "PP",   "DD SS nn", "nn SS TH kk", "DD nn ih", "SS ih ou", "DD ih CH",
+    "DD kk SS", "ou oh aa", "oh E", "ih aa",    "E aa",        "ou aa",    "oh RR aa"};
+
+/// The Oculus viseme (an index into oculus_viseme_targets) a name spells, in either spelling:
+/// Oculus' (`sil PP FF TH DD kk CH SS nn RR aa E ih oh ou`) or Ready Player Me's (`viseme_sil`
+/// ... `viseme_aa viseme_E viseme_I viseme_O viseme_U`), with or without the `viseme_` prefix,
+/// ignoring case. Nothing for another name.
+inline std::optional<std::size_t> oculus_viseme_index(std::string_view name) {
+  auto lower = [](std::string_view s) {
+    std::string l(s);
+    for (auto& c : l) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return l;
+  };
+  std::string n = lower(name);
+  if (n.rfind("viseme_", 0) == 0) n.erase(0, 7);
+  for (std::size_t v = 0; v < oculus_viseme_names.size(); ++v)
+    if (n == lower(oculus_viseme_names[v]) || n == lower(oculus_viseme_targets[v].substr(7)))
+      return v;
+  return std::nullopt;
+}
 
 }  // namespace coart

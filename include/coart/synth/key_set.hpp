@@ -29,6 +29,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -94,6 +96,53 @@ inline KeyName resolve_key_name(std::string_view name, const ModelInfo& info) {
   throw OptionError("'" + shown + "' is neither a phone of the model nor a viseme class");
 }
 
+/// Do channels of these names hold blendshape weights, each in [0, 1] with 0 the neutral face?
+/// Decided by the names: every one is an ARKit-style blendshape (jaw*, mouth*, cheek*, tongue*,
+/// eye*, brow*, nose*, any case) and none is a coordinate, an index or a parameter (a `.` or a
+/// digit: `jaw.x`, `mouth12`). So marker and landmark coordinates, PCA coefficients and FLAME
+/// parameters (expr*, jaw.*) are not weights.
+inline bool blendshape_weight_channels(const std::vector<std::string>& channels) {
+  for (const auto& c : channels) {
+    bool arkit = false;
+    for (const char* prefix : {"jaw", "mouth", "cheek", "tongue", "eye", "brow", "nose"})
+      arkit = arkit || detail::starts_with_ci(c, prefix);
+    for (char ch : c)
+      if (ch == '.' || std::isdigit(static_cast<unsigned char>(ch))) arkit = false;
+    if (!arkit) return false;
+  }
+  return !channels.empty();
+}
+
+/// The rules every frame of blendshape weights keeps: each weight in [0, 1], and mouthClose at
+/// most jawOpen (ARKit's mouthClose closes the lips against an open jaw: more than the jaw opens
+/// pushes the lips through each other). `close` and `jaw` are the columns of mouthClose and
+/// jawOpen (-1: none).
+struct WeightRules {
+  bool weights = false;
+  Eigen::Index close = -1, jaw = -1;
+
+  /// Apply the rules to one frame (a row or vector of the channels' values).
+  template <class Frame>
+  void apply(Frame&& f) const {
+    if (!weights) return;
+    f = f.cwiseMax(0.0).cwiseMin(1.0);
+    if (close >= 0 && jaw >= 0) f[close] = std::min(f[close], f[jaw]);
+  }
+};
+
+/// The rules for frames over `channels` when `weights` (else none); mouthClose and jawOpen are
+/// found by name, ignoring case.
+inline WeightRules weight_rules(const std::vector<std::string>& channels, bool weights) {
+  WeightRules r;
+  r.weights = weights;
+  if (!weights) return r;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    if (detail::equals_ci(channels[c], "mouthClose")) r.close = static_cast<Eigen::Index>(c);
+    if (detail::equals_ci(channels[c], "jawOpen")) r.jaw = static_cast<Eigen::Index>(c);
+  }
+  return r;
+}
+
 struct KeySet {
   enum class Kind { means, solved };
 
@@ -106,6 +155,15 @@ struct KeySet {
   /// The range every frame is clamped to, per channel (#C each, or empty = none): the model's
   /// training range, so that articulated motion does not leave what the capture ever showed.
   Eigen::VectorXd lo, hi;
+  /// Are the channels blendshape weights? Then every frame also keeps the WeightRules ([0, 1],
+  /// mouthClose <= jawOpen), after every gain. Unset: by the channels' names
+  /// (blendshape_weight_channels()).
+  std::optional<bool> weights;
+
+  /// The rules every frame of this key set keeps beside its range.
+  WeightRules frame_rules() const {
+    return weight_rules(channels, weights.value_or(blendshape_weight_channels(channels)));
+  }
 
   /// The model's key shapes: phone means, or the solved ones (Kind::solved; falls back to the
   /// means when the model has none, see has_solved()).
@@ -151,10 +209,14 @@ struct KeySet {
     phone_keys = scale_about(phone_keys, origin, channel_gain);
   }
 
-  /// Clamp frames (absolute values, one per row) to [lo, hi] when the key set has a range.
+  /// Clamp frames (absolute values, one per row) to [lo, hi] when the key set has a range, and
+  /// to the frame_rules() of blendshape weights.
   template <class Rows>
   void clamp(Rows&& frames) const {
     if (lo.size() == frames.cols()) clamp_rows(frames, lo, hi);
+    const WeightRules rules = frame_rules();
+    if (rules.weights)
+      for (Eigen::Index r = 0; r < frames.rows(); ++r) rules.apply(frames.row(r));
   }
 
   /// The silence key (phone 0) becomes `pose` (absolute values, #C), e.g. all zeros for the
@@ -249,9 +311,13 @@ struct KeySetOf {
   std::vector<double> gain;           ///< #phones emphasis, 1 = as given
   std::string source;                 ///< where the keys came from, for messages
   /// The range every frame is clamped to, per coefficient (none: no clamp). Any K clamps the
-  /// same way; key_set_of() brings the channel range along, mesh_key_set() leaves it empty (a
-  /// channel range has no per-vertex counterpart), and a caller may set one in K's own terms.
+  /// same way; key_set_of() brings the channel range along (within [0, 1] for blendshape
+  /// weights, KeySet::frame_rules()), mesh_key_set() leaves it empty (a channel range has no
+  /// per-vertex counterpart), and a caller may set one in K's own terms.
   std::optional<K> lo, hi;
+  /// The coefficients of mouthClose and jawOpen when K's coefficients are blendshape weights:
+  /// every frame keeps mouthClose at most jawOpen (-1: no such rule).
+  Eigen::Index mouth_close = -1, jaw_open = -1;
 
   /// The row of a phone name (case-insensitive), or nullopt.
   std::optional<PhoneId> phone(std::string_view name) const {
@@ -284,13 +350,15 @@ struct KeySetOf {
     k = static_cast<Scalar>(g) * (k - T::coeffs(origin));
   }
 
-  /// Clamp a frame (absolute values) to [lo, hi] when the key set has a range.
+  /// Clamp a frame (absolute values) to [lo, hi] when the key set has a range, then mouthClose
+  /// to at most jawOpen when it has that rule.
   void clamp(K& frame) const {
-    if (!lo || !hi) return;
     using T = KeyShapeTraits<K>;
     auto f = T::coeffs(frame);
-    if (T::coeffs(*lo).size() != f.size()) return;
-    f = f.cwiseMax(T::coeffs(*lo)).cwiseMin(T::coeffs(*hi));
+    if (lo && hi && T::coeffs(*lo).size() == f.size())
+      f = f.cwiseMax(T::coeffs(*lo)).cwiseMin(T::coeffs(*hi));
+    if (mouth_close >= 0 && jaw_open >= 0 && mouth_close < f.size() && jaw_open < f.size())
+      f[mouth_close] = std::min(f[mouth_close], f[jaw_open]);
   }
 };
 
@@ -328,9 +396,18 @@ KeySetOf<K> map_key_set(const KeySet& keys, const K& like, const std::vector<int
   for (Eigen::Index p = 0; p < keys.phone_keys.rows(); ++p)
     s.phone_keys.push_back(fill([&](int c) { return keys.phone_keys(p, c); }));
   s.origin = fill([&](int c) { return keys.origin[c]; });
-  if (keys.lo.size() == keys.origin.size() && keys.hi.size() == keys.origin.size()) {
+  const bool range = keys.lo.size() == keys.origin.size() && keys.hi.size() == keys.origin.size();
+  const WeightRules rules = keys.frame_rules();
+  if (range && !rules.weights) {
     s.lo = fill([&](int c) { return keys.lo[c]; });
     s.hi = fill([&](int c) { return keys.hi[c]; });
+  } else if (rules.weights) {  // blendshape weights: the range within [0, 1]
+    s.lo = fill([&](int c) { return range ? std::clamp(keys.lo[c], 0.0, 1.0) : 0.0; });
+    s.hi = fill([&](int c) { return range ? std::clamp(keys.hi[c], 0.0, 1.0) : 1.0; });
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      if (from[i] >= 0 && from[i] == rules.close) s.mouth_close = static_cast<Eigen::Index>(i);
+      if (from[i] >= 0 && from[i] == rules.jaw) s.jaw_open = static_cast<Eigen::Index>(i);
+    }
   }
   return s;
 }

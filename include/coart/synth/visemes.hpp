@@ -1,42 +1,103 @@
 #pragma once
 /// \file visemes.hpp
-/// Oculus viseme weights from channel curves: a rig whose morph targets are the 15 Oculus
-/// visemes (Ready Player Me, TalkingHead: `viseme_sil`, `viseme_PP`, ... `viseme_U`) is driven by
-/// weights fitted to the model's output.
+/// Oculus viseme weights for a rig whose morph targets are the 15 Oculus visemes (Ready Player Me,
+/// TalkingHead: `viseme_sil`, `viseme_PP`, ... `viseme_U`; or Oculus' own `sil PP ... ou`).
 ///
-/// Each viseme's key shape is the model's phone-mean key shape of that viseme class (the phone
-/// means of its phones, weighted by their training counts, through the training PCA: the shapes
-/// data_key_shapes() gives). Every frame y (#C channel values, about the rig's neutral 0) is
-/// fitted as a non-negative blend of the 14 speech visemes' key shapes, by exact NNLS
+/// blend_visemes(): the weights of a synthesized animation come from its blend, not from a fit.
+/// Every frame blends per-phone key shapes with weights (synth/synthesize.hpp's Animation keeps
+/// them); a viseme's weight is the sum of the blend weights of its phones (VisemeMap::oculus15()
+/// over ARPAbet: PP = P + B + M), negative sums read as 0, a frame whose weights sum above 1
+/// scaled down to 1, and `viseme_sil` takes the rest, so that the 15 weights of every frame are
+/// in [0, 1] and sum to 1, silence reads sil = 1, and at a phone's midpoint its own viseme weighs
+/// most wherever the blend gives the phone the most weight.
+///
+///     const auto v = coart::blend_visemes(animation, model.info.phones);
+///     // v.weights: #frames by 15, columns named v.names (oculus_viseme_targets)
+///
+/// fit_visemes(): for curves with no blend behind them (a capture), weights fitted to the channel
+/// values. Each viseme's key shape is the model's phone-mean key shape of that viseme class (the
+/// phone means of its phones, weighted by their training counts, through the training PCA: the
+/// shapes data_key_shapes() gives). Every frame y (#C channel values, about the rig's neutral 0)
+/// is fitted as a non-negative blend of the 14 speech visemes' key shapes, by exact NNLS
 /// (core/nnls.hpp): y ~ sum_v w_v k_v, w_v >= 0; `viseme_sil` takes what is left,
-/// max(0, 1 - sum_v w_v), so silence reads as sil = 1 and the weights of a frame sum to at least 1.
-/// The fit's reconstruction RMSE against the curves it came from is returned.
+/// max(0, 1 - sum_v w_v). The fit's reconstruction RMSE against the curves it came from is
+/// returned.
 ///
 ///     const auto keys = coart::oculus_viseme_keys(model.info);
-///     const auto fit = coart::fit_visemes(keys, animation.channels, animation.values);
-///     // fit.weights: #frames by 15, columns named fit.names; fit.rmse
+///     const auto fit = coart::fit_visemes(keys, capture.channels, capture.values);
 
 #include <coart/core/error.hpp>
 #include <coart/core/nnls.hpp>
 #include <coart/core/precompiled.hpp>
 #include <coart/model/data_key_shapes.hpp>
+#include <coart/phone/phone_set.hpp>
+#include <coart/phone/viseme_map.hpp>
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace coart {
 
-/// The Oculus 15 visemes as Ready Player Me and TalkingHead name their morph targets, in the
-/// order of VisemeMap::oculus15() (sil PP FF TH DD kk CH SS nn RR aa E ih oh ou).
-inline constexpr std::array<std::string_view, 15> oculus_viseme_targets = {
-    "viseme_sil", "viseme_PP", "viseme_FF", "viseme_TH", "viseme_DD",
-    "viseme_kk",  "viseme_CH", "viseme_SS", "viseme_nn", "viseme_RR",
-    "viseme_aa",  "viseme_E",  "viseme_I",  "viseme_O",  "viseme_U"};
+/// Viseme weights per frame.
+struct VisemeWeights {
+  std::vector<std::string> names;  ///< oculus_viseme_targets
+  Eigen::MatrixXd weights;         ///< #frames by 15, each in [0, 1], each row summing to 1
+};
+
+/// The Oculus viseme class of each of `phones` (names of ARPAbet phones, stress digits and case
+/// ignored). OptionError naming a phone that is not an ARPAbet phone.
+template <class = void>
+std::vector<VisemeId> oculus_viseme_classes(std::span<const std::string> phones) {
+  const auto& ps = PhoneSet::arpabet();
+  const auto& vm = VisemeMap::oculus15();
+  std::vector<VisemeId> out;
+  for (const auto& p : phones) {
+    const auto id = ps.find(p, LabelDialect::arpabet);
+    if (!id) throw OptionError("visemes: '" + p + "' is not an ARPAbet phone");
+    out.push_back(vm.of(*id));
+  }
+  return out;
+}
+
+/// The Oculus viseme weights of an animation from its blend weights (the file comment): `a` has
+/// `times`, `weight_begin` and `weights` as synthesize()'s Animation and AnimationOf<K>;
+/// `phones` names the key set's phones its weights index (the model's phones).
+template <class A>
+VisemeWeights blend_visemes(const A& a, std::span<const std::string> phones) {
+  const std::vector<VisemeId> cls = oculus_viseme_classes(phones);
+  const auto frames = static_cast<Eigen::Index>(a.times.size());
+  if (a.weight_begin.size() != a.times.size() + 1)
+    throw DimensionError("visemes: the animation has no blend weights for each frame");
+  VisemeWeights v;
+  v.names.assign(oculus_viseme_targets.begin(), oculus_viseme_targets.end());
+  v.weights = Eigen::MatrixXd::Zero(frames, 15);
+  for (Eigen::Index f = 0; f < frames; ++f) {
+    auto row = v.weights.row(f);
+    const auto b = a.weight_begin[static_cast<std::size_t>(f)];
+    const auto e = a.weight_begin[static_cast<std::size_t>(f) + 1];
+    for (auto k = b; k < e; ++k) {
+      const auto& w = a.weights[k];
+      if (w.phone >= cls.size())
+        throw DimensionError("visemes: frame " + std::to_string(f) + " weighs key " +
+                             std::to_string(w.phone) + " of " + std::to_string(cls.size()));
+      row[cls[w.phone]] += w.weight;
+    }
+    row = row.cwiseMax(0.0);
+    if (!row.allFinite())
+      throw NumericError("visemes: frame " + std::to_string(f) + " is not finite");
+    const double sum = row.sum();
+    if (sum > 1) row /= sum;
+    row[0] = std::clamp(1.0 - row.tail(14).sum(), 0.0, 1.0);
+  }
+  return v;
+}
 
 /// The key shape of each Oculus viseme in the model's channels: 15 by #C, row v for
 /// oculus_viseme_targets[v].
@@ -134,6 +195,8 @@ VisemeFit fit_visemes(const VisemeKeys& k, const std::vector<std::string>& chann
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
+COART_PRECOMPILED_SYNTH template std::vector<VisemeId> oculus_viseme_classes<>(
+    std::span<const std::string>);
 COART_PRECOMPILED_SYNTH template VisemeKeys oculus_viseme_keys<>(const ModelInfo&);
 COART_PRECOMPILED_SYNTH template VisemeFit fit_visemes<>(const VisemeKeys&,
                                                          const std::vector<std::string>&,
