@@ -25,7 +25,8 @@ const char* const viseme_takes[] = {"/beat-reamey-26-103/26_reamey_0_103_103_hea
 
 /// The tool's default synthesis (solved keys for the blend, articulated, silence at the neutral
 /// face), by dominance or (`ngram`) by the planned n-gram curves.
-coart::Animation viseme_synth_default(const coart::PhoneSequence& phones, bool ngram) {
+coart::Animation viseme_synth_default(const coart::PhoneSequence& phones, bool ngram,
+                                      bool weight_rules = true) {
   const auto& m = bundled_model();
   const auto* dom = m.info.blend("dominance");
   REQUIRE(dom);
@@ -35,6 +36,7 @@ coart::Animation viseme_synth_default(const coart::PhoneSequence& phones, bool n
     keys.articulate(Eigen::VectorXd::Constant(static_cast<Eigen::Index>(keys.channels.size()),
                                               dom->articulation));
   keys.set_rest(Eigen::VectorXd::Zero(keys.phone_keys.cols()));
+  if (!weight_rules) keys.weights = false;
   coart::SynthOptions o;
   if (!ngram) o.dominance = dom->dominance;
   return coart::synthesize(m, phones, keys, o);
@@ -179,4 +181,33 @@ TEST_CASE("Oculus visemes fitted to synthesized ARKit curves: reconstruction RMS
   CHECK(fit.rms > 0.1);
   CHECK(fit.rmse > 0);
   CHECK((fit.weights.array() >= 0).all());
+}
+
+TEST_CASE("the tool's default synthesis: mouthClose at most jawOpen, weights in [0, 1]") {
+  for (const char* take : viseme_takes) {
+    const auto phones = coart::read_textgrid(viseme_data + take);
+    auto share_over = [](const coart::Animation& a, double by) {
+      Eigen::Index close = -1, jaw = -1;
+      for (std::size_t c = 0; c < a.channels.size(); ++c) {
+        if (a.channels[c] == "mouthClose") close = static_cast<Eigen::Index>(c);
+        if (a.channels[c] == "jawOpen") jaw = static_cast<Eigen::Index>(c);
+      }
+      REQUIRE(close >= 0);
+      REQUIRE(jaw >= 0);
+      const auto over = a.values.col(close) - a.values.col(jaw);
+      return std::pair{static_cast<double>((over.array() > by).count()) /
+                           static_cast<double>(a.values.rows()),
+                       over.maxCoeff()};
+    };
+    const auto before = share_over(viseme_synth_default(phones, false, false), 0.05);
+    const auto a = viseme_synth_default(phones, false);
+    const auto after = share_over(a, 0);
+    MESSAGE(std::string(take), ": mouthClose above jawOpen by > 0.05 in ", 100 * before.first,
+            "% of frames, by up to ", before.second, " without the rules; with them: ",
+            100 * after.first, "% of frames");
+    CHECK(after.first == 0);
+    CHECK(after.second <= 1e-12);
+    CHECK(a.values.minCoeff() >= 0);
+    CHECK(a.values.maxCoeff() <= 1);
+  }
 }
