@@ -284,7 +284,8 @@ TEST_CASE("every writer's morph weights are in [0, 1], mouthClose at most jawOpe
   Eigen::MatrixXd jv(static_cast<Eigen::Index>(json["frames"].size()), a.values.cols());
   for (Eigen::Index f = 0; f < jv.rows(); ++f)
     for (Eigen::Index c = 0; c < jv.cols(); ++c)
-      jv(f, c) = json["frames"][static_cast<std::size_t>(f)][static_cast<std::size_t>(c)];
+      jv(f, c) =
+          json["frames"][static_cast<std::size_t>(f)][static_cast<std::size_t>(c)].get<double>();
   check_rules(jv, json["channels"].get<std::vector<std::string>>(), "JSON");
   const auto llf = coart::read_blendshape_csv(tmp / "ll.csv");
   check_rules(llf.values, llf.channels, "Live Link Face CSV");

@@ -195,16 +195,16 @@ TEST_CASE("the tool's default synthesis: mouthClose at most jawOpen, weights in 
       REQUIRE(close >= 0);
       REQUIRE(jaw >= 0);
       const auto over = a.values.col(close) - a.values.col(jaw);
-      return std::pair{static_cast<double>((over.array() > by).count()) /
-                           static_cast<double>(a.values.rows()),
-                       over.maxCoeff()};
+      return std::pair{
+          static_cast<double>((over.array() > by).count()) / static_cast<double>(a.values.rows()),
+          over.maxCoeff()};
     };
     const auto before = share_over(viseme_synth_default(phones, false, false), 0.05);
     const auto a = viseme_synth_default(phones, false);
     const auto after = share_over(a, 0);
     MESSAGE(std::string(take), ": mouthClose above jawOpen by > 0.05 in ", 100 * before.first,
-            "% of frames, by up to ", before.second, " without the rules; with them: ",
-            100 * after.first, "% of frames");
+            "% of frames, by up to ", before.second,
+            " without the rules; with them: ", 100 * after.first, "% of frames");
     CHECK(after.first == 0);
     CHECK(after.second <= 1e-12);
     CHECK(a.values.minCoeff() >= 0);
