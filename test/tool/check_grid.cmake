@@ -50,11 +50,13 @@ foreach(what rmse corr)
 endforeach()
 message(STATUS "learned_context - cohen_massaro: RMSE ${rmse_estimate} [${rmse_lo}, ${rmse_hi}] "
                "(Cohen-Massaro ${cm}), corr ${corr_estimate} [${corr_lo}, ${corr_hi}]")
-# measured (docs/evaluation.md, 200 training sentences): RMSE -@RMSE_MARGIN@ of Cohen-Massaro's,
-# correlation +@CORR_MARGIN@; the checks leave a tolerance for other compilers and libraries
-math(EXPR dummy "0")
+# measured (docs/evaluation.md, 200 training sentences): RMSE -0.127 [-0.154, -0.100] against
+# Cohen-Massaro's 1.559, correlation +0.075 [+0.065, +0.085]; the checks leave a margin for other
+# compilers and libraries
 if(NOT rmse_hi LESS 0 OR NOT corr_lo GREATER 0)
   message(FATAL_ERROR "the win's intervals do not exclude zero")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -E echo "${rmse_estimate} ${cm} ${corr_estimate}"
-                OUTPUT_VARIABLE nums)
+if(NOT rmse_estimate LESS -0.09 OR NOT corr_estimate GREATER 0.05)
+  message(FATAL_ERROR "the win is smaller than measured: RMSE ${rmse_estimate} (-0.127), "
+                      "correlation ${corr_estimate} (+0.075)")
+endif()
