@@ -12,49 +12,114 @@
 #include <coart/io/write_alignment.hpp>
 #include <coart/phone/compare.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
 
 namespace coart::tool {
 
 namespace {
-/// What align and animate share: the recording, its text, and how to treat unknown words.
+namespace fs = std::filesystem;
+
+/// The words of a transcript file: a text file, or a TextGrid's "words" tier.
+std::string transcript_of(const std::string& path) {
+  if (lower_extension(path) != ".textgrid") return read_file(path);
+  TextGridOptions o;  // a TextGrid's words tier: its non-empty intervals
+  o.tier = "words";
+  o.alignment.unknown = UnknownLabelPolicy::map_to(0);
+  std::string words;
+  for (const auto& w : read_textgrid(path, o).phones)
+    if (!w.label.empty()) words += w.label + " ";
+  return words;
+}
+
+/// The recordings a folder holds: files whose extension libsndfile reads, sorted by name.
+std::vector<std::string> audio_files_in(const std::string& dir) {
+  static const std::vector<std::string> exts{".wav",  ".flac", ".ogg", ".oga", ".opus", ".aif",
+                                             ".aiff", ".au",   ".caf", ".w64", ".rf64", ".mp3"};
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() &&
+        std::find(exts.begin(), exts.end(), lower_extension(e.path().string())) != exts.end())
+      out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  if (out.empty()) throw IoError(Location{dir}, "the folder holds no audio files");
+  return out;
+}
+
+/// `stem.txt`, else `stem.TextGrid`, in `dir`; "" when neither exists.
+std::string find_by_stem(const fs::path& dir, const std::string& stem,
+                         std::initializer_list<const char*> exts) {
+  for (const char* e : exts)
+    if (const fs::path p = dir / (stem + e); fs::is_regular_file(p)) return p.string();
+  return "";
+}
+
+/// One recording of a batch: its transcript ("" = recognize) and reference ("" = none).
+struct BatchItem {
+  std::string audio, transcript, reference, output, phones_output;
+  std::string error;  ///< found while gathering (no transcript where one was required)
+};
+
+/// What align and animate share: the recording(s), the text, and how to treat unknown words
+/// and loud silences.
 struct SpeechInput {
-  std::string audio, text, transcript;
-  bool strict_words = false;
+  std::vector<std::string> audio;
+  std::string text, transcript, list, transcripts;
+  bool strict_words = false, strict = false;
+  unsigned jobs = 0;
   void add(CLI::App* cmd) {
     cmd->add_option("speech", audio,
-                    "Speech recording: WAV (PCM or float), FLAC, OGG, ... (any rate, any channels)")
-        ->required()
+                    "Speech recording(s): WAV (PCM or float), FLAC, OGG, ... (any rate, any "
+                    "channels); several, or a folder of them, align in one run (-o FOLDER/)")
+        ->check(CLI::ExistingPath);
+    cmd->add_option("--list", list,
+                    "A list file of recordings, one a line: AUDIO, or AUDIO<tab>TRANSCRIPT "
+                    "(relative to the list's folder)")
         ->check(CLI::ExistingFile);
     auto* t = cmd->add_option("--text", text, "What is said (forced alignment)");
     cmd->add_option("--transcript", transcript,
                     "A text file of what is said, or a TextGrid (its \"words\" tier)")
         ->check(CLI::ExistingFile)
         ->excludes(t);
+    cmd->add_option("--transcripts", transcripts,
+                    "Several recordings: the folder of their transcripts, STEM.txt or "
+                    "STEM.TextGrid (default: beside each recording; none there: recognize)")
+        ->check(CLI::ExistingDirectory);
     cmd->add_flag("--strict-words", strict_words,
                   "A word not in the pronunciation dictionary is an error (default: its phones "
                   "are recognized, with a warning)");
+    cmd->add_flag("--strict", strict,
+                  "A silence as loud as speech (words missing from the transcript?) is an error "
+                  "(default: a warning naming it, and the alignment is written)");
+    cmd->add_option("--jobs,-j", jobs,
+                    "Several recordings: decoders run at once (default: one per hardware thread)")
+        ->check(CLI::Range(1u, 256u));
   }
-  /// Read, then align (with text) or recognize (without); timing in seconds on `seconds`.
-  AudioAlignment run(double* seconds = nullptr) const {
-    std::string words = text;
-    if (!transcript.empty() && lower_extension(transcript) == ".textgrid") {
-      TextGridOptions o;  // a TextGrid's words tier: its non-empty intervals
-      o.tier = "words";
-      o.alignment.unknown = UnknownLabelPolicy::map_to(0);
-      for (const auto& w : read_textgrid(transcript, o).phones)
-        if (!w.label.empty()) words += w.label + " ";
-    } else if (!transcript.empty()) {
-      words = read_file(transcript);
-    }
-    progress("reading " + audio);
-    const Audio a = read_audio(audio);
+  bool batch() const {
+    return !list.empty() || audio.size() > 1 || (audio.size() == 1 && fs::is_directory(audio[0]));
+  }
+  SpeechOptions options() const {
     SpeechOptions o;
     o.unknown_words_as_phones = !strict_words;
+    o.strict = strict;
+    return o;
+  }
+  /// The one recording: read, then align (with text) or recognize (without); timing in seconds
+  /// on `seconds`.
+  AudioAlignment run(double* seconds = nullptr) const {
+    if (audio.empty()) throw OptionError("give a speech recording");
+    const std::string words = transcript.empty() ? text : transcript_of(transcript);
+    progress("reading " + audio[0]);
+    const Audio a = read_audio(audio[0]);
+    SpeechOptions o = options();
     o.warn = [](const std::string& m) { std::fprintf(stderr, "coart: warning: %s\n", m.c_str()); };
     const auto t0 = std::chrono::steady_clock::now();
     AudioAlignment r;
@@ -72,10 +137,151 @@ struct SpeechInput {
     progress_done();
     if (seconds)
       *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.phones.source = audio;
+    r.phones.source = audio[0];
     return r;
   }
+
+  /// The recordings of a batch with their transcripts, outputs `out_dir/STEM<ext>` (and
+  /// `phones_dir/STEM<phones_ext>`), references `compare_dir/STEM.TextGrid|.lab`. OptionError
+  /// for options a batch does not take, or two recordings of one stem.
+  std::vector<BatchItem> gather(const std::string& out_dir, const std::string& ext,
+                                const std::string& phones_dir, const std::string& phones_ext,
+                                const std::string& compare_dir) const {
+    if (!text.empty() || !transcript.empty())
+      throw OptionError(
+          "several recordings: give their transcripts with --transcripts FOLDER "
+          "or a list file, not --text or --transcript");
+    std::vector<std::pair<std::string, std::string>> inputs;  // audio, transcript
+    for (const auto& a : audio)
+      if (fs::is_directory(a))
+        for (auto& f : audio_files_in(a)) inputs.emplace_back(std::move(f), "");
+      else
+        inputs.emplace_back(a, "");
+    if (!list.empty()) {
+      const fs::path base = fs::path(list).parent_path();
+      const std::string body = read_file(list);
+      std::size_t line_no = 0, b = 0;
+      while (b < body.size()) {
+        std::size_t e = body.find('\n', b);
+        if (e == std::string::npos) e = body.size();
+        std::string line = body.substr(b, e - b);
+        b = e + 1;
+        ++line_no;
+        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+          line.pop_back();
+        const auto first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '#') continue;
+        line = line.substr(first);
+        std::size_t cut = line.find('\t');
+        if (cut == std::string::npos) cut = line.find_first_of(" ");
+        std::string a = line.substr(0, cut), t;
+        if (cut != std::string::npos) {
+          const auto ts = line.find_first_not_of(" \t", cut);
+          if (ts != std::string::npos) t = line.substr(ts);
+        }
+        auto resolve = [&](const std::string& p) {
+          const fs::path q = fs::path(p).is_absolute() ? fs::path(p) : base / p;
+          if (!fs::is_regular_file(q))
+            throw IoError(Location{list, line_no}, "no such file: " + q.string());
+          return q.string();
+        };
+        inputs.emplace_back(resolve(a), t.empty() ? "" : resolve(t));
+      }
+    }
+    if (inputs.empty()) throw OptionError("no recordings given");
+    std::vector<BatchItem> items;
+    std::unordered_map<std::string, std::string> stems;
+    for (auto& [a, t] : inputs) {
+      BatchItem it;
+      it.audio = a;
+      const std::string stem = fs::path(a).stem().string();
+      if (auto [p, fresh] = stems.emplace(stem, a); !fresh)
+        throw OptionError(a + " and " + p->second + " would write the same output (" + stem +
+                          "): give them in separate runs");
+      it.transcript = t;
+      if (it.transcript.empty()) {
+        const fs::path dir =
+            transcripts.empty() ? fs::path(a).parent_path() : fs::path(transcripts);
+        it.transcript = find_by_stem(dir, stem, {".txt", ".TextGrid", ".textgrid"});
+        if (it.transcript.empty() && !transcripts.empty())
+          it.error = "no transcript " + (dir / (stem + ".txt")).string() + " or .TextGrid";
+      }
+      if (!compare_dir.empty()) {
+        it.reference = find_by_stem(compare_dir, stem, {".TextGrid", ".textgrid", ".lab"});
+        if (it.reference.empty() && it.error.empty())
+          it.error = "no reference " + (fs::path(compare_dir) / (stem + ".TextGrid")).string() +
+                     " or .lab";
+      }
+      it.output = (fs::path(out_dir) / (stem + ext)).string();
+      if (!phones_dir.empty())
+        it.phones_output = (fs::path(phones_dir) / (stem + phones_ext)).string();
+      items.push_back(std::move(it));
+    }
+    return items;
+  }
 };
+
+/// `-o` in a batch: a folder (created if missing). OptionError when it is a file.
+void make_output_folder(const std::string& dir, const char* option) {
+  if (dir.empty())
+    throw OptionError(std::string("several recordings: give ") + option + " FOLDER/");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw OptionError(std::string(option) + " " + dir +
+                      ": several recordings write into a folder, and this is a file");
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(Location{dir}, "cannot create the output folder: " + ec.message());
+}
+
+/// Words as a PhoneSequence over `vocabulary` (silence, "", "sil" and "sp", id 0), for comparing
+/// word boundaries with compare_alignments.
+PhoneSequence words_as_sequence(const std::vector<LabelInterval>& words,
+                                std::unordered_map<std::string, PhoneId>& vocabulary) {
+  PhoneSequence s;
+  for (const auto& w : words) {
+    TimedPhone p;
+    const std::string l = PronunciationDictionary::lower(w.label);
+    if (!(l.empty() || l == "sil" || l == "sp" || l == "<sil>"))
+      p.id = vocabulary.emplace(l, static_cast<PhoneId>(vocabulary.size() + 1)).first->second;
+    p.label = l;
+    p.start = w.start;
+    p.end = w.end;
+    s.phones.push_back(std::move(p));
+  }
+  return s;
+}
+
+/// A reference's words: a TextGrid's "words" tier, or a label file's labels.
+std::vector<LabelInterval> reference_words(const std::string& path) {
+  AlignmentOptions ao;
+  ao.unknown = UnknownLabelPolicy::map_to(0);
+  PhoneSequence s;
+  if (lower_extension(path) == ".textgrid") {
+    TextGridOptions o;
+    o.tier = "words";
+    o.alignment = ao;
+    s = read_textgrid(path, o);
+  } else {
+    LabelFileOptions lo;
+    lo.alignment = ao;
+    s = read_label_file(path, lo);
+  }
+  std::vector<LabelInterval> out;
+  for (const auto& p : s.phones) out.push_back({p.start, p.end, p.label, 0});
+  return out;
+}
+
+nlohmann::json comparison_json(const AlignmentComparison& c, bool words) {
+  return {{words ? "reference_words" : "reference_phones", c.reference_phones},
+          {words ? "words" : "phones", c.hypothesis_phones},
+          {words ? "word_error_rate" : "phone_error_rate", c.phone_error_rate()},
+          {"matched", c.matched},
+          {"boundaries", c.errors.size()},
+          {"median_ms", 1e3 * c.median()},
+          {"within_20ms", c.within(0.02)},
+          {"within_50ms", c.within(0.05)},
+          {"bias_ms", 1e3 * c.bias()}};
+}
 
 AlignmentTiers tiers_of(const AudioAlignment& r) {
   return {phones_as_intervals(r.phones), r.words, r.duration,
@@ -96,6 +302,174 @@ void write_phones(OutputSet& out, const std::string& path, const AudioAlignment&
   } else
     throw OptionError("-o " + path + ": unknown phone format (use .TextGrid, .lab or .json)");
 }
+
+/// Write one recording's outputs (called one file at a time).
+using BatchWriter = std::function<void(OutputSet&, const BatchItem&, const AudioAlignment&)>;
+
+/// Align (or recognize) every item, `jobs` decoders at once (0: one per hardware thread), the
+/// dictionary loaded once; each file's outputs written as it finishes (atomically, through
+/// `write`). A failing file is reported on stderr and the others go on. Prints a summary (or its
+/// JSON); returns the exit status: 1 when any file failed.
+int run_batch(const SpeechInput& in, std::vector<BatchItem> items, const BatchWriter& write,
+              bool compare_words, bool json, const char* verb) {
+  const std::size_t n = items.size();
+  struct Result {
+    AudioAlignment r;
+    double seconds = 0;
+    std::string error;
+    std::optional<AlignmentComparison> compare;
+  };
+  std::vector<Result> results(n);
+  SpeechOptions so = in.options();
+  so.model.check();
+  std::shared_ptr<const PronunciationDictionary> dict;
+  if (std::any_of(items.begin(), items.end(),
+                  [](const BatchItem& i) { return !i.transcript.empty(); }))
+    dict = std::make_shared<PronunciationDictionary>(PronunciationDictionary::load(so.model.dict));
+  std::size_t jobs = in.jobs ? in.jobs : std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min(jobs, n);
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;  // outputs, stderr, progress
+  std::size_t done = 0, failed = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto report = [&](std::size_t i) {  // under the mutex
+    ++done;
+    const Result& res = results[i];
+    if (!res.error.empty()) {
+      ++failed;
+      progress_done();
+      std::fprintf(stderr, "%s\n", res.error.c_str());
+    } else if (!res.r.warnings.empty()) {
+      progress_done();
+      for (const auto& m : res.r.warnings)
+        std::fprintf(stderr, "coart: warning: %s: %s\n", items[i].audio.c_str(), m.c_str());
+    }
+    progress(std::string(verb) + " " + std::to_string(done) + " of " + std::to_string(n) +
+             " files" + (failed ? " (" + std::to_string(failed) + " failed)" : ""));
+  };
+  auto worker = [&] {
+    std::optional<SpeechAligner> aligner;
+    std::optional<PhoneRecognizer> recognizer;
+    std::unordered_map<std::string, PhoneId> vocabulary;
+    for (std::size_t i; (i = next++) < n;) {
+      const BatchItem& it = items[i];
+      Result& res = results[i];
+      try {
+        if (!it.error.empty()) throw IoError(Location{it.audio}, it.error);
+        const std::string words = it.transcript.empty() ? "" : transcript_of(it.transcript);
+        if (!it.transcript.empty() && transcript_words(words).empty())
+          throw OptionError(it.transcript + ": no words");
+        const Audio a = read_audio(it.audio);
+        const auto s0 = std::chrono::steady_clock::now();
+        if (!it.transcript.empty()) {
+          if (!aligner) aligner.emplace(so, dict);
+          res.r = aligner->align(a, words);
+        } else {
+          if (!recognizer) recognizer.emplace(so);
+          res.r = recognizer->recognize(a);
+        }
+        res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+        res.r.phones.source = it.audio;
+        if (!it.reference.empty()) {
+          if (compare_words) {
+            std::unordered_map<std::string, PhoneId> v;
+            const auto ref = words_as_sequence(reference_words(it.reference), v);
+            const auto hyp = words_as_sequence(res.r.words, v);
+            std::vector<std::string> names(v.size() + 1, "sil");
+            for (const auto& [w, id] : v) names[id] = w;
+            res.compare = compare_alignments(ref, hyp, PhoneSet(names));
+          } else {
+            res.compare = compare_alignments(read_alignment(it.reference), res.r.phones);
+          }
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        OutputSet outputs;
+        write(outputs, it, res.r);
+        outputs.commit();
+        report(i);
+      } catch (const std::exception& e) {
+        std::string m = e.what();
+        if (m.rfind("coart: ", 0) != 0) m = "coart: " + m;
+        if (m.find(it.audio) == std::string::npos) m = "coart: " + it.audio + ": " + m.substr(7);
+        std::lock_guard<std::mutex> lock(mutex);
+        res.error = m;
+        report(i);
+      }
+    }
+  };
+  {
+    std::vector<std::thread> threads;
+    for (std::size_t k = 1; k < jobs; ++k) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+  }
+  progress_done();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double audio_seconds = 0;
+  std::size_t recognized = 0, warned = 0;
+  AlignmentComparison pooled;
+  bool compared = false;
+  nlohmann::json files = nlohmann::json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Result& res = results[i];
+    nlohmann::json f{{"speech", items[i].audio}};
+    if (!res.error.empty()) {
+      f["error"] = res.error;
+    } else {
+      audio_seconds += res.r.duration;
+      recognized += res.r.recognized;
+      warned += !res.r.warnings.empty();
+      f.update({{"output", items[i].output},
+                {"mode", res.r.recognized ? "recognized" : "aligned"},
+                {"duration", res.r.duration},
+                {"phones", res.r.phones.size()},
+                {"words", res.r.words.size()},
+                {"seconds", res.seconds},
+                {"warnings", res.r.warnings}});
+      if (res.compare) {
+        f["compare"] = comparison_json(*res.compare, compare_words);
+        pooled.add(*res.compare);
+        compared = true;
+      }
+    }
+    files.push_back(std::move(f));
+  }
+  nlohmann::json s{{"files", n},
+                   {"failed", failed},
+                   {"recognized", recognized},
+                   {"with_warnings", warned},
+                   {"audio_seconds", audio_seconds},
+                   {"seconds", wall},
+                   {"jobs", jobs},
+                   {"real_time_factor", wall > 0 ? audio_seconds / wall : 0}};
+  if (compared) s["compare"] = comparison_json(pooled, compare_words);
+  if (json) {
+    s["per_file"] = std::move(files);
+    std::cout << dump_json(s, 2) << "\n";
+  } else {
+    std::printf(
+        "%s %zu of %zu files (%zu recognized without a transcript, %zu with warnings): "
+        "%.1f s of audio in %.1f s (%.1fx real time, %zu jobs)\n",
+        verb, n - failed, n, recognized, warned, audio_seconds, wall,
+        wall > 0 ? audio_seconds / wall : 0, jobs);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!results[i].error.empty())
+        std::printf("  failed: %s\n", items[i].audio.c_str());
+      else if (!results[i].r.warnings.empty())
+        std::printf("  %zu warning%s: %s\n", results[i].r.warnings.size(),
+                    results[i].r.warnings.size() > 1 ? "s" : "", items[i].audio.c_str());
+    if (compared)
+      std::printf(
+          "against the references: %s error rate %.1f%% (%zu reference %s), %zu "
+          "boundaries of matched %s: median %.1f ms, %.1f%% within 20 ms, %.1f%% within "
+          "50 ms, bias %+.1f ms\n",
+          compare_words ? "word" : "phone", 100 * pooled.phone_error_rate(),
+          pooled.reference_phones, compare_words ? "words" : "phones", pooled.errors.size(),
+          compare_words ? "words" : "phones", 1e3 * pooled.median(), 100 * pooled.within(0.02),
+          100 * pooled.within(0.05), 1e3 * pooled.bias());
+  }
+  return failed ? 1 : 0;
+}
 }  // namespace
 
 Action add_align(CLI::App& app) {
@@ -107,31 +481,61 @@ Action add_align(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto compare = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto ext = std::make_shared<std::string>(".TextGrid");
+  auto compare_words = std::make_shared<bool>(false);
   in->add(cmd);
   cmd->add_option("-o,--output", *out,
                   "Phones to write: .TextGrid (words and phones tiers), .lab (start end phone) or "
-                  ".json");
+                  ".json; several recordings: a folder (STEM.TextGrid each, see --ext)");
   cmd->add_option("--compare", *compare,
                   "Reference alignment (TextGrid or label file): print phone error rate and "
-                  "boundary accuracy against it")
-      ->check(CLI::ExistingFile);
+                  "boundary accuracy against it; several recordings: a folder of STEM.TextGrid "
+                  "or STEM.lab")
+      ->check(CLI::ExistingPath);
+  cmd->add_flag("--compare-words", *compare_words,
+                "Several recordings: compare word boundaries with the references' words (their "
+                "words tier, or a label file of words; sil and sp are silence)");
+  cmd->add_option("--ext", *ext,
+                  "Several recordings: the outputs' format, .TextGrid, .lab or .json")
+      ->capture_default_str();
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
+    if (in->audio.empty() && in->list.empty())
+      throw OptionError("align: give a speech recording (or several, a folder, or --list FILE)");
+    if (in->batch()) {
+      const std::string e = lower_extension("x" + *ext);
+      if (e != ".textgrid" && e != ".lab" && e != ".json")
+        throw OptionError("--ext " + *ext +
+                          ": unknown phone format (use .TextGrid, .lab or .json)");
+      if (!compare->empty() && !std::filesystem::is_directory(*compare))
+        throw OptionError("--compare " + *compare + ": several recordings compare with a folder");
+      make_output_folder(*out, "-o");
+      auto items = in->gather(*out, *ext, "", "", *compare);
+      return run_batch(
+          *in, std::move(items),
+          [](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
+            write_phones(o, it.output, r);
+          },
+          *compare_words, *json, "aligned");
+    }
+    if (*compare_words) throw OptionError("--compare-words: for several recordings");
+    if (!compare->empty() && std::filesystem::is_directory(*compare))
+      throw OptionError("--compare " + *compare + ": a folder, for several recordings");
     if (out->empty() && compare->empty())
       throw OptionError("align: give -o PHONES (.TextGrid, .lab, .json) and/or --compare REF");
     if (!out->empty()) {
-      const std::string ext = lower_extension(*out);
-      if (ext != ".textgrid" && ext != ".lab" && ext != ".json")
+      const std::string e = lower_extension(*out);
+      if (e != ".textgrid" && e != ".lab" && e != ".json")
         throw OptionError("-o " + *out + ": unknown phone format (use .TextGrid, .lab or .json)");
     }
-    check_outputs_distinct({in->audio, in->transcript, *compare}, {*out});
+    check_outputs_distinct({in->audio[0], in->transcript, *compare}, {*out});
     double seconds = 0;
     const AudioAlignment r = in->run(&seconds);
     OutputSet outputs;
     if (!out->empty()) write_phones(outputs, *out, r);
     outputs.commit();
-    nlohmann::json s{{"speech", in->audio},
+    nlohmann::json s{{"speech", in->audio[0]},
                      {"mode", r.recognized ? "recognized" : "aligned"},
                      {"duration", r.duration},
                      {"phones", r.phones.size()},
@@ -142,18 +546,15 @@ Action add_align(CLI::App& app) {
     if (!compare->empty()) {
       const PhoneSequence ref = read_alignment(*compare);
       const AlignmentComparison c = compare_alignments(ref, r.phones);
-      s["compare"] = {{"reference", *compare},         {"reference_phones", c.reference_phones},
-                      {"phones", c.hypothesis_phones}, {"phone_error_rate", c.phone_error_rate()},
-                      {"matched", c.matched},          {"boundaries", c.errors.size()},
-                      {"median_ms", 1e3 * c.median()}, {"within_20ms", c.within(0.02)},
-                      {"within_50ms", c.within(0.05)}, {"bias_ms", 1e3 * c.bias()}};
+      s["compare"] = comparison_json(c, false);
+      s["compare"]["reference"] = *compare;
     }
     if (*json) {
       std::cout << dump_json(s, 2) << "\n";
       return 0;
     }
     std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.1fx real time)%s%s\n",
-                r.recognized ? "recognized" : "aligned", in->audio.c_str(), r.phones.size(),
+                r.recognized ? "recognized" : "aligned", in->audio[0].c_str(), r.phones.size(),
                 r.words.size(), r.duration, seconds, seconds > 0 ? r.duration / seconds : 0,
                 out->empty() ? "" : "; wrote ", out->c_str());
     if (!compare->empty()) {
@@ -191,21 +592,47 @@ Action add_animate(CLI::App& app) {
       ->check(finite_range(1.0, 1000.0))
       ->capture_default_str();
   add_max_frames(cmd, *job);
+  auto ext = std::make_shared<std::string>(".glb");
   cmd->add_option("-o,--output", *out,
                   "Animation: .glb (the rig, animated; starts with the audio), .json, .csv or "
-                  ".tsv (mouth cues)")
+                  ".tsv (mouth cues); several recordings: a folder (STEM.glb each, see --ext)")
       ->required();
   add_output_options(cmd, *output);
-  cmd->add_option("--phones", *phones_out, "Also write the timed phones (.TextGrid, .lab, .json)");
+  cmd->add_option("--phones", *phones_out,
+                  "Also write the timed phones (.TextGrid, .lab, .json); several recordings: a "
+                  "folder (STEM.TextGrid each)");
+  cmd->add_option("--ext", *ext,
+                  "Several recordings: the animations' format, .glb, .json, .csv or .tsv")
+      ->capture_default_str();
   const auto articulation = add_articulation_options(cmd, *job);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
   return [=]() {
     if (!cmd->parsed()) return -1;
     articulation();
+    if (in->audio.empty() && in->list.empty())
+      throw OptionError("animate: give a speech recording (or several, a folder, or --list FILE)");
+    if (in->batch()) {
+      check_output_format("x" + *ext, *output);
+      make_output_folder(*out, "-o");
+      if (!phones_out->empty()) make_output_folder(*phones_out, "--phones");
+      auto items = in->gather(*out, *ext, *phones_out, ".TextGrid", "");
+      job->load_model(*model);
+      return run_batch(
+          *in, std::move(items),
+          [job, output](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
+            job->phones = r.phones;
+            const SynthResult sr = run_synth(*job);
+            OutputOptions oo = *output;
+            oo.sound_file = it.audio;
+            write_animation(o, it.output, sr, oo);
+            if (!it.phones_output.empty()) write_phones(o, it.phones_output, r);
+          },
+          false, *json, "animated");
+    }
     check_output_format(*out, *output);
-    output->sound_file = in->audio;
+    output->sound_file = in->audio[0];
     check_outputs_distinct(
-        {in->audio, in->transcript, *model, job->keys, output->rig, output->target_map},
+        {in->audio[0], in->transcript, *model, job->keys, output->rig, output->target_map},
         {*out, *phones_out});
     job->load_model(*model);
     const AudioAlignment r = in->run();
@@ -217,7 +644,7 @@ Action add_animate(CLI::App& app) {
     if (!phones_out->empty()) write_phones(outputs, *phones_out, r);
     outputs.commit();
     s["output"] = *out;
-    s["speech"] = in->audio;
+    s["speech"] = in->audio[0];
     s["mode"] = r.recognized ? "recognized" : "aligned";
     s["duration"] = r.duration;
     if (*json) {
@@ -225,7 +652,7 @@ Action add_animate(CLI::App& app) {
       return 0;
     }
     std::printf("%s %s: %zu phones, %.2f s; wrote %s (%zu frames at %g fps)\n",
-                r.recognized ? "recognized" : "aligned", in->audio.c_str(), r.phones.size(),
+                r.recognized ? "recognized" : "aligned", in->audio[0].c_str(), r.phones.size(),
                 r.duration, out->c_str(), s["frames"].get<std::size_t>(), job->fps);
     return 0;
   };

@@ -106,8 +106,33 @@ TEST_CASE("align: unknown words, and transcripts that do not fit the audio") {
                     "well then I think we need to go home now and get some milk and a cat and "
                     "then we can watch the news")
             .find("the transcript does not fit the audio") != std::string::npos);
-  // words missing: their speech would have to be silence
-  CHECK(align_error(a, "this was").find("does not fit the audio") != std::string::npos);
+  // words missing: their speech would have to be silence; --strict refuses
+  coart::SpeechOptions strict;
+  strict.strict = true;
+  coart::SpeechAligner strict_aligner(strict);
+  try {
+    strict_aligner.align(a, "this was");
+    FAIL("a loud silence aligned under strict");
+  } catch (const coart::Error& e) {
+    CHECK(std::string(e.what()).find("does not fit the audio") != std::string::npos);
+  }
+}
+
+TEST_CASE("align: a correct transcript is never refused; a loud silence is a warning") {
+  const coart::Audio a = coart::read_audio(mocha_wav);
+  std::vector<std::string> told;
+  coart::SpeechOptions o;
+  o.warn = [&](const std::string& m) { told.push_back(m); };
+  coart::SpeechAligner lenient(o);
+  // "easy for us" left out: aligned all the same, the warning names the stretch they fill
+  const auto r = lenient.align(a, "this was");
+  REQUIRE(r.words.size() == 2);
+  REQUIRE(r.warnings.size() == 1);
+  CHECK(told == r.warnings);
+  CHECK(r.warnings[0].find("as loud as speech") != std::string::npos);
+  CHECK(r.warnings[0].find(" at 0.") != std::string::npos);
+  // the whole transcript: no warning
+  CHECK(lenient.align(a, "This was easy for us.").warnings.empty());
 }
 
 TEST_CASE("recognize: phones without a transcript, marked as recognized") {

@@ -35,11 +35,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -181,6 +183,9 @@ struct AudioAlignment {
   bool recognized = false;           ///< true: phone recognition without a transcript
   double duration = 0;               ///< of the audio, seconds
   double score_per_frame = 0;        ///< acoustic log-likelihood per frame (natural log)
+  /// What the alignment doubts (a silence as loud as speech, a word not in the dictionary), one
+  /// message each; also given to SpeechOptions::warn.
+  std::vector<std::string> warnings;
 };
 
 struct SpeechOptions {
@@ -193,9 +198,11 @@ struct SpeechOptions {
   /// sequence of one or more) and tell `warn`.
   bool unknown_words_as_phones = false;
   std::function<void(const std::string&)> warn;  ///< warnings (nullptr: none)
-  /// A silence of 0.3 s or more whose frames are this often as loud as the aligned speech means
-  /// words are missing from the transcript (an Error); 0 = no check. The bundled takes peak at 0.4.
+  /// A silence of 0.3 s or more whose frames are this often as loud as the aligned speech may
+  /// be words missing from the transcript: a warning naming the stretch (an Error when `strict`);
+  /// 0 = no check. The bundled takes peak at 0.4.
   double loud_silence_share = 0.6;
+  bool strict = false;  ///< a loud silence is an Error, not a warning
   /// Seconds added to every boundary: PocketSphinx's segments start ~10 ms early against
   /// hand and Montreal Forced Aligner boundaries (measured on the bundled takes).
   double boundary_shift = 0.01;
@@ -269,7 +276,11 @@ class SphinxDecoder {
     const int n = ps_get_n_frames(ps_);
     return n > 0 ? log_of(score) / n : 0;
   }
-  double log_of(int sphinx_log) const { return logmath_log_to_ln(ps_get_logmath(ps_), sphinx_log); }
+  /// A search score in natural log: PocketSphinx's search keeps its log scores (base 1.0001)
+  /// shifted right by 10 bits (SENSCR_SHIFT, not in its public headers).
+  double log_of(int sphinx_log) const {
+    return 1024.0 * logmath_log_to_ln(ps_get_logmath(ps_), sphinx_log);
+  }
 
  private:
   cmd_ln_t* config_ = nullptr;
@@ -408,11 +419,19 @@ inline std::pair<double, double> loud_silence(const Audio& a, const PhoneSequenc
 
 }  // namespace detail
 
-/// Forced alignment of transcripts with one loaded acoustic model and dictionary.
+/// Forced alignment of transcripts with one loaded acoustic model and dictionary. One aligner
+/// decodes one recording at a time; for several at once, give each thread its own aligner, all
+/// sharing one dictionary (load it once with PronunciationDictionary::load).
 class SpeechAligner {
  public:
-  explicit SpeechAligner(SpeechOptions o = {})
-      : o_(std::move(o)), dict_((o_.model.check(), PronunciationDictionary::load(o_.model.dict))) {
+  explicit SpeechAligner(SpeechOptions o = {}) : SpeechAligner(std::move(o), nullptr) {}
+  /// With a shared dictionary (nullptr: load the model's).
+  SpeechAligner(SpeechOptions o, std::shared_ptr<const PronunciationDictionary> dictionary)
+      : o_(std::move(o)), dict_(std::move(dictionary)) {
+    o_.model.check();
+    if (!dict_)
+      dict_ =
+          std::make_shared<PronunciationDictionary>(PronunciationDictionary::load(o_.model.dict));
     empty_dict_ = std::filesystem::temp_directory_path() / "coart-empty.dict";
     if (!std::filesystem::exists(empty_dict_)) std::ofstream(empty_dict_.string()).flush();
     decoder_.emplace(std::vector<std::string>{"-hmm",
@@ -441,7 +460,7 @@ class SpeechAligner {
                                               "/dev/null"});
   }
 
-  const PronunciationDictionary& dictionary() const { return dict_; }
+  const PronunciationDictionary& dictionary() const { return *dict_; }
 
   /// Align `text` (words separated by spaces or punctuation) to the audio. Throws Error naming
   /// an out-of-vocabulary word, or when the transcript does not fit the audio.
@@ -449,16 +468,18 @@ class SpeechAligner {
     detail::check_rate(audio);
     const auto words = transcript_words(text);
     if (words.empty()) throw OptionError("align: the transcript has no words");
+    std::vector<std::string> warnings;
     std::vector<const std::vector<std::vector<std::string>>*> prons;
     for (const auto& w : words) {
-      const auto* p = dict_.find(w);
+      const auto* p = dict_->find(w);
       if (!p) p = spelled(w);
       if (!p && !o_.unknown_words_as_phones)
         throw Error("align: the word '" + w + "' is not in the pronunciation dictionary (" +
-                    dict_.source() +
+                    dict_->source() +
                     "): spell it as it sounds, or add it to a copy of the dictionary");
-      if (!p && o_.warn)
-        o_.warn("'" + w + "' is not in the pronunciation dictionary: its phones are recognized");
+      if (!p)
+        warnings.push_back("'" + w +
+                           "' is not in the pronunciation dictionary: its phones are recognized");
       prons.push_back(p);
     }
     ps_decoder_t* ps = decoder_->get();
@@ -589,11 +610,21 @@ class SpeechAligner {
     if (o_.loud_silence_share > 0) {
       double share = 0;
       const auto [t0, t1] = detail::loud_silence(audio, r.phones, &share);
-      if (share >= o_.loud_silence_share)
-        throw Error("align: " + audio.source + ": the transcript does not fit the audio: " +
-                    detail::sci(t1 - t0) + " s of speech at " + detail::sci(t0) + ".." +
-                    detail::sci(t1) + " s is not in it");
+      if (share >= o_.loud_silence_share) {
+        char m[160];
+        std::snprintf(m, sizeof m,
+                      "%.2f s aligned as silence at %.2f..%.2f s is as loud as speech: words "
+                      "missing from the transcript?",
+                      t1 - t0, t0, t1);
+        if (o_.strict)
+          throw Error("align: " + audio.source + ": the transcript does not fit the audio: " + m +
+                      " (--strict)");
+        warnings.push_back(m);
+      }
     }
+    for (const auto& m : warnings)
+      if (o_.warn) o_.warn(m);
+    r.warnings = std::move(warnings);
     return r;
   }
 
@@ -605,7 +636,7 @@ class SpeechAligner {
     if (ws.empty()) return nullptr;
     std::vector<std::vector<std::string>> prons{{}};
     for (const auto& w : ws) {
-      const auto* p = dict_.find(w);
+      const auto* p = dict_->find(w);
       if (!p) return nullptr;
       std::vector<std::vector<std::string>> next;
       for (const auto& head : prons)
@@ -620,7 +651,7 @@ class SpeechAligner {
   }
 
   SpeechOptions o_;
-  PronunciationDictionary dict_;
+  std::shared_ptr<const PronunciationDictionary> dict_;
   std::unordered_map<std::string, std::vector<std::vector<std::string>>> spelled_;
   std::filesystem::path empty_dict_;
   std::optional<detail::SphinxDecoder> decoder_;
