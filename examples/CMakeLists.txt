@@ -102,6 +102,10 @@ if(COART_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/align_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_align.cmake)
   set_tests_properties(tool/align_animate_speech PROPERTIES LABELS tool)
+  add_test(NAME tool/align_batch
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/align_batch_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_align_batch.cmake)
+  set_tests_properties(tool/align_batch PROPERTIES LABELS tool)
   # the test rigs and a spoiled model for the tool tests
   add_executable(coart_make_test_rigs ${PROJECT_SOURCE_DIR}/test/make_test_rigs.cpp)
   target_link_libraries(coart_make_test_rigs PRIVATE coart_dev_lib coart_dev_flags)

@@ -510,8 +510,8 @@ Action add_align(CLI::App& app) {
                           ": unknown phone format (use .TextGrid, .lab or .json)");
       if (!compare->empty() && !std::filesystem::is_directory(*compare))
         throw OptionError("--compare " + *compare + ": several recordings compare with a folder");
-      make_output_folder(*out, "-o");
       auto items = in->gather(*out, *ext, "", "", *compare);
+      make_output_folder(*out, "-o");
       return run_batch(
           *in, std::move(items),
           [](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
@@ -613,9 +613,9 @@ Action add_animate(CLI::App& app) {
       throw OptionError("animate: give a speech recording (or several, a folder, or --list FILE)");
     if (in->batch()) {
       check_output_format("x" + *ext, *output);
+      auto items = in->gather(*out, *ext, *phones_out, ".TextGrid", "");
       make_output_folder(*out, "-o");
       if (!phones_out->empty()) make_output_folder(*phones_out, "--phones");
-      auto items = in->gather(*out, *ext, *phones_out, ".TextGrid", "");
       job->load_model(*model);
       return run_batch(
           *in, std::move(items),

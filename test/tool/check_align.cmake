@@ -63,7 +63,7 @@ endif()
 
 # bad input: a `coart:` error, exit 1, nothing written
 foreach(bad "notaudio|${mocha}.lab|--text|this|not an audio file"
-            "mismatch|${mocha}.wav|--text|this was|does not fit the audio"
+            "mismatch|${mocha}.wav|--text|this was --strict|does not fit the audio"
             "oov|${mocha}.wav|--text|this was eezee for us --strict-words|the word 'eezee' is not in")
   string(REPLACE "|" ";" f "${bad}")
   list(GET f 0 name)
@@ -74,6 +74,9 @@ foreach(bad "notaudio|${mocha}.lab|--text|this|not an audio file"
   if(text MATCHES " --strict-words$")
     string(REPLACE " --strict-words" "" text "${text}")
     set(extra --strict-words)
+  elseif(text MATCHES " --strict$")
+    string(REPLACE " --strict" "" text "${text}")
+    set(extra --strict)
   endif()
   execute_process(COMMAND ${COART} align ${in} --text "${text}" ${extra} -o ${OUT}/${name}.TextGrid
                   OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
@@ -81,3 +84,10 @@ foreach(bad "notaudio|${mocha}.lab|--text|this|not an audio file"
     message(FATAL_ERROR "${name}: rc ${rc}, stderr '${err}', expected '${expect}' and no output")
   endif()
 endforeach()
+
+# words missing, without --strict: aligned and written all the same, the warning names the stretch
+execute_process(COMMAND ${COART} align ${mocha}.wav --text "this was" -o ${OUT}/missing.TextGrid
+                OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc OR NOT EXISTS ${OUT}/missing.TextGrid OR NOT err MATCHES "coart: warning: 0\\.[0-9]+ s aligned as silence at [0-9.]+\\.\\.[0-9.]+ s is as loud as speech")
+  message(FATAL_ERROR "align with words missing: rc ${rc}, stderr '${err}'")
+endif()
