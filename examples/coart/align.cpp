@@ -215,6 +215,8 @@ struct SpeechInput {
       it.output = (fs::path(out_dir) / (stem + ext)).string();
       if (!phones_dir.empty())
         it.phones_output = (fs::path(phones_dir) / (stem + phones_ext)).string();
+      check_outputs_distinct({it.audio, it.transcript, it.reference},
+                             {it.output, it.phones_output});
       items.push_back(std::move(it));
     }
     return items;

@@ -76,6 +76,17 @@ if(rc OR NOT EXISTS ${OUT}/anim/fsew0_001.csv OR NOT EXISTS ${OUT}/anim-phones/2
   message(FATAL_ERROR "animate over a list: rc ${rc}: ${err}")
 endif()
 
+# the outputs would overwrite the transcripts beside the recordings: refused, nothing touched
+file(MAKE_DIRECTORY ${OUT}/same)
+file(COPY ${beat}.wav ${beat}.TextGrid DESTINATION ${OUT}/same)
+file(READ ${OUT}/same/2_scott_0_2_2_cut.TextGrid before)
+execute_process(COMMAND ${COART} align ${OUT}/same -o ${OUT}/same
+                OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
+file(READ ${OUT}/same/2_scott_0_2_2_cut.TextGrid after)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "refusing to overwrite" OR NOT before STREQUAL after)
+  message(FATAL_ERROR "batch output onto its transcript: rc ${rc}, stderr '${err}'")
+endif()
+
 # refused before any work: -o a file, --text with several, two recordings of one stem
 file(MAKE_DIRECTORY ${OUT}/other)
 file(COPY ${mocha}.wav DESTINATION ${OUT}/other)

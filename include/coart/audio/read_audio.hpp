@@ -115,7 +115,9 @@ inline Audio read_audio(const std::string& path, const AudioOptions& options = {
   std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> f(sf_open(path.c_str(), SFM_READ, &info), sf_close);
   if (!f) {
     const std::string why = sf_strerror(nullptr);
-    throw ParseError(Location{path}, "not an audio file libsndfile can read (" + why + ")");
+    throw ParseError(Location{path}, "not an audio file libsndfile can read (" + why +
+                                         "); convert other formats (m4a, mp4, ...) to WAV or FLAC "
+                                         "first, e.g. ffmpeg -i IN OUT.wav");
   }
   if (info.channels <= 0 || info.samplerate <= 0)
     throw ParseError(Location{path}, "audio header states " + std::to_string(info.channels) +
