@@ -104,7 +104,8 @@ struct SpeechInput {
         ->check(CLI::Range(1u, 256u));
   }
   bool batch() const {
-    return !list.empty() || audio.size() > 1 || (audio.size() == 1 && fs::is_directory(audio[0]));
+    return !list.empty() || !transcripts.empty() || audio.size() > 1 ||
+           (audio.size() == 1 && fs::is_directory(audio[0]));
   }
   SpeechOptions options() const {
     SpeechOptions o;
@@ -228,9 +229,12 @@ void make_output_folder(const std::string& dir, const char* option) {
   if (dir.empty())
     throw OptionError(std::string("several recordings: give ") + option + " FOLDER/");
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+  const std::string e = lower_extension(dir);
+  if ((fs::exists(dir, ec) && !fs::is_directory(dir, ec)) ||
+      (!fs::exists(dir, ec) && (e == ".textgrid" || e == ".lab" || e == ".json" || e == ".glb" ||
+                                e == ".csv" || e == ".tsv")))
     throw OptionError(std::string(option) + " " + dir +
-                      ": several recordings write into a folder, and this is a file");
+                      ": several recordings write into a folder (FOLDER/), not a file");
   fs::create_directories(dir, ec);
   if (ec) throw IoError(Location{dir}, "cannot create the output folder: " + ec.message());
 }

@@ -91,6 +91,7 @@ endif()
 file(MAKE_DIRECTORY ${OUT}/other)
 file(COPY ${mocha}.wav DESTINATION ${OUT}/other)
 foreach(bad "${OUT}/in/fsew0_001.wav|${OUT}/single.TextGrid|a file"
+            "${OUT}/in/fsew0_001.wav|${OUT}/d.TextGrid|a folder .FOLDER/., not a file"
             "${OUT}/in/fsew0_001.wav;--text;hello|${OUT}/d|not --text"
             "${OUT}/in/fsew0_001.wav;${OUT}/other/fsew0_001.wav|${OUT}/d|the same output")
   string(REPLACE "|" ";;" f "${bad}")
@@ -99,7 +100,7 @@ foreach(bad "${OUT}/in/fsew0_001.wav|${OUT}/single.TextGrid|a file"
   string(REGEX REPLACE "^.*\\|" "" expect "${bad}")
   execute_process(COMMAND ${COART} align ${args} ${OUT}/in/broken.wav -o ${o}
                   OUTPUT_QUIET ERROR_VARIABLE err RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 1 OR NOT err MATCHES "^coart: .*${expect}" OR EXISTS ${OUT}/d)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "^coart: .*${expect}" OR EXISTS ${OUT}/d OR EXISTS ${OUT}/d.TextGrid)
     message(FATAL_ERROR "refused batch '${bad}': rc ${rc}, stderr '${err}'")
   endif()
 endforeach()
