@@ -61,8 +61,13 @@ if(NOT w2 STREQUAL "easy")
   message(FATAL_ERROR "batch .json: third word '${w2}'")
 endif()
 execute_process(COMMAND ${COART} align --list ${OUT}/list.tsv -o ${OUT}/c/ --compare ${OUT}/ref
-                        --compare-words --json
+                        --compare-words --json --jobs 1
                 OUTPUT_VARIABLE s RESULT_VARIABLE rc)
+# one decoder aligned MOCHA first, then the cut: the same phones as the cut alone
+file(READ ${OUT}/c/2_scott_0_2_2_cut.TextGrid after_other)
+if(NOT one STREQUAL after_other)
+  message(FATAL_ERROR "the cut aligned differently after another recording")
+endif()
 string(JSON rw GET "${s}" per_file 1 compare reference_words)
 string(JSON w50 GET "${s}" per_file 1 compare within_50ms)
 if(rc OR NOT rw EQUAL 41 OR w50 LESS 0.9)

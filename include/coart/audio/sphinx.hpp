@@ -30,7 +30,9 @@
 #include <coart/phone/alignment.hpp>
 
 #include <pocketsphinx.h>
+#include <sphinxbase/ckd_alloc.h>
 #include <sphinxbase/err.h>
+#include <sphinxbase/fe.h>
 #include <sphinxbase/fsg_model.h>
 
 #include <algorithm>
@@ -262,10 +264,32 @@ class SphinxDecoder {
     }
     return out;
   }
+  /// Decode one whole utterance. Its features come from a front end of its own: the decoder's
+  /// front end keeps its noise estimate (-remove_noise) from one utterance to the next, so the
+  /// same recording would align a little differently after others; this way every recording
+  /// aligns as the first one of a fresh decoder does.
   void decode(const Audio& a) {
     const auto pcm = to_pcm16(a.samples.data(), a.samples.size());
+    std::unique_ptr<fe_t, int (*)(fe_t*)> fe(fe_init_auto_r(config_), fe_free);
+    if (!fe) throw Error("PocketSphinx: cannot set up the front end");
+    std::size_t n = pcm.size();
+    int32 frames = 0;
+    if (fe_process_frames(fe.get(), nullptr, &n, nullptr, &frames, nullptr) < 0)
+      throw Error("PocketSphinx: decoding failed");
+    std::unique_ptr<mfcc_t*, void (*)(void*)> cep(
+        static_cast<mfcc_t**>(ckd_calloc_2d(static_cast<std::size_t>(frames) + 1,
+                                            static_cast<std::size_t>(fe_get_output_size(fe.get())),
+                                            sizeof(mfcc_t))),
+        ckd_free_2d);
+    const int16* p = pcm.data();
+    n = pcm.size();
+    int32 tail = 0;
+    if (fe_start_utt(fe.get()) < 0 ||
+        fe_process_frames(fe.get(), &p, &n, cep.get(), &frames, nullptr) < 0 ||
+        fe_end_utt(fe.get(), cep.get()[frames], &tail) < 0)
+      throw Error("PocketSphinx: decoding failed");
     if (ps_start_utt(ps_) < 0) throw Error("PocketSphinx: cannot start the utterance");
-    if (ps_process_raw(ps_, pcm.data(), pcm.size(), FALSE, TRUE) < 0)
+    if (ps_process_cep(ps_, cep.get(), frames + tail, FALSE, TRUE) < 0)
       throw Error("PocketSphinx: decoding failed");
     if (ps_end_utt(ps_) < 0) throw Error("PocketSphinx: decoding failed");
   }
