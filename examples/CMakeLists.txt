@@ -110,6 +110,11 @@ if(COART_BUILD_TESTS)
                    -DDATA=${PROJECT_SOURCE_DIR}/test/data
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hostile_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_hostile.cmake)
   set_tests_properties(tool/hostile_input PROPERTIES LABELS tool)
+  add_test(NAME tool/hostile_bounds
+           COMMAND ${CMAKE_COMMAND} -DCOART=$<TARGET_FILE:coart_tool> -DMAKE_RIGS=$<TARGET_FILE:coart_make_test_rigs>
+                   -DDATA=${PROJECT_SOURCE_DIR}/test/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hostile_bounds_test -P ${PROJECT_SOURCE_DIR}/test/tool/check_hostile_bounds.cmake)
+  set_tests_properties(tool/hostile_bounds PROPERTIES LABELS tool COST 10)
   find_program(COART_NODE node)
   find_program(COART_CHROMIUM NAMES chromium chromium-browser)
   add_test(NAME tool/outputs_glb_say_report

@@ -3,23 +3,77 @@
 // "blink" of its own), oculus-visemes.glb (Ready Player Me's viseme targets) and unnamed.glb (the
 // same two meshes with no extras.targetNames). With a MODEL (degree 3, order 3, as the bundled one)
 // also DIR/renamed-phones.coart: that model with one phone renamed and a valid checksum, which
-// the tool must refuse (test/tool/check_hostile.cmake).
+// the tool must refuse (test/tool/check_hostile.cmake). With --hostile: DIR/deep-json.glb (a valid
+// rig whose JSON nests 100,000 arrays deep in an extras), DIR/empty-wide.npy and
+// DIR/empty-long.npy (shapes (0, 10^12) and (10^12, 0), no data), for
+// test/tool/check_hostile_bounds.cmake.
 #include "test_rigs.hpp"
 
 #include <coart/io/model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/model/model.hpp>
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <string>
+#include <string_view>
+
+namespace {
+/// A .glb of `json` and `bin` (each padded to 4 bytes).
+std::string glb_of(std::string json, std::string_view bin) {
+  while (json.size() % 4) json.push_back(' ');
+  std::string out("glTF", 4);
+  auto u32 = [&](std::uint32_t x) { out.append(reinterpret_cast<const char*>(&x), 4); };
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  u32(static_cast<std::uint32_t>(json.size()));
+  out.append("JSON", 4);
+  out += json;
+  u32(static_cast<std::uint32_t>(bin.size()));
+  out.append("BIN\0", 4);
+  out.append(bin);
+  return out;
+}
+
+/// A version 1.0 .npy header of `descr` and `shape` with no data.
+std::string empty_npy(const std::string& shape) {
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }";
+  while ((10 + header.size() + 1) % 64) header.push_back(' ');
+  header.push_back('\n');
+  std::string out("\x93NUMPY\x01\x00", 8);
+  out.push_back(static_cast<char>(header.size() & 0xff));
+  out.push_back(static_cast<char>(header.size() >> 8));
+  return out + header;
+}
+
+void write_hostile(const std::string& dir) {
+  const std::string rig = coart::test::make_rig(coart::test::arkit_two_meshes());
+  std::uint32_t json_len = 0;
+  std::memcpy(&json_len, rig.data() + 12, 4);
+  std::string json = rig.substr(20, json_len);
+  const std::string_view bin = std::string_view(rig).substr(20 + json_len + 8);
+  const std::size_t depth = 100000;
+  json.insert(1,
+              "\"extras\":{\"deep\":" + std::string(depth, '[') + std::string(depth, ']') + "},");
+  coart::write_file_atomically(dir + "/deep-json.glb", glb_of(json, bin));
+  coart::write_file_atomically(dir + "/empty-wide.npy", empty_npy("(0, 1000000000000)"));
+  coart::write_file_atomically(dir + "/empty-long.npy", empty_npy("(1000000000000, 0)"));
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2 && argc != 3) {
-    std::fprintf(stderr, "usage: make_test_rigs DIR [MODEL]\n");
+    std::fprintf(stderr, "usage: make_test_rigs DIR [MODEL|--hostile]\n");
     return 2;
   }
   try {
     const std::string dir = argv[1];
+    if (argc == 3 && std::string_view(argv[2]) == "--hostile") {
+      write_hostile(dir);
+      return 0;
+    }
     if (argc == 3) {
       using M = coart::Model<coart::Degree<3>, coart::MaxOrder<3>>;
       auto m = coart::model_from_bytes<M>(coart::detail::read_file(argv[2]), argv[2]);

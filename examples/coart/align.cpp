@@ -55,7 +55,9 @@ struct SpeechInput {
     const Audio a = read_audio(audio);
     SpeechOptions o;
     o.unknown_words_as_phones = !strict_words;
-    o.warn = [](const std::string& m) { std::fprintf(stderr, "coart: warning: %s\n", m.c_str()); };
+    o.warn = [](const std::string& m) {
+      std::fprintf(stderr, "coart: warning: %s\n", printable_message(m).c_str());
+    };
     const auto t0 = std::chrono::steady_clock::now();
     AudioAlignment r;
     if (!transcript.empty() || !text.empty()) {

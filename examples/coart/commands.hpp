@@ -16,6 +16,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace CLI {  // CLI/CLI.hpp in the files that add commands, not in every file of the tool
@@ -63,6 +64,28 @@ std::pair<double, double> parse_range(const std::string& r);
 /// The process id of a helper program the tool is running (Festival), or 0: a signal that ends
 /// the tool ends it too.
 extern volatile std::sig_atomic_t child_process;
+
+/// A private scratch folder: made by mkdtemp (a fresh, unpredictable name, mode 0700) in
+/// $TMPDIR, registered with its files' names for remove_output_temporaries() so a signal removes
+/// them, and removed with them by the destructor on every other path. Only the names given are
+/// expected in it.
+class ScratchFolder {
+ public:
+  explicit ScratchFolder(std::vector<std::string> files);
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  ~ScratchFolder();
+  /// The path of `name` inside the folder.
+  std::string operator/(const std::string& name) const { return dir_ + "/" + name; }
+
+ private:
+  std::string dir_;
+  std::vector<int> slots_;
+};
+
+/// Text from input files for the terminal, whole: control bytes other than newline and tab
+/// (an escape sequence, a carriage return) as \xNN.
+std::string terminal_text(std::string_view s);
 
 /// `s` safe in HTML text and attribute values (< > & " escaped).
 std::string html_escape(const std::string& s);

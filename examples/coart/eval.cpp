@@ -11,9 +11,7 @@
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/read.hpp>
 
-#include <unistd.h>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -238,8 +236,8 @@ Action add_cv(CLI::App& app) {
       span.emplace_back(a, b);
     }
     const int k = *by_take ? static_cast<int>(takes.size()) : *folds;
-    const std::string tmp = std::filesystem::temp_directory_path().string() + "/coart-cv-" +
-                            std::to_string(::getpid()) + ".coart";
+    const ScratchFolder scratch({"fold.coart"});  // each fold's model, private, always removed
+    const std::string tmp = scratch / "fold.coart";
     nlohmann::json rows = nlohmann::json::array();
     std::map<std::string, std::pair<double, double>> sums;  // method -> (sum se, sum corr*frames)
     double frames = 0;
@@ -291,7 +289,6 @@ Action add_cv(CLI::App& app) {
         rows.push_back(row);
       }
     }
-    std::filesystem::remove(tmp);
     progress_done();
     nlohmann::json mean = nlohmann::json::object();
     for (const auto& [name, s] : sums)

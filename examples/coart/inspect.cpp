@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -78,15 +79,29 @@ nlohmann::json inspect_mesh(const std::string& path) {
           {"triangles", m.triangles.rows()}};
 }
 
+/// A string from a file as the terminal shows it: control bytes as \xNN, a long one elided.
+std::string shown(const nlohmann::json& s) { return printable_message(s.get<std::string>()); }
+
+/// Whether a .json file is an alignment as `coart align -o .json` writes it (its "phones" near
+/// the start) rather than BEAT motion (its "names" first).
+bool is_alignment_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const auto phones = head.find("\"phones\""), names = head.find("\"names\"");
+  return phones != std::string::npos && (names == std::string::npos || phones < names);
+}
+
 void print_text(const nlohmann::json& j) {
-  std::printf("%s\n", j["file"].get<std::string>().c_str());
+  std::printf("%s\n", shown(j["file"]).c_str());
   std::printf("  kind      %s (%s)\n", j["kind"].get<std::string>().c_str(),
-              j["format"].get<std::string>().c_str());
+              shown(j["format"]).c_str());
   if (j["kind"] == "motion") {
     std::printf("  frames    %lld at %.6g fps, %.3f s\n", j["frames"].get<long long>(),
                 j["rate"].get<double>(), j["duration"].get<double>());
     std::string names;
-    for (const auto& c : j["channels"]) names += (names.empty() ? "" : " ") + c.get<std::string>();
+    for (const auto& c : j["channels"]) names += (names.empty() ? "" : " ") + shown(c);
     if (names.size() > 200) names = names.substr(0, 200) + " ...";
     std::printf("  channels  %lld: %s\n", j["channel_count"].get<long long>(), names.c_str());
     if (j["missing_values"].get<long long>() > 0)
@@ -99,10 +114,11 @@ void print_text(const nlohmann::json& j) {
     if (!j["first"].is_null())
       std::printf("  first     %s (label '%s') %.2f-%.2f s\n",
                   j["first"]["phone"].get<std::string>().c_str(),
-                  j["first"]["label"].get<std::string>().c_str(), j["first"]["start"].get<double>(),
+                  shown(j["first"]["label"]).c_str(), j["first"]["start"].get<double>(),
                   j["first"]["end"].get<double>());
     std::string unknown;
-    for (const auto& u : j["unknown_labels"]) unknown += " '" + u.get<std::string>() + "'";
+    for (const auto& u : j["unknown_labels"]) unknown += " '" + shown(u) + "'";
+    unknown = printable_message(unknown);
     std::printf("  unknown   %s\n", unknown.empty() ? "none" : unknown.c_str() + 1);
   } else {
     std::printf("  mesh      %lld vertices, %lld triangles\n", j["vertices"].get<long long>(),
@@ -134,7 +150,8 @@ Action add_inspect(CLI::App& app) {
         const auto ext = extension_of(f);
         if (equals_ci(ext, "obj"))
           j = inspect_mesh(f);
-        else if (file_kind(f) == FileKind::alignment)
+        else if (file_kind(f) == FileKind::alignment ||
+                 (equals_ci(ext, "json") && is_alignment_json(f)))
           j = inspect_alignment(f);
         else
           j = inspect_motion(f);

@@ -10,15 +10,18 @@
 
 #include <signal.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
 #include <vector>
 
 namespace {
-/// A signal that ends the tool (Ctrl-C, kill, a file-size limit) first removes the temporaries
-/// of the outputs being written (and ends a helper program the tool runs), then ends it as the
-/// signal would.
+/// A signal that ends the tool (Ctrl-C, kill, a closed pipe, a timer, a file-size limit) first
+/// removes the temporaries of the outputs being written (and ends a helper program the tool
+/// runs), then ends it as the signal would.
 extern "C" void remove_temporaries_and_die(int sig) {
   if (const pid_t child = coart::tool::child_process; child > 0) ::kill(child, SIGTERM);
   coart::remove_output_temporaries();
@@ -28,7 +31,8 @@ extern "C" void remove_temporaries_and_die(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXFSZ}) std::signal(sig, remove_temporaries_and_die);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2, SIGALRM, SIGXFSZ})
+    std::signal(sig, remove_temporaries_and_die);
   CLI::App app{
       "coart: learn compact speech co-articulation models from motion capture, and "
       "synthesize speech animation from timed phones and key shapes"};
@@ -50,11 +54,22 @@ int main(int argc, char** argv) {
                  coart::printable_message(e.what()).c_str());
     return 1;
   }
+  // what the command printed must reach standard output: a full disk or a closed stdout is an
+  // error, not exit 0
+  auto flushed = [](int rc) {
+    std::cout.flush();
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+      std::fprintf(stderr, "coart: cannot write to standard output: %s\n",
+                   errno ? std::strerror(errno) : "write failed");
+      return 1;
+    }
+    return rc;
+  };
   try {
     for (auto& action : actions)
-      if (int rc = action(); rc >= 0) return rc;
+      if (int rc = action(); rc >= 0) return flushed(rc);
     std::printf("%s", app.help().c_str());
-    return 0;
+    return flushed(0);
   } catch (const coart::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

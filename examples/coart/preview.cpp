@@ -46,11 +46,15 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-/// Text safe inside <script>...</script>: "</" becomes "<\/" (the same string in JSON and JS).
-std::string script_safe(std::string s) {
-  for (std::size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
-    s.replace(at, 2, "<\\/");
-  return s;
+/// JSON text safe inside <script>...</script>: `<`, `>` and `&` (which JSON has only inside
+/// strings) as \u003c, \u003e and \u0026, the same strings, so no `</script` or `<!--` from an
+/// input ends or hides the rest of the page.
+std::string script_safe(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (char c : s)
+    o += c == '<' ? "\\u003c" : c == '>' ? "\\u003e" : c == '&' ? "\\u0026" : std::string(1, c);
+  return o;
 }
 
 }  // namespace

@@ -20,6 +20,22 @@
 
 namespace coart::tool {
 
+std::string terminal_text(std::string_view s) {
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string o;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 32 && c != '\n' && c != '\t') || u == 127) {
+      o += "\\x";
+      o += hex[u >> 4];
+      o += hex[u & 15];
+    } else {
+      o += c;
+    }
+  }
+  return o;
+}
+
 std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -31,6 +47,8 @@ std::string html_escape(const std::string& s) {
       o += "&amp;";
     else if (c == '"')
       o += "&quot;";
+    else if (c == '\'')
+      o += "&#39;";
     else
       o += c;
   }

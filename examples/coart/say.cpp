@@ -21,6 +21,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -29,6 +30,22 @@
 namespace coart::tool {
 
 volatile std::sig_atomic_t child_process = 0;
+
+ScratchFolder::ScratchFolder(std::vector<std::string> files) {
+  std::string path = (std::filesystem::temp_directory_path() / "coart-XXXXXX").string();
+  if (!::mkdtemp(path.data()))
+    throw IoError(Location{path},
+                  std::string("cannot make a temporary folder: ") + std::strerror(errno));
+  dir_ = path;
+  slots_.push_back(register_output_temporary(dir_));
+  for (const auto& f : files) slots_.push_back(register_output_temporary(*this / f));
+}
+
+ScratchFolder::~ScratchFolder() {
+  for (int s : slots_) release_output_temporary(s);
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
 
 namespace {
 namespace fs = std::filesystem;
@@ -47,30 +64,12 @@ bool have_command(const char* name) {
   return std::system(("command -v " + std::string(name) + " >/dev/null 2>&1").c_str()) == 0;
 }
 
-/// The temporary folder of one `say`: every file Festival writes there is registered as an output
-/// temporary before it exists, so a signal (Ctrl-C, kill) removes them and the folder
-/// (remove_output_temporaries() removes the newest first), and the destructor on every other path.
-class SayFolder {
+/// The temporary folder of one `say`: every file Festival writes there.
+class SayFolder : public ScratchFolder {
  public:
-  static constexpr std::array<const char*, 5> files{"voices.scm", "say.scm", "batch.wav",
-                                                    "batch.segs", "speech.segs"};
-  SayFolder() : dir_(fs::temp_directory_path() / ("coart-say-" + std::to_string(::getpid()))) {
-    fs::create_directories(dir_);
-    slots_.push_back(register_output_temporary(dir_.string()));
-    for (const char* f : files) slots_.push_back(register_output_temporary((dir_ / f).string()));
-  }
-  SayFolder(const SayFolder&) = delete;
-  SayFolder& operator=(const SayFolder&) = delete;
-  ~SayFolder() {
-    for (int s : slots_) release_output_temporary(s);
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path operator/(const char* name) const { return dir_ / name; }
-
- private:
-  fs::path dir_;
-  std::vector<int> slots_;
+  SayFolder()
+      : ScratchFolder({"voices.scm", "say.scm", "batch.wav", "batch.segs", "speech.segs"}) {}
+  fs::path operator/(const char* name) const { return fs::path(ScratchFolder::operator/(name)); }
 };
 
 /// Run a Festival script (Festival's init file first: --script mode skips it). Each line it

@@ -97,10 +97,17 @@ CLI::Validator finite_non_negative() {
 }
 
 void add_max_frames(CLI::App* cmd, SynthJob& job) {
-  cmd->add_option("--max-frames", job.max_frames,
-                  "Refuse an animation of more frames (a guard against absurd phone times)")
+  // a double, so that 1e7 is read as docs/cli.md writes it; then a whole number of frames
+  cmd->add_option_function<double>(
+         "--max-frames",
+         [&job](double v) {
+           if (v != std::floor(v))
+             throw CLI::ValidationError("--max-frames", "expected a whole number of frames");
+           job.max_frames = static_cast<std::size_t>(v);
+         },
+         "Refuse an animation of more frames (a guard against absurd phone times)")
       ->check(finite_range(1, 1e12))
-      ->capture_default_str();
+      ->default_str(std::to_string(job.max_frames));
 }
 
 void check_model_phones(const ModelInfo& info, const std::string& path) {
@@ -187,7 +194,7 @@ void check_output_format(const std::string& path, const OutputOptions& o) {
 
 std::string animation_glb(const SynthResult& r, const OutputOptions& o) {
   const AnimatedRig rig = animation_rig(source_of(r), write_options("", o));
-  std::fprintf(stderr, "coart: %s", rig.plan.report().c_str());
+  std::fprintf(stderr, "coart: %s", terminal_text(rig.plan.report()).c_str());
   return rig.glb;
 }
 
@@ -195,10 +202,11 @@ nlohmann::json write_animation(OutputSet& out, const std::string& path, const Sy
                                const OutputOptions& o) {
   const AnimationWritten w =
       coart::write_animation(out, path, source_of(r), write_options(path, o));
-  if (!w.rig_report.empty()) std::fprintf(stderr, "coart: %s", w.rig_report.c_str());
+  if (!w.rig_report.empty()) std::fprintf(stderr, "coart: %s", terminal_text(w.rig_report).c_str());
   if (!w.dropped_channels.empty())
     std::fprintf(stderr, "coart: note: %s: %zu channels are no Live Link Face column: %s\n",
-                 path.c_str(), w.dropped_channels.size(), name_list(w.dropped_channels).c_str());
+                 printable_message(path).c_str(), w.dropped_channels.size(),
+                 printable_message(name_list(w.dropped_channels)).c_str());
   return w.summary;
 }
 

@@ -50,3 +50,17 @@ TEST_CASE("dump_json: names that are not UTF-8 are written with U+FFFD, not an e
   CHECK(coart::dump_json(j) == "{\"label\":\"a\xEF\xBF\xBD\"}");
   CHECK(coart::dump_json(nlohmann::json::array({1, 2}), 1) == "[\n 1,\n 2\n]");
 }
+
+TEST_CASE("parse_json: nesting deeper than max_json_depth is refused before parsing") {
+  const std::size_t d = coart::max_json_depth;
+  const std::string ok = std::string(d, '[') + std::string(d, ']');
+  CHECK(coart::parse_json(ok, "ok.json").is_array());
+  // brackets inside strings do not count
+  CHECK(coart::parse_json("[\"" + std::string(2 * d, '[') + "\\\"{\"]", "s.json").size() == 1);
+  const std::string deep = "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  CHECK_THROWS_WITH_AS(coart::parse_json(deep, "deep.json", 20),
+                       ("coart: deep.json: byte " + std::to_string(20 + 6 + d - 1) +
+                        ": JSON nested more than 512 levels deep")
+                           .c_str(),
+                       coart::ParseError);
+}

@@ -182,3 +182,18 @@ TEST_CASE("npy: a 2-D array as motion, channels c00.., 30 fps by default") {
   CHECK(wide.channels.front() == "c000");
   CHECK(wide.channels.back() == "c100");
 }
+
+TEST_CASE("npy: an empty array's dimensions are bounded; motion needs frames and channels") {
+  const auto wide = npy("<f8", false, "(0, 1000000000000)", "");
+  const auto long_ = npy("<f8", false, "(1000000000000, 0)", "");
+  CHECK_THROWS_WITH_AS(coart::parse_npy(wide, "wide.npy"),
+                       "coart: wide.npy: byte 10: shape (0, 1000000000000) <f8: an empty array "
+                       "with a dimension above 1048576",
+                       coart::ParseError);
+  CHECK_THROWS_AS(coart::parse_npy(long_, "long.npy"), coart::ParseError);
+  CHECK(coart::parse_npy(npy("<f8", false, "(0, 5)", ""), "e.npy").values.empty());
+  CHECK_THROWS_WITH_AS(coart::parse_npy_motion(npy("<f8", false, "(0, 5)", ""), "e.npy"),
+                       "coart: e.npy: no motion: (0, 5) <f8 has no frames", coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::parse_npy_motion(npy("<f8", false, "(7, 0)", ""), "e.npy"),
+                       "coart: e.npy: no motion: (7, 0) <f8 has no channels", coart::ParseError);
+}

@@ -7,6 +7,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 namespace {
 const std::string npz_take = coart_test::data_path("beat2-scott-2/2_scott_0_1_1_head.npz");
@@ -182,4 +184,38 @@ TEST_CASE("npz: the FLAME jaw (radians) survives the PCA beside the expressions 
   CHECK(kept(balanced) > 0.99);
   CHECK(raw.covered() >= 0.975);
   CHECK(raw.covered() <= 1);
+}
+
+TEST_CASE("npz: what an archive inflates to is capped (100x its size + 1 MiB, or the variable)") {
+  // 8 MB of zeros deflate to some 8 KB: far more than 100 times the archive plus 1 MiB
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "coart-test-bomb.npz").string();
+  std::string npy = "\x93NUMPY\x01";
+  npy += '\0';
+  std::string dict = "{'descr': '|u1', 'fortran_order': False, 'shape': (8000000, 1), }";
+  while ((10 + dict.size() + 1) % 64) dict += ' ';
+  dict += '\n';
+  npy += static_cast<char>(dict.size() & 0xff);
+  npy += static_cast<char>(dict.size() >> 8);
+  npy += dict + std::string(8'000'000, '\0');
+  int err = 0;
+  zip_t* z = zip_open(path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
+  REQUIRE(z);
+  zip_source_t* s = zip_source_buffer(z, npy.data(), npy.size(), 0);
+  REQUIRE(zip_file_add(z, "zeros.npy", s, 0) >= 0);
+  REQUIRE(zip_close(z) == 0);
+  const std::string bytes = coart::read_file(path);
+  CHECK(bytes.size() < 60'000);
+  try {
+    coart::parse_npz(bytes, "bomb.npz");
+    FAIL("no error");
+  } catch (const coart::ParseError& e) {
+    CHECK(std::string(e.what()).rfind(
+              "coart: bomb.npz/zeros.npy: the archive inflates to more than ", 0) == 0);
+    CHECK(std::string(e.what()).find("COART_NPZ_MAX_BYTES") != std::string::npos);
+  }
+  ::setenv("COART_NPZ_MAX_BYTES", "10000000", 1);
+  CHECK(coart::parse_npz(bytes, "bomb.npz").find("zeros")->shape[0] == 8'000'000);
+  ::unsetenv("COART_NPZ_MAX_BYTES");
+  std::filesystem::remove(path);
 }

@@ -8,6 +8,8 @@
 
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -166,4 +168,37 @@ TEST_CASE("target_key: rig spellings of one ARKit name compare equal, others do 
   CHECK(coart::target_key("viseme_ih") == coart::target_key("viseme_I"));
   CHECK(coart::target_key("viseme_ou") == "visemeu");
   CHECK(coart::target_key("L") == "l");  // too short to be a side
+}
+
+TEST_CASE(
+    "OutputSet: a FIFO, a directory or a read-only file is refused; a link's target written") {
+  const fs::path d = fresh_dir("special");
+  const std::string fifo = (d / "f.csv").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH_AS(
+      coart::write_file_atomically(fifo, "x"),
+      ("coart: " + fifo +
+       ": is not a regular file (a device, FIFO or socket): refusing to replace it")
+          .c_str(),
+      coart::IoError);
+  CHECK(fs::is_fifo(fifo));
+  fs::create_directory(d / "dir.csv");
+  CHECK_THROWS_WITH_AS(coart::write_file_atomically((d / "dir.csv").string(), "x"),
+                       doctest::Contains("is a directory"), coart::IoError);
+  const fs::path ro = d / "ro.csv";
+  coart::write_file_atomically(ro.string(), "old");
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  CHECK_THROWS_WITH_AS(coart::write_file_atomically(ro.string(), "new"),
+                       doctest::Contains("is read-only: refusing to replace it"), coart::IoError);
+  CHECK(slurp(ro) == "old");
+  coart::write_file_atomically((d / "real.csv").string(), "old");
+  fs::create_symlink(d / "real.csv", d / "link.csv");
+  coart::write_file_atomically((d / "link.csv").string(), "new");
+  CHECK(fs::is_symlink(d / "link.csv"));
+  CHECK(slurp(d / "real.csv") == "new");
+  fs::create_symlink(d / "missing.csv", d / "dangling.csv");
+  CHECK_THROWS_WITH_AS(coart::write_file_atomically((d / "dangling.csv").string(), "x"),
+                       doctest::Contains("a symbolic link to a missing file"), coart::IoError);
+  CHECK(temporaries_in(d) == 0);
+  fs::remove_all(d);
 }

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 
 TEST_CASE("read_alignment reads the JSON alignment coart align writes") {
@@ -21,4 +23,41 @@ TEST_CASE("read_alignment reads the JSON alignment coart align writes") {
   CHECK_THROWS_WITH_AS(coart::read_alignment(path), doctest::Contains("no \"phones\""),
                        coart::ParseError);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("read_file: only regular files; a FIFO is refused instead of blocking") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "coart_read_fifo";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fifo = (dir / "phones.lab").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH_AS(
+      coart::read_alignment(fifo),
+      ("coart: " + fifo + ": is not a regular file (a FIFO, a device or a socket)").c_str(),
+      coart::IoError);
+  CHECK_THROWS_AS(coart::read_file("/dev/zero"), coart::IoError);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("read_alignment: a UTF-8 byte-order mark is skipped; a line without a label is refused") {
+  const auto path = (std::filesystem::temp_directory_path() / "coart_read_bom.lab").string();
+  coart::write_file_atomically(path,
+                               "\xEF\xBB\xBF"
+                               "0 0.5 sil\n0.5 1 AA\n");
+  const coart::PhoneSequence s = coart::read_alignment(path);
+  REQUIRE(s.phones.size() == 2);
+  CHECK(s.phones[1].id == *coart::PhoneSet::arpabet().find("AA"));
+  coart::write_file_atomically(path, "0 0.5 sil\n0.5 1\n");
+  CHECK_THROWS_WITH_AS(coart::read_alignment(path),
+                       ("coart: " + path + ":2: expected 'start end label', found '0.5 1'").c_str(),
+                       coart::ParseError);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("readers refuse a channel name given twice (BEAT JSON, TRC, as the CSV reader)") {
+  CHECK_THROWS_WITH_AS(coart::parse_beat_json(R"({"names": ["jawOpen", "mouthClose", "jawOpen"],
+        "frames": [{"weights": [0, 1, 0], "time": 0}, {"weights": [1, 0, 1], "time": 0.1}]})",
+                                              "dup.json"),
+                       "coart: dup.json: channel 'jawOpen' appears twice", coart::ParseError);
 }

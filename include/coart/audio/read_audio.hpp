@@ -9,8 +9,10 @@
 /// second; sample i is at time i / rate.
 ///
 /// Bad input is a coart::ParseError naming the file: not audio, truncated (fewer frames than the
-/// header states), silent (peak below AudioOptions::silence_peak, e.g. all zeros), or shorter
-/// than AudioOptions::min_duration.
+/// header states), silent (peak below AudioOptions::silence_peak, e.g. all zeros), shorter
+/// than AudioOptions::min_duration or longer than AudioOptions::max_duration (one hour by
+/// default: refused from the header before decoding, or as soon as decoding passes it), or not
+/// a regular file (a FIFO, a device).
 ///
 /// Example:
 ///     coart::Audio a = coart::read_audio("speech.flac");      // mono, 16 kHz
@@ -24,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +45,7 @@ struct Audio {
 struct AudioOptions {
   double rate = 16000;         ///< resample to this rate; 0 = keep the file's
   double min_duration = 0.1;   ///< seconds; shorter is an error
+  double max_duration = 3600;  ///< seconds; longer is an error (memory and time grow with it)
   double silence_peak = 1e-3;  ///< peak |sample| at or below this is "silent" (an error)
   int converter = SRC_SINC_MEDIUM_QUALITY;  ///< libsamplerate converter
 };
@@ -89,7 +93,9 @@ inline std::vector<float> resample_audio(const std::vector<float>& in, double fr
   d.output_frames = static_cast<long>(out.size());
   d.src_ratio = ratio;
   if (int e = src_simple(&d, converter, 1); e != 0)
-    throw Error(std::string("resample: ") + src_strerror(e));
+    throw OptionError("cannot resample " + std::to_string(std::lround(from)) + " Hz audio to " +
+                      std::to_string(std::lround(to)) + " Hz (libsamplerate error " +
+                      std::to_string(e) + ")");
   out.resize(static_cast<std::size_t>(d.output_frames_gen));
   return out;
 }
@@ -111,6 +117,9 @@ inline void check_audio(const Audio& a, const AudioOptions& o = {}) {
 /// Read an audio file, down-mix to mono, resample to options.rate. Throws ParseError naming the
 /// file for anything that is not usable speech audio.
 inline Audio read_audio(const std::string& path, const AudioOptions& options = {}) {
+  if (std::error_code ec;
+      std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw IoError(Location{path}, "is not a regular file (a directory, a FIFO or a device)");
   SF_INFO info{};
   std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> f(sf_open(path.c_str(), SFM_READ, &info), sf_close);
   if (!f) {
@@ -125,6 +134,14 @@ inline Audio read_audio(const std::string& path, const AudioOptions& options = {
   a.format = detail::sndfile_format_name(info.format) + ", " + std::to_string(info.samplerate) +
              " Hz, " + std::to_string(info.channels) +
              (info.channels == 1 ? " channel" : " channels");
+  const double max_frames = options.max_duration * info.samplerate;
+  auto too_long = [&](double seconds) {
+    return ParseError(Location{path}, "audio of " + std::to_string(std::lround(seconds)) +
+                                          " s is longer than the limit of " +
+                                          std::to_string(std::lround(options.max_duration)) + " s");
+  };
+  if (info.frames != SF_COUNT_MAX && static_cast<double>(info.frames) > max_frames)
+    throw too_long(static_cast<double>(info.frames) / info.samplerate);
   const auto ch = static_cast<std::size_t>(info.channels);
   std::vector<float> buf(4096 * ch);
   std::vector<float> mono;
@@ -133,6 +150,9 @@ inline Audio read_audio(const std::string& path, const AudioOptions& options = {
   for (;;) {
     const sf_count_t n = sf_readf_float(f.get(), buf.data(), 4096);
     if (n <= 0) break;
+    if (static_cast<double>(mono.size() + static_cast<std::size_t>(n)) > max_frames)
+      throw too_long(static_cast<double>(mono.size() + static_cast<std::size_t>(n)) /
+                     info.samplerate);
     for (sf_count_t i = 0; i < n; ++i) {
       float s = 0;
       for (std::size_t c = 0; c < ch; ++c) s += buf[static_cast<std::size_t>(i) * ch + c];
@@ -162,6 +182,10 @@ inline Audio read_audio(const std::string& path, const AudioOptions& options = {
   for (float& v : mono)
     if (!std::isfinite(v)) v = 0;
   a.rate = info.samplerate;
+  if (options.rate > 0 && (options.rate > 256 * a.rate || a.rate > 256 * options.rate))
+    throw ParseError(Location{path}, "a sample rate of " + std::to_string(info.samplerate) +
+                                         " Hz cannot be resampled to " +
+                                         std::to_string(std::lround(options.rate)) + " Hz");
   if (options.rate > 0 && options.rate != a.rate) {
     mono = resample_audio(mono, a.rate, options.rate, options.converter);
     a.rate = options.rate;

@@ -320,11 +320,8 @@ inline PhoneSequence finish_phones(std::vector<LabelInterval> iv, const std::str
 }
 
 inline std::vector<std::string> recognizer_args(const SpeechOptions& o, bool live) {
-  static const std::filesystem::path empty = [] {
-    auto p = std::filesystem::temp_directory_path() / "coart-empty.dict";
-    if (!std::filesystem::exists(p)) std::ofstream(p.string()).flush();
-    return p;
-  }();
+  // the empty dictionary PocketSphinx requires: the null device, so no file is shared in $TMPDIR
+  static const std::filesystem::path empty = "/dev/null";
   std::vector<std::string> a{"-hmm",
                              o.model.hmm,
                              "-dict",
@@ -413,8 +410,7 @@ class SpeechAligner {
  public:
   explicit SpeechAligner(SpeechOptions o = {})
       : o_(std::move(o)), dict_((o_.model.check(), PronunciationDictionary::load(o_.model.dict))) {
-    empty_dict_ = std::filesystem::temp_directory_path() / "coart-empty.dict";
-    if (!std::filesystem::exists(empty_dict_)) std::ofstream(empty_dict_.string()).flush();
+    empty_dict_ = "/dev/null";  // the empty dictionary PocketSphinx requires, shared with no one
     decoder_.emplace(std::vector<std::string>{"-hmm",
                                               o_.model.hmm,
                                               "-dict",

@@ -20,10 +20,30 @@
 
 namespace coart::detail {
 
+/// The deepest nesting of arrays and objects parse_json() accepts: writing JSON back out
+/// (nlohmann's dump) recurses once per level, so a deeper document could exhaust the stack.
+inline constexpr std::size_t max_json_depth = 512;
+
 /// JSON text -> value; any defect is a ParseError naming `source` and the byte (counted from
-/// `offset`, where the text starts in the file).
+/// `offset`, where the text starts in the file). Nesting deeper than max_json_depth is refused
+/// before parsing.
 inline nlohmann::json parse_json(std::string_view text, const std::string& source,
                                  std::size_t offset = 0) {
+  std::size_t depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {  // skip the string, escapes included
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_json_depth)
+        throw ParseError(
+            Location::at_byte(source, offset + i),
+            "JSON nested more than " + std::to_string(max_json_depth) + " levels deep");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {

@@ -30,6 +30,9 @@
 
 namespace coart {
 
+/// The deepest nesting of arrays and objects parse_json() accepts (512): deeper is refused before
+/// parsing, since writing the value back out recurses once per level.
+using detail::max_json_depth;
 /// JSON text -> value; any defect is a ParseError naming `source` and the byte (counted from
 /// `offset`, where the text starts in the file).
 using detail::parse_json;

@@ -31,6 +31,7 @@ struct LabelFileOptions {
 
 inline PhoneSequence parse_label_file(std::string_view text, const std::string& source,
                                       const LabelFileOptions& options = {}) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   struct Row {
     std::vector<std::string_view> f;
     std::size_t line;
@@ -89,8 +90,12 @@ inline PhoneSequence parse_label_file(std::string_view text, const std::string& 
       iv.label = r.f.size() >= 3 ? std::string(r.f[2]) : std::string();
       prev_end = iv.end;
     } else {
-      if (r.f.size() < 2)
-        throw ParseError(where, "expected 'start end label', found " + detail::quoted(r.f[0]));
+      if (r.f.size() < 3) {  // a missing label is not silence
+        const std::string_view fields(
+            r.f.front().data(),
+            static_cast<std::size_t>(r.f.back().data() + r.f.back().size() - r.f.front().data()));
+        throw ParseError(where, "expected 'start end label', found " + detail::quoted(fields));
+      }
       const double scale = layout == LabelLayout::htk ? 1e-7 : 1.0;
       iv.start = scale * detail::parse_double(r.f[0], where, "a start time");
       iv.end = scale * detail::parse_double(r.f[1], where, "an end time");
@@ -113,6 +118,7 @@ inline PhoneSequence read_label_file(const std::string& path,
 /// script writes it (`coart say`). Lines starting with `;` are comments.
 inline PhoneSequence parse_festival_segments(std::string_view text, const std::string& source,
                                              const AlignmentOptions& options = {}) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
   std::vector<LabelInterval> intervals;
   detail::LineCursor lines(text);
   std::string_view line;

@@ -11,7 +11,9 @@
 /// Handled dtypes, little-endian (`<`), big-endian (`>`), native (`=`) or byte-order-free (`|`):
 /// `b1` (bool), `i1 i2 i4 i8`, `u1 u2 u4 u8`, `f2 f4 f8`, and the strings `U<n>` (UTF-32,
 /// returned as UTF-8) and `S<n>` (bytes). Structured, complex and object (pickled) arrays are
-/// refused. A shape whose data does not fit the bytes given is an error before any allocation.
+/// refused. A shape whose data does not fit the bytes given is an error before any allocation;
+/// so is, in an array of no items (a zero in its shape), a dimension above
+/// npy_max_empty_dimension (2^20), which nothing would bound otherwise.
 ///
 ///     NpyArray::values: prod(shape) numbers in C order (int64 beyond 2^53 loses precision);
 ///     NpyArray::strings: prod(shape) strings for U and S dtypes; shape {} = 0-d (one item)
@@ -68,6 +70,9 @@ struct NpyArray {
     return s + ") " + descr;
   }
 };
+
+/// The largest dimension parse_npy() accepts in an array of no items (shape (0, 10^12)).
+inline constexpr std::size_t npy_max_empty_dimension = std::size_t(1) << 20;
 
 namespace detail {
 
@@ -295,6 +300,11 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
     count *= dim;
   }
   if (count > max / a.item_size) throw ParseError(at_descr, "shape " + a.describe() + " overflows");
+  if (count == 0)
+    for (auto dim : a.shape)
+      if (dim > npy_max_empty_dimension)
+        throw ParseError(at_descr, "shape " + a.describe() + ": an empty array with a dimension " +
+                                       "above " + std::to_string(npy_max_empty_dimension));
   const std::size_t offset = start + header_len, have = data.size() - offset;
   if (count * a.item_size != have)
     throw ParseError(Location::at_byte(source, offset),
@@ -347,6 +357,9 @@ inline MotionTrack npy_motion(const NpyArray& a, double fps, const std::string& 
   if (!(fps > 0) || !std::isfinite(fps))
     throw OptionError("NPY motion: the frame rate must be positive, not " + std::to_string(fps));
   const std::size_t n = a.shape[0], c = a.shape[1];
+  if (n == 0 || c == 0)
+    throw ParseError(Location{source},
+                     "no motion: " + a.describe() + " has no " + (n == 0 ? "frames" : "channels"));
   MotionTrack t;
   t.source = source;
   t.rate = fps;

@@ -17,7 +17,10 @@
 /// A plain `.npy` (frames, channels) is accepted by read_npz_motion too (see npy.hpp).
 ///
 /// Bounded: an entry whose declared size exceeds what its compressed bytes can inflate to is
-/// refused before allocating.
+/// refused before allocating, and so are entries that together inflate to more than
+/// npz_max_inflated(): 100 times the archive plus 1 MiB, and 1 GiB at most, unless the
+/// environment variable COART_NPZ_MAX_BYTES sets another limit (in bytes). Two entries of one
+/// name are refused.
 ///
 /// Example:
 ///     auto m = coart::read_npz_motion("2_scott_0_1_1_head.npz");  // 1200 frames x 103, 30 fps
@@ -31,7 +34,10 @@
 
 #include <zip.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <utility>
@@ -57,6 +63,17 @@ struct NpzArchive {
     return s;
   }
 };
+
+/// The most parse_npz() inflates from an archive of `archive_bytes`: COART_NPZ_MAX_BYTES when
+/// the environment sets it (a whole number of bytes), else min(100 x archive + 1 MiB, 1 GiB).
+inline std::uint64_t npz_max_inflated(std::uint64_t archive_bytes) {
+  if (const char* e = std::getenv("COART_NPZ_MAX_BYTES"); e && *e) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(e, &end, 10);
+    if (*end == '\0') return v;
+  }
+  return std::min<std::uint64_t>(archive_bytes * 100 + (1u << 20), std::uint64_t(1) << 30);
+}
 
 namespace detail {
 struct ZipDiscard {
@@ -101,6 +118,8 @@ inline NpzArchive parse_npz(std::string_view data, const std::string& source) {
   NpzArchive out;
   out.source = source;
   const zip_int64_t entries = zip_get_num_entries(z.get(), 0);
+  const std::uint64_t limit = npz_max_inflated(data.size());
+  std::uint64_t inflated = 0;
   for (zip_int64_t i = 0; i < entries; ++i) {
     const auto index = static_cast<zip_uint64_t>(i);
     zip_stat_t st;
@@ -118,6 +137,14 @@ inline NpzArchive parse_npz(std::string_view data, const std::string& source) {
       throw ParseError(Location{where}, "declared size " + std::to_string(st.size) +
                                             " bytes exceeds what the archive can hold (" +
                                             std::to_string(st.comp_size) + " bytes compressed)");
+    inflated += st.size;
+    if (inflated > limit)
+      throw ParseError(Location{where}, "the archive inflates to more than " +
+                                            std::to_string(limit) + " bytes, the limit for a " +
+                                            std::to_string(data.size()) +
+                                            "-byte .npz (set COART_NPZ_MAX_BYTES to raise it)");
+    if (out.find(std::string_view(name).substr(0, name.size() - 4)))
+      throw ParseError(Location{where}, "appears twice in the archive");
     std::unique_ptr<zip_file_t, detail::ZipFileClose> f(zip_fopen_index(z.get(), index, 0));
     if (!f)
       throw ParseError(Location{where},

@@ -103,9 +103,7 @@ class OutputSet {
   void add_written(const std::string& path, Writer&& write) {
     for (const auto& p : pending_)
       if (p.path == path) throw IoError(Location{path}, "is given as two outputs");
-    const std::filesystem::path target(path);
-    if (std::error_code ec; std::filesystem::is_directory(target, ec))
-      throw IoError(Location{path}, "is a directory");
+    const std::filesystem::path target = output_target(path);
     static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
     std::random_device rd;
     std::FILE* f = nullptr;
@@ -118,7 +116,7 @@ class OutputSet {
       if (!f && errno != EEXIST) break;
     }
     if (!f) throw IoError(Location{path}, "cannot open for writing");
-    pending_.push_back({path, tmp, register_output_temporary(tmp)});
+    pending_.push_back({path, target.string(), tmp, register_output_temporary(tmp)});
     bool ok = false;
     try {
       ok = write(f);
@@ -132,7 +130,7 @@ class OutputSet {
   /// Rename every temporary onto its target.
   void commit() {
     for (auto& p : pending_) {
-      if (std::rename(p.tmp.c_str(), p.path.c_str()) != 0)
+      if (std::rename(p.tmp.c_str(), p.target.c_str()) != 0)
         throw IoError(Location{p.path}, "cannot rename the finished temporary file onto it");
       release_output_temporary(p.slot);
       p.slot = -1;
@@ -143,10 +141,35 @@ class OutputSet {
 
  private:
   struct Pending {
-    std::string path, tmp;
+    std::string path, target, tmp;  ///< as given, the file replaced (a link's target), temporary
     int slot = -1;
   };
   std::vector<Pending> pending_;
+
+  /// The file an output replaces: `path`, or the file a symbolic link at `path` points to. A
+  /// directory, a device, a FIFO, a socket or a read-only file is refused (IoError), never
+  /// replaced.
+  static std::filesystem::path output_target(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path target(path);
+    if (fs::is_symlink(fs::symlink_status(target, ec))) {
+      target = fs::canonical(target, ec);
+      if (ec) throw IoError(Location{path}, "is a symbolic link to a missing file");
+    }
+    const fs::file_status st = fs::status(target, ec);
+    if (!fs::exists(st)) return target;
+    if (fs::is_directory(st)) throw IoError(Location{path}, "is a directory");
+    if (!fs::is_regular_file(st))
+      throw IoError(Location{path},
+                    "is not a regular file (a device, FIFO or socket): refusing "
+                    "to replace it");
+    constexpr auto writable =
+        fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+    if ((st.permissions() & writable) == fs::perms::none)
+      throw IoError(Location{path}, "is read-only: refusing to replace it");
+    return target;
+  }
 };
 
 /// Write `bytes` to `path` through a temporary file and a rename (a one-file OutputSet). Throws

@@ -95,6 +95,7 @@ template <class = void>
 PhoneSequence read_alignment(const std::string& path, const AlignmentOptions& options = {}) {
   const auto ext = detail::extension_of(path);
   std::string data = detail::read_file(path);
+  if (data.rfind("\xEF\xBB\xBF", 0) == 0) data.erase(0, 3);  // a UTF-8 byte-order mark
   if (detail::equals_ci(ext, "json")) return parse_alignment_json(data, path, options);
   const std::string head = detail::to_utf8(data.substr(0, 256 & ~std::size_t(1)), path);
   if (detail::equals_ci(ext, "textgrid") || head.find("ooTextFile") != std::string::npos) {

@@ -146,8 +146,9 @@ DominanceFitResult fit_dominance_thin(const std::vector<BlendPiece>& pieces, con
     set_keys();
     auto unpack_shared = [&](const Eigen::VectorXd& x) {
       Dominance d = shared;
-      d.theta = {std::exp(x[0])};
-      d.c = {std::exp(x[1])};
+      // within the ranges a model file loads (degenerate data drives them to the ends)
+      d.theta = {std::clamp(std::exp(x[0]), Dominance::theta_min, Dominance::theta_max)};
+      d.c = {std::clamp(std::exp(x[1]), Dominance::c_min, Dominance::c_max)};
       return d;
     };
     Eigen::VectorXd x(2);
@@ -186,10 +187,13 @@ DominanceFitResult fit_dominance_thin(const std::vector<BlendPiece>& pieces, con
       at += m;
       return v;
     };
-    auto ex = [](double y) { return std::exp(std::clamp(y, -20.0, 20.0)); };
-    if (n_alpha) d.alpha = take(n_alpha, ex);
-    d.theta = take(n_theta, ex);
-    d.c = take(n_c, ex);
+    auto ex = [](double lo, double hi) {  // within the ranges a model file loads
+      return
+          [lo, hi](double y) { return std::clamp(std::exp(std::clamp(y, -20.0, 20.0)), lo, hi); };
+    };
+    if (n_alpha) d.alpha = take(n_alpha, ex(Dominance::alpha_min, Dominance::alpha_max));
+    d.theta = take(n_theta, ex(Dominance::theta_min, Dominance::theta_max));
+    d.c = take(n_c, ex(Dominance::c_min, Dominance::c_max));
     if (n_timing) d.timing = take(n_timing, [](double y) { return 1 / (1 + std::exp(-y)); });
     if (n_under) d.undershoot = take(n_under, [](double y) { return std::clamp(y, -4.0, 4.0); });
     return d;

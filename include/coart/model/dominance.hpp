@@ -59,6 +59,10 @@ struct Dominance {
   double reference_duration = 0.1;  ///< s, where the undershoot gain is 1
   double window = 1.0;              ///< s
 
+  /// The ranges validate() accepts (and a model file loads); the fitter keeps within them.
+  static constexpr double alpha_min = 1e-6, alpha_max = 1e6, theta_min = 1e-3, theta_max = 1e4,
+                          c_min = 0.05, c_max = 10;
+
   /// One value for every class, targets at the midpoints, no undershoot: the classic baseline.
   bool shared() const {
     return alpha.size() <= 1 && theta.size() <= 1 && c.size() <= 1 && timing.empty() &&
@@ -131,9 +135,9 @@ struct Dominance {
           throw OptionError(what + ": " + name + " must lie in [" + std::to_string(lo) + ", " +
                             std::to_string(hi) + "]");
     };
-    check(alpha, "alpha", false, classes, 1e-6, 1e6);
-    check(theta, "theta", false, classes, 1e-3, 1e4);
-    check(c, "c", false, classes, 0.05, 10);
+    check(alpha, "alpha", false, classes, alpha_min, alpha_max);
+    check(theta, "theta", false, classes, theta_min, theta_max);
+    check(c, "c", false, classes, c_min, c_max);
     check(timing, "timing", true, classes, 0, 1);
     check(undershoot, "undershoot", true, 2, -4, 4);
     if (!undershoot.empty() && undershoot.size() != 2)

@@ -78,6 +78,10 @@ struct MotionTrack {
     if (static_cast<Eigen::Index>(channels.size()) != values.cols())
       throw DimensionError(source + ": " + std::to_string(channels.size()) + " channel names for " +
                            std::to_string(values.cols()) + " channels");
+    std::vector<std::string_view> names(channels.begin(), channels.end());
+    std::sort(names.begin(), names.end());
+    if (const auto d = std::adjacent_find(names.begin(), names.end()); d != names.end())
+      throw ParseError(Location{source}, "channel '" + std::string(*d) + "' appears twice");
     for (std::size_t i = 0; i < times.size(); ++i) {
       if (!std::isfinite(times[i]))
         throw ParseError(Location{source}, "frame " + std::to_string(i) + " has a non-finite time");
