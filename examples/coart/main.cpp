@@ -16,6 +16,8 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <string>
 #include <vector>
 
 namespace {
@@ -49,9 +51,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // the tool's own form: "coart: ..." and exit 1, as for every other error
-    std::fprintf(stderr, "coart: %s\nRun with --help for more information.\n",
-                 coart::printable_message(e.what()).c_str());
+    // the tool's own form: "coart: ..." and exit 1, as for every other error; a coart error
+    // raised while an option was read (a file it names) says "coart: " once, and no --help
+    std::string m = e.what();
+    bool from_coart = false;
+    for (std::size_t at; (at = m.find("coart: ")) != std::string::npos; from_coart = true)
+      m.erase(at, 7);
+    std::fprintf(stderr, "coart: %s\n%s", coart::printable_message(m).c_str(),
+                 from_coart ? "" : "Run with --help for more information.\n");
     return 1;
   }
   // what the command printed must reach standard output: a full disk or a closed stdout is an
@@ -72,6 +79,9 @@ int main(int argc, char** argv) {
     return flushed(0);
   } catch (const coart::Error& e) {
     std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "coart: out of memory: the input is too large for this machine\n");
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coart: %s\n", e.what());

@@ -47,8 +47,6 @@ std::string html_escape(const std::string& s) {
       o += "&amp;";
     else if (c == '"')
       o += "&quot;";
-    else if (c == '\'')
-      o += "&#39;";
     else
       o += c;
   }

@@ -3,7 +3,9 @@
 #include <coart/io/beat_json.hpp>
 #include <coart/io/c3d.hpp>
 #include <coart/io/est.hpp>
+#include <coart/io/gltf.hpp>
 #include <coart/io/model_file.hpp>
+#include <coart/io/npy.hpp>
 #include <coart/io/textgrid.hpp>
 
 #include <doctest/doctest.h>
@@ -43,8 +45,19 @@ TEST_CASE("fuzzer crash inputs stay fixed") {
         coart::parse_beat_json(bytes, name);
       else if (name.rfind("model-", 0) == 0)  // as fuzz_model.cpp: checksum made valid
         coart::model_from_bytes<coart::TriphoneModel>(with_valid_checksum(bytes), name);
-      else
-        FAIL("crash file without a reader prefix (c3d-, est-, textgrid-, beat_json-, model-)");
+      else if (name.rfind("npy-", 0) == 0)
+        coart::parse_npy_motion(bytes, name);
+      else if (name.rfind("gltf-", 0) == 0) {  // as fuzz_gltf.cpp
+        coart::WeightAnimation a;
+        a.times = {0.0f, 0.5f};
+        a.names = {"jawOpen", "mouthClose", "viseme_aa"};
+        a.weights = Eigen::MatrixXf::Constant(2, 3, 0.5f);
+        a.secondary_from = 2;
+        coart::animate_rig(bytes, name, a);
+      } else
+        FAIL(
+            "crash file without a reader prefix (c3d-, est-, textgrid-, beat_json-, model-, "
+            "npy-, gltf-)");
     } catch (const coart::Error&) {
     }
     ++replayed;
