@@ -37,8 +37,8 @@ target_compile_features(coart INTERFACE cxx_std_20)
 target_link_libraries(coart INTERFACE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
 
 # coart/io/npz.hpp needs libzip (Debian: libzip-dev); the library target does not. coart_npz is
-# coart plus libzip, for the tool and tests (and any target that includes npz.hpp).
-if(COART_WITH_NPZ AND (COART_BUILD_TESTS OR COART_BUILD_EXAMPLES))
+# coart plus libzip, for the tool, tests and fuzzers (and any target that includes npz.hpp).
+if(COART_WITH_NPZ AND (COART_BUILD_TESTS OR COART_BUILD_EXAMPLES OR COART_BUILD_FUZZERS))
   # by pkg-config: Debian's libzip CMake package fails without the zipcmp/zipmerge tools
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)

@@ -5,7 +5,8 @@
 // also DIR/renamed-phones.coart: that model with one phone renamed and a valid checksum, which
 // the tool must refuse (test/tool/check_hostile.cmake). With --hostile: DIR/deep-json.glb (a valid
 // rig whose JSON nests 100,000 arrays deep in an extras), DIR/empty-wide.npy and
-// DIR/empty-long.npy (shapes (0, 10^12) and (10^12, 0), no data), for
+// DIR/empty-long.npy (shapes (0, 10^12) and (10^12, 0), no data) and DIR/one-moving.csv (motion
+// of one moving channel, 50 s at 60 fps), for
 // test/tool/check_hostile_bounds.cmake.
 #include "test_rigs.hpp"
 
@@ -13,6 +14,7 @@
 #include <coart/io/write.hpp>
 #include <coart/model/model.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -60,6 +62,14 @@ void write_hostile(const std::string& dir) {
   coart::write_file_atomically(dir + "/deep-json.glb", glb_of(json, bin));
   coart::write_file_atomically(dir + "/empty-wide.npy", empty_npy("(0, 1000000000000)"));
   coart::write_file_atomically(dir + "/empty-long.npy", empty_npy("(1000000000000, 0)"));
+  // one moving channel, a sine unrelated to the phones: the dominance fit runs to its range's end
+  std::string csv = "time,jawOpen,mouthClose\n";
+  for (int i = 0; i < 3000; ++i) {
+    char row[64];
+    std::snprintf(row, sizeof row, "%.5f,%.4f,0.5\n", i / 60.0, 0.5 + 0.5 * std::sin(i / 60.0 * 7));
+    csv += row;
+  }
+  coart::write_file_atomically(dir + "/one-moving.csv", csv);
 }
 }  // namespace
 

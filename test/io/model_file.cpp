@@ -258,8 +258,6 @@ TEST_CASE("CRC-valid model files with bad fields are refused, naming the field")
        "the class 2-gram"},
       {"NaN key shape", [](M& m) { m.info.key_shapes->means(1, 2) = std::nan(""); },
        "key shape of phone 'AA'[0][2]: not a finite number"},
-      {"every key shape NaN", [](M& m) { m.info.key_shapes->means.setConstant(std::nan("")); },
-       "key shapes: no phone has one (every mean is NaN)"},
       {"inf PCA mean", [](M& m) { m.info.key_shapes->pca_mean[1] = INFINITY; },
        "PCA mean[1][0]: not a finite number"},
       {"NaN solved key", [](M& m) { m.info.key_shapes->solved(0, 0) = std::nan(""); },

@@ -141,3 +141,11 @@ file(WRITE ${OUT}/dup.json "{\"names\": [\"jawOpen\", \"jawOpen\"], \"frames\": 
 refuse("dup.json: channel 'jawOpen' appears twice" ${COART} inspect ${OUT}/dup.json)
 file(WRITE ${OUT}/dup.trc "PathFileType\t4\t(X/Y/Z)\tdup.trc\nDataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n60\t60\t2\t2\tmm\t60\t1\t2\nFrame#\tTime\tlip\t\t\tlip\t\t\n\t\tX1\tY1\tZ1\tX2\tY2\tZ2\n1\t0\t1\t2\t3\t4\t5\t6\n2\t0.0167\t1\t2\t3\t4\t5\t6\n")
 refuse("dup.trc: .*appears twice" ${COART} inspect ${OUT}/dup.trc)
+
+# --- what learn writes, info, eval and synth load: degenerate motion (one channel moving, with
+# no relation to the phones) drives the dominance fit to its range's end, not past it
+run(${COART} learn --motion ${OUT}/one-moving.csv --align ${beat}.TextGrid --channels jawOpen,mouthClose
+    -o ${OUT}/one.coart)
+run(${COART} info ${OUT}/one.coart)
+run(${COART} eval --model ${OUT}/one.coart --motion ${OUT}/one-moving.csv --align ${beat}.TextGrid)
+run(${COART} synth --model ${OUT}/one.coart --phones ${OUT}/short.lab -o ${OUT}/one.csv)

@@ -241,9 +241,7 @@ void validate_model_info(const ModelInfo& info, const std::string& source) {
                           std::to_string(ks.pca_basis.rows()) + " channels");
     validate_model_matrix(ks.pca_mean, source, "PCA mean");
     validate_model_matrix(ks.pca_basis, source, "PCA basis");
-    // a phone never seen in training has a row of NaN; any other row is finite, and one at least
-    model_field_check(ks.means.rows() == 0 || !ks.means.array().isNaN().all(), source, "key shapes",
-                      "no phone has one (every mean is NaN)");
+    // a phone never seen in training has a row of NaN; any other row is finite
     for (Eigen::Index p = 0; p < ks.means.rows(); ++p)
       if (!ks.means.row(p).array().isNaN().all())
         validate_model_matrix(
