@@ -11,6 +11,7 @@
 #include <coart/core/text.hpp>
 #include <coart/io/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -323,8 +324,9 @@ Action add_report(CLI::App& app) {
   cmd->add_option("--range", *range, "START:END seconds to score");
   cmd->add_option("--sweep", *sweep, "C(D) from `coart sweep --json` to plot")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--channels", *channels, "Channels whose trajectories to plot (comma-separated)")
-      ->capture_default_str();
+  auto* channels_given = cmd->add_option("--channels", *channels,
+                                         "Channels whose trajectories to plot (comma-separated)")
+                             ->capture_default_str();
   cmd->add_option("-o,--output", *out, "The .html to write")->required();
   cmd->add_flag("--player", *player,
                 "Add a player: the held-out phones synthesized with the model on the rig, "
@@ -365,7 +367,14 @@ Action add_report(CLI::App& app) {
     job.phones = read_alignment(*align);
     if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);
     job.report = true;
-    for (auto c : split(*channels, ",", false)) job.report_channels.emplace_back(trim(c));
+    for (auto c : split(*channels, ",", false)) {
+      job.report_channels.emplace_back(trim(c));
+      const auto& have = job.motion.channels;
+      if (channels_given->count() > 0 &&
+          std::find(have.begin(), have.end(), job.report_channels.back()) == have.end())
+        throw OptionError("--channels: '" + job.report_channels.back() + "' is not a channel of " +
+                          *motion);
+    }
     const nlohmann::json ev = run_eval(job);
     std::string section;
     if (*player) {

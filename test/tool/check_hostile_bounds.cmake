@@ -149,3 +149,10 @@ run(${COART} learn --motion ${OUT}/one-moving.csv --align ${beat}.TextGrid --cha
 run(${COART} info ${OUT}/one.coart)
 run(${COART} eval --model ${OUT}/one.coart --motion ${OUT}/one-moving.csv --align ${beat}.TextGrid)
 run(${COART} synth --model ${OUT}/one.coart --phones ${OUT}/short.lab -o ${OUT}/one.csv)
+
+# --- options that were silently ignored
+refuse("--channels: .nosuch. is not a channel of" ${COART} report --model ${CMAKE_CURRENT_LIST_DIR}/../../examples/assets/default.coart
+       --motion ${beat}.json --align ${beat}.TextGrid
+       --channels jawOpen,nosuch -o ${OUT}/r.html)
+refuse("--csv .*x.tsv: the curves are written as .csv" ${COART} say "hello" -o ${OUT}/s.glb --csv ${OUT}/x.tsv)
+must_not_exist(${OUT}/r.html ${OUT}/s.glb ${OUT}/x.tsv)
