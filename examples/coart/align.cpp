@@ -121,7 +121,9 @@ struct SpeechInput {
     progress("reading " + audio[0]);
     const Audio a = read_audio(audio[0]);
     SpeechOptions o = options();
-    o.warn = [](const std::string& m) { std::fprintf(stderr, "coart: warning: %s\n", m.c_str()); };
+    o.warn = [](const std::string& m) {
+      std::fprintf(stderr, "coart: warning: %s\n", printable_message(m).c_str());
+    };
     const auto t0 = std::chrono::steady_clock::now();
     AudioAlignment r;
     if (!transcript.empty() || !text.empty()) {
@@ -348,7 +350,8 @@ int run_batch(const SpeechInput& in, std::vector<BatchItem> items, const BatchWr
     } else if (!res.r.warnings.empty()) {
       progress_done();
       for (const auto& m : res.r.warnings)
-        std::fprintf(stderr, "coart: warning: %s: %s\n", items[i].audio.c_str(), m.c_str());
+        std::fprintf(stderr, "coart: warning: %s: %s\n", printable_message(items[i].audio).c_str(),
+                     printable_message(m).c_str());
     }
     progress(std::string(verb) + " " + std::to_string(done) + " of " + std::to_string(n) +
              " files" + (failed ? " (" + std::to_string(failed) + " failed)" : ""));

@@ -12,9 +12,7 @@
 #include <coart/io/read.hpp>
 #include <coart/io/recording_list.hpp>
 
-#include <unistd.h>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -291,8 +289,8 @@ Action add_cv(CLI::App& app) {
     const int k = !*by_take     ? *folds
                   : folds_given ? std::min(*folds, static_cast<int>(takes.size()))
                                 : std::min(10, static_cast<int>(takes.size()));
-    const std::string tmp = std::filesystem::temp_directory_path().string() + "/coart-cv-" +
-                            std::to_string(::getpid()) + ".coart";
+    const ScratchFolder scratch({"fold.coart"});  // each fold's model, private, always removed
+    const std::string tmp = scratch / "fold.coart";
     nlohmann::json rows = nlohmann::json::array();
     std::map<std::string, std::pair<double, double>> sums;  // method -> (sum se, sum corr*frames)
     double frames = 0;
@@ -352,7 +350,6 @@ Action add_cv(CLI::App& app) {
         rows.push_back(row);
       }
     }
-    std::filesystem::remove(tmp);
     progress_done();
     nlohmann::json mean = nlohmann::json::object();
     for (const auto& [name, s] : sums)
