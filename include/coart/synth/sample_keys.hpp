@@ -3,9 +3,10 @@
 /// SampleKeys<K>: the key shapes of a synthesis' samples, one per phone occurrence, about the
 /// key set's origin; what the renderer blends. Each sample holds gain * (key - origin) (its
 /// phone's emphasis and its override applied; the samples of a phone without an override share
-/// one such key, made once); a frame is origin + sum_m w_m * sample_m, clamped to the key set's
-/// range when it has one. Weights that do not sum to 1 therefore move toward the origin, for
-/// every key-shape type: no code outside this class adds the origin.
+/// one such key, made once); a frame is origin + sum_m w_m * sample_m, in one pass that writes
+/// each coefficient once, clamped to the key set's range when it has one. Weights that do not sum
+/// to 1 therefore move toward the origin, for every key-shape type: no code outside this class
+/// adds the origin.
 ///
 ///     coart::SampleKeys<Mouth> samples(mouth_keys);            // a KeySetOf<Mouth>
 ///     for (const auto& p : phones.phones) samples.add(p.id);   // one sample per phone
@@ -17,7 +18,6 @@
 #include <coart/core/error.hpp>
 #include <coart/synth/key_set.hpp>
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -72,25 +72,25 @@ class SampleKeys {
   const KeySetOf<K>& key_set() const { return *set_; }
 
   /// The frame blended by renderer weights `b` (count, sample[], weight[]; count 0 = silence)
-  /// into `out`: origin + sum_m w_m * sample_m, then clamped (when the key set has a range). The
-  /// origin is blended as one more shape of weight 1 (exact), so that up to three samples take
-  /// one pass that writes each coefficient once (blend() fuses up to four shapes). No allocation.
+  /// into `out`: origin + sum_m w_m * sample_m in one pass, then clamped (when the key set has a
+  /// range). No allocation.
   template <class Weights>
   void frame(const Weights& b, K& out) const {
-    constexpr std::size_t max = std::tuple_size_v<decltype(b.sample)> + 1;
-    std::array<double, max> w{};
-    std::array<const K*, max> k{};
-    const auto n = static_cast<std::size_t>(b.count);
-    for (std::size_t m = 0; m < n; ++m) {
-      w[m] = b.weight[m];
-      k[m] = ptrs_[static_cast<std::size_t>(b.sample[m])];
+    using T = KeyShapeTraits<K>;
+    const auto origin = T::coeffs(set_->origin);
+    auto add_origin = [&origin](auto& o, const auto& sum) { o = sum + origin; };
+    if (b.count == 0) {
+      auto o = T::coeffs(out);
+      add_origin(o, T::coeffs(silence_));
+    } else {
+      std::array<const K*, std::tuple_size_v<decltype(b.sample)>> k{};
+      for (int m = 0; m < b.count; ++m)
+        k[static_cast<std::size_t>(m)] =
+            ptrs_[static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)])];
+      detail::blend_into(
+          std::span<const double>(b.weight.data(), static_cast<std::size_t>(b.count)),
+          std::span<const K* const>(k.data(), static_cast<std::size_t>(b.count)), out, add_origin);
     }
-    if (n == 0) w[0] = 1, k[0] = &silence_;
-    const std::size_t shapes = std::max<std::size_t>(n, 1) + 1;
-    w[shapes - 1] = 1;
-    k[shapes - 1] = &set_->origin;
-    blend(std::span<const double>(w.data(), shapes), std::span<const K* const>(k.data(), shapes),
-          out);
     set_->clamp(out);
   }
 
