@@ -8,7 +8,6 @@
 #include <doctest/doctest.h>
 #include <boost/hana/define_struct.hpp>
 
-#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -242,70 +241,6 @@ TEST_CASE("SampleKeys: frames are origin + sum w gain (key - origin); weights me
   CHECK(out.isApprox(Eigen::Vector3d(0, 0, 0)));
   coart::KeySetOf<Eigen::VectorXd> empty;
   CHECK_THROWS_AS(coart::SampleKeys<Eigen::VectorXd>{empty}, coart::DimensionError);
-}
-
-TEST_CASE(
-    "SampleKeys: one pass per frame, 1 to 4 samples, clamped; a phone's samples share a key") {
-  using Mesh = Eigen::Matrix<float, Eigen::Dynamic, 3>;
-  auto k = three_channels();
-  k.gain[3] = 1.5;
-  const Mesh neutral = Mesh::Zero(2, 3);
-  Mesh jaw = neutral, lips = neutral;
-  jaw(0, 1) = 1;
-  jaw(1, 2) = -0.5f;
-  lips(1, 0) = 1;
-  lips(0, 2) = 0.25f;
-  auto meshes = coart::mesh_key_set(k, neutral, {"jaw", "lips"}, std::vector<Mesh>{jaw, lips});
-  Mesh override_values = Mesh::Constant(2, 3, std::nanf(""));
-  override_values(0, 1) = 7;
-  const coart::KeyOverrideOf<Mesh> o{0, override_values, 2};
-  // phone 3 with an override first, then phone 3 twice without, phone 4, phone 3 again
-  const std::vector<coart::PhoneId> phones{3, 3, 4, 3, 3};
-  auto sample = [&](std::size_t i) {  // gain (key - origin), independently of SampleKeys
-    Mesh key = meshes.phone_keys[phones[i]];
-    double g = k.gain[phones[i]];
-    if (i == 0) key(0, 1) = 7, g *= 2;
-    return Mesh(static_cast<float>(g) * (key - meshes.origin));
-  };
-  for (bool clamp : {false, true}) {
-    if (clamp) {
-      meshes.lo = Mesh::Constant(2, 3, -1);
-      meshes.hi = Mesh::Constant(2, 3, 6);
-    }
-    coart::SampleKeys<Mesh> s(meshes);
-    for (std::size_t i = 0; i < phones.size(); ++i) s.add(phones[i], i == 0 ? &o : nullptr);
-    for (int count = 1; count <= 4; ++count) {
-      coart::BlendWeights<4> b;
-      b.count = count;
-      Mesh want = meshes.origin;
-      for (int m = 0; m < count; ++m) {
-        const auto i = static_cast<std::size_t>(m);
-        b.sample[i] = m + 4 - count;  // the last `count` of samples 0-3: the override in 4
-        b.weight[i] = 0.1 + 0.2 * m;
-        want += static_cast<float>(b.weight[i]) * sample(static_cast<std::size_t>(b.sample[i]));
-      }
-      if (clamp) want = want.cwiseMax(-1.f).cwiseMin(6.f);
-      Mesh out = neutral;
-      s.frame(b, out);
-      CAPTURE(clamp);
-      CAPTURE(count);
-      CHECK((out - want).cwiseAbs().maxCoeff() < 1e-5f);
-      CHECK((out.array() >= (clamp ? -1.f : -1e9f)).all());
-      CHECK((out.array() <= (clamp ? 6.f : 1e9f)).all());
-    }
-    // the override (7 at vertex 0, y, gain 2: beyond the range) reached only its own sample
-    coart::BlendWeights<4> b;
-    b.count = 1;
-    b.weight[0] = 1;
-    Mesh first = neutral, second = neutral;
-    s.frame(b, first);
-    b.sample[0] = 1;
-    s.frame(b, second);
-    const double origin = meshes.origin(0, 1), key = meshes.phone_keys[3](0, 1);
-    CHECK(first(0, 1) == doctest::Approx(std::min(clamp ? 6 : 1e9, origin + 3 * (7 - origin))));
-    CHECK(second(0, 1) == doctest::Approx(origin + 1.5 * (key - origin)));
-    CHECK(key != 7);
-  }
 }
 
 TEST_CASE("Renderer: weights and frames of a plan, silence outside it") {

@@ -189,13 +189,11 @@ decltype(auto) deref(const X& x) {
 }
 }  // namespace detail
 
-namespace detail {
-/// blend()'s one pass, with its checks: store(o, sum), o = coeffs(out) and sum the Eigen
-/// expression of sum_m weights[m] * shapes[m], so that a caller can add to the sum (an origin, a
-/// clamp) while each coefficient of `out` is written once. Beyond 4 shapes the sum is
-/// accumulated in o first and `sum` is o itself: `store` must allow that aliasing.
-template <class Weights, class Shapes, KeyShape T, class Store>
-void blend_into(const Weights& weights, const Shapes& shapes, T& out, Store&& store) {
+/// out = sum_m weights[m] * shapes[m], with no allocation. `shapes` holds key shapes of type T,
+/// or pointers (or reference_wrappers) to them; all must have out's size. Throws DimensionError
+/// when the counts or sizes disagree. `out` may be one of the shapes.
+template <class Weights, class Shapes, KeyShape T>
+void blend(const Weights& weights, const Shapes& shapes, T& out) {
   using Traits = KeyShapeTraits<T>;
   using Scalar = typename Traits::Scalar;
   const auto n = static_cast<std::size_t>(std::size(weights));
@@ -218,35 +216,15 @@ void blend_into(const Weights& weights, const Shapes& shapes, T& out, Store&& st
   };
   // One pass over memory for the common segment sizes (2..4 key shapes).
   switch (n) {
-    case 0: store(o, decltype(o)::PlainObject::Zero(o.size())); break;
-    case 1: store(o, w(0) * c(0)); break;
-    case 2: store(o, w(0) * c(0) + w(1) * c(1)); break;
-    case 3: store(o, w(0) * c(0) + w(1) * c(1) + w(2) * c(2)); break;
-    case 4: store(o, w(0) * c(0) + w(1) * c(1) + w(2) * c(2) + w(3) * c(3)); break;
+    case 0: o.setZero(); break;
+    case 1: o = w(0) * c(0); break;
+    case 2: o = w(0) * c(0) + w(1) * c(1); break;
+    case 3: o = w(0) * c(0) + w(1) * c(1) + w(2) * c(2); break;
+    case 4: o = w(0) * c(0) + w(1) * c(1) + w(2) * c(2) + w(3) * c(3); break;
     default:
       o = w(0) * c(0) + w(1) * c(1) + w(2) * c(2) + w(3) * c(3);
       for (std::size_t m = 4; m < n; ++m) o += w(m) * c(m);
-      store(o, o);
   }
-}
-
-/// blend()'s store: out = the sum (nothing to do when the sum is already in out).
-struct AssignSum {
-  template <class O, class Sum>
-  void operator()(O& o, const Sum& sum) const {
-    o = sum;
-  }
-  template <class O>
-  void operator()(O&, const O&) const {}
-};
-}  // namespace detail
-
-/// out = sum_m weights[m] * shapes[m], with no allocation. `shapes` holds key shapes of type T,
-/// or pointers (or reference_wrappers) to them; all must have out's size. Throws DimensionError
-/// when the counts or sizes disagree. `out` may be one of the shapes.
-template <class Weights, class Shapes, KeyShape T>
-void blend(const Weights& weights, const Shapes& shapes, T& out) {
-  detail::blend_into(weights, shapes, out, detail::AssignSum{});
 }
 
 /// Not a key shape: the message names the fix.

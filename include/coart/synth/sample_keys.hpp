@@ -2,11 +2,9 @@
 /// \file sample_keys.hpp
 /// SampleKeys<K>: the key shapes of a synthesis' samples, one per phone occurrence, about the
 /// key set's origin; what the renderer blends. Each sample holds gain * (key - origin) (its
-/// phone's emphasis and its override applied; the samples of a phone without an override share
-/// one such key, made once); a frame is origin + sum_m w_m * sample_m, in one pass that writes
-/// each coefficient once, clamped to the key set's range when it has one. Weights that do not sum
-/// to 1 therefore move toward the origin, for every key-shape type: no code outside this class
-/// adds the origin.
+/// phone's emphasis and its override applied); a frame is origin + sum_m w_m * sample_m, clamped
+/// to the key set's range. Weights that do not sum to 1 therefore move toward the origin, for
+/// every key-shape type: no code outside this class adds the origin.
 ///
 ///     coart::SampleKeys<Mouth> samples(mouth_keys);            // a KeySetOf<Mouth>
 ///     for (const auto& p : phones.phones) samples.add(p.id);   // one sample per phone
@@ -46,23 +44,18 @@ class SampleKeys {
   explicit SampleKeys(const KeySetOf<K>& set) : set_(&set) {
     if (set.phone_keys.empty()) throw DimensionError(set.source + ": no key shapes");
     set.sample_key(0, nullptr, silence_);
-    phone_keys_.assign(set.phone_keys.size(), nullptr);
+    scratch_ = silence_;
   }
 
   /// Add the next sample: phone p's key, with `o` (replaced coefficients, a gain) when given.
-  /// Samples without an override share their phone's key, made on its first use.
   void add(PhoneId p, const KeyOverrideOf<K>* o = nullptr) {
     if (p >= set_->phone_keys.size())
       throw DimensionError(set_->source + ": phone id " + std::to_string(p) +
                            " beyond the key set's " + std::to_string(set_->phone_keys.size()));
-    const K* k = o ? nullptr : phone_keys_[p];
-    if (!k) {
-      keys_.emplace_back();
-      set_->sample_key(p, o, keys_.back());
-      k = &keys_.back();
-      if (!o) phone_keys_[p] = k;
-    }
-    ptrs_.push_back(k);
+    K k = silence_;
+    set_->sample_key(p, o, k);
+    keys_.push_back(std::move(k));
+    ptrs_.push_back(&keys_.back());
     phones_.push_back(p);
     gains_.push_back(set_->gain.empty() ? 1.0 : set_->gain[p] * (o ? o->gain : 1.0));
   }
@@ -72,25 +65,21 @@ class SampleKeys {
   const KeySetOf<K>& key_set() const { return *set_; }
 
   /// The frame blended by renderer weights `b` (count, sample[], weight[]; count 0 = silence)
-  /// into `out`: origin + sum_m w_m * sample_m in one pass, then clamped (when the key set has a
-  /// range). No allocation.
+  /// into `out`: origin + sum_m w_m * sample_m, clamped. No allocation.
   template <class Weights>
   void frame(const Weights& b, K& out) const {
     using T = KeyShapeTraits<K>;
-    const auto origin = T::coeffs(set_->origin);
-    auto add_origin = [&origin](auto& o, const auto& sum) { o = sum + origin; };
     if (b.count == 0) {
-      auto o = T::coeffs(out);
-      add_origin(o, T::coeffs(silence_));
+      T::coeffs(scratch_) = T::coeffs(silence_);
     } else {
       std::array<const K*, std::tuple_size_v<decltype(b.sample)>> k{};
       for (int m = 0; m < b.count; ++m)
         k[static_cast<std::size_t>(m)] =
             ptrs_[static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)])];
-      detail::blend_into(
-          std::span<const double>(b.weight.data(), static_cast<std::size_t>(b.count)),
-          std::span<const K* const>(k.data(), static_cast<std::size_t>(b.count)), out, add_origin);
+      blend(std::span<const double>(b.weight.data(), static_cast<std::size_t>(b.count)),
+            std::span<const K* const>(k.data(), static_cast<std::size_t>(b.count)), scratch_);
     }
+    T::coeffs(out) = T::coeffs(scratch_) + T::coeffs(set_->origin);
     set_->clamp(out);
   }
 
@@ -140,12 +129,12 @@ class SampleKeys {
   }
 
   const KeySetOf<K>* set_;
-  std::deque<K> keys_;                ///< stable addresses as samples are added
-  std::vector<const K*> phone_keys_;  ///< per phone, its shared key once made (no override)
-  std::vector<const K*> ptrs_;        ///< per sample, its key
+  std::deque<K> keys_;  ///< stable addresses as samples are added
+  std::vector<const K*> ptrs_;
   std::vector<PhoneId> phones_;
   std::vector<double> gains_;
   K silence_{};
+  mutable K scratch_{};
 };
 
 }  // namespace coart
