@@ -309,7 +309,7 @@ TEST_CASE("version-7 model files carry context keys; a bad context table is refu
   const auto C = static_cast<Eigen::Index>(m.info.key_shapes->channels.size());
   coart::ContextKeys& ck = m.info.key_shapes->context;
   ck.shrink = 10;
-  ck.keys = {K{1, 2, coart::ContextKeys::any}, K{1, 2, 3}};
+  ck.keys = {K{1, 2, 3}, K{1, 2, coart::ContextKeys::any}};  // sorted
   ck.counts = {7, 3};
   ck.offsets = Eigen::MatrixXd::Constant(2, C, 0.25);
   ck.offsets(1, 0) = -0.5;

@@ -190,7 +190,9 @@ TEST_CASE("cross_validate_gain finds the scale that keys pulled to a shrunken pr
   prior.col(0) *= 0.5;
   prior.col(1) *= 0.25;
   prior.rowwise() += origin.transpose();
-  const coart::GainFit g = coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 0.8);
+  // no cap on the articulation's cost here (checked below)
+  const coart::GainFit g =
+      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 0.8, INFINITY);
   CHECK(g.gain[0] == doctest::Approx(2).epsilon(1e-4));
   CHECK(g.gain[1] == doctest::Approx(4).epsilon(1e-4));
   CHECK(g.gain[2] == doctest::Approx(1).epsilon(1e-4));
@@ -200,16 +202,17 @@ TEST_CASE("cross_validate_gain finds the scale that keys pulled to a shrunken pr
   CHECK(g.solved_articulation == doctest::Approx(0.8 / ((0.5 + 0.25 + 1) / 3)).epsilon(1e-3));
   // a target above what the fit keeps asks for more motion (no cost cap)
   const coart::GainFit more =
-      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5, 10.0);
+      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 1.5, INFINITY);
   CHECK(more.articulation == doctest::Approx(1.5).epsilon(1e-3));
-  CHECK(g.solved_articulation_cost < 1.0);  // articulating the shrunken keys helps here
-  // far more motion than the keys keep overshoots the full-motion channel 2: the default cap
-  // stops where the held-out RMSE is 1.2 times the fit's
+  // the default cap: articulating the shrunken keys to the 0.8 target costs more than 20% of
+  // held-out RMSE here, so the articulation stops where the cost is exactly 20%
+  CHECK(g.solved_articulation_cost > 1.2);
   const coart::GainFit capped =
-      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 3.0);
-  CHECK(capped.solved_articulation > 1.5);
-  CHECK(capped.solved_articulation < 3.0 / g.solved_range_ratio);
+      coart::cross_validate_gain(pieces, linear, prior, origin, 1e12, 4, 0.8);
+  CHECK(capped.solved_articulation > 1.05);
+  CHECK(capped.solved_articulation < g.solved_articulation);
   CHECK(capped.solved_articulation_cost == doctest::Approx(1.2).epsilon(1e-6));
+  CHECK(capped.articulation == 1);  // the gained output needs none
   // scale_about applies a gain about the origin
   const Eigen::MatrixXd scaled = coart::scale_about(prior, origin, g.gain);
   CHECK((scaled - truth).cwiseAbs().maxCoeff() < 1e-6);

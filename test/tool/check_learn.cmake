@@ -81,6 +81,6 @@ endif()
 message(STATUS "cv (paper, 2 folds): learned ${mean_learned}, linear ${mean_linear}")
 execute_process(COMMAND ${COART} cv --motion ${beat}.json --align ${beat}.TextGrid --by-take
                 ERROR_VARIABLE err RESULT_VARIABLE rc)
-if(rc EQUAL 0 OR NOT err MATCHES "two --motion/--align pairs")
+if(rc EQUAL 0 OR NOT err MATCHES "needs two recordings or more")
   message(FATAL_ERROR "cv --by-take with one take: rc ${rc}, '${err}'")
 endif()

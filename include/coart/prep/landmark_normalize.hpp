@@ -28,6 +28,7 @@
 #include <coart/prep/motion_track.hpp>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <array>
@@ -128,11 +129,25 @@ LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
   Points ref = points(complete.front(), skull);
   for (int iteration = 0; iteration < 3; ++iteration) {
     Points sum = Points::Zero(D, k);
+    Eigen::Matrix<double, D, D> rotations = Eigen::Matrix<double, D, D>::Zero();
     for (Eigen::Index f : complete) {
       const Points p = points(f, skull);
-      sum += apply(Eigen::umeyama(p, ref, true), p);
+      const Transform t = Eigen::umeyama(p, ref, true);
+      sum += apply(t, p);
+      rotations += t.template topLeftCorner<D, D>();
     }
     ref = sum / static_cast<double>(complete.size());
+    // the mean's orientation is the first frame's: turn it to the frames' average orientation
+    // (the rotation nearest the mean of their rotations), so rotations are measured from it
+    Eigen::JacobiSVD<Eigen::Matrix<double, D, D>> svd(rotations,
+                                                      Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix<double, D, D> mean = svd.matrixU() * svd.matrixV().transpose();
+    if (mean.determinant() < 0) {
+      Eigen::Matrix<double, D, D> fix = Eigen::Matrix<double, D, D>::Identity();
+      fix(D - 1, D - 1) = -1;
+      mean = svd.matrixU() * fix * svd.matrixV().transpose();
+    }
+    ref = mean.transpose() * ref;
   }
   // the shared frame: origin, eye line along x, y up (z toward the viewer), eye distance
   const Point eye = ref.col(el) - ref.col(er);

@@ -155,10 +155,11 @@ int main() {
   for (std::size_t f = 0; worst == 0 && f < m.frames.size(); ++f)
     worst = (to_eigen(m.frames[f]) - e.frames[f]).cwiseAbs().maxCoeff();
   expect(worst < 1e-6, "own mesh frames = Eigen mesh frames");
-  // and the rig applied to the channel frames (of the key set without its range: meshes are not
-  // clamped)
+  // and the rig applied to the channel frames (of the key set without its range and its weight
+  // rules: meshes are not clamped)
   coart::KeySet unclamped = keys;
   unclamped.lo.resize(0), unclamped.hi.resize(0);
+  unclamped.weights = false;
   const coart::Animation u = coart::synthesize(model, phones, unclamped, options);
   const EigenMesh n = to_eigen(neutral);
   worst = 0;
