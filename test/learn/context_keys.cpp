@@ -19,8 +19,8 @@ coart::Dataset data_set(double effect, double noise, unsigned seed) {
     for (int i = 0; i < 12; ++i) ids.push_back(pick(rng));
     piece.channels.resize(12 * 10, 1);
     for (int i = 0; i < 12; ++i) {
-      piece.phones.phones.push_back(
-          {static_cast<coart::PhoneId>(ids[static_cast<std::size_t>(i)]), 0.1 * i, 0.1 * (i + 1)});
+      piece.phones.phones.push_back({static_cast<coart::PhoneId>(ids[static_cast<std::size_t>(i)]),
+                                     0.1 * i, 0.1 * (i + 1), ""});
       const double level =
           ids[static_cast<std::size_t>(i)] + (i > 0 && ids[static_cast<std::size_t>(i)] == 2 &&
                                                       ids[static_cast<std::size_t>(i) - 1] == 3

@@ -2,6 +2,9 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
+
 TEST_CASE("context keys: a sample's offset sums its left, right and triphone contexts") {
   using K = coart::ContextKeys::Key;
   constexpr auto any = coart::ContextKeys::any;

@@ -222,7 +222,8 @@ SampleKeySource sample_key_source(const ModelInfo& info, const MidpointSamples& 
                                   const EvalResult& r, KeySource source) {
   const auto& ks = *info.key_shapes;
   SampleKeySource k{
-      source, &s.phones, static_cast<Eigen::Index>(info.phones.size()), {}, data_key_shapes(info)};
+      source, &s.phones, static_cast<Eigen::Index>(info.phones.size()), {}, data_key_shapes(info),
+      {}};
   if (source == KeySource::oracle) {
     const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
     Eigen::MatrixXd centred(static_cast<Eigen::Index>(s.times.size()), r.truth.cols());

@@ -78,7 +78,9 @@ inline std::vector<RecordingPaths> parse_recording_list(std::string_view text,
     if (f.size() != 2 && f.size() != 3)
       throw ParseError(where, "expected MOTION ALIGNMENT [START:END], found " +
                                   std::to_string(f.size()) + " fields");
-    RecordingPaths r{resolve(f[0]), resolve(f[1])};
+    RecordingPaths r;
+    r.motion = resolve(f[0]);
+    r.alignment = resolve(f[1]);
     if (f.size() == 3 && !detail::parse_seconds_range(f[2], r.range_start, r.range_end))
       throw ParseError(where,
                        "expected a range START:END in seconds, found " + detail::quoted(f[2]));
@@ -128,9 +130,11 @@ inline std::vector<RecordingPaths> find_recordings(const std::string& dir,
   std::vector<RecordingPaths> out;
   std::size_t alone = 0;
   for (const auto& [stem, files] : stems) {
-    if (!files.first.empty() && !files.second.empty())
-      out.push_back({files.first, files.second});
-    else
+    if (!files.first.empty() && !files.second.empty()) {
+      out.emplace_back();
+      out.back().motion = files.first;
+      out.back().alignment = files.second;
+    } else
       alone += !files.first.empty() || !files.second.empty();
   }
   if (unpaired) *unpaired = alone;

@@ -79,7 +79,9 @@ std::pair<Eigen::MatrixXd, ContextKeys> fit_context_keys(const ContextSamples& c
   auto u16 = [](PhoneId p) { return static_cast<std::uint16_t>(p); };
   auto context = [&](std::size_t u, std::size_t i) {
     const auto& ids = cs.ids[u];
-    return Key{u16(i > 0 ? ids[i - 1] : 0), u16(ids[i]), u16(i + 1 < ids.size() ? ids[i + 1] : 0)};
+    const PhoneId none = 0;
+    return Key{u16(i > 0 ? ids[i - 1] : none), u16(ids[i]),
+               u16(i + 1 < ids.size() ? ids[i + 1] : none)};
   };
   struct Sum {
     Eigen::RowVectorXd sum;
