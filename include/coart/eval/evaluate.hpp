@@ -315,6 +315,27 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
   for (auto& mr : in_context) r.methods.push_back(std::move(mr));
 }
 
+/// Every method's scores and metrics over all of r.truth's frames (r.fps, r.bilabial_rows), and
+/// the named shortcuts; returns the predictions, for the bootstrap.
+template <class = void>
+std::vector<Eigen::MatrixXd> score_every_method(const ModelInfo& info, const Aperture& ap,
+                                                const EvalOptions& o, EvalResult& r) {
+  std::vector<Eigen::MatrixXd> preds;
+  for (auto& mr : r.methods) {
+    mr.scores = score(mr.pred, r.truth, 0, r.truth.rows() - 1, r.bilabial_rows, ap);
+    mr.metrics = compute_metrics(mr.pred, r.truth, r.fps, r.bilabial_rows, ap, o.boot.metrics,
+                                 info.key_shapes->channels);
+    preds.push_back(mr.pred);
+  }
+  r.learned = r.method("learned")->scores;
+  r.linear = r.method("linear")->scores;
+  r.cohen_massaro = r.method("cohen_massaro")->scores;
+  r.pred_learned = r.method("learned")->pred;
+  r.pred_linear = r.method("linear")->pred;
+  r.pred_cm = r.method("cohen_massaro")->pred;
+  return preds;
+}
+
 /// Every method's scores and metrics over the n scored frames, the named shortcuts, and the
 /// paired bootstrap when asked for and the span holds two blocks.
 template <class = void>
@@ -329,19 +350,7 @@ void score_methods(const ModelInfo& info, const MidpointSamples& s, Eigen::Index
   }
   r.bilabial_rows = bilabial;
   r.fps = n > 1 ? static_cast<double>(n - 1) / (r.times.back() - r.times.front()) : 60.0;
-  std::vector<Eigen::MatrixXd> preds;
-  for (auto& mr : r.methods) {
-    mr.scores = score(mr.pred, r.truth, 0, n - 1, bilabial, ap);
-    mr.metrics = compute_metrics(mr.pred, r.truth, r.fps, bilabial, ap, o.boot.metrics,
-                                 info.key_shapes->channels);
-    preds.push_back(mr.pred);
-  }
-  r.learned = r.method("learned")->scores;
-  r.linear = r.method("linear")->scores;
-  r.cohen_massaro = r.method("cohen_massaro")->scores;
-  r.pred_learned = r.method("learned")->pred;
-  r.pred_linear = r.method("linear")->pred;
-  r.pred_cm = r.method("cohen_massaro")->pred;
+  const std::vector<Eigen::MatrixXd> preds = score_every_method(info, ap, o, r);
   const double span = r.times.back() - r.times.front();
   if (o.bootstrap && span >= 2 * o.boot.block_seconds)
     r.bootstrap = coart::bootstrap(r.truth, preds, r.fps, bilabial, ap, o.boot);
@@ -432,19 +441,7 @@ EvalResult combine_evaluations(std::vector<EvalResult> parts, const ModelInfo& i
   for (auto& c : r.coverage) c /= phones > 0 ? phones : 1;
   const Aperture ap = o.aperture.empty() ? Aperture::for_channels(r.channels)
                                          : Aperture::parse(o.aperture, r.channels);
-  std::vector<Eigen::MatrixXd> preds;
-  for (auto& mr : r.methods) {
-    mr.scores = score(mr.pred, r.truth, 0, rows - 1, r.bilabial_rows, ap);
-    mr.metrics = compute_metrics(mr.pred, r.truth, r.fps, r.bilabial_rows, ap, o.boot.metrics,
-                                 info.key_shapes->channels);
-    preds.push_back(mr.pred);
-  }
-  r.learned = r.method("learned")->scores;
-  r.linear = r.method("linear")->scores;
-  r.cohen_massaro = r.method("cohen_massaro")->scores;
-  r.pred_learned = r.method("learned")->pred;
-  r.pred_linear = r.method("linear")->pred;
-  r.pred_cm = r.method("cohen_massaro")->pred;
+  const std::vector<Eigen::MatrixXd> preds = score_every_method(info, ap, o, r);
   if (o.bootstrap) {
     BootstrapOptions b = o.boot;
     b.segments = r.recordings;
