@@ -19,18 +19,24 @@ if(COART_BUILD_TESTS)
   set_tests_properties(example/synthesize PROPERTIES LABELS example)
 endif()
 
-# The coart tool: its command files, and the functions that take a model type (models_<what>.cpp:
-# learning, evaluation and synthesis for every type, each function in its own source).
-set(COART_TOOL_COMMANDS_A coart/main.cpp coart/inspect.cpp coart/learn.cpp coart/inputs.cpp)
-set(COART_TOOL_COMMANDS_B coart/dataset.cpp coart/lag.cpp coart/eval.cpp)
-set(COART_TOOL_COMMANDS_C coart/synth.cpp coart/rig.cpp coart/say.cpp)
-set(COART_TOOL_COMMANDS_D coart/report.cpp coart/align.cpp coart/preview.cpp)
+# The coart tool (examples/coart): main.cpp, the subcommands in commands/, the functions that take
+# a model type in models/ (learning, evaluation and synthesis for every type, each in its own
+# source), and the helpers the commands share in shared/, all declared in tool.hpp.
+set(COART_TOOL_COMMANDS_A coart/main.cpp coart/commands/inspect.cpp coart/commands/learn.cpp
+                          coart/shared/inputs.cpp coart/shared/options.cpp coart/shared/files.cpp)
+set(COART_TOOL_COMMANDS_B coart/shared/dataset.cpp coart/shared/lag.cpp coart/commands/eval.cpp
+                          coart/shared/terminal.cpp)
+set(COART_TOOL_COMMANDS_C coart/commands/synth.cpp coart/commands/rig.cpp coart/commands/say.cpp
+                          coart/shared/output.cpp)
+set(COART_TOOL_COMMANDS_D coart/commands/report.cpp coart/commands/align.cpp
+                          coart/commands/preview.cpp)
 add_executable(coart_tool ${COART_TOOL_COMMANDS_A} ${COART_TOOL_COMMANDS_B} ${COART_TOOL_COMMANDS_C}
-                          ${COART_TOOL_COMMANDS_D} coart/live.cpp coart/models_learn.cpp
-                          coart/models_eval.cpp coart/models_synth.cpp)
+                          ${COART_TOOL_COMMANDS_D} coart/commands/live.cpp coart/models/learn.cpp
+                          coart/models/eval.cpp coart/models/synth.cpp)
+target_include_directories(coart_tool PRIVATE coart)
 set_target_properties(coart_tool PROPERTIES OUTPUT_NAME coart)
 # Unity groups: the command files in four translation units (they share the tool's headers); each
-# models_<what>.cpp alone, and live.cpp (a stream for every model type).
+# models/<what>.cpp alone, and commands/live.cpp (a stream for every model type).
 if(COART_UNITY_BUILD)
   set_target_properties(coart_tool PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set_source_files_properties(${COART_TOOL_COMMANDS_A} PROPERTIES UNITY_GROUP commands_a)

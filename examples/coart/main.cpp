@@ -1,6 +1,6 @@
 // The coart command-line tool: `coart <command> ...`; `coart --help` lists the commands.
-#include "commands.hpp"
-#include "player.hpp"
+#include "shared/player.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 

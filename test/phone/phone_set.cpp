@@ -71,3 +71,23 @@ TEST_CASE("custom phone sets") {
   CHECK_THROWS_AS(ps.add_alias("x", "nope"), coart::Error);
   CHECK(ps == coart::PhoneSet({"sil", "a", "b"}));
 }
+
+TEST_CASE("require_phone_set: a phone list of another set, order or size is refused by name") {
+  const auto& ps = coart::PhoneSet::arpabet();
+  std::vector<std::string> phones(ps.names().begin(), ps.names().end());
+  const coart::Location where{"model.coart"};
+  CHECK_NOTHROW(coart::require_phone_set(phones, ps, "ARPAbet", where));
+  phones[12] = "XX";
+  CHECK_THROWS_WITH_AS(coart::require_phone_set(phones, ps, "ARPAbet", where),
+                       doctest::Contains(("model.coart: phones[12] is 'XX', the ARPAbet phone set "
+                                          "has '" +
+                                          std::string(ps.name(12)) + "' there")
+                                             .c_str()),
+                       coart::ParseError);
+  std::swap(phones[12], phones[13]);
+  CHECK_THROWS_AS(coart::require_phone_set(phones, ps, "ARPAbet", where), coart::ParseError);
+  phones.pop_back();
+  CHECK_THROWS_WITH_AS(coart::require_phone_set(phones, ps, "", where),
+                       doctest::Contains("model.coart: 39 phones; the phone set has 40"),
+                       coart::ParseError);
+}

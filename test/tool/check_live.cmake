@@ -108,6 +108,11 @@ run(sh -c "tail -c +45 '${mocha}' | '${COART}' live - --fps 50")
 check_frames("${last_output}" 50 2218 FALSE)
 run(sh -c "'${COART}' live - < '${mocha}'")
 check_frames("${last_output}" 60 2218 FALSE)
+# a WAV as a program streams it (its sizes unknown, 0x7fffffff), through a pipe
+file(WRITE ${OUT}/stream-wav.sh
+     "printf 'RIFF\\377\\377\\377\\177WAVEfmt \\020\\000\\000\\000\\001\\000\\001\\000\\200\\076\\000\\000\\000\\175\\000\\000\\002\\000\\020\\000data\\377\\377\\377\\177'; tail -c +45 \"$1\"\n")
+run(sh -c "sh '${OUT}/stream-wav.sh' '${mocha}' | '${COART}' live -")
+check_frames("${last_output}" 60 2218 FALSE)
 
 # in real time: it takes the recording's length, and the frames come soon after their audio
 string(TIMESTAMP t0 "%s")
@@ -149,8 +154,13 @@ refuse_live("standard input: text, not audio"
 # a WAV of 44.1 kHz stereo: named, and --play offered
 file(WRITE ${OUT}/make-wav.sh
      "printf 'RIFF\\044\\000\\000\\000WAVEfmt \\020\\000\\000\\000\\001\\000\\002\\000\\104\\254\\000\\000\\020\\261\\002\\000\\004\\000\\020\\000data\\000\\000\\000\\000'\n")
-refuse_live("standard input: WAV of PCM, 44100 Hz, 2 channels, 16-bit: .*--play FILE"
+refuse_live("standard input: WAV PCM 16-bit, 44100 Hz, 2 channels: .*--play FILE"
             "sh '${OUT}/make-wav.sh' | '${COART}' live -")
+# a 16 kHz mono WAV header whose data chunk says 0 bytes: an empty WAV, and the way out named
+file(WRITE ${OUT}/empty-wav.sh
+     "printf 'RIFF\\044\\000\\000\\000WAVEfmt \\020\\000\\000\\000\\001\\000\\001\\000\\200\\076\\000\\000\\000\\175\\000\\000\\002\\000\\020\\000data\\000\\000\\000\\000'; tail -c +45 \"$1\"\n")
+refuse_live("standard input: a WAV header whose audio is empty .*tail -c \\+45"
+            "sh '${OUT}/empty-wav.sh' '${mocha}' | '${COART}' live -")
 refuse_live("standard input: FLAC audio, not raw PCM: play the file with --play FILE"
             "printf 'fLaC\\000\\000\\000\\042' | '${COART}' live -")
 refuse_live("2_scott_0_1_1.TextGrid: not an audio file" "'${COART}' live --play '${DATA}/beat2-scott-2/2_scott_0_1_1.TextGrid'")

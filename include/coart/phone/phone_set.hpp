@@ -177,4 +177,21 @@ class PhoneSet {
   std::unordered_map<std::string, PhoneId> mocha_;    // lower-cased
 };
 
+/// Refuse a phone list that is not `set`'s names in `set`'s order, such as a model's phones: a
+/// model of another, reordered or renamed phone set would silently take each phone for another.
+/// ParseError at `where` naming the first difference; `set_name` names the set in it ("ARPAbet").
+inline void require_phone_set(std::span<const std::string> phones, const PhoneSet& set,
+                              std::string_view set_name, const Location& where) {
+  const auto names = set.names();
+  const std::string set_text = set_name.empty() ? std::string("the phone set")
+                                                : "the " + std::string(set_name) + " phone set";
+  if (phones.size() != names.size())
+    throw ParseError(where, std::to_string(phones.size()) + " phones; " + set_text + " has " +
+                                std::to_string(names.size()));
+  for (std::size_t p = 0; p < names.size(); ++p)
+    if (phones[p] != names[p])
+      throw ParseError(where, "phones[" + std::to_string(p) + "] is '" + phones[p] + "', " +
+                                  set_text + " has '" + names[p] + "' there");
+}
+
 }  // namespace coart

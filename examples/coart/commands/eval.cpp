@@ -1,6 +1,6 @@
 // coart eval / cv: scoring a model on held-out motion beside the baselines, and k-fold
 // cross-validation over time blocks.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -9,6 +9,7 @@
 #undef COART_DETAIL_INSIDE
 
 #include <coart/app/cross_validation.hpp>
+#include <coart/app/cross_validation_json.hpp>
 #include <coart/core/text.hpp>
 #include <coart/eval/evaluate.hpp>
 #include <coart/eval/method_label.hpp>
@@ -308,29 +309,11 @@ Action add_cv(CLI::App& app) {
         "auto", co.dataset.channels.empty() ? first.channels
                                             : select_channels(first, co.dataset.channels).channels);
     const CrossValidation cv = cross_validate_any(takes, o->recipe, co);
-    nlohmann::json rows = nlohmann::json::array();
-    for (const auto& b : cv.blocks) {
-      nlohmann::json row = {{"fold", b.fold},
-                            {"lag", b.lag},
-                            {"frames", static_cast<double>(b.frames)},
-                            {"methods", nlohmann::json::object()}};
-      if (*by_take)
-        row["takes"] = b.takes;
-      else
-        row.update({{"take", b.takes.at(0)}, {"start", b.start}, {"end", b.end}});
-      for (const auto& m : b.methods)
-        row["methods"][m.method] = {{"rmse", m.scores.rmse}, {"corr", m.scores.corr}};
-      rows.push_back(row);
-    }
-    nlohmann::json mean = nlohmann::json::object();
-    for (const auto& m : cv.pooled)
-      mean[m.method] = {{"rmse", m.rmse},
-                        {"corr", m.corr},
-                        {"frames", static_cast<double>(m.frames)},
-                        {"label", method_label(m.method)}};
+    nlohmann::json j = cross_validation_json(cv, *by_take);
+    j["preset"] = o->preset;
+    const nlohmann::json& rows = j["folds"];
+    const nlohmann::json& mean = j["mean"];
     const int k = cv.folds;
-    nlohmann::json j = {
-        {"folds", rows}, {"mean", mean}, {"preset", o->preset}, {"by_take", *by_take}};
     if (*json) {
       std::cout << dump_json(j, 2) << "\n";
       return 0;

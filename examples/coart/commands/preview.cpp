@@ -1,7 +1,7 @@
 // coart preview: one self-contained HTML page that plays a .glb's morph-target animation with its
 // speech: the rig, the glb and the audio (base64) and the player (three.js bundled) all inline.
-#include "commands.hpp"
-#include "player.hpp"
+#include "shared/player.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 // coart learn / sweep / info: learning a model from motion + alignment pairs, the degree sweep
 // C(D), and what a model file holds (coart eval and cv: eval.cpp).
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -22,28 +22,6 @@
 #include <tuple>
 
 namespace coart::tool {
-
-/// "START:END" seconds; either side may be empty (open).
-std::pair<double, double> parse_range(const std::string& r) {
-  double a, b;
-  if (!parse_seconds_range(r, a, b))
-    throw OptionError("--range '" + r + "': expected START:END seconds with START < END");
-  return {a, b};
-}
-
-namespace {
-bool stderr_is_terminal() {
-  static const bool tty = isatty(2) != 0;
-  return tty;
-}
-}  // namespace
-
-void progress(const std::string& message) {
-  if (stderr_is_terminal()) std::fprintf(stderr, "\r\033[Kcoart: %s", message.c_str());
-}
-void progress_done() {
-  if (stderr_is_terminal()) std::fprintf(stderr, "\r\033[K");
-}
 
 Action add_learn(CLI::App& app) {
   auto* cmd =

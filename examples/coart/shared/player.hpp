@@ -2,7 +2,7 @@
 // played in the browser by the bundled three.js player, inline in one HTML page.
 #pragma once
 
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <coart/phone/alignment.hpp>
 

@@ -1,5 +1,5 @@
 // coart rig import: an OBJ blendshape set -> a compact glTF 2.0 rig (.glb).
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 

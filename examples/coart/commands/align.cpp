@@ -1,6 +1,6 @@
 // coart align and coart animate: a speech recording (with or without its text) -> timed phones
 // (PocketSphinx) -> a TextGrid / label file / JSON, or straight on to animation as coart synth.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 

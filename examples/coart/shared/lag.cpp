@@ -1,6 +1,6 @@
 // The lag of coart learn, sweep and cv: given, or searched by resynthesis on the dataset (its own
 // translation unit: the search learns and renders a model).
-#include "commands.hpp"
+#include "tool.hpp"
 
 #define COART_DETAIL_INSIDE
 #include <coart/core/text.hpp>

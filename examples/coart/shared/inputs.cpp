@@ -1,6 +1,6 @@
 // The inputs of coart learn, sweep and cv: motion + alignment pairs with their ranges (the PCA
 // dataset built from them: dataset.cpp; the lag: lag.cpp).
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,5 @@
 // coart inspect FILE... [--json]: what a file holds, before learning from it.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -24,44 +24,6 @@
 #include <set>
 
 namespace coart::tool {
-
-MotionTrack read_motion_file(const std::string& path, bool raw_landmarks,
-                             LandmarkNormalizeResult* head) {
-  const auto ext = extension_of(path);
-#ifdef COART_HAVE_NPZ
-  if (equals_ci(ext, "npz") || equals_ci(ext, "npy")) return read_npz_motion(path);
-#endif
-  MotionTrack t = read_motion(path);
-  if (raw_landmarks || !is_landmark_track(t)) return t;
-  LandmarkNormalizeResult r = normalize_landmarks(t);
-  t = std::move(r.track);
-  if (head) *head = std::move(r);
-  return t;
-}
-
-MotionTrack read_head_motion(const std::string& path) {
-#ifdef COART_HAVE_NPZ
-  if (equals_ci(extension_of(path), "npz")) {
-    const NpzArchive z = read_npz(path);
-    const NpyArray* poses = z.find("poses");
-    if (!poses)
-      throw ParseError(Location{path}, "no SMPL-X 'poses' array, so no head rotations (found " +
-                                           z.describe() + ")");
-    double fps = 30;
-    if (const NpyArray* r = z.find("mocap_frame_rate");
-        r && !r->is_string() && r->size() == 1 && std::isfinite(r->values[0]) && r->values[0] > 0)
-      fps = r->values[0];
-    return smplx_head_rotations(*poses, fps, path + "/poses.npy");
-  }
-#endif
-  return read_motion_file(path, true);
-}
-
-void add_raw_landmarks(CLI::App* cmd, bool& raw) {
-  cmd->add_flag("--raw-landmarks", raw,
-                "Keep the head motion of face landmark tracks (by default each frame is mapped "
-                "onto the recording's head by the skull points: docs/formats.md)");
-}
 
 namespace {
 

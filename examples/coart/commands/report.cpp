@@ -1,8 +1,8 @@
 // coart report: one self-contained HTML file with SVG plots of a model and its held-out scores.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
-#include "player.hpp"
+#include "shared/player.hpp"
 
 #include <coart/eval/method_label.hpp>
 #include <coart/io/method_order.hpp>
@@ -22,39 +22,6 @@
 #include <vector>
 
 namespace coart::tool {
-
-std::string terminal_text(std::string_view s) {
-  static constexpr char hex[] = "0123456789abcdef";
-  std::string o;
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if ((u < 32 && c != '\n' && c != '\t') || u == 127) {
-      o += "\\x";
-      o += hex[u >> 4];
-      o += hex[u & 15];
-    } else {
-      o += c;
-    }
-  }
-  return o;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
 
 namespace {
 /// Colours of the n-gram plots' phones (not methods: each method has its own, method_colour()).

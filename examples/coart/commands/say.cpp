@@ -1,5 +1,5 @@
 // coart say: text -> Festival speech + segment times -> mouth animation beside the .wav.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,24 +28,6 @@
 #include <memory>
 
 namespace coart::tool {
-
-volatile std::sig_atomic_t child_process = 0;
-
-ScratchFolder::ScratchFolder(std::vector<std::string> files) {
-  std::string path = (std::filesystem::temp_directory_path() / "coart-XXXXXX").string();
-  if (!::mkdtemp(path.data()))
-    throw IoError(Location{path},
-                  std::string("cannot make a temporary folder: ") + std::strerror(errno));
-  dir_ = path;
-  slots_.push_back(register_output_temporary(dir_));
-  for (const auto& f : files) slots_.push_back(register_output_temporary(*this / f));
-}
-
-ScratchFolder::~ScratchFolder() {
-  for (int s : slots_) release_output_temporary(s);
-  std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);
-}
 
 namespace {
 namespace fs = std::filesystem;

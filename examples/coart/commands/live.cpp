@@ -1,19 +1,22 @@
 // coart live: speech as it comes (raw 16 kHz PCM on standard input, or a file played in real time)
 // -> phones recognized as they become final (PocketSphinx, no transcript) -> the model's frames
 // written as soon as they are final, one line each (JSON lines or Live Link Face CSV).
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <coart/audio/live.hpp>
+#include <coart/audio/read_audio.hpp>
 #include <coart/core/text.hpp>
 #include <coart/io/live_link_csv.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/visit_model_file.hpp>
 #include <coart/phone/compare.hpp>
 
+#include <sndfile.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -32,9 +35,10 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double live_rate = 16000;
 
-/// Raw PCM from standard input: 16-bit signed little-endian, mono, 16 kHz; a WAV header of that
-/// format is skipped. Anything else (a WAV of another format, FLAC, OGG, MP3, text, a terminal)
-/// is refused before any output, naming what it is.
+/// Audio from standard input: raw PCM (16-bit signed little-endian, mono, 16 kHz), or a WAV of
+/// 16 kHz mono, read by libsndfile as it streams in (any sample format it decodes). Anything
+/// else (a WAV of another rate or channel count, FLAC, OGG, MP3, text, a terminal) is refused
+/// before any output, naming what it is.
 class StdinPcm {
  public:
   /// Read the first bytes and check them.
@@ -48,35 +52,46 @@ class StdinPcm {
       throw IoError(Location{"standard input"},
                     "no audio (expected raw 16 kHz mono 16-bit little-endian PCM)");
     if (starts("RIFF") && pending_.size() >= 12 && pending_.compare(8, 4, "WAVE") == 0) {
-      skip_wav_header();
-    } else {
-      const char* what =
-          starts("fLaC")   ? "FLAC audio"
-          : starts("OggS") ? "OGG audio"
-          : starts("ID3") ||
-                  (pending_.size() >= 2 && static_cast<unsigned char>(pending_[0]) == 0xFF &&
-                   (static_cast<unsigned char>(pending_[1]) & 0xE0) == 0xE0)
-              ? "MP3 audio"
-          : starts("FORM") ? "AIFF audio"
-                           : nullptr;
-      if (what)
-        throw IoError(
-            Location{"standard input"},
-            std::string(what) +
-                ", not raw PCM: play the file with --play FILE, or decode it to raw "
-                "16 kHz mono 16-bit PCM (e.g. `ffmpeg -i FILE -f s16le -ar 16000 -ac 1 -`)");
-      fill(64);
-      bool text = pending_.size() >= 16;
-      for (unsigned char c : pending_)
-        if (!(c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7F))) text = false;
-      if (text)
-        throw IoError(Location{"standard input"},
-                      "text, not audio (expected raw 16 kHz mono 16-bit little-endian PCM)");
+      open_wav();
+      return;
     }
+    const char* what = starts("fLaC")   ? "FLAC audio"
+                       : starts("OggS") ? "OGG audio"
+                       : starts("ID3") || (pending_.size() >= 2 &&
+                                           static_cast<unsigned char>(pending_[0]) == 0xFF &&
+                                           (static_cast<unsigned char>(pending_[1]) & 0xE0) == 0xE0)
+                           ? "MP3 audio"
+                       : starts("FORM") ? "AIFF audio"
+                                        : nullptr;
+    if (what)
+      throw IoError(
+          Location{"standard input"},
+          std::string(what) +
+              ", not raw PCM: play the file with --play FILE, or decode it to raw "
+              "16 kHz mono 16-bit PCM (e.g. `ffmpeg -i FILE -f s16le -ar 16000 -ac 1 -`)");
+    fill(64);
+    bool text = pending_.size() >= 16;
+    for (unsigned char c : pending_)
+      if (!(c == '\n' || c == '\r' || c == '\t' || (c >= 0x20 && c < 0x7F))) text = false;
+    if (text)
+      throw IoError(Location{"standard input"},
+                    "text, not audio (expected raw 16 kHz mono 16-bit little-endian PCM)");
   }
+
+  StdinPcm(const StdinPcm&) = delete;  // libsndfile holds its address
+  StdinPcm& operator=(const StdinPcm&) = delete;
 
   /// The next chunk of at most `n` samples (fewer only at the end); false at the end.
   bool next(std::vector<float>& chunk, std::size_t n) {
+    if (wav_) {
+      chunk.resize(n);
+      const sf_count_t got = sf_read_float(wav_.get(), chunk.data(), static_cast<sf_count_t>(n));
+      if (got <= 0 && sf_error(wav_.get()) != SF_ERR_NO_ERROR)
+        throw IoError(Location{"standard input"},
+                      "WAV audio unreadable: " + detail::sndfile_reason(sf_strerror(wav_.get())));
+      chunk.resize(static_cast<std::size_t>(std::max<sf_count_t>(got, 0)));
+      return got > 0;
+    }
     fill(2 * n);
     const std::size_t samples = std::min(n, pending_.size() / 2);
     if (samples == 0) {
@@ -114,60 +129,64 @@ class StdinPcm {
     }
   }
 
-  std::uint32_t u32(std::size_t at) const {
-    std::uint32_t v = 0;
-    for (int i = 3; i >= 0; --i)
-      v = (v << 8) | static_cast<unsigned char>(pending_[at + static_cast<std::size_t>(i)]);
-    return v;
+  // libsndfile reads the WAV through these, as a file of unknown length whose bytes arrive as it
+  // asks: `pending_` holds them from `base_` (the stream's offset of pending_[0]) on. A seek far
+  // past what has arrived (libsndfile looks for chunks after the audio) fails, so that opening
+  // never waits for the whole stream; once open, what it has read is dropped as it goes.
+  static sf_count_t vio_length(void*) { return sf_count_t(1) << 40; }
+  static sf_count_t vio_tell(void* self) { return static_cast<StdinPcm*>(self)->pos_; }
+  static sf_count_t vio_seek(sf_count_t offset, int whence, void* self) {
+    auto& s = *static_cast<StdinPcm*>(self);
+    const sf_count_t to = whence == SEEK_SET ? offset : whence == SEEK_CUR ? s.pos_ + offset : -1;
+    const auto end = s.base_ + static_cast<sf_count_t>(s.pending_.size());
+    if (to < s.base_ || to > end + 65536) return -1;
+    s.fill(static_cast<std::size_t>(to - s.base_));
+    s.pos_ = std::min(to, s.base_ + static_cast<sf_count_t>(s.pending_.size()));
+    return s.pos_;
   }
-  unsigned u16(std::size_t at) const {
-    return static_cast<unsigned char>(pending_[at]) |
-           (static_cast<unsigned>(static_cast<unsigned char>(pending_[at + 1])) << 8);
+  static sf_count_t vio_read(void* out, sf_count_t count, void* self) {
+    auto& s = *static_cast<StdinPcm*>(self);
+    if (s.opened_) {  // streaming: keep nothing behind the read position
+      s.pending_.erase(0, static_cast<std::size_t>(s.pos_ - s.base_));
+      s.base_ = s.pos_;
+    }
+    const auto at = static_cast<std::size_t>(s.pos_ - s.base_);
+    s.fill(at + static_cast<std::size_t>(count));
+    const std::size_t n = std::min(static_cast<std::size_t>(count),
+                                   s.pending_.size() - std::min(at, s.pending_.size()));
+    if (n > 0) std::memcpy(out, s.pending_.data() + at, n);
+    s.pos_ += static_cast<sf_count_t>(n);
+    return static_cast<sf_count_t>(n);
   }
 
-  /// A WAV header: its chunks up to "data", which must be 16 kHz mono 16-bit PCM.
-  void skip_wav_header() {
-    pending_.erase(0, 12);
-    bool fmt_ok = false;
-    for (int chunks = 0;; ++chunks) {
-      fill(8);
-      if (pending_.size() < 8 || chunks > 64)
-        throw IoError(Location{"standard input"},
-                      "a WAV header without its audio (no \"data\" chunk)");
-      const std::string id = pending_.substr(0, 4);
-      const std::uint32_t size = u32(4);
-      if (id == "data") {
-        if (!fmt_ok)
-          throw IoError(Location{"standard input"}, "a WAV header without its format (\"fmt \")");
-        pending_.erase(0, 8);
-        return;
-      }
-      if (size > (1u << 20))
-        throw IoError(Location{"standard input"},
-                      "a WAV header chunk '" + id + "' of " + std::to_string(size) + " bytes");
-      const std::size_t padded = size + (size & 1u);
-      fill(8 + padded);
-      if (pending_.size() < 8 + padded)
-        throw IoError(Location{"standard input"}, "a WAV header cut short");
-      if (id == "fmt " && size >= 16) {
-        const unsigned tag = u16(8), channels = u16(10), bits = u16(22);
-        const std::uint32_t rate = u32(12);
-        const bool pcm = tag == 1 || (tag == 0xFFFE && size >= 40 && u16(32) == 1);
-        if (!pcm || channels != 1 || rate != 16000 || bits != 16)
-          throw IoError(Location{"standard input"},
-                        "WAV of " + std::string(pcm ? "PCM" : "a non-PCM encoding") + ", " +
-                            std::to_string(rate) + " Hz, " + std::to_string(channels) +
-                            (channels == 1 ? " channel, " : " channels, ") + std::to_string(bits) +
-                            "-bit: `coart live -` reads 16 kHz mono 16-bit PCM; play the file "
-                            "with --play FILE (any rate, any channels)");
-        fmt_ok = true;
-      }
-      pending_.erase(0, 8 + padded);
-    }
+  /// Open the WAV with libsndfile: it must be 16 kHz mono, with audio in it.
+  void open_wav() {
+    SF_VIRTUAL_IO io{vio_length, vio_seek, vio_read, nullptr, vio_tell};
+    SF_INFO info{};
+    wav_.reset(sf_open_virtual(&io, SFM_READ, &info, this));
+    if (!wav_)
+      throw IoError(Location{"standard input"}, "a WAV header libsndfile cannot read: " +
+                                                    detail::sndfile_reason(sf_strerror(nullptr)));
+    opened_ = true;
+    if (info.samplerate != 16000 || info.channels != 1)
+      throw IoError(Location{"standard input"},
+                    detail::sndfile_format_name(info.format) + ", " +
+                        std::to_string(info.samplerate) + " Hz, " + std::to_string(info.channels) +
+                        (info.channels == 1 ? " channel" : " channels") +
+                        ": `coart live -` reads 16 kHz mono; play the file with --play FILE (any "
+                        "rate, any channels)");
+    if (info.frames == 0)
+      throw IoError(Location{"standard input"},
+                    "a WAV header whose audio is empty (a data chunk of 0 bytes, as some programs "
+                    "write when they stream): pipe raw PCM instead, the header cut off (e.g. "
+                    "`tail -c +45`)");
   }
 
   std::string pending_;
   bool eof_ = false, odd_told_ = false;
+  std::unique_ptr<SNDFILE, int (*)(SNDFILE*)> wav_{nullptr, sf_close};
+  sf_count_t base_ = 0, pos_ = 0;
+  bool opened_ = false;
 };
 
 /// When each chunk of audio arrived, to find when the sample at a frame's time came in.
@@ -220,7 +239,7 @@ int run_live(LiveJob& job) {
   if (!job.compare.empty()) reference = read_alignment(job.compare);
   job.load_model(job.model);
   return visit_model_file(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
-    check_model_phones(m.info, job.model_path);
+    require_phone_set(m.info.phones, PhoneSet::arpabet(), "ARPAbet", Location{job.model_path});
     const KeySet keys = planned_key_set(m.info, job);
     LiveOptions lo = job.live;
     lo.speech.stream_ci_phones = !job.triphones;

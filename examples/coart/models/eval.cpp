@@ -1,9 +1,9 @@
 // `coart eval` for every model type: the tool's functions that take a model type are one a source
-// (models_learn.cpp, models_eval.cpp, models_synth.cpp), so that they build in parallel and the
+// (models/learn.cpp, models/eval.cpp, models/synth.cpp), so that they build in parallel and the
 // types of one function share their instantiations. visit_model_type / visit_model_file pick the
 // type at run time; the library's own functions come compiled from coart::precompiled, what is
 // instantiated here is the tool's glue.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/eval_json.hpp>
@@ -66,7 +66,7 @@ std::optional<ShapeBounds> eval_shapes(const std::string& shapes,
 
 nlohmann::json run_eval(const EvalJob& job) {
   return visit_model_file(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
-    check_model_phones(m.info, job.model_path);
+    require_phone_set(m.info.phones, PhoneSet::arpabet(), "ARPAbet", Location{job.model_path});
     EvalOptions o;
     o.range_start = job.range_start;
     o.range_end = job.range_end;

@@ -1,9 +1,9 @@
 // `coart synth` for every model type: the tool's functions that take a model type are one a source
-// (models_learn.cpp, models_eval.cpp, models_synth.cpp), so that they build in parallel and the
+// (models/learn.cpp, models/eval.cpp, models/synth.cpp), so that they build in parallel and the
 // types of one function share their instantiations. visit_model_type / visit_model_file pick the
 // type at run time; the library's own functions come compiled from coart::precompiled, what is
 // instantiated here is the tool's glue.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <coart/app/recommended.hpp>
 #include <coart/synth/context_overrides.hpp>
@@ -82,7 +82,7 @@ KeySet planned_key_set(const ModelInfo& info, const SynthJob& job) {
 SynthResult run_synth(const SynthJob& job) {
   SynthResult out;
   out.summary = visit_model_file(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
-    check_model_phones(m.info, job.model_path);
+    require_phone_set(m.info.phones, PhoneSet::arpabet(), "ARPAbet", Location{job.model_path});
     const SynthRequest request = synth_request(job);
     const SynthSettings rec = recommended(m.info, request);
     const ModelInfo::Blend* dom = rec.dominance;

@@ -1,9 +1,9 @@
 // `coart learn`, `sweep` and `info` for every model type: the tool's functions that take a model
-// type are one a source (models_learn.cpp, models_eval.cpp, models_synth.cpp), so that they build
+// type are one a source (models/learn.cpp, models/eval.cpp, models/synth.cpp), so that they build
 // in parallel and the types of one function share their instantiations. visit_model_type /
 // visit_model_file pick the type at run time; the library's own functions come compiled from
 // coart::precompiled, what is instantiated here is the tool's glue.
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <coart/app/cross_validate.hpp>
 #include <coart/app/learn_model.hpp>
@@ -144,7 +144,7 @@ SweepRow sweep_any(const LearnJob& job) {
 
 nlohmann::json info_any(const ModelJob& job) {
   return visit_model_file(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
-    check_model_phones(m.info, job.model_path);
+    require_phone_set(m.info.phones, PhoneSet::arpabet(), "ARPAbet", Location{job.model_path});
     M bare = m;
     bare.info.key_shapes.reset();
     for (auto& b : bare.info.blends) b.keys.resize(0, 0);

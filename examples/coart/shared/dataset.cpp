@@ -1,6 +1,6 @@
 // The PCA dataset of coart learn, sweep and cv, built from the input pairs (its own translation
 // unit: EM-PCA compiles QR and the eigen-solver).
-#include "commands.hpp"
+#include "tool.hpp"
 
 #include <coart/learn/dataset.hpp>
 

@@ -1,4 +1,5 @@
-// The coart tool's subcommands: each file adds one to the CLI11 app and returns its action.
+// The coart tool: its subcommands (commands/, each adds one to the CLI11 app and returns its
+// action), the model-type dispatch (models/) and the helpers they share (shared/).
 #pragma once
 
 #include <coart/io/visit_model_file.hpp>
@@ -242,9 +243,6 @@ void add_output_options(CLI::App* cmd, OutputOptions& o);
 void check_output_format(const std::string& path, const OutputOptions& o);
 /// Add --max-frames (the longest animation synthesized) to a command that synthesizes.
 void add_max_frames(CLI::App* cmd, SynthJob& job);
-/// The tool reads alignments with the ARPAbet phone set: a model of another (or renamed) phone
-/// set would silently take every phone for another. ParseError naming the phone.
-void check_model_phones(const ModelInfo& info, const std::string& path);
 /// Dispatch on the model file's order and degree; write .csv or .json.
 SynthResult run_synth(const SynthJob& job);
 /// The key set run_synth plans the n-gram curves with (the job's keys, articulation, distinct
