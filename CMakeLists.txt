@@ -99,6 +99,9 @@ if(COART_PRECOMPILED)
   set_target_properties(coart_precompiled PROPERTIES EXPORT_NAME precompiled)
   target_link_libraries(coart_precompiled PUBLIC coart PRIVATE $<BUILD_INTERFACE:coart_dev_flags>)
   target_compile_definitions(coart_precompiled PUBLIC COART_PRECOMPILED)
+  # Its preconditions are checked (COART_ASSERT), and so in every program that links it: the two
+  # must agree (core/error.hpp), so the setting is public, whatever the program's NDEBUG.
+  target_compile_definitions(coart_precompiled PUBLIC COART_ENABLE_ASSERTS)
   if(NOT PROJECT_IS_TOP_LEVEL)  # built only for a target that links it
     set_target_properties(coart_precompiled PROPERTIES EXCLUDE_FROM_ALL ON)
   endif()

@@ -126,6 +126,16 @@ coart_compile_fail(planner_diphone_policy synth/planner_diphone_policy_compile_f
                    "IS_NOT_A_PLAN_POLICY (it needs a copy constructor" MAX_LINES 12)
 coart_compile_fail(key_shape_no_default synth/key_shape_no_default_compile_fail.cpp
                    "IS_NOT_A_KEY_SHAPE: make K default-constructible" MAX_LINES 36)
+# coart::precompiled and a program built with other assertion settings do not link together.
+if(TARGET coart_precompiled)
+  add_test(NAME compile_fail/precompiled_other_asserts
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                   "-DFLAGS=-std=c++20;-O0;-DNDEBUG;-DCOART_PRECOMPILED;-I${PROJECT_SOURCE_DIR}/include;-I${_eigen_inc};-I${Boost_INCLUDE_DIRS};-o;${CMAKE_CURRENT_BINARY_DIR}/precompiled_other_asserts"
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/core/precompiled_other_asserts_compile_fail.cpp
+                   "-DLIBS=$<TARGET_FILE:coart_precompiled>" -DEXPECT=precompiled_built_without_asserts
+                   -DMAX_LINES=12 -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail.cmake)
+  set_tests_properties(compile_fail/precompiled_other_asserts PROPERTIES LABELS unit)
+endif()
 
 # --- Consumer builds: add_subdirectory, FetchContent from a local path, install + find_package.
 # Release with this build's Release flags (scripts/test's -O1; CMake's -O3 by default).

@@ -1,7 +1,8 @@
 # Compile a file that must not compile: cmake -DCXX= -DFLAGS= -DSOURCE= -DEXPECT= -DMAX_LINES= -P
-# this file. Passes when the compiler fails, its output contains EXPECT, and its errors take at
+# this file (-DLIBS=: what follows the source on the command line, for a program that must not
+# link). Passes when the compiler fails, its output contains EXPECT, and its errors take at
 # most MAX_LINES lines (a readable message, not pages of template instantiations).
-execute_process(COMMAND ${CXX} ${FLAGS} ${SOURCE} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+execute_process(COMMAND ${CXX} ${FLAGS} ${SOURCE} ${LIBS} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 if(rc EQUAL 0)
   message(FATAL_ERROR "${SOURCE} compiled; it must not")

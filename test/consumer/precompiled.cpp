@@ -6,6 +6,9 @@
 #ifndef COART_PRECOMPILED
 #error "coart::precompiled must define COART_PRECOMPILED"
 #endif
+#ifndef COART_ENABLE_ASSERTS
+#error "coart::precompiled must pass its assertion setting (COART_ENABLE_ASSERTS) on"
+#endif
 
 #include <cstdio>
 

@@ -21,8 +21,13 @@
 
 /// COART_ASSERT(cond): checks a precondition. On when COART_ENABLE_ASSERTS is defined or NDEBUG is
 /// not; define COART_ASSERT yourself before including coart to route it elsewhere.
+/// With coart::precompiled (COART_PRECOMPILED) it is on exactly when COART_ENABLE_ASSERTS is
+/// defined, NDEBUG or not: the library's inline functions and templates must be the same in the
+/// library and in the program that links it. The CMake target passes the library's setting on to
+/// its users; a program built with the other one does not link (below).
 #ifndef COART_ASSERT
-#if defined(COART_ENABLE_ASSERTS) || !defined(NDEBUG)
+#if defined(COART_PRECOMPILED) ? defined(COART_ENABLE_ASSERTS) \
+                               : (defined(COART_ENABLE_ASSERTS) || !defined(NDEBUG))
 #define COART_ASSERT(cond) \
   ((cond) ? static_cast<void>(0) : ::coart::detail::assert_fail(#cond, __FILE__, __LINE__))
 #else
@@ -37,6 +42,19 @@ namespace detail {
   std::fprintf(stderr, "coart: assertion failed: %s (%s:%d)\n", cond, file, line);
   std::abort();
 }
+
+#ifdef COART_PRECOMPILED
+// coart::precompiled defines the one of these that says how it was built (precompiled/io.cpp):
+// a program whose COART_ENABLE_ASSERTS differs from the library's fails to link, with an
+// undefined reference to the other.
+#ifdef COART_ENABLE_ASSERTS
+int precompiled_built_with_asserts();
+[[maybe_unused]] static const int precompiled_asserts_agree = precompiled_built_with_asserts();
+#else
+int precompiled_built_without_asserts();
+[[maybe_unused]] static const int precompiled_asserts_agree = precompiled_built_without_asserts();
+#endif
+#endif
 }  // namespace detail
 
 /// Where in an input a problem is: a file, and a 1-based line or a byte offset (or neither).
