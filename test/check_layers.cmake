@@ -2,11 +2,11 @@
 # folder or from the layers below it (README.md, "The library, by layer"). Lowest first; detail/
 # (private helpers) is part of the lowest layer. The umbrella headers at the top
 # (coart/synth.hpp, coart/learn.hpp, ...) are not in a layer, and no layer includes them.
-# Also: coart/synth.hpp does not pull in learning, preparation (EM-PCA), evaluation or
-# nlohmann_json.
+# Also: coart/synth.hpp does not pull in preparation, learning, evaluation, io (the model file is
+# in coart/model), the layers above them or nlohmann_json.
 #   cmake -DINCLUDE=<repo>/include -P check_layers.cmake
 cmake_minimum_required(VERSION 3.21)
-set(layers "core detail" phone prep model synth learn eval io audio app)
+set(layers "core detail" phone model synth prep learn eval io audio app)
 if(NOT INCLUDE)
   message(FATAL_ERROR "usage: cmake -DINCLUDE=<repo>/include -P check_layers.cmake")
 endif()
@@ -86,7 +86,7 @@ while(todo)
   list(APPEND todo ${included})
 endwhile()
 foreach(header IN LISTS seen)
-  if(header MATCHES "^coart/(learn|eval)/|^coart/prep/em_pca|^coart/prep/rigid_normalize")
+  if(header MATCHES "^coart/(prep|learn|eval|io|audio|app)/")
     message(SEND_ERROR "coart/synth.hpp pulls in ${header}")
     math(EXPR errors "${errors} + 1")
   endif()
@@ -99,4 +99,5 @@ if(errors GREATER 0)
   message(FATAL_ERROR "${errors} include(s) against the layer order: ${order}")
 endif()
 message(STATUS "${count} headers include only their own layer or those below (${order}); "
-               "coart/synth.hpp pulls in ${synth_count} headers, none of learning or JSON")
+               "coart/synth.hpp pulls in ${synth_count} headers, none of preparation, learning, "
+               "evaluation, io or JSON")

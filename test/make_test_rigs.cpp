@@ -12,9 +12,9 @@
 // (a rig whose first accessor names bufferView 99), for test/tool/check_hostile_bounds.cmake.
 #include "test_rigs.hpp"
 
-#include <coart/io/model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/model/model.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <cmath>
 #include <cstdint>

@@ -1,10 +1,10 @@
 // The coart tool's subcommands: each file adds one to the CLI11 app and returns its action.
 #pragma once
 
-#include <coart/io/visit_model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/learn_recipe.hpp>
+#include <coart/model/visit_model_file.hpp>
 #include <coart/model/visit_model_type.hpp>
 #include <coart/synth/synthesize.hpp>
 

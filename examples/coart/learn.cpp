@@ -9,9 +9,9 @@
 #undef COART_DETAIL_INSIDE
 
 #include <coart/eval/method_label.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/io/recording_list.hpp>
 #include <coart/learn/degree_sweep.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <unistd.h>
 #include <cstdio>

@@ -9,7 +9,7 @@
 #include <coart/core/text.hpp>
 #include <coart/io/live_link_csv.hpp>
 #include <coart/io/read.hpp>
-#include <coart/io/visit_model_file.hpp>
+#include <coart/model/visit_model_file.hpp>
 #include <coart/phone/compare.hpp>
 
 #include <unistd.h>

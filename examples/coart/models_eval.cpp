@@ -8,7 +8,7 @@
 #include <coart/eval/evaluate.hpp>
 #include <coart/io/eval_json.hpp>
 #include <coart/io/shape_bounds_json.hpp>
-#include <coart/io/visit_model_file.hpp>
+#include <coart/model/visit_model_file.hpp>
 
 namespace coart::tool {
 namespace {

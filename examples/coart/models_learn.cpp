@@ -8,8 +8,8 @@
 #include <coart/app/cross_validate.hpp>
 #include <coart/app/learn_model.hpp>
 #include <coart/io/model_json.hpp>
-#include <coart/io/visit_model_file.hpp>
 #include <coart/learn/degree_sweep.hpp>
+#include <coart/model/visit_model_file.hpp>
 #include <coart/model/visit_model_type.hpp>
 
 namespace coart::tool {

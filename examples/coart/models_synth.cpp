@@ -10,7 +10,7 @@
 
 #include <coart/io/key_set_json.hpp>
 #include <coart/io/shape_bounds_json.hpp>
-#include <coart/io/visit_model_file.hpp>
+#include <coart/model/visit_model_file.hpp>
 #include <coart/synth/synthesize.hpp>
 
 namespace coart::tool {

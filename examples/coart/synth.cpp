@@ -7,10 +7,10 @@
 #include <coart/core/text.hpp>
 #include <coart/io/json.hpp>
 
-#include <coart/io/model_file.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write.hpp>
 #include <coart/io/write_animation.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <cstdio>
 #include <cstdlib>

@@ -3,9 +3,14 @@
 /// The umbrella header for file formats: every reader and writer in coart/io (alignments, motion,
 /// key-set and shape-bounds JSON, the model file and its JSON export, glTF rigs and animation, CSV,
 /// Live Link Face, Rhubarb cues), with the synthesis layers they read into (coart/synth.hpp's
-/// headers, not learning). coart's own headers never include it.
+/// headers, not learning), the model file (model/model_file.hpp, model/visit_model_file.hpp) and
+/// the atomic output files (core/output_set.hpp). coart's own headers never include it.
 // coart/io/obj_blendshapes.hpp and coart/io/npz.hpp are not included here: they need
 // tinyobjloader and libzip linked.
+
+#include <coart/core/output_set.hpp>
+#include <coart/model/model_file.hpp>
+#include <coart/model/visit_model_file.hpp>
 
 #include <coart/io/beat_json.hpp>
 #include <coart/io/blendshape_csv.hpp>
@@ -18,10 +23,8 @@
 #include <coart/io/label_file.hpp>
 #include <coart/io/landmarks_csv.hpp>
 #include <coart/io/live_link_csv.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/io/model_json.hpp>
 #include <coart/io/npy.hpp>
-#include <coart/io/output_set.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/recording_list.hpp>
 #include <coart/io/rhubarb.hpp>
@@ -30,7 +33,6 @@
 #include <coart/io/target_key.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/io/trc.hpp>
-#include <coart/io/visit_model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/io/write_alignment.hpp>
 #include <coart/io/write_animation.hpp>

@@ -2,7 +2,7 @@
 // most while the audio is still coming and within a bounded audio time of their own; long
 // streams as several utterances; the latency statistics on known values.
 #include <coart/audio/live.hpp>
-#include <coart/io/model_file.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <doctest/doctest.h>
 

@@ -3,8 +3,8 @@
 // coart::Stream, and the errors.
 #include <coart/audio/sphinx.hpp>
 #include <coart/io/label_file.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/io/textgrid.hpp>
+#include <coart/model/model_file.hpp>
 #include <coart/phone/compare.hpp>
 #include <coart/synth/stream.hpp>
 

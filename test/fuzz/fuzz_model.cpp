@@ -2,7 +2,7 @@
 // coart::Error. The harness writes a valid checksum over the mutated bytes (and sets degree 3,
 // order 3, the type it loads into), so mutations reach the field parser and its validation
 // instead of stopping at the checksum. Run by .ci/run for a bounded time.
-#include <coart/io/model_file.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <cstddef>
 #include <cstdint>

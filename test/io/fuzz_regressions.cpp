@@ -4,9 +4,9 @@
 #include <coart/io/c3d.hpp>
 #include <coart/io/est.hpp>
 #include <coart/io/gltf.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/io/npy.hpp>
 #include <coart/io/textgrid.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <doctest/doctest.h>
 

@@ -2,6 +2,7 @@
 #include <coart/io/npz.hpp>
 #include <coart/io/read.hpp>
 #include <coart/prep/em_pca.hpp>
+#include <coart/prep/motion_track.hpp>
 
 #include "malformed.hpp"
 

@@ -1,7 +1,7 @@
 #include <coart/io/blendshape_csv.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/io/textgrid.hpp>
 #include <coart/io/write_animation.hpp>
+#include <coart/model/model_file.hpp>
 
 #include "../test_rigs.hpp"
 

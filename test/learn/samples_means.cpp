@@ -1,7 +1,6 @@
 // learn/dataset.hpp (pieces, utterances and the lag), learn/relations.hpp (phone samples, phone
-// means), learn/key_shapes.hpp, learn/blend_keys.hpp, learn/fit_dominance.hpp,
-// model/midpoint_samples.hpp, model/data_key_shapes.hpp (pca_reconstruct, unseen phones) and
-// model/model.hpp, on small hand-made takes with known answers.
+// means), learn/key_shapes.hpp, learn/blend_keys.hpp and learn/fit_dominance.hpp, on small
+// hand-made takes with known answers.
 #include <coart/learn/fit_dominance.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/model/midpoint_samples.hpp>
@@ -130,61 +129,6 @@ TEST_CASE("phone_mean_key_shapes: the means of the sample frames, NaN for unseen
   CHECK(ks.hi == Eigen::Vector2d(1, 2));
   CHECK(ks.channels == ds.channels);
   CHECK(ks.pca_basis == ds.pca.basis);
-}
-
-TEST_CASE("midpoint_samples: midpoint + lag, inside the frames, filtered by keep") {
-  coart::PhoneSequence s;
-  s.phones = {phone(1, 0, 0.2), phone(2, 0.2, 0.4), phone(3, 0.4, 1.0)};
-  const std::vector<double> times{0.0, 0.5};
-  const auto m = coart::midpoint_samples(s, 0.15, times);
-  // 0.25, 0.45, 0.85 (outside)
-  REQUIRE(m.times.size() == 2);
-  CHECK(m.times[0] == doctest::Approx(0.25));
-  CHECK(m.phones == std::vector<coart::PhoneId>{1, 2});
-  CHECK(m.durations[1] == doctest::Approx(0.2));
-  CHECK(coart::midpoint_sample_time(s.phones[2], -0.1) == doctest::Approx(0.6));
-  const auto kept =
-      coart::midpoint_samples(s, 0.0, times, [](const coart::TimedPhone& p) { return p.id != 1; });
-  CHECK(kept.phones == std::vector<coart::PhoneId>{2});
-  CHECK(coart::midpoint_samples(s, 0.0, {}).times.empty());
-}
-
-TEST_CASE("pca_reconstruct and data_key_shapes: through the PCA; unseen phones take means") {
-  coart::ModelInfo info;
-  info.phones = {"sil", "AA", "AE", "B", "M"};
-  info.classes = {"sil", "aa", "PP"};
-  info.class_of = {0, 1, 1, 2, 2};
-  coart::ModelInfo::KeyShapes ks;
-  ks.channels = {"a", "b"};
-  ks.pca_mean = Eigen::Vector2d(1, 1);
-  ks.pca_basis = Eigen::Vector2d(1, 0);  // keeps the first channel only
-  Eigen::MatrixXd centred(2, 2);
-  centred << 2, 5, -1, 3;
-  const Eigen::MatrixXd r = coart::pca_reconstruct(ks, centred);
-  CHECK(r.row(0) == Eigen::RowVector2d(3, 1));
-  CHECK(r.row(1) == Eigen::RowVector2d(0, 1));
-  // means: sil (1 sample), AA (3 samples), B (1 sample); AE and M unseen
-  ks.means.resize(5, 2);
-  ks.means << 1, 1, 4, 9, NAN, NAN, 8, 9, NAN, NAN;
-  ks.counts = {1, 3, 0, 1, 0};
-  ks.pca_basis = Eigen::Matrix2d::Identity();  // full: nothing lost
-  info.key_shapes = ks;
-  const Eigen::MatrixXd k = coart::data_key_shapes(info);
-  CHECK(k.row(1).isApprox(Eigen::RowVector2d(4, 9)));
-  CHECK(k.row(2).isApprox(k.row(1)));  // AE: its class aa's mean
-  CHECK(k.row(4).isApprox(k.row(3)));  // M: its class PP's mean
-  info.class_of = {0, 1, 2, 1, 2};     // now M's class holds only unseen AE and M
-  const Eigen::MatrixXd g = coart::data_key_shapes(info);
-  // the grand mean, weighted by counts: (1*1 + 3*4 + 1*8) / 5, (1 + 27 + 9) / 5
-  CHECK(g.row(4).isApprox(Eigen::RowVector2d(21.0 / 5, 37.0 / 5)));
-  // a mean that is NaN although counted (every sample missing) is an unseen phone, never a NaN key
-  info.class_of = {0, 1, 1, 2, 2};
-  info.key_shapes->means.row(3).setConstant(NAN);
-  const Eigen::MatrixXd n = coart::data_key_shapes(info);
-  CHECK(n.allFinite());
-  CHECK(n.row(3).isApprox(Eigen::RowVector2d(13.0 / 4, 28.0 / 4)));  // the grand mean of the rest
-  info.key_shapes.reset();
-  CHECK_THROWS_AS(coart::data_key_shapes(info), coart::OptionError);
 }
 
 TEST_CASE("blend_pieces and solve_blend_keys: keys solved for a blend give its frames back") {

@@ -18,37 +18,20 @@ TEST_CASE("channel selection by glob patterns, case-insensitive, in track order"
   CHECK(coart::match_channels(ema, "?l.y") == std::vector<Eigen::Index>{2, 4});
 }
 
-TEST_CASE("select_channels keeps times and names; validate catches disagreeing sizes") {
+TEST_CASE("select_channels keeps times, names and units") {
   coart::MotionTrack t;
   t.times = {0, 0.5, 1};
   t.channels = {"a", "b", "c"};
+  t.units = {"mm", "mm", "rad"};
+  t.rate = 2;
+  t.source = "take.trc";
   t.values = Eigen::MatrixXd::Random(3, 3);
   const auto s = coart::select_channels(t, "c,a");
   CHECK(s.channels == std::vector<std::string>{"a", "c"});
+  CHECK(s.units == std::vector<std::string>{"mm", "rad"});
+  CHECK(s.times == t.times);
+  CHECK(s.rate == 2);
+  CHECK(s.source == "take.trc");
+  CHECK(s.values.col(0) == t.values.col(0));
   CHECK(s.values.col(1) == t.values.col(2));
-  t.times.pop_back();
-  CHECK_THROWS_AS(t.validate(), coart::DimensionError);
-  t.times = {0, 1, 1};
-  CHECK_THROWS_AS(t.validate(), coart::ParseError);
-  // missing (NaN) is a value; infinity and magnitudes whose squares overflow are not
-  t.times = {0, 0.5, 1};
-  t.source = "take.npy";
-  t.values(1, 2) = NAN;
-  t.validate();
-  t.values(2, 1) = -INFINITY;
-  CHECK_THROWS_WITH_AS(t.validate(),
-                       "coart: take.npy: frame 2, channel 'b': -inf is beyond the 1e+15 a value "
-                       "may have (a missing value is NaN)",
-                       coart::ParseError);
-  t.values(2, 1) = 1e200;
-  CHECK_THROWS_WITH_AS(t.validate(), doctest::Contains("channel 'b': 1e+200 is beyond"),
-                       coart::ParseError);
-}
-
-TEST_CASE("rate from timestamps: rounded timestamps and dropped frames") {
-  std::vector<double> t;
-  for (int k = 1; k <= 600; ++k) t.push_back(std::round(k / 60.0 * 1e6) / 1e6);
-  CHECK(coart::MotionTrack::estimate_rate(t) == 60.0);
-  std::vector<double> dropped{0, 0.01, 0.02, 0.03, 0.5, 0.51};
-  CHECK(coart::MotionTrack::estimate_rate(dropped) == doctest::Approx(100));
 }

@@ -1,5 +1,6 @@
 #include <coart/io/est.hpp>
 #include <coart/io/label_file.hpp>
+#include <coart/prep/motion_track.hpp>
 #include <coart/prep/normalize.hpp>
 #include <coart/prep/resample.hpp>
 

@@ -1,5 +1,5 @@
-#include <coart/io/model_file.hpp>
 #include <coart/io/textgrid.hpp>
+#include <coart/model/model_file.hpp>
 #include <coart/synth/synthesize.hpp>
 #include <coart/synth/visemes.hpp>
 

@@ -31,10 +31,10 @@
 #include <coart/app/cross_validation.hpp>
 #include <coart/app/learn_model.hpp>
 #include <coart/eval/evaluate.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/lag.hpp>
 #include <coart/learn/learn_recipe.hpp>
+#include <coart/model/model_file.hpp>
 #include <coart/synth/key_set.hpp>
 
 #include <cmath>

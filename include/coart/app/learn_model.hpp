@@ -17,7 +17,7 @@
 ///     coart::Dataset ds = ...;                              // learn/dataset.hpp
 ///     const coart::LearnRecipe recipe = coart::learn_recipe("best");
 ///     auto [model, report] = coart::learn_model<coart::Model<3, 3>>(ds, 0.15, recipe);
-///     // report.key_ridge_search, report.context_shrink, ...; save with io/model_file.hpp
+///     // report.key_ridge_search, report.context_shrink, ...; save with model/model_file.hpp
 ///
 /// Progress (optional) is told what is being done ("fitting the Cohen-Massaro baseline",
 /// "learning order 3: 120/840 pieces", ...) and when a step ends.

@@ -12,11 +12,12 @@
 ///     target_link_libraries(my_tool PRIVATE coart::precompiled)   # instead of coart::coart
 ///
 /// How it works: each header that takes part ends with the explicit instantiations of its
-/// functions, each prefixed by the macro of its group (COART_PRECOMPILED_IO, _PCA, _PREP, _LEARN,
-/// _EVAL, _SYNTH; for the model types of COART_PRECOMPILED_MODEL_GRID,
-/// COART_PRECOMPILED_MODELS(function, order)). Each library source defines its groups' macros empty
-/// before it includes anything, which makes the list there instantiation definitions; everywhere
-/// else they are `extern`, which makes it declarations.
+/// functions, each prefixed by the macro of its group (COART_PRECOMPILED_IO: the readers and
+/// writers and the model file's untyped parts; _PCA, _PREP, _LEARN, _EVAL, _SYNTH; for the model
+/// types of COART_PRECOMPILED_MODEL_GRID, COART_PRECOMPILED_MODELS(function, order)). Each library
+/// source defines its groups' macros empty before it includes anything, which makes the list
+/// there instantiation definitions; everywhere else they are `extern`, which makes it
+/// declarations.
 
 #ifdef COART_PRECOMPILED
 #ifndef COART_PRECOMPILED_IO

@@ -8,8 +8,8 @@
 /// Example:
 ///     auto track = coart::read_beat_json("26_reamey_0_103_103_head.json");   // 3059 x 51, 60 fps
 
+#include <coart/core/motion_track.hpp>
 #include <coart/core/precompiled.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

@@ -12,8 +12,8 @@
 /// Example:
 ///     auto track = coart::read_blendshape_csv("26_reamey_0_103_103_head.csv");
 
+#include <coart/core/motion_track.hpp>
 #include <coart/io/csv_frames.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

@@ -16,7 +16,7 @@
 /// Example:
 ///     auto markers = coart::read_c3d("take.c3d");
 
-#include <coart/prep/motion_track.hpp>
+#include <coart/core/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

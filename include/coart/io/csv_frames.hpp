@@ -14,7 +14,7 @@
 ///       return time;                           // seconds
 ///     });
 
-#include <coart/prep/motion_track.hpp>
+#include <coart/core/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

@@ -15,7 +15,7 @@
 /// Example:
 ///     auto ema = coart::read_est("fsew0_001.ema");   // 966 frames at 500 Hz, 18 channels
 
-#include <coart/prep/motion_track.hpp>
+#include <coart/core/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

@@ -13,8 +13,8 @@
 ///         coart::smplx_head_rotations(*z.find("poses"), 30, "2_scott_0_1_1_head.npz");
 
 #include <coart/core/error.hpp>
+#include <coart/core/motion_track.hpp>
 #include <coart/io/npy.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #include <Eigen/Geometry>
 

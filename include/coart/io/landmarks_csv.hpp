@@ -24,9 +24,9 @@
 ///     auto track = coart::read_landmarks_csv("landmarks/bbaf3s.csv");   // 136 channels
 ///     auto mouth = coart::select_channels(track, "lip*");
 
+#include <coart/core/motion_track.hpp>
 #include <coart/io/csv_frames.hpp>
 #include <coart/prep/landmark_normalize.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

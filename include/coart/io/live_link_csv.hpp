@@ -19,9 +19,9 @@
 ///     coart::write_file_atomically("take.csv", coart::live_link_face_csv(track, {}, &dropped));
 
 #include <coart/core/error.hpp>
+#include <coart/core/motion_track.hpp>
 #include <coart/io/target_key.hpp>
 #include <coart/io/write.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

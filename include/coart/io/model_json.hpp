@@ -5,8 +5,8 @@
 /// and writing model files does not compile nlohmann_json.
 
 #include <coart/core/precompiled.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/model/model.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -22,7 +22,7 @@
 ///     auto a = coart::read_npy("expressions.npy");   // a.shape == {1200, 100}, a.at(0, 5)
 ///     auto m = coart::read_npy_motion("take.npy", 30);  // channels c00, c01, ... at 30 fps
 
-#include <coart/prep/motion_track.hpp>
+#include <coart/core/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

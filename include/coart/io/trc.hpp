@@ -12,7 +12,7 @@
 /// The data rows must agree with NumFrames and NumMarkers (a header claiming more than the file
 /// holds is an error, found before anything is allocated for it).
 
-#include <coart/prep/motion_track.hpp>
+#include <coart/core/motion_track.hpp>
 
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>

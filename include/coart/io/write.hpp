@@ -1,16 +1,16 @@
 #pragma once
 /// \file write.hpp
 /// Writers: motion tracks and curves to CSV and JSON, written atomically through OutputSet /
-/// write_file_atomically() (io/output_set.hpp, included).
+/// write_file_atomically() (core/output_set.hpp, included).
 ///
 /// CSV: a header `time,<channel>,...` then one row per frame (the same layout
 /// read_blendshape_csv reads back). JSON: `{"rate": r, "channels": [...], "times": [...],
 /// "frames": [[...], ...]}`. Missing values (NaN) are written as empty CSV cells and JSON null.
 
 #include <coart/core/error.hpp>
+#include <coart/core/motion_track.hpp>
+#include <coart/core/output_set.hpp>
 #include <coart/core/precompiled.hpp>
-#include <coart/io/output_set.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #include <nlohmann/json.hpp>
 

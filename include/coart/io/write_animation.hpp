@@ -1,7 +1,7 @@
 #pragma once
 /// \file write_animation.hpp
 /// A synthesized Animation (synth/synthesize.hpp) written to a file whose format the path's
-/// extension and the options choose, through an OutputSet (io/output_set.hpp), so that a failure
+/// extension and the options choose, through an OutputSet (core/output_set.hpp), so that a failure
 /// leaves no partial file and several outputs are committed together.
 ///
 /// The formats (AnimationFormat), what chooses them, and their layout:
@@ -33,12 +33,12 @@
 /// parse_mouth_cues (Rhubarb), parse_glb (the rig).
 
 #include <coart/core/error.hpp>
+#include <coart/core/output_set.hpp>
 #include <coart/core/precompiled.hpp>
 #include <coart/core/text.hpp>
 #include <coart/io/gltf.hpp>
 #include <coart/io/json.hpp>
 #include <coart/io/live_link_csv.hpp>
-#include <coart/io/output_set.hpp>
 #include <coart/io/rhubarb.hpp>
 #include <coart/io/rig_targets.hpp>
 #include <coart/io/write.hpp>

@@ -19,12 +19,12 @@
 /// The tables are a Boost.Hana tuple of NgramTable<n, D>, n = 2..N, built from
 /// hana::range_c<int, 2, N + 1>; nothing Hana appears in the public signatures.
 
+#include <coart/core/recording_frame.hpp>
 #include <coart/model/context_keys.hpp>
 #include <coart/model/dominance.hpp>
 #include <coart/model/ngram_table.hpp>
 #include <coart/phone/phone_set.hpp>
 #include <coart/phone/viseme_map.hpp>
-#include <coart/prep/normalize.hpp>
 
 #include <Eigen/Core>
 #include <boost/hana/at.hpp>

@@ -5,4 +5,4 @@
 #define COART_DETAIL_BYTES_O3
 #define COART_DETAIL_BYTES_O4 extern  // models_bytes_o4.cpp
 
-#include <coart/io/model_file.hpp>
+#include <coart/model/model_file.hpp>

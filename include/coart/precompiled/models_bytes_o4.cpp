@@ -5,4 +5,4 @@
 #define COART_DETAIL_BYTES_O3 extern
 #define COART_DETAIL_BYTES_O4
 
-#include <coart/io/model_file.hpp>
+#include <coart/model/model_file.hpp>

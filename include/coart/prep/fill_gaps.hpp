@@ -9,8 +9,8 @@
 ///     auto filled = coart::fill_gaps(track, 0.1);
 ///     for (auto [a, b] : filled.pieces) { ... frames a .. b-1 have no NaN ... }
 
+#include <coart/core/motion_track.hpp>
 #include <coart/core/precompiled.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #include <cmath>
 #include <utility>

@@ -25,7 +25,7 @@
 ///     // r.track: the same channels, head motion removed; r.rotation_max_deg, ...
 
 #include <coart/core/error.hpp>
-#include <coart/prep/motion_track.hpp>
+#include <coart/core/motion_track.hpp>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>

@@ -17,9 +17,10 @@
 ///     coart::MotionTrack moved = coart::normalize(track, f, model_frame);
 
 #include <coart/core/error.hpp>
+#include <coart/core/motion_track.hpp>
 #include <coart/core/precompiled.hpp>
+#include <coart/core/recording_frame.hpp>
 #include <coart/phone/alignment.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #include <Eigen/Core>
 
@@ -31,40 +32,9 @@
 
 namespace coart {
 
-/// The values are the model file's (version 6).
-enum class Centre : std::uint8_t { automatic = 0, none = 1, mean = 2, rest = 3 };
-
-inline std::string_view centre_name(Centre c) {
-  switch (c) {
-    case Centre::automatic: return "auto";
-    case Centre::none: return "none";
-    case Centre::mean: return "mean";
-    case Centre::rest: return "rest";
-  }
-  return "?";
-}
-
-/// "auto", "none", "mean" or "rest"; throws OptionError otherwise.
-inline Centre parse_centre(std::string_view s) {
-  for (Centre c : {Centre::automatic, Centre::none, Centre::mean, Centre::rest})
-    if (s == centre_name(c)) return c;
-  throw OptionError("normalization: expected auto, none, mean or rest, not '" + std::string(s) +
-                    "'");
-}
-
 struct NormalizeOptions {
   Centre centre = Centre::automatic;
   bool scale = false;  ///< also divide each channel by the recording's standard deviation
-};
-
-/// Where one recording sits: per channel, its centre and scale (ones without scaling). An
-/// empty frame (Centre::none) leaves values alone.
-struct RecordingFrame {
-  Centre centre = Centre::none;
-  Eigen::VectorXd offset;  ///< #C, or empty for none
-  Eigen::VectorXd scale;   ///< #C, or empty for none
-
-  bool empty() const { return offset.size() == 0; }
 };
 
 /// The frame of a recording: its mean over every complete frame (Centre::mean), or over the

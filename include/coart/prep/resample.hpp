@@ -4,8 +4,8 @@
 /// (NaN stays NaN where either neighbour is missing). The first output frame is at the first
 /// input time; frames run while they stay inside the input span.
 
+#include <coart/core/motion_track.hpp>
 #include <coart/core/precompiled.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #include <cmath>
 

@@ -25,9 +25,9 @@
 ///     auto r = coart::remove_head_motion(track, coart::parse_head_motion("auto"));
 ///     // r.markers: the rigid markers used (none: r.track is the track, unchanged)
 
+#include <coart/core/motion_track.hpp>
 #include <coart/core/precompiled.hpp>
 #include <coart/core/text.hpp>
-#include <coart/prep/motion_track.hpp>
 
 #include <Eigen/Geometry>
 

@@ -19,10 +19,10 @@
 ///     coart::AnimationOf<ArkitMouth> m = coart::synthesize(model, phones, mouth, {.fps = 60});
 ///     float jaw = m.frames[0].jawOpen;
 
+#include <coart/core/motion_track.hpp>
 #include <coart/core/precompiled.hpp>
 #include <coart/model/midpoint_samples.hpp>
 #include <coart/phone/alignment.hpp>
-#include <coart/prep/motion_track.hpp>
 #include <coart/synth/key_set.hpp>
 #include <coart/synth/render.hpp>
 #include <coart/synth/sample_keys.hpp>

@@ -3,7 +3,7 @@
 /// The model file: a compact, versioned, checksummed binary form of a Model (its JSON export is
 /// io/model_json.hpp).
 ///
-/// Layout (version 5, little-endian; see docs/model-file.md; version 1 ends before the
+/// Layout (version 7, little-endian; see docs/model-file.md; version 1 ends before the
 /// Cohen-Massaro f64s, version 2 before the solved key shapes, version 3 before the blends,
 /// version 4 has no gains and ranges):
 ///
@@ -25,7 +25,7 @@
 ///       C x f32 gain, f64 articulation
 ///     version 5: u8 has_range (0 without key shapes); if 1: C x f32 lo, C x f32 hi
 ///     version 6: u8 centre (0 not normalized or no key shapes, 2 mean, 3 rest); if not 0:
-///       C x f64 offset, C x f64 scale (the training recordings' frame, prep/normalize.hpp)
+///       C x f64 offset, C x f64 scale (the training recordings' frame, core/recording_frame.hpp)
 ///     version 7: u8 has_context (0 without key shapes); if 1: f64 lambda, u32 T contexts, each
 ///       3 x u16 (left, phone, right; 0xFFFF = any), u32 count, C x f32 offset
 ///       (model/context_keys.hpp)
@@ -35,8 +35,8 @@
 /// so another version, a truncated file or a flipped byte gives a clear coart::ParseError; then
 /// every field (finite numbers in range, unique names, consistent counts), naming the field.
 
+#include <coart/core/output_set.hpp>
 #include <coart/core/precompiled.hpp>
-#include <coart/io/output_set.hpp>
 #include <coart/model/model.hpp>
 
 #define COART_DETAIL_INSIDE

@@ -1,5 +1,5 @@
-#include <coart/io/visit_model_file.hpp>
 #include <coart/learn/learner.hpp>
+#include <coart/model/visit_model_file.hpp>
 
 #include "../learn/synthetic.hpp"
 

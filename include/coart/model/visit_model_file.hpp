@@ -14,7 +14,7 @@
 /// or 6, which Model allows but visit_model_type does not compile), is refused with a ParseError
 /// naming the file.
 
-#include <coart/io/model_file.hpp>
+#include <coart/model/model_file.hpp>
 #include <coart/model/visit_model_type.hpp>
 
 #include <string>

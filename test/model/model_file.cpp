@@ -1,6 +1,6 @@
-#include <coart/io/model_file.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/model/data_key_shapes.hpp>
+#include <coart/model/model_file.hpp>
 
 #include "../io/malformed.hpp"
 #include "../learn/synthetic.hpp"
