@@ -13,10 +13,10 @@ coart::ModelInfo best_info(std::vector<std::string> channels) {
   info.key_shapes->channels = std::move(channels);
   info.key_shapes->context.keys.resize(1);
   coart::ModelInfo::Blend linear, dominance;
-  linear.name = "linear";
+  linear.method = coart::BlendMethod::linear;
   linear.linear = true;
   linear.articulation = 3;  // not the dominance blend's: never chosen
-  dominance.name = "dominance";
+  dominance.method = coart::BlendMethod::dominance;
   dominance.articulation = 1.7;
   info.blends = {linear, dominance};
   return info;
@@ -36,7 +36,7 @@ TEST_CASE("recommended for a best model of ARKit channels: its dominance blend, 
   const coart::ModelInfo info = best_info({"jawOpen", "mouthClose", "mouthFunnel"});
   const coart::SynthSettings s = coart::recommended(info);
   CHECK(s.method == coart::SynthMethod::dominance);
-  CHECK(s.dominance == info.blend("dominance"));
+  CHECK(s.dominance == info.blend(coart::BlendMethod::dominance));
   CHECK(s.keys == coart::KeySet::Kind::solved);
   CHECK(s.articulation == 1.7);
   CHECK(s.zero_rest);        // blendshape weights: zero is the neutral face
@@ -59,7 +59,7 @@ TEST_CASE("recommended: what the request fixes wins") {
   SUBCASE("the paper with the dominance blend asked for: that blend, no articulation") {
     const coart::SynthSettings s =
         coart::recommended(info, request(true, coart::SynthMethod::dominance));
-    CHECK(s.dominance == info.blend("dominance"));
+    CHECK(s.dominance == info.blend(coart::BlendMethod::dominance));
     CHECK(s.keys == coart::KeySet::Kind::means);
     CHECK(s.articulation == 1);
   }

@@ -9,7 +9,7 @@ TEST_CASE("model_to_json: options, every order's tables and the blends") {
   const auto s = coart_test::make_synthetic(6, 200, 5, 0.01, 21);
   auto m = coart::learn<coart::TriphoneModel>({s.utterance}, {.shrink = 0.5});
   coart::ModelInfo::Blend b;
-  b.name = "linear";
+  b.method = coart::BlendMethod::linear;
   b.linear = true;
   m.info.blends.push_back(b);
   const nlohmann::json j = coart::model_to_json(m);

@@ -284,7 +284,7 @@ TEST_CASE("every writer's morph weights are in [0, 1], mouthClose at most jawOpe
   keys.set_gain("M", 4, m.info);
   keys.set_gain("class:aa", 3, m.info);
   coart::SynthOptions so;
-  so.dominance = m.info.blend("dominance")->dominance;
+  so.dominance = m.info.blend(coart::BlendMethod::dominance)->dominance;
   const coart::Animation a = coart::synthesize(m, phones, keys, so);
   auto column = [](const std::vector<std::string>& channels, const char* name) {
     for (std::size_t c = 0; c < channels.size(); ++c)

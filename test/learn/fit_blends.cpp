@@ -105,10 +105,10 @@ TEST_CASE(
         fit.search.ridges.end());
   coart::ModelInfo info = b.model.info;
   info.blends = fit.blends;
-  const auto* shared = info.blend("cohen_massaro_shared");
-  const auto* full = info.blend("cohen_massaro");
-  const auto* learned = info.blend("dominance");
-  const auto* linear = info.blend("linear");
+  const auto* shared = info.blend(coart::BlendMethod::cohen_massaro_shared);
+  const auto* full = info.blend(coart::BlendMethod::cohen_massaro);
+  const auto* learned = info.blend(coart::BlendMethod::dominance);
+  const auto* linear = info.blend(coart::BlendMethod::linear);
   REQUIRE((shared && full && learned && linear));
   CHECK(shared->dominance.shared());
   CHECK(full->dominance.theta.size() == info.classes.size());

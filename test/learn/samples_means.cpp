@@ -209,8 +209,8 @@ TEST_CASE("Model: one table per order, the info it carries") {
   m.info.phones = {"sil", "AA"};
   m.info.class_of = {0, 1};
   CHECK(m.info.class_of_phone(1) == 1);
-  CHECK(m.info.blend("linear") == nullptr);
+  CHECK(m.info.blend(coart::BlendMethod::linear) == nullptr);
   m.info.blends.push_back({});
-  m.info.blends.back().name = "linear";
-  CHECK(m.info.blend("linear") == &m.info.blends.back());
+  m.info.blends.back().method = coart::BlendMethod::linear;
+  CHECK(m.info.blend(coart::BlendMethod::linear) == &m.info.blends.back());
 }

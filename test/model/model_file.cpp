@@ -149,11 +149,11 @@ TEST_CASE("version-2 model files (no solved key shapes) keep loading") {
 TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters are refused") {
   auto m = synthetic_model();
   coart::ModelInfo::Blend lin;
-  lin.name = "linear";
+  lin.method = coart::BlendMethod::linear;
   lin.linear = true;
   lin.keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
   coart::ModelInfo::Blend dom;
-  dom.name = "dominance";
+  dom.method = coart::BlendMethod::dominance;
   dom.dominance.theta.assign(m.info.classes.size(), 30.0);
   dom.dominance.alpha.assign(m.info.classes.size(), 1.5);
   dom.dominance.c = {1.25};
@@ -165,15 +165,17 @@ TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters a
   const auto back = coart::model_from_bytes<coart::TriphoneModel>(bytes, "v4.coart");
   REQUIRE(back.info.blends.size() == 2);
   CHECK(back.info.blend_ridge == 100);
-  CHECK(back.info.blend("linear")->linear);
-  CHECK(back.info.blend("linear")->keys.isApprox(lin.keys.cast<float>().cast<double>()));
-  const auto* d = back.info.blend("dominance");
+  CHECK(back.info.blend(coart::BlendMethod::linear)->linear);
+  CHECK(back.info.blend(coart::BlendMethod::linear)
+            ->keys.isApprox(lin.keys.cast<float>().cast<double>()));
+  const auto* d = back.info.blend(coart::BlendMethod::dominance);
   REQUIRE(d != nullptr);
   CHECK(d->dominance.theta == dom.dominance.theta);
   CHECK(d->dominance.timing == dom.dominance.timing);
   CHECK(d->dominance.undershoot == dom.dominance.undershoot);
   CHECK(d->keys.size() == 0);
-  CHECK(back.info.blend("nothing") == nullptr);
+  CHECK(back.info.find_blend("nothing") == nullptr);
+  CHECK(back.info.find_blend("dominance") == d);
   // a CRC-valid file whose blend has an infinite rate is refused, naming the blend
   m.info.blends[1].dominance.theta[0] = INFINITY;
   std::string message;
@@ -184,12 +186,26 @@ TEST_CASE("version-4 model files carry the fitted blends; bad blend parameters a
   }
   CHECK(message.find("bad.coart") != std::string::npos);
   CHECK(message.find("blend dominance: theta") != std::string::npos);
+  // a blend name that is not a blending method (CRC-valid): refused, naming the file and the name
+  m.info.blends[1].dominance.theta[0] = 30;
+  std::string renamed = coart::model_to_bytes(m);
+  const auto at = renamed.find("dominance");
+  REQUIRE(at != std::string::npos);
+  renamed.replace(at, 9, "dominanse");
+  const std::uint32_t crc =
+      coart::detail::crc32(std::string_view(renamed).substr(0, renamed.size() - 4));
+  std::memcpy(renamed.data() + renamed.size() - 4, &crc, 4);
+  CHECK_THROWS_WITH_AS(coart::model_from_bytes<coart::TriphoneModel>(renamed, "renamed.coart"),
+                       doctest::Contains("renamed.coart"), coart::ParseError);
+  CHECK_THROWS_WITH_AS(coart::model_from_bytes<coart::TriphoneModel>(renamed, "renamed.coart"),
+                       doctest::Contains("blend 'dominanse' is not a blending method"),
+                       coart::ParseError);
 }
 
 TEST_CASE("version-5/6 model files carry gains, the articulation, the channel range, the frame") {
   auto m = synthetic_model();
   coart::ModelInfo::Blend lin;
-  lin.name = "linear";
+  lin.method = coart::BlendMethod::linear;
   lin.linear = true;
   lin.keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 3);
   lin.gain = Eigen::Vector3d(1.5, 2, 0.75);
@@ -200,7 +216,7 @@ TEST_CASE("version-5/6 model files carry gains, the articulation, the channel ra
   m.info.key_shapes->frame = {coart::Centre::rest, Eigen::Vector3d(10, -20, 0.5),
                               Eigen::Vector3d(1, 2, 0.25)};
   const auto back = coart::model_from_bytes<coart::TriphoneModel>(coart::model_to_bytes(m), "v5");
-  const auto* b = back.info.blend("linear");
+  const auto* b = back.info.blend(coart::BlendMethod::linear);
   REQUIRE(b != nullptr);
   CHECK(b->gain == lin.gain);
   CHECK(b->articulation == 1.25);

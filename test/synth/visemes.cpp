@@ -28,7 +28,7 @@ const char* const viseme_takes[] = {"/beat-reamey-26-103/26_reamey_0_103_103_hea
 coart::Animation viseme_synth_default(const coart::PhoneSequence& phones, bool ngram,
                                       bool weight_rules = true) {
   const auto& m = bundled_model();
-  const auto* dom = m.info.blend("dominance");
+  const auto* dom = m.info.blend(coart::BlendMethod::dominance);
   REQUIRE(dom);
   auto keys =
       coart::KeySet::from_model(m.info, coart::KeySet::Kind::solved, ngram ? "" : "dominance");
@@ -171,7 +171,7 @@ TEST_CASE("Oculus visemes fitted to synthesized ARKit curves: reconstruction RMS
   auto keys = coart::KeySet::from_model(m.info, coart::KeySet::Kind::solved, "dominance");
   keys.phone_keys.row(0).setZero();  // silence at the neutral face, as the tool's default
   coart::SynthOptions o;
-  o.dominance = m.info.blend("dominance")->dominance;
+  o.dominance = m.info.blend(coart::BlendMethod::dominance)->dominance;
   const auto a = coart::synthesize(m, phones, keys, o);
   const auto fit = coart::fit_visemes(coart::oculus_viseme_keys(m.info), a.channels, a.values);
   MESSAGE("viseme reconstruction RMSE ", fit.rmse, " (curves RMS ", fit.rms, ") over ",

@@ -29,7 +29,7 @@
 namespace coart {
 
 /// How synthesis blends the keys: the paper's n-gram curves, or the model's learned dominance
-/// blend (ModelInfo::blend("dominance")).
+/// blend (ModelBundle::blend(BlendMethod::dominance)).
 enum class SynthMethod { ngram, dominance };
 
 /// What the user fixed; the rest recommended() decides.
@@ -47,11 +47,11 @@ struct SynthRequest {
 struct SynthSettings {
   SynthMethod method = SynthMethod::ngram;
   /// The model's dominance blend when `method` is dominance and the model has one, else nullptr
-  /// (points into the ModelInfo given).
+  /// (points into the ModelBundle given).
   const ModelInfo::Blend* dominance = nullptr;
   KeySet::Kind keys = KeySet::Kind::solved;  ///< for keys from the model
   /// The articulation gain about the origin: the dominance blend's calibrated one for its keys
-  /// from the model (ModelInfo::Blend::articulation), else 1.
+  /// from the model (ModelBundle::Blend::articulation), else 1.
   double articulation = 1;
   bool zero_rest = false;        ///< silence holds all-zero channels (zero_is_rest)
   bool distinct_shapes = false;  ///< keys clamped into the bundled distinct shape bounds
@@ -72,15 +72,15 @@ inline bool zero_is_rest(const std::vector<std::string>& channels) {
   return !channels.empty();
 }
 
-/// The settings for synthesis with the model of `info` (see the file comment). A dominance
-/// method asked for and missing from the model gives `dominance` nullptr: the caller decides
-/// whether that is an error.
-inline SynthSettings recommended(const ModelInfo& info, const SynthRequest& r = {}) {
+/// The settings for synthesis with the model whose bundle is `info` (see the file comment). A
+/// dominance method asked for and missing from the model gives `dominance` nullptr: the caller
+/// decides whether that is an error.
+inline SynthSettings recommended(const ModelBundle& info, const SynthRequest& r = {}) {
   SynthSettings s;
-  s.method = r.method                              ? *r.method
-             : !r.paper && info.blend("dominance") ? SynthMethod::dominance
-                                                   : SynthMethod::ngram;
-  if (s.method == SynthMethod::dominance) s.dominance = info.blend("dominance");
+  s.method = r.method                                         ? *r.method
+             : !r.paper && info.blend(BlendMethod::dominance) ? SynthMethod::dominance
+                                                              : SynthMethod::ngram;
+  if (s.method == SynthMethod::dominance) s.dominance = info.blend(BlendMethod::dominance);
   const bool model_keys = r.keys == SynthRequest::Keys::model;
   s.keys =
       r.keys != SynthRequest::Keys::means && !r.paper ? KeySet::Kind::solved : KeySet::Kind::means;

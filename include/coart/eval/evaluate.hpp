@@ -286,7 +286,7 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
   const DominanceSamples ds = evaluation_dominance_samples(info, s);
   add("learned", learned(st, s.phones, r.times, r.coverage), ks.solved);  // the learned curves
   const Eigen::MatrixXd none;
-  if (const auto* b = info.blend("dominance")) {
+  if (const auto* b = info.blend(BlendMethod::dominance)) {
     const BlendMatrix dominance = b->dominance.blend(ds, r.times);
     add("dominance", dominance, b->keys);
     // the articulated default of synthesis: more motion than the RMSE-optimal fit, clamped to
@@ -323,14 +323,14 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
     }
   }
   {
-    const auto* b = info.blend("linear");
+    const auto* b = info.blend(BlendMethod::linear);
     add("linear", linear_blend(st, r.times), b ? b->keys : none);
   }
   Dominance shared;  // the classic baseline: version 2 files' theta and c, fitted on the means
   shared.theta = {info.cm_theta};
   shared.c = {info.cm_c};
-  const auto* full = info.blend("cohen_massaro");
-  const auto* sh = info.blend("cohen_massaro_shared");
+  const auto* full = info.blend(BlendMethod::cohen_massaro);
+  const auto* sh = info.blend(BlendMethod::cohen_massaro_shared);
   // with solved keys the shared baseline uses the parameters fitted with its solved keys
   const bool shared_solved = sh && o.keys == KeySource::solved;
   add("cohen_massaro", full ? full->dominance.blend(ds, r.times) : shared.blend(ds, r.times),

@@ -18,7 +18,7 @@ namespace coart {
 /// A fitted blend's parameters as JSON (its key shapes only as a flag).
 template <class = void>
 nlohmann::json blend_to_json(const ModelInfo::Blend& b) {
-  return {{"name", b.name},
+  return {{"name", b.name()},
           {"linear", b.linear},
           {"alpha", b.dominance.alpha},
           {"theta", b.dominance.theta},

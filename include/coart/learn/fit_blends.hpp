@@ -323,7 +323,7 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   };
   // each method's output gain, by cross-validation with the method's own blending
   auto fit_gain = [&](ModelInfo::Blend& bl, auto&& blend_of) {
-    say("cross-validating the output gain of " + bl.name);
+    say("cross-validating the output gain of " + bl.name());
     GainFit g = cross_validate_gain(pieces, blend_of, means, origin, fit.ridge, o.folds,
                                     o.range_target, o.articulation_cost);
     if (!o.gain) {  // the keys as solved, articulated from the range ratio they keep
@@ -340,20 +340,20 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
     std::vector<BlendMatrix> w;
     for (const auto& p : pieces) w.push_back(linear_blend(p.sample_times, p.times));
     ModelInfo::Blend lin;
-    lin.name = "linear";
+    lin.method = BlendMethod::linear;
     lin.linear = true;
     lin.keys = through_pca(solve_blend_keys(pieces, w, means, origin, fit.ridge));
     fit_gain(lin, [](const BlendPiece& p) { return linear_blend(p.sample_times, p.times); });
     fit.blends.push_back(std::move(lin));
   }
-  auto dominance = [&](const char* name, DominanceFitOptions d) {
-    say(std::string("fitting ") + name);
+  auto dominance = [&](BlendMethod method, DominanceFitOptions d) {
+    say("fitting " + std::string(blend_method_name(method)));
     d.key_ridge = fit.ridge;
     d.shrink = o.shrink;
     d.iterations = o.iterations;
     const DominanceFitResult r = fit_dominance(pieces, info, means, origin, d);
     ModelInfo::Blend bl;
-    bl.name = name;
+    bl.method = method;
     bl.dominance = r.dominance;
     bl.keys = through_pca(r.keys);
     fit_gain(bl, [&](const BlendPiece& p) {
@@ -363,8 +363,8 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   };
   DominanceFitOptions shared;
   shared.per_class = false;
-  dominance("cohen_massaro_shared", shared);
-  dominance("cohen_massaro", DominanceFitOptions{});
+  dominance(BlendMethod::cohen_massaro_shared, shared);
+  dominance(BlendMethod::cohen_massaro, DominanceFitOptions{});
   if (o.learned) {
     DominanceFitOptions learned;
     learned.per_class_c = o.learned_c == Learn::yes;
@@ -380,10 +380,10 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
       learned.per_class_c = fit.exponent->per_class;
     }
     if (learned.per_class_c || learned.timing || learned.undershoot) {
-      dominance("dominance", learned);
+      dominance(BlendMethod::dominance, learned);
     } else {  // nothing beyond per-class alpha and theta: the full-strength fit itself
       ModelInfo::Blend bl = fit.blends.back();
-      bl.name = "dominance";
+      bl.method = BlendMethod::dominance;
       fit.blends.push_back(std::move(bl));
     }
   }

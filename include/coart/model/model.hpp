@@ -2,9 +2,10 @@
 /// \file model.hpp
 /// Model<Options...>: a learned co-articulation model. It holds, for each order n = 2..N, a table
 /// from phone n-gram to n curves with error and count, the same tables over viseme classes (for
-/// back-off), the pooled curve of each order, and the phone set. It does not depend on how a face
-/// is represented: that is the point of the paper. Optionally it carries data-driven key shapes
-/// (phone means in the training channel space, with channel names and the PCA basis).
+/// back-off), the pooled curve of each order, and the phone set (CurveInfo). It does not depend on
+/// how a face is represented: that is the point of the paper. What travels with it (ModelBundle):
+/// optionally data-driven key shapes (phone means in the training channel space, with channel
+/// names and the PCA basis), the baselines' parameters and the fitted blends (BlendMethod).
 ///
 /// Compile-time options, named tags in any order (defaults: Degree<3>, MaxOrder<3>):
 ///
@@ -35,8 +36,10 @@
 #include <boost/hana/type.hpp>
 #include <boost/hana/unpack.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -84,8 +87,37 @@ constexpr int option_count() {
 template <class T>
 concept ModelOption = detail::is_degree<T>::value || detail::is_max_order<T>::value;
 
-/// What a model knows besides its curves.
-struct ModelInfo {
+/// The blending methods a model file can carry beside the curves (ModelBundle::blends), each
+/// fitted on the model's training data: linear interpolation between samples, Cohen-Massaro with
+/// one shared dominance and per viseme class (the baselines at full strength), and coart's
+/// learned dominance blend, the one synthesis uses by default. The model file stores a method by
+/// its name (blend_method_name).
+enum class BlendMethod : std::uint8_t { linear, cohen_massaro_shared, cohen_massaro, dominance };
+
+/// "linear", "cohen_massaro_shared", "cohen_massaro" or "dominance": the name in the model file,
+/// its JSON export and evaluation.
+inline std::string_view blend_method_name(BlendMethod m) {
+  switch (m) {
+    case BlendMethod::linear: return "linear";
+    case BlendMethod::cohen_massaro_shared: return "cohen_massaro_shared";
+    case BlendMethod::cohen_massaro: return "cohen_massaro";
+    case BlendMethod::dominance: return "dominance";
+  }
+  return "?";
+}
+
+/// The method called `name` (blend_method_name), or nothing.
+inline std::optional<BlendMethod> parse_blend_method(std::string_view name) {
+  for (BlendMethod m : {BlendMethod::linear, BlendMethod::cohen_massaro_shared,
+                        BlendMethod::cohen_massaro, BlendMethod::dominance})
+    if (name == blend_method_name(m)) return m;
+  return std::nullopt;
+}
+
+/// The paper's model beside its curves: the phone set and viseme classes the n-gram tables are
+/// keyed by, and how the curves were learned (shrinkage, lag, the PCA space, the amounts of
+/// training data). Enough to plan and render with keys from elsewhere.
+struct CurveInfo {
   std::vector<std::string> phones;     ///< the phone set, silence first
   std::vector<std::string> classes;    ///< viseme class names
   std::vector<std::uint8_t> class_of;  ///< phone -> class
@@ -95,6 +127,15 @@ struct ModelInfo {
   double pca_covered = 0;              ///< variance fraction K covered
   std::uint32_t training_frames = 0;
   std::uint32_t training_phones = 0;
+
+  VisemeId class_of_phone(PhoneId p) const { return class_of.at(p); }
+};
+
+/// What travels with the curves, learned on the same training data: the key shapes (phone means,
+/// solved keys, channel ranges, the recording frame, context offsets), the Cohen-Massaro
+/// baseline's parameters, and the blending methods with their keys and calibration (gain,
+/// articulation).
+struct ModelBundle {
   double cm_theta = 20;  ///< the Cohen-Massaro baseline fitted on the same training data (1/s)
   double cm_c = 1;       ///< its exponent
 
@@ -125,7 +166,7 @@ struct ModelInfo {
   /// at full strength and coart's learned dominance blend, each with the key shapes solved for
   /// its own blending (in the key-shape channel space; empty = use the phone means).
   struct Blend {
-    std::string name;      ///< "linear", "cohen_massaro", "cohen_massaro_shared", "dominance"
+    BlendMethod method = BlendMethod::linear;
     bool linear = false;   ///< linear interpolation between samples (else dominance blending)
     Dominance dominance;   ///< its parameters (unused when linear)
     Eigen::MatrixXd keys;  ///< #phones by #C, or empty
@@ -135,18 +176,40 @@ struct ModelInfo {
     /// target (applied at synthesis by default, not to `keys`; 1 = none).
     Eigen::VectorXd gain;
     double articulation = 1;
+
+    /// The method's name (blend_method_name): "linear", "dominance", ...
+    std::string name() const { return std::string(blend_method_name(method)); }
   };
   std::vector<Blend> blends;
   double blend_ridge = 0;  ///< the ridge the blends' key shapes were solved with
 
-  /// The blend called `name`, or nullptr.
-  const Blend* blend(const std::string& name) const {
+  /// The blend of `method`, or nullptr.
+  const Blend* blend(BlendMethod method) const {
     for (const auto& b : blends)
-      if (b.name == name) return &b;
+      if (b.method == method) return &b;
     return nullptr;
   }
+  /// The blend a name from a command line or a file gives (blend_method_name), or nullptr (an
+  /// unknown name too).
+  const Blend* find_blend(std::string_view name) const {
+    const std::optional<BlendMethod> m = parse_blend_method(name);
+    return m ? blend(*m) : nullptr;
+  }
+};
 
-  VisemeId class_of_phone(PhoneId p) const { return class_of.at(p); }
+/// What a model knows besides its curves, as its file holds it: the paper's part (CurveInfo:
+/// phones, classes, how the curves were learned) and what travels with it (ModelBundle: keys,
+/// blends, calibration, ranges, the recording frame). A function that needs one part takes it
+/// (recommended() takes the bundle); a ModelInfo is either.
+///
+///     model.info.phones;                                    // CurveInfo
+///     model.info.blend(coart::BlendMethod::dominance);      // ModelBundle
+///     const coart::CurveInfo& curves = model.info.curves();
+struct ModelInfo : CurveInfo, ModelBundle {
+  const CurveInfo& curves() const { return *this; }
+  CurveInfo& curves() { return *this; }
+  const ModelBundle& bundle() const { return *this; }
+  ModelBundle& bundle() { return *this; }
 };
 
 /// The model of polynomial degree Deg and max order MaxN (Model<Degree<Deg>, MaxOrder<MaxN>>).

@@ -262,7 +262,7 @@ void validate_model_info(const ModelInfo& info, const std::string& source) {
     }
   }
   std::vector<std::string> blends;
-  for (const auto& b : info.blends) blends.push_back(b.name);
+  for (const auto& b : info.blends) blends.push_back(b.name());
   validate_model_names(blends, source, "blends", false);
 }
 
@@ -379,7 +379,7 @@ std::string model_to_bytes(const M& m) {
   if (info.blends.size() > 255) throw Error("model file: more than 255 blends");
   w.put<std::uint8_t>(static_cast<std::uint8_t>(info.blends.size()));
   for (const auto& b : info.blends) {
-    w.str8(b.name);
+    w.str8(b.name());
     w.put<std::uint8_t>(b.linear ? 1 : 0);
     for (const auto* v : {&b.dominance.alpha, &b.dominance.theta, &b.dominance.c,
                           &b.dominance.timing, &b.dominance.undershoot}) {
@@ -393,7 +393,7 @@ std::string model_to_bytes(const M& m) {
     if (keys &&
         (!info.key_shapes || b.keys.rows() != static_cast<Eigen::Index>(info.phones.size()) ||
          b.keys.cols() != static_cast<Eigen::Index>(info.key_shapes->channels.size())))
-      throw DimensionError("model file: blend '" + b.name +
+      throw DimensionError("model file: blend '" + b.name() +
                            "' key shapes are not #phones by #channels");
     w.put<std::uint8_t>(keys ? 1 : 0);
     for (Eigen::Index p = 0; keys && p < b.keys.rows(); ++p)
@@ -402,7 +402,7 @@ std::string model_to_bytes(const M& m) {
     if (!keys) continue;
     const bool gain = b.gain.size() > 0;  // version 5
     if (gain && b.gain.size() != b.keys.cols())
-      throw DimensionError("model file: blend '" + b.name + "' gain is not #channels");
+      throw DimensionError("model file: blend '" + b.name() + "' gain is not #channels");
     w.put<std::uint8_t>(gain ? 1 : 0);
     for (Eigen::Index c = 0; c < b.gain.size(); ++c) w.put<float>(static_cast<float>(b.gain[c]));
     if (gain) w.put<double>(b.articulation);
@@ -578,7 +578,17 @@ ModelInfo::Blend read_blend(ByteReader& r, const ModelInfo& info, std::uint32_t 
   const std::size_t phones = info.phones.size(), classes = info.classes.size();
   ModelInfo::Blend b;
   const std::size_t at = r.pos();
-  b.name = r.str8("a blend name");
+  const std::string name = r.str8("a blend name");
+  const std::optional<BlendMethod> method = parse_blend_method(name);
+  if (!method) {
+    std::string shown;  // unprintable bytes as '?'
+    for (const unsigned char ch : name) shown += ch > 32 && ch < 127 ? static_cast<char>(ch) : '?';
+    throw ParseError(Location::at_byte(source, at),
+                     "blend '" + shown +
+                         "' is not a blending method (linear, cohen_massaro_shared, cohen_massaro "
+                         "or dominance)");
+  }
+  b.method = *method;
   b.linear = r.get<std::uint8_t>("a blend kind") != 0;
   for (auto* v : {&b.dominance.alpha, &b.dominance.theta, &b.dominance.c, &b.dominance.timing,
                   &b.dominance.undershoot}) {
@@ -589,7 +599,7 @@ ModelInfo::Blend read_blend(ByteReader& r, const ModelInfo& info, std::uint32_t 
   b.dominance.window = r.get<double>("the dominance window");
   b.dominance.reference_duration = r.get<double>("the reference duration");
   try {
-    if (!b.linear) b.dominance.validate(std::max<std::size_t>(classes, 1), "blend " + b.name);
+    if (!b.linear) b.dominance.validate(std::max<std::size_t>(classes, 1), "blend " + b.name());
   } catch (const OptionError& e) {
     throw ParseError(Location::at_byte(source, at), e.what());
   }
@@ -603,17 +613,17 @@ ModelInfo::Blend read_blend(ByteReader& r, const ModelInfo& info, std::uint32_t 
       b.keys(p, j) = r.get<float>("a blend key shape");
       if (!std::isfinite(b.keys(p, j)))
         throw ParseError(Location::at_byte(source, r.pos() - 4),
-                         "blend '" + b.name + "': a key shape value is not finite");
+                         "blend '" + b.name() + "': a key shape value is not finite");
     }
   if (version >= 5 && r.get<std::uint8_t>("a blend gain flag")) {
     r.count(static_cast<std::size_t>(b.keys.cols()), 4, "blend gains");
     b.gain.resize(b.keys.cols());
     for (Eigen::Index c = 0; c < b.gain.size(); ++c)
-      b.gain[c] = r.finite<float>("blend '" + b.name + "': a gain");
-    b.articulation = r.finite<double>("blend '" + b.name + "': the articulation");
+      b.gain[c] = r.finite<float>("blend '" + b.name() + "': a gain");
+    b.articulation = r.finite<double>("blend '" + b.name() + "': the articulation");
     if (!(b.articulation > 0))
       throw ParseError(Location::at_byte(source, r.pos() - 8),
-                       "blend '" + b.name + "': the articulation must be > 0");
+                       "blend '" + b.name() + "': the articulation must be > 0");
   }
   return b;
 }

@@ -167,7 +167,7 @@ struct KeySet {
 
   /// The model's key shapes: phone means, or the solved ones (Kind::solved; falls back to the
   /// means when the model has none, see has_solved()).
-  /// With `blend` (a ModelInfo::blends name, e.g. "dominance"), Kind::solved takes the key
+  /// With `blend` (a blend_method_name, e.g. "dominance"), Kind::solved takes the key
   /// shapes solved for that blending when the model has them.
   template <class = void>
   static KeySet from_model(const ModelInfo& info, Kind kind = Kind::solved,
@@ -178,7 +178,7 @@ struct KeySet {
     KeySet s;
     s.channels = ks.channels;
     s.phones = info.phones;
-    const auto* b = blend.empty() ? nullptr : info.blend(blend);
+    const auto* b = blend.empty() ? nullptr : info.find_blend(blend);
     const bool for_blend = kind == Kind::solved && b && b->keys.size() > 0;
     const bool solved = kind == Kind::solved && (for_blend || has_solved(info));
     s.phone_keys = for_blend ? b->keys : solved ? ks.solved : data_key_shapes(info);

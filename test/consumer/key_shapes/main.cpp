@@ -92,7 +92,7 @@ int main() {
 
   // dominance blending, with the key shapes solved for it
   coart::SynthOptions dom = options;
-  dom.dominance = model.info.blend("dominance")->dominance;
+  dom.dominance = model.info.blend(coart::BlendMethod::dominance)->dominance;
   const coart::KeySet dkeys =
       coart::KeySet::from_model(model.info, coart::KeySet::Kind::solved, "dominance");
   const auto dmouth = coart::key_set_of<ArkitMouth>(dkeys);
