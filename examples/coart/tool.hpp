@@ -2,10 +2,10 @@
 // action), the model-type dispatch (models/) and the helpers they share (shared/).
 #pragma once
 
-#include <coart/io/visit_model_file.hpp>
 #include <coart/io/write.hpp>
 #include <coart/learn/dataset.hpp>
 #include <coart/learn/learn_recipe.hpp>
+#include <coart/model/visit_model_file.hpp>
 #include <coart/model/visit_model_type.hpp>
 #include <coart/synth/synthesize.hpp>
 

@@ -5,8 +5,8 @@
 /// and writing model files does not compile nlohmann_json.
 
 #include <coart/core/precompiled.hpp>
-#include <coart/io/model_file.hpp>
 #include <coart/model/model.hpp>
+#include <coart/model/model_file.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -18,7 +18,7 @@ namespace coart {
 /// A fitted blend's parameters as JSON (its key shapes only as a flag).
 template <class = void>
 nlohmann::json blend_to_json(const ModelInfo::Blend& b) {
-  return {{"name", b.name},
+  return {{"name", b.name()},
           {"linear", b.linear},
           {"alpha", b.dominance.alpha},
           {"theta", b.dominance.theta},
