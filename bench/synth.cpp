@@ -259,7 +259,7 @@ void BM_StreamPushPhone(benchmark::State& state) {
   coart::Stream<M3> stream(m, keys, {});
   double sum = 0;
   std::size_t i = 0, frames = 0;
-  auto sink = [&](double, const Eigen::RowVectorXd& f) { sum += f[0], ++frames; };
+  auto sink = [&](double, const auto& f) { sum += f[0], ++frames; };
   const double span = p.timed.back().end;  // past the end, the sequence repeats later in time
   for (auto _ : state) {
     coart::TimedPhone ph = p.timed[i % p.timed.size()];

@@ -6,6 +6,7 @@
 #include <coart/io/textgrid.hpp>
 #include <coart/learn/key_shapes.hpp>
 #include <coart/learn/learner.hpp>
+#include <coart/learn/track_of.hpp>
 #include <coart/synth/stream.hpp>
 
 #include <boost/hana/define_struct.hpp>
@@ -72,6 +73,17 @@ int main(int argc, char** argv) {
   stream.finish(sink);
   std::printf("streaming: %zu frames, largest difference to offline %g\n", n, worst);
   // [stream]
-  const bool ok = n == anim.times.size() && frames.frames.size() == n && worst == 0 && own < 1e-5;
+
+  // [track of frames]
+  const coart::MotionTrack track = coart::track_of(frames);  // one channel per member of Mouth
+  // coart::TakeInput{track, test} learns from these frames as from a capture
+  // [track of frames]
+  const bool same_track = track.channels.size() == coart::channel_names<Mouth>().size() &&
+                          track.times == frames.times &&
+                          track.values(0, 0) == frames.frames[0].jawOpen;
+  std::printf("as a track to learn from: %lld frames of %zu channels\n",
+              static_cast<long long>(track.frames()), track.channels.size());
+  const bool ok = n == anim.times.size() && frames.frames.size() == n && worst == 0 &&
+                  own < 1e-5 && same_track;
   return ok ? 0 : 1;
 }

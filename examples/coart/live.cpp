@@ -240,7 +240,7 @@ int run_live(LiveJob& job) {
     std::string line;
     bool header = false;
     std::size_t frame = 0;
-    auto sink = [&](double t, const Eigen::RowVectorXd& f) {
+    auto sink = [&](double t, const Eigen::VectorXd& f) {
       line.clear();
       if (!header) {
         header = true;

@@ -39,7 +39,7 @@ TEST_CASE(
   const auto keys = coart::KeySet::from_model(model.info);
   coart::LiveAnimator<coart::TriphoneModel> live(model, keys, {.fps = 60});
   std::vector<double> times, behind;  // frame times; audio fed past each frame when it came
-  auto sink = [&](double t, const Eigen::RowVectorXd& f) {
+  auto sink = [&](double t, const Eigen::VectorXd& f) {
     CHECK(f.size() == static_cast<Eigen::Index>(keys.channels.size()));
     CHECK(f.allFinite());
     times.push_back(t);

@@ -280,7 +280,7 @@ TEST_CASE("PhoneStream: 100 ms chunks of real speech -> final phones -> coart::S
   coart::Stream<coart::TriphoneModel> stream(model, keys, {.fps = 60});
   std::size_t frames = 0;
   double last_t = -1;
-  auto sink = [&](double t, const Eigen::RowVectorXd& f) {
+  auto sink = [&](double t, const Eigen::VectorXd& f) {
     CHECK(t > last_t);
     CHECK(f.allFinite());
     last_t = t;

@@ -6,6 +6,7 @@
 #include "../test_rigs.hpp"
 
 #include <doctest/doctest.h>
+#include <boost/hana/define_struct.hpp>
 
 #include <filesystem>
 #include <string>
@@ -334,4 +335,45 @@ TEST_CASE("every writer's morph weights are in [0, 1], mouthClose at most jawOpe
   for (Eigen::Index f = 0; f < g.rows(); ++f)
     for (Eigen::Index t = 0; t < 2; ++t) g(f, t) = glb[static_cast<std::size_t>(2 * f + t)];
   check_rules(g, {"jawOpen", "mouthClose"}, "glb");
+}
+
+namespace {
+struct WrittenMouth {  // the channels of test_animation(), as a struct of float weights
+  BOOST_HANA_DEFINE_STRUCT(WrittenMouth, (float, jawOpen), (float, mouthClose));
+};
+}  // namespace
+
+TEST_CASE("write_animation: frames of a K that names its channels are written as its curves") {
+  // the test animation's frames as structs (exact in float: written as the same numbers)
+  const coart::Animation channels = [] {
+    auto a = test_animation();
+    a.values = a.values.cast<float>().cast<double>();
+    return a;
+  }();
+  coart::AnimationOf<WrittenMouth> mouth;
+  mouth.fps = channels.fps;
+  mouth.channels = {"jawOpen", "mouthClose"};
+  mouth.times = channels.times;
+  mouth.weight_begin = channels.weight_begin;
+  mouth.weights = channels.weights;
+  for (Eigen::Index f = 0; f < channels.values.rows(); ++f)
+    mouth.frames.push_back({static_cast<float>(channels.values(f, 0)),
+                            static_cast<float>(channels.values(f, 1))});
+  const coart::Animation back = coart::channel_animation(mouth);
+  CHECK(back.channels == channels.channels);
+  CHECK(back.values == channels.values);
+  CHECK(coart::animation_json(mouth, key_names) == coart::animation_json(channels, key_names));
+  Folder d;
+  for (const char* name : {"a.csv", "a.json", "a.tsv"}) {
+    CAPTURE(name);
+    coart::OutputSet out;
+    const std::string theirs = d / name, mine = d / (std::string("struct_") + name).c_str();
+    coart::write_animation(out, theirs, {.animation = channels, .key_shapes = key_names}, {});
+    coart::write_animation(out, mine,
+                           coart::AnimationSourceOf<WrittenMouth>{.animation = mouth,
+                                                                  .key_shapes = key_names},
+                           {});
+    out.commit();
+    CHECK(coart::read_file(mine) == coart::read_file(theirs));  // byte for byte
+  }
 }

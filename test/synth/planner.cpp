@@ -30,9 +30,8 @@ TEST_CASE("plan + render reproduce noise-free synthetic motion exactly (known an
   const auto plan = planner.plan(s.times, s.ids);
   CHECK(plan.segments.size() == s.times.size() - 1);
   CHECK(plan.coverage()[0] == 1.0);      // every diphone seen: all exact
-  coart::KeySetOf<Eigen::VectorXd> set;  // the synthetic keys, about a zero origin
-  for (Eigen::Index p = 0; p < syn.keys.rows(); ++p)
-    set.phone_keys.push_back(syn.keys.row(p).transpose());
+  coart::KeySet set;  // the synthetic keys, about a zero origin
+  set.phone_keys = syn.keys;
   set.origin = Eigen::VectorXd::Zero(syn.keys.cols());
   coart::SampleKeys<Eigen::VectorXd> keys(set);
   for (auto id : s.ids) keys.add(id);

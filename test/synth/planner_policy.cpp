@@ -293,7 +293,7 @@ TEST_CASE("a per-count penalty stops an n-gram seen once from winning") {
   // the same policy streams: Stream<M, CountPenalty> commits the same segments
   const coart::KeySet keys = ramp_keys(m);
   coart::Stream<M, CountPenalty> stream(m, CountPenalty{}, keys, {});
-  auto sink = [](double, const Eigen::RowVectorXd&) {};
+  auto sink = [](double, const Eigen::VectorXd&) {};
   for (int k = 0; k < 3; ++k)
     stream.push({std::array{A, B, C}[static_cast<std::size_t>(k)], 0.1 * k, 0.1 * k + 0.1, ""},
                 sink);
@@ -358,7 +358,7 @@ TEST_CASE("a segment type of one's own renders, streams and synthesizes") {
   const auto a = coart::synthesize(planner, ph, keys, {.fps = 100});
   std::vector<double> streamed;
   coart::Stream<M, coart::BackoffPolicy, HoldSegment> stream(m, keys, {.fps = 100});
-  auto sink = [&](double, const Eigen::RowVectorXd& f) { streamed.push_back(f[0]); };
+  auto sink = [&](double, const Eigen::VectorXd& f) { streamed.push_back(f[0]); };
   for (const auto& x : ph.phones) stream.push(x, sink);
   stream.finish(sink);
   REQUIRE(streamed.size() == static_cast<std::size_t>(a.values.rows()));

@@ -8,8 +8,8 @@ struct Unadapted {  // no KeyShapeTraits, not a Hana struct
 };
 
 int main() {
-  coart::KeySetOf<Eigen::VectorXd> set;
-  set.phone_keys.push_back(Eigen::VectorXd::Zero(2));
+  coart::KeySet set;
+  set.phone_keys = Eigen::MatrixXd::Zero(1, 2);
   set.origin = Eigen::VectorXd::Zero(2);
   coart::SampleKeys<Eigen::VectorXd> keys(set);
   coart::Plan<coart::TriphoneModel> plan;

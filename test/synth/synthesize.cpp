@@ -179,7 +179,7 @@ TEST_CASE("streaming gives the offline frames exactly; a bounded lookahead stays
     std::vector<Eigen::RowVectorXd> frames;
     double worst_latency = 0;  // how far the newest frame trails the newest phone's end
     int worst_samples = 0;     // samples pushed past the last committed one
-    auto sink = [&](double t, const Eigen::RowVectorXd& f) {
+    auto sink = [&](double t, const Eigen::VectorXd& f) {
       times.push_back(t);
       frames.push_back(f);
     };
@@ -369,4 +369,34 @@ TEST_CASE("blendshape weights stay in [0, 1], mouthClose at most jawOpen; other 
   const auto d = coart::synthesize(m, phones, keys, o);
   CHECK(d.values(30, 0) == doctest::Approx(1.8));
   CHECK(d.values(60, 1) == doctest::Approx(0.6));
+}
+
+TEST_CASE("one synthesize: the channel case is the generic one; model or planner, the same") {
+  static_assert(std::is_same_v<coart::Animation, coart::AnimationOf<Eigen::VectorXd>>);
+  const auto& b = coart_test::beat_model();
+  const auto keys = coart::KeySet::from_model(b.model.info, coart::KeySet::Kind::means);
+  auto phones = coart_test::held_out_phones();
+  phones.phones.resize(40);
+  coart::SynthOptions o;
+  o.start = phones.start();
+  const coart::Animation by_model = coart::synthesize(b.model, phones, keys, o);
+  coart::Planner<coart::TriphoneModel> planner(b.model, o.plan);
+  const coart::Animation by_planner = coart::synthesize(planner, phones, keys, o);
+  CHECK(by_model.values == by_planner.values);
+  CHECK(by_model.weights.size() == by_planner.weights.size());
+  // key_set_of<VectorXd> is the key set itself: the same animation
+  CHECK(coart::synthesize(b.model, phones, coart::key_set_of<Eigen::VectorXd>(keys), o).values ==
+        by_model.values);
+  // a struct of two of its channels: channel_animation() gives those columns
+  const auto mj = coart::key_set_of<Jaw>(keys);
+  const coart::AnimationOf<Jaw> a = coart::synthesize(planner, phones, mj, o);
+  const coart::Animation c = coart::channel_animation(a);
+  CHECK(c.channels == std::vector<std::string>{"mouthClose", "jawOpen"});
+  REQUIRE(c.values.rows() == by_model.values.rows());
+  const auto jc = std::find(keys.channels.begin(), keys.channels.end(), "jawOpen") -
+                  keys.channels.begin();
+  for (Eigen::Index f = 0; f < c.values.rows(); ++f)
+    CHECK(c.values(f, 1) == doctest::Approx(by_model.values(f, jc)).epsilon(1e-5));
+  CHECK(c.times == by_model.times);
+  CHECK(c.weight_begin == by_model.weight_begin);
 }

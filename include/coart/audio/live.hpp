@@ -15,7 +15,7 @@
 /// of the model's channels (KeySet::from_model); model and keys must outlive the animator.
 ///
 ///     coart::LiveAnimator<coart::TriphoneModel> live(model, keys, {.fps = 60});
-///     auto sink = [&](double t, const Eigen::RowVectorXd& frame) { ... };
+///     auto sink = [&](double t, const Eigen::VectorXd& frame) { ... };
 ///     while (read(chunk)) live.feed(chunk.data(), chunk.size(), sink);
 ///     live.finish(sink);   // the rest, through the end of the audio fed
 
@@ -82,7 +82,7 @@ class LiveAnimator {
   LiveAnimator& operator=(const LiveAnimator&) = delete;
 
   /// Feed `n` samples (16 kHz, in [-1, 1]); the frames that became final go to sink(time, frame)
-  /// (a const Eigen::RowVectorXd& of the key set's channels), in time order.
+  /// (a const Eigen::VectorXd& of the key set's channels), in time order.
   template <class Sink>
   void feed(const float* samples, std::size_t n, Sink&& sink) {
     for (const auto& p : phones_.feed(samples, n)) push(p, sink);

@@ -1,6 +1,7 @@
 #pragma once
 /// \file write_animation.hpp
-/// A synthesized Animation (synth/synthesize.hpp) written to a file whose format the path's
+/// A synthesized animation (synth/synthesize.hpp: an Animation, or an AnimationOf<K> whose K
+/// names its channels) written to a file whose format the path's
 /// extension and the options choose, through an OutputSet (io/output_set.hpp), so that a failure
 /// leaves no partial file and several outputs are committed together.
 ///
@@ -108,9 +109,12 @@ struct AnimationWriteOptions {
 };
 
 /// What is written: the animation and what its weights refer to. The pointers are optional and
-/// must outlive the call.
-struct AnimationSource {
-  const Animation& animation;
+/// must outlive the call. The animation's frames are key shapes of a type K that names its
+/// channels (NamedChannels: the channel vectors of an Animation, a Hana struct of ARKit weights,
+/// ...); AnimationSource is the one of an Animation.
+template <NamedChannels K>
+struct AnimationSourceOf {
+  const AnimationOf<K>& animation;
   /// The names of the key shapes the animation's weights index (a model's phones): JSON's
   /// `key_shapes`, the phones Rhubarb's mouth shapes are chosen from, and the phones whose
   /// weights the Oculus visemes sum (for `oculus_visemes`, and for a .glb: its viseme curves
@@ -119,6 +123,7 @@ struct AnimationSource {
   /// The phones synthesized, kept in a .glb's animation (`animation.extras.phones`).
   const PhoneSequence* phones = nullptr;
 };
+using AnimationSource = AnimationSourceOf<Eigen::VectorXd>;
 
 /// What write_animation() did.
 struct AnimationWritten {
@@ -212,6 +217,13 @@ nlohmann::json animation_json(const Animation& a, std::span<const std::string> k
   j["key_shapes"] = std::vector<std::string>(key_shapes.begin(), key_shapes.end());
   j["weights"] = std::move(weights);
   return j;
+}
+
+/// The same for frames of a K that names its channels (the curves are its coefficients).
+template <NamedChannels K>
+  requires(!std::same_as<K, Eigen::VectorXd>)
+nlohmann::json animation_json(const AnimationOf<K>& a, std::span<const std::string> key_shapes) {
+  return animation_json(channel_animation(a), key_shapes);
 }
 
 namespace detail {
@@ -340,6 +352,24 @@ AnimationWritten write_animation(OutputSet& out, const std::string& path, const 
     }
   }
   return w;
+}
+
+/// The same for frames of a K that names its channels: written as the curves of its
+/// coefficients (channel_animation()), exactly as the Animation of those channels is.
+template <NamedChannels K>
+  requires(!std::same_as<K, Eigen::VectorXd>)
+AnimationWritten write_animation(OutputSet& out, const std::string& path,
+                                 const AnimationSourceOf<K>& s, const AnimationWriteOptions& o) {
+  const Animation channels = channel_animation(s.animation);
+  return write_animation(out, path, AnimationSource{channels, s.key_shapes, s.phones}, o);
+}
+
+/// The rig animated by frames of a K that names its channels, as animation_rig() of an Animation.
+template <NamedChannels K>
+  requires(!std::same_as<K, Eigen::VectorXd>)
+AnimatedRig animation_rig(const AnimationSourceOf<K>& s, const AnimationWriteOptions& o) {
+  const Animation channels = channel_animation(s.animation);
+  return animation_rig(AnimationSource{channels, s.key_shapes, s.phones}, o);
 }
 
 #ifdef COART_PRECOMPILED

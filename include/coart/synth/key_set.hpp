@@ -1,21 +1,24 @@
 #pragma once
 /// \file key_set.hpp
-/// KeySet: the key shapes a synthesis blends, one per phone of a model's phone set, over named
-/// channels, with the animator's controls; KeySetOf<K>: the same as key shapes of any KeyShape
-/// type K (key_set_of<K>() by channel name, mesh_key_set() through a rig), each about its origin.
+/// KeySetOf<K>: the key shapes a synthesis blends, one per phone of a model's phone set, as key
+/// shapes of any KeyShape type K, each about its origin, with the animator's controls. KeySet is
+/// KeySetOf<Eigen::VectorXd>, the key set of channel vectors: its keys are the rows of a matrix
+/// over named channels (key_set_of<K>() makes any other K from it by channel name,
+/// mesh_key_set() makes meshes through a rig).
 ///
 /// Sources: the model (its data-driven phone means, or the key shapes solved for its blending),
 /// a JSON file (io/key_set_json.hpp: phone or viseme -> named channel values), or code. Blending
 /// happens about `origin` (the PCA mean for model keys, the neutral face for a file): a weight sum
 /// below 1 moves toward it. Controls:
 ///   - emphasis: `gain[p]` scales phone p's key about the origin (1 = as given, 1.3 = exaggerate);
-///   - per-occurrence overrides: `Override{index, values, gain}` replaces (some channels of) the
-///     key of one phone occurrence of the input, and/or scales it.
+///   - per-occurrence overrides: `KeyOverrideOf<K>{index, values, gain}` (KeyOverride for
+///     channels) replaces (some coefficients of) the key of one phone occurrence of the input,
+///     and/or scales it.
 ///
 ///     auto keys = coart::KeySet::from_model(model.info, coart::KeySet::Kind::solved);
-///     keys.gain[keys.phone("AA")] = 1.2;
-///     Eigen::VectorXd k = keys.sample_key(phone_id, override);   // about the origin
-///     auto mouth = coart::key_set_of<ArkitMouth>(keys);           // a KeySetOf<ArkitMouth>
+///     keys.gain[*keys.phone("AA")] = 1.2;
+///     Eigen::VectorXd k = keys.sample_key(phone_id, &override);   // about the origin
+///     auto mouth = coart::key_set_of<ArkitMouth>(keys);            // a KeySetOf<ArkitMouth>
 
 #include <coart/core/blend_matrix.hpp>
 #include <coart/core/concepts.hpp>
@@ -39,14 +42,6 @@
 #include <vector>
 
 namespace coart {
-
-/// One occurrence's override: `index` into the input phone sequence; the given channels replace
-/// the key's (NaN = keep), then `gain` scales it about the origin.
-struct KeyOverride {
-  std::size_t index = 0;
-  Eigen::VectorXd values;  ///< #C or empty; NaN entries keep the key's value
-  double gain = 1;
-};
 
 /// What a key name (in a key-shape file, or `--gain NAME=G`) means: a phone of the model or one
 /// of its viseme classes. `phone:AA` and `class:aa` say which. A bare name is matched exactly
@@ -143,26 +138,179 @@ inline WeightRules weight_rules(const std::vector<std::string>& channels, bool w
   return r;
 }
 
-struct KeySet {
-  enum class Kind { means, solved };
+/// The clamp every frame of a key set keeps, made once (KeySetOf::frame_clamp()) and applied per
+/// frame: the range per coefficient (within [0, 1] for blendshape weights, the WeightRules), then
+/// mouthClose at most jawOpen. Empty bounds: no range; -1: no such rule.
+template <class Scalar>
+struct FrameClamp {
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> lo, hi;
+  Eigen::Index close = -1, jaw = -1;
 
-  std::vector<std::string> channels;  ///< #C
-  std::vector<std::string> phones;    ///< the phone set rows follow (the model's), silence first
-  Eigen::MatrixXd phone_keys;         ///< #phones by #C, absolute channel values
-  Eigen::VectorXd origin;             ///< #C, the face a zero weight sum means
-  std::vector<double> gain;           ///< #phones emphasis, 1 = as given
-  std::string source;                 ///< where the keys came from, for messages
-  /// The range every frame is clamped to, per channel (#C each, or empty = none): the model's
-  /// training range, so that articulated motion does not leave what the capture ever showed.
-  Eigen::VectorXd lo, hi;
-  /// Are the channels blendshape weights? Then every frame also keeps the WeightRules ([0, 1],
+  /// Clamp one frame: an Eigen column vector (or view) of the key set's coefficients.
+  template <class Frame>
+  void apply(Frame&& f) const {
+    if (lo.size() == f.size() && hi.size() == f.size()) f = f.cwiseMax(lo).cwiseMin(hi);
+    if (close >= 0 && jaw >= 0 && close < f.size() && jaw < f.size())
+      f[close] = std::min(f[close], f[jaw]);
+  }
+};
+
+/// Which key shapes a key set takes from a model: the phone means, or the key shapes solved for
+/// the model's blending (KeySet::from_model()).
+enum class KeyKind { means, solved };
+
+/// How key sets, overrides and animations hold key shapes of type K. In general a sequence is a
+/// std::vector<K> and "a key or none" a std::optional<K>. A channel vector (a dynamic Eigen
+/// vector, whose channel names the key set or the animation keeps in its `channels`) is stored
+/// densely: a sequence as the rows of one matrix (#keys by #channels), and "none" as the empty
+/// vector. Generic code reaches both through these functions.
+template <class K>
+struct KeyStorage {
+  static constexpr bool rows = false;  ///< true: a sequence is the rows of a matrix
+  using Sequence = std::vector<K>;
+  using Optional = std::optional<K>;
+
+  static std::size_t size(const Sequence& s) { return s.size(); }
+  /// Key i's coefficients, a read-only or mutable Eigen column-vector view.
+  static auto coeffs(const Sequence& s, std::size_t i) { return KeyShapeTraits<K>::coeffs(s[i]); }
+  static auto coeffs(Sequence& s, std::size_t i) { return KeyShapeTraits<K>::coeffs(s[i]); }
+  /// out = key i (its size too).
+  static void get(const Sequence& s, std::size_t i, K& out) { out = s[i]; }
+  /// n keys, each a copy of `like` (then filled through coeffs()).
+  static void resize(Sequence& s, std::size_t n, const K& like) { s.assign(n, like); }
+  /// The number of coefficients of each key: the first key's, or `like`'s when there is none.
+  static Eigen::Index width(const Sequence& s, const K& like) {
+    return coefficient_count(s.empty() ? like : s.front());
+  }
+
+  static bool has(const Optional& o) { return o.has_value(); }
+  static auto coeffs(const Optional& o) { return KeyShapeTraits<K>::coeffs(*o); }
+  static auto coeffs(Optional& o) { return KeyShapeTraits<K>::coeffs(*o); }
+  static void set(Optional& o, const K& k) { o = k; }
+};
+
+template <class S>
+struct KeyStorage<Eigen::Matrix<S, Eigen::Dynamic, 1>> {
+  using K = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+  static constexpr bool rows = true;
+  using Sequence = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;  ///< one key per row
+  using Optional = K;                                                 ///< empty: none
+
+  static std::size_t size(const Sequence& s) { return static_cast<std::size_t>(s.rows()); }
+  static auto coeffs(const Sequence& s, std::size_t i) {
+    return s.row(static_cast<Eigen::Index>(i)).transpose();
+  }
+  static auto coeffs(Sequence& s, std::size_t i) {
+    return s.row(static_cast<Eigen::Index>(i)).transpose();
+  }
+  static void get(const Sequence& s, std::size_t i, K& out) { out = coeffs(s, i); }
+  static void resize(Sequence& s, std::size_t n, const K& like) {
+    s.resize(static_cast<Eigen::Index>(n), like.size());
+  }
+  static Eigen::Index width(const Sequence& s, const K&) { return s.cols(); }
+
+  static bool has(const Optional& o) { return o.size() != 0; }
+  static const K& coeffs(const Optional& o) { return o; }
+  static K& coeffs(Optional& o) { return o; }
+  static void set(Optional& o, const K& k) { o = k; }
+};
+
+/// K names its channels: its type gives their names (Hana structs, KeyShapeTraits with
+/// channel_names()), or it is a channel vector, whose names its key set and animation keep in
+/// their `channels`. Such frames can be written as curves.
+template <class K>
+concept NamedChannels =
+    KeyShape<K> && (requires { KeyShapeTraits<K>::channel_names(); } || KeyStorage<K>::rows);
+
+/// One occurrence's override for key shapes of type K: `index` into the input phone sequence;
+/// the coefficients of `values` replace the key's (NaN = keep), then `gain` scales it about the
+/// origin. KeyOverride is the one of channel vectors: `values` is #C or empty (keep the key).
+template <class K>
+struct KeyOverrideOf {
+  std::size_t index = 0;
+  /// none: keep the key; else coefficients of K, NaN = keep
+  typename KeyStorage<K>::Optional values{};
+  double gain = 1;
+};
+using KeyOverride = KeyOverrideOf<Eigen::VectorXd>;
+
+/// The key shapes a synthesis blends, of any KeyShape type K: one per phone of a model's phone
+/// set, the origin they are blended about, and the animator's controls. The renderer blends
+/// `gain * (key - origin)` and adds the origin back, so a weight sum below 1 moves toward the
+/// origin whatever K is.
+///
+/// KeySet is the key set of channel vectors (KeySetOf<Eigen::VectorXd>): the keys are the rows
+/// of `phone_keys` (#phones by #C) over the named `channels`. It comes from the model
+/// (from_model()), a JSON file (io/key_set_json.hpp) or code; key shapes of other types are made
+/// from it (whose controls act first: articulate, set_rest, set_gain):
+///   - key_set_of<K>(keys): K's coefficients take the channels of the same name (Hana-adapted
+///     structs, any K with channel_names), or all channels in order (Eigen vectors, std::array);
+///   - mesh_key_set(keys, neutral, names, shapes): meshes through a blendshape rig.
+///
+///     auto mouth = coart::key_set_of<ArkitMouth>(coart::KeySet::from_model(model.info));
+///     coart::AnimationOf<ArkitMouth> a = coart::synthesize(model, phones, mouth, {.fps = 60});
+template <class K>
+struct KeySetOf {
+  static_assert(KeyShape<K>,
+                "coart: KeySetOf<K>: K IS_NOT_A_KEY_SHAPE: make K default-constructible and "
+                "copyable, and specialize coart::KeyShapeTraits<K> (Scalar, coeffs, zero_like) "
+                "or adapt K with BOOST_HANA_DEFINE_STRUCT using one floating-point member type");
+  using Kind = KeyKind;
+  using Storage = KeyStorage<K>;
+
+  /// The names of K's coefficients (#C) when known: the channels of a channel vector, the
+  /// members of a named K; empty for key shapes that do not name them (meshes).
+  std::vector<std::string> channels;
+  std::vector<std::string> phones;  ///< the phone set keys follow (the model's), silence first
+  /// #phones key shapes, absolute: for channel vectors the rows of a #phones by #C matrix, else a
+  /// std::vector<K> (KeyStorage).
+  typename Storage::Sequence phone_keys;
+  K origin{};                ///< the shape a zero weight sum means
+  std::vector<double> gain;  ///< #phones emphasis, 1 = as given
+  std::string source;        ///< where the keys came from, for messages
+  /// The range every frame is clamped to, per coefficient (none: no clamp): the model's training
+  /// range, so that articulated motion does not leave what the capture ever showed. Empty
+  /// vectors for channel vectors, std::nullopt otherwise: no range. key_set_of() brings the
+  /// channel range along, mesh_key_set() leaves it empty (a channel range has no per-vertex
+  /// counterpart), and a caller may set one in K's own terms.
+  typename Storage::Optional lo{}, hi{};
+  /// Are the coefficients blendshape weights? Then every frame also keeps the WeightRules ([0, 1],
   /// mouthClose <= jawOpen), after every gain. Unset: by the channels' names
   /// (blendshape_weight_channels()).
   std::optional<bool> weights;
 
+  /// The number of phone keys.
+  std::size_t size() const { return Storage::size(phone_keys); }
+
   /// The rules every frame of this key set keeps beside its range.
   WeightRules frame_rules() const {
     return weight_rules(channels, weights.value_or(blendshape_weight_channels(channels)));
+  }
+
+  /// The clamp every frame keeps (its range, the frame_rules()), made once for many frames.
+  auto frame_clamp() const {
+    using Scalar = typename KeyShapeTraits<K>::Scalar;
+    FrameClamp<Scalar> c;
+    const auto n = coefficient_count(origin);
+    const bool range = Storage::has(lo) && Storage::has(hi) && Storage::coeffs(lo).size() == n &&
+                       Storage::coeffs(hi).size() == n;
+    const WeightRules rules = frame_rules();
+    if (range) {
+      c.lo = Storage::coeffs(lo);
+      c.hi = Storage::coeffs(hi);
+    }
+    if (rules.weights) {  // blendshape weights: the range within [0, 1]
+      if (range) {
+        c.lo = c.lo.cwiseMax(Scalar(0)).cwiseMin(Scalar(1));
+        c.hi = c.hi.cwiseMax(Scalar(0)).cwiseMin(Scalar(1));
+      } else {
+        c.lo.setZero(n);
+        c.hi.setOnes(n);
+      }
+      c.close = rules.close;
+      c.jaw = rules.jaw;
+    }
+    return c;
   }
 
   /// The model's key shapes: phone means, or the solved ones (Kind::solved; falls back to the
@@ -170,12 +318,14 @@ struct KeySet {
   /// With `blend` (a ModelInfo::blends name, e.g. "dominance"), Kind::solved takes the key
   /// shapes solved for that blending when the model has them.
   template <class = void>
-  static KeySet from_model(const ModelInfo& info, Kind kind = Kind::solved,
-                           const std::string& blend = "") {
+  static KeySetOf from_model(const ModelInfo& info, Kind kind = Kind::solved,
+                             const std::string& blend = "")
+    requires std::same_as<K, Eigen::VectorXd>
+  {
     if (!info.key_shapes)
       throw OptionError("the model has no key shapes: give a key-shape file (--keys FILE)");
     const auto& ks = *info.key_shapes;
-    KeySet s;
+    KeySetOf s;
     s.channels = ks.channels;
     s.phones = info.phones;
     const auto* b = blend.empty() ? nullptr : info.blend(blend);
@@ -196,40 +346,54 @@ struct KeySet {
            info.key_shapes->solved.rows() == static_cast<Eigen::Index>(info.phones.size());
   }
 
-  /// Articulation: scale every key's motion about the origin, per channel (#C gains; 1 = as
+  /// Articulation: scale every key's motion about the origin, per coefficient (#C gains; 1 = as
   /// given). Rendering is linear about the origin, so the frames scale the same way: a jaw gain
   /// of 1.3 opens the open vowels and closes the closures 30% further from the origin pose.
   void articulate(const Eigen::VectorXd& channel_gain) {
-    if (channel_gain.size() != static_cast<Eigen::Index>(channels.size()))
+    using Scalar = typename KeyShapeTraits<K>::Scalar;
+    const auto n = channels.empty() ? static_cast<std::size_t>(coefficient_count(origin))
+                                    : channels.size();
+    if (channel_gain.size() != static_cast<Eigen::Index>(n))
       throw DimensionError(source + ": " + std::to_string(channel_gain.size()) +
-                           " articulation gains for " + std::to_string(channels.size()) +
-                           " channels");
+                           " articulation gains for " + std::to_string(n) + " channels");
     if (!channel_gain.allFinite() || (channel_gain.array() < 0).any())
       throw OptionError(source + ": articulation gains must be finite and >= 0");
-    phone_keys = scale_about(phone_keys, origin, channel_gain);
+    const auto o = KeyShapeTraits<K>::coeffs(origin);
+    if (o.size() != channel_gain.size() || Storage::width(phone_keys, origin) != o.size())
+      throw DimensionError("scale: the origin, the gains and the rows differ in width");
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> g = channel_gain.template cast<Scalar>();
+    for (std::size_t p = 0; p < size(); ++p) {
+      auto k = Storage::coeffs(phone_keys, p);
+      k = (k - o).cwiseProduct(g) + o;
+    }
   }
 
-  /// Clamp frames (absolute values, one per row) to [lo, hi] when the key set has a range, and
-  /// to the frame_rules() of blendshape weights.
+  /// Clamp a frame (absolute values) to the range when the key set has one, and to the
+  /// frame_rules() of blendshape weights. For many frames, frame_clamp() once and apply() each.
+  void clamp(K& frame) const { frame_clamp().apply(KeyShapeTraits<K>::coeffs(frame)); }
+
+  /// Channel vectors: clamp frames given as the rows of a matrix (#frames by #C).
   template <class Rows>
+    requires(Storage::rows && !std::same_as<std::remove_cvref_t<Rows>, K>)
   void clamp(Rows&& frames) const {
-    if (lo.size() == frames.cols()) clamp_rows(frames, lo, hi);
-    const WeightRules rules = frame_rules();
-    if (rules.weights)
-      for (Eigen::Index r = 0; r < frames.rows(); ++r) rules.apply(frames.row(r));
+    const auto c = frame_clamp();
+    for (Eigen::Index r = 0; r < frames.rows(); ++r) c.apply(frames.row(r).transpose());
   }
 
   /// The silence key (phone 0) becomes `pose` (absolute values, #C), e.g. all zeros for the
   /// rig's neutral, and the clamp range grows to keep it.
-  void set_rest(const Eigen::VectorXd& pose) {
-    if (pose.size() != phone_keys.cols())
-      throw DimensionError(source + ": a rest pose of " + std::to_string(pose.size()) +
-                           " values for " + std::to_string(phone_keys.cols()) + " channels");
-    if (phone_keys.rows() == 0) throw DimensionError(source + ": no silence key to set");
-    phone_keys.row(0) = pose.transpose();
-    if (lo.size() == pose.size() && hi.size() == pose.size()) {
-      lo = lo.cwiseMin(pose);
-      hi = hi.cwiseMax(pose);
+  void set_rest(const K& pose) {
+    const auto n = coefficient_count(pose), width = Storage::width(phone_keys, origin);
+    if (n != width)
+      throw DimensionError(source + ": a rest pose of " + std::to_string(n) + " values for " +
+                           std::to_string(width) + " channels");
+    if (size() == 0) throw DimensionError(source + ": no silence key to set");
+    const auto v = KeyShapeTraits<K>::coeffs(pose);
+    Storage::coeffs(phone_keys, 0) = v;
+    if (Storage::has(lo) && Storage::has(hi) && Storage::coeffs(lo).size() == n &&
+        Storage::coeffs(hi).size() == n) {
+      Storage::coeffs(lo) = Storage::coeffs(lo).cwiseMin(v);
+      Storage::coeffs(hi) = Storage::coeffs(hi).cwiseMax(v);
     }
   }
 
@@ -254,90 +418,18 @@ struct KeySet {
       if (info.class_of[p] == *k.viseme) gain[p] = g;
   }
 
-  /// Phone p's key at one occurrence, about the origin: the key (or the override's values), times
-  /// the phone's gain and the override's gain.
-  Eigen::VectorXd sample_key(PhoneId p, const KeyOverride* o = nullptr) const {
-    if (p >= phone_keys.rows()) throw DimensionError(source + ": phone id beyond the key set");
-    Eigen::VectorXd k = phone_keys.row(p).transpose();
-    double g = gain.empty() ? 1.0 : gain[p];
-    if (o) {
-      if (o->values.size() == k.size()) {
-        for (Eigen::Index c = 0; c < k.size(); ++c)
-          if (!std::isnan(o->values[c])) k[c] = o->values[c];
-      } else if (o->values.size() != 0) {
-        throw DimensionError("key override for phone " + std::to_string(o->index) + ": " +
-                             std::to_string(o->values.size()) + " values for " +
-                             std::to_string(k.size()) + " channels");
-      }
-      g *= o->gain;
-    }
-    return g * (k - origin);
-  }
-};
-
-/// One occurrence's override for key shapes of type K: `index` into the input phone sequence;
-/// the coefficients of `values` replace the key's (NaN = keep), then `gain` scales it about the
-/// origin. KeyOverride is the same in channel space.
-template <class K>
-struct KeyOverrideOf {
-  std::size_t index = 0;
-  std::optional<K> values;  ///< none: keep the key; else coefficients of K, NaN = keep
-  double gain = 1;
-};
-
-/// The key shapes a synthesis blends, of any KeyShape type K: one per phone of a model's phone
-/// set, the origin they are blended about, and the animator's emphasis. The renderer blends
-/// `gain * (key - origin)` and adds the origin back, so a weight sum below 1 moves toward the
-/// origin whatever K is.
-///
-/// Made from a channel-space KeySet (whose controls act first: articulate, set_rest, set_gain):
-///   - key_set_of<K>(keys): K's coefficients take the channels of the same name (Hana-adapted
-///     structs, any K with channel_names), or all channels in order (Eigen vectors, std::array);
-///   - mesh_key_set(keys, neutral, names, shapes): meshes through a blendshape rig.
-///
-///     auto mouth = coart::key_set_of<ArkitMouth>(coart::KeySet::from_model(model.info));
-///     coart::AnimationOf<ArkitMouth> a = coart::synthesize(model, phones, mouth, {.fps = 60});
-template <class K>
-struct KeySetOf {
-  static_assert(KeyShape<K>,
-                "coart: KeySetOf<K>: K IS_NOT_A_KEY_SHAPE: make K default-constructible and "
-                "copyable, and specialize coart::KeyShapeTraits<K> (Scalar, coeffs, zero_like) "
-                "or adapt K with BOOST_HANA_DEFINE_STRUCT using one floating-point member type");
-
-  std::vector<std::string> channels;  ///< names of K's coefficients when known, else empty
-  std::vector<std::string> phones;    ///< the phone set keys follow (the model's), silence first
-  std::vector<K> phone_keys;          ///< #phones key shapes, absolute
-  K origin{};                         ///< the shape a zero weight sum means
-  std::vector<double> gain;           ///< #phones emphasis, 1 = as given
-  std::string source;                 ///< where the keys came from, for messages
-  /// The range every frame is clamped to, per coefficient (none: no clamp). Any K clamps the
-  /// same way; key_set_of() brings the channel range along (within [0, 1] for blendshape
-  /// weights, KeySet::frame_rules()), mesh_key_set() leaves it empty (a channel range has no
-  /// per-vertex counterpart), and a caller may set one in K's own terms.
-  std::optional<K> lo, hi;
-  /// The coefficients of mouthClose and jawOpen when K's coefficients are blendshape weights:
-  /// every frame keeps mouthClose at most jawOpen (-1: no such rule).
-  Eigen::Index mouth_close = -1, jaw_open = -1;
-
-  /// The row of a phone name (case-insensitive), or nullopt.
-  std::optional<PhoneId> phone(std::string_view name) const {
-    for (std::size_t p = 0; p < phones.size(); ++p)
-      if (detail::equals_ci(phones[p], name)) return static_cast<PhoneId>(p);
-    return std::nullopt;
-  }
-
   /// Phone p's key at one occurrence, about the origin, into `out`: the key (or the override's
   /// values), times the phone's gain and the override's gain.
   void sample_key(PhoneId p, const KeyOverrideOf<K>* o, K& out) const {
     using T = KeyShapeTraits<K>;
     using Scalar = typename T::Scalar;
-    if (p >= phone_keys.size()) throw DimensionError(source + ": phone id beyond the key set");
-    out = phone_keys[p];
+    if (p >= size()) throw DimensionError(source + ": phone id beyond the key set");
+    Storage::get(phone_keys, p, out);
     auto k = T::coeffs(out);
     double g = gain.empty() ? 1.0 : gain[p];
     if (o) {
-      if (o->values) {
-        const auto v = T::coeffs(*o->values);
+      if (Storage::has(o->values)) {
+        const auto v = Storage::coeffs(o->values);
         if (v.size() != k.size())
           throw DimensionError("key override for phone " + std::to_string(o->index) + ": " +
                                std::to_string(v.size()) + " values for " +
@@ -349,18 +441,16 @@ struct KeySetOf {
     }
     k = static_cast<Scalar>(g) * (k - T::coeffs(origin));
   }
-
-  /// Clamp a frame (absolute values) to [lo, hi] when the key set has a range, then mouthClose
-  /// to at most jawOpen when it has that rule.
-  void clamp(K& frame) const {
-    using T = KeyShapeTraits<K>;
-    auto f = T::coeffs(frame);
-    if (lo && hi && T::coeffs(*lo).size() == f.size())
-      f = f.cwiseMax(T::coeffs(*lo)).cwiseMin(T::coeffs(*hi));
-    if (mouth_close >= 0 && jaw_open >= 0 && mouth_close < f.size() && jaw_open < f.size())
-      f[mouth_close] = std::min(f[mouth_close], f[jaw_open]);
+  /// The same, returned.
+  K sample_key(PhoneId p, const KeyOverrideOf<K>* o = nullptr) const {
+    K out = origin;
+    sample_key(p, o, out);
+    return out;
   }
 };
+
+/// The key set of channel vectors: #C named channels, the keys the rows of `phone_keys`.
+using KeySet = KeySetOf<Eigen::VectorXd>;
 
 namespace detail {
 template <class K>
@@ -371,21 +461,24 @@ concept EigenDynamicVector = requires {
     K::RowsAtCompileTime == Eigen::Dynamic;
 
 /// Fills a KeySetOf<K> from a channel-space KeySet; K's coefficients take channels `from[i]`
-/// (-1: none, zero everywhere).
+/// (-1: none, zero everywhere). Whether they are blendshape weights is the channel set's.
 template <class K>
 KeySetOf<K> map_key_set(const KeySet& keys, const K& like, const std::vector<int>& from) {
   using T = KeyShapeTraits<K>;
+  using S = KeyStorage<K>;
   using Scalar = typename T::Scalar;
   KeySetOf<K> s;
   s.phones = keys.phones;
   s.gain = keys.gain;
   s.source = keys.source;
-  auto fill = [&](auto&& row) {
-    K k = T::zero_like(like);
-    auto c = T::coeffs(k);
+  auto fill = [&](auto&& row, auto&& c) {
     for (Eigen::Index i = 0; i < c.size(); ++i)
       if (from[static_cast<std::size_t>(i)] >= 0)
         c[i] = static_cast<Scalar>(row(from[static_cast<std::size_t>(i)]));
+  };
+  auto make = [&](auto&& row) {
+    K k = T::zero_like(like);
+    fill(row, T::coeffs(k));
     return k;
   };
   if (keys.origin.size() != static_cast<Eigen::Index>(keys.channels.size()) ||
@@ -393,22 +486,18 @@ KeySetOf<K> map_key_set(const KeySet& keys, const K& like, const std::vector<int
     throw DimensionError(keys.source + ": " + std::to_string(keys.phone_keys.cols()) +
                          " key columns and an origin of " + std::to_string(keys.origin.size()) +
                          " for " + std::to_string(keys.channels.size()) + " channels");
-  for (Eigen::Index p = 0; p < keys.phone_keys.rows(); ++p)
-    s.phone_keys.push_back(fill([&](int c) { return keys.phone_keys(p, c); }));
-  s.origin = fill([&](int c) { return keys.origin[c]; });
-  const bool range = keys.lo.size() == keys.origin.size() && keys.hi.size() == keys.origin.size();
-  const WeightRules rules = keys.frame_rules();
-  if (range && !rules.weights) {
-    s.lo = fill([&](int c) { return keys.lo[c]; });
-    s.hi = fill([&](int c) { return keys.hi[c]; });
-  } else if (rules.weights) {  // blendshape weights: the range within [0, 1]
-    s.lo = fill([&](int c) { return range ? std::clamp(keys.lo[c], 0.0, 1.0) : 0.0; });
-    s.hi = fill([&](int c) { return range ? std::clamp(keys.hi[c], 0.0, 1.0) : 1.0; });
-    for (std::size_t i = 0; i < from.size(); ++i) {
-      if (from[i] >= 0 && from[i] == rules.close) s.mouth_close = static_cast<Eigen::Index>(i);
-      if (from[i] >= 0 && from[i] == rules.jaw) s.jaw_open = static_cast<Eigen::Index>(i);
-    }
+  S::resize(s.phone_keys, keys.size(), T::zero_like(like));
+  for (std::size_t p = 0; p < keys.size(); ++p) {
+    auto c = S::coeffs(s.phone_keys, p);
+    c.setZero();
+    fill([&](int ch) { return keys.phone_keys(static_cast<Eigen::Index>(p), ch); }, c);
   }
+  s.origin = make([&](int c) { return keys.origin[c]; });
+  if (keys.lo.size() == keys.origin.size() && keys.hi.size() == keys.origin.size()) {
+    S::set(s.lo, make([&](int c) { return keys.lo[c]; }));
+    S::set(s.hi, make([&](int c) { return keys.hi[c]; }));
+  }
+  s.weights = keys.frame_rules().weights;
   return s;
 }
 }  // namespace detail
@@ -472,9 +561,11 @@ ChannelMap<K> channel_map(const KeySet& keys, std::vector<std::string>* missing)
 ///     no such channel throws OptionError naming it, unless `missing` is given: then it stays 0
 ///     and its name is appended to *missing;
 ///   - Eigen vectors of dynamic size: all channels, in order (the channel names are kept);
+///     KeySet itself (K = Eigen::VectorXd) is returned as it is;
 ///   - other fixed-size K (std::array, Eigen fixed vectors): all channels in order; the sizes
 ///     must agree (DimensionError).
-/// Channels K does not name are left out; the range (KeySet::lo, hi) comes along.
+/// Channels K does not name are left out; the range (KeySet::lo, hi) and whether the channels
+/// are blendshape weights come along.
 template <class K>
 KeySetOf<K> key_set_of(const KeySet& keys, std::vector<std::string>* missing = nullptr) {
   static_assert(KeyShape<K>,
@@ -482,15 +573,19 @@ KeySetOf<K> key_set_of(const KeySet& keys, std::vector<std::string>* missing = n
                 "copyable, and specialize coart::KeyShapeTraits<K> (Scalar, coeffs, zero_like, "
                 "channel_names) or adapt K with BOOST_HANA_DEFINE_STRUCT using one floating-point "
                 "member type");
-  const detail::ChannelMap<K> map = detail::channel_map<K>(keys, missing);
-  KeySetOf<K> s = detail::map_key_set(keys, map.like, map.from);
-  if (map.named) {
-    const auto names = channel_names<K>();
-    s.channels.assign(names.begin(), names.end());
+  if constexpr (std::same_as<K, Eigen::VectorXd>) {
+    return keys;
   } else {
-    s.channels = keys.channels;
+    const detail::ChannelMap<K> map = detail::channel_map<K>(keys, missing);
+    KeySetOf<K> s = detail::map_key_set(keys, map.like, map.from);
+    if (map.named) {
+      const auto names = channel_names<K>();
+      s.channels.assign(names.begin(), names.end());
+    } else {
+      s.channels = keys.channels;
+    }
+    return s;
   }
-  return s;
 }
 
 /// Channel-space overrides (KeyOverride, over `keys.channels`) as overrides of the key set
@@ -500,8 +595,7 @@ KeySetOf<K> key_set_of(const KeySet& keys, std::vector<std::string>* missing = n
 ///
 ///     auto mouth = coart::key_set_of<ArkitMouth>(file.key_set);
 ///     auto ov = coart::key_overrides_of<ArkitMouth>(file.key_set, file.overrides);
-///     auto a = coart::synthesize(model, phones, mouth, {}, std::span<const
-///     coart::KeyOverrideOf<ArkitMouth>>(ov));
+///     auto a = coart::synthesize(model, phones, mouth, {}, ov);
 template <class K>
 std::vector<KeyOverrideOf<K>> key_overrides_of(const KeySet& keys,
                                                std::span<const KeyOverride> overrides) {
@@ -509,31 +603,34 @@ std::vector<KeyOverrideOf<K>> key_overrides_of(const KeySet& keys,
                 "coart: key_overrides_of<K>: K IS_NOT_A_KEY_SHAPE: make K default-constructible "
                 "and copyable, and specialize coart::KeyShapeTraits<K> (Scalar, coeffs, "
                 "zero_like, channel_names)");
-  std::vector<KeyOverrideOf<K>> out;
-  if (overrides.empty()) return out;
-  std::vector<std::string> absent;  // coefficients without a channel keep the key
-  const detail::ChannelMap<K> map = detail::channel_map<K>(keys, &absent);
   using T = KeyShapeTraits<K>;
   using Scalar = typename T::Scalar;
-  for (const auto& o : overrides) {
-    KeyOverrideOf<K> k{o.index, std::nullopt, o.gain};
-    if constexpr (detail::EigenDynamicVector<K>) {
-      if (o.values.size()) k.values = K(o.values.template cast<Scalar>());
-    } else if (o.values.size()) {
-      if (o.values.size() != static_cast<Eigen::Index>(keys.channels.size()))
-        throw DimensionError("key override for phone " + std::to_string(o.index) + ": " +
-                             std::to_string(o.values.size()) + " values for " +
-                             std::to_string(keys.channels.size()) + " channels");
-      K v = map.like;
-      auto c = T::coeffs(v);
-      for (Eigen::Index i = 0; i < c.size(); ++i) {
-        const int ch = map.from[static_cast<std::size_t>(i)];
-        c[i] =
-            ch >= 0 ? static_cast<Scalar>(o.values[ch]) : std::numeric_limits<Scalar>::quiet_NaN();
+  std::vector<KeyOverrideOf<K>> out;
+  if (overrides.empty()) return out;
+  if constexpr (detail::EigenDynamicVector<K>) {
+    for (const auto& o : overrides)
+      out.push_back({o.index, o.values.template cast<Scalar>(), o.gain});
+  } else {
+    std::vector<std::string> absent;  // coefficients without a channel keep the key
+    const detail::ChannelMap<K> map = detail::channel_map<K>(keys, &absent);
+    for (const auto& o : overrides) {
+      KeyOverrideOf<K> k{o.index, std::nullopt, o.gain};
+      if (o.values.size()) {
+        if (o.values.size() != static_cast<Eigen::Index>(keys.channels.size()))
+          throw DimensionError("key override for phone " + std::to_string(o.index) + ": " +
+                               std::to_string(o.values.size()) + " values for " +
+                               std::to_string(keys.channels.size()) + " channels");
+        K v = map.like;
+        auto c = T::coeffs(v);
+        for (Eigen::Index i = 0; i < c.size(); ++i) {
+          const int ch = map.from[static_cast<std::size_t>(i)];
+          c[i] = ch >= 0 ? static_cast<Scalar>(o.values[ch])
+                         : std::numeric_limits<Scalar>::quiet_NaN();
+        }
+        k.values = std::move(v);
       }
-      k.values = std::move(v);
+      out.push_back(std::move(k));
     }
-    out.push_back(std::move(k));
   }
   return out;
 }
@@ -605,15 +702,16 @@ KeySetOf<Mesh> mesh_key_set(const KeySet& keys, const Mesh& neutral,
   s.gain = keys.gain;
   s.source = keys.source + " on a rig";
   s.origin = neutral;
-  for (auto& d : detail::mesh_deltas(keys, neutral, names, shapes, missing)) {
-    T::coeffs(d) += T::coeffs(neutral);
-    s.phone_keys.push_back(std::move(d));
-  }
+  s.weights = false;  // vertices, not weights
+  std::vector<Mesh> deltas = detail::mesh_deltas(keys, neutral, names, shapes, missing);
+  KeyStorage<Mesh>::resize(s.phone_keys, deltas.size(), neutral);
+  for (std::size_t p = 0; p < deltas.size(); ++p)
+    KeyStorage<Mesh>::coeffs(s.phone_keys, p) = T::coeffs(deltas[p]) + T::coeffs(neutral);
   return s;
 }
 
 /// The same meshes minus the neutral, one per phone (#phones), for code that blends them itself;
-/// mesh_key_set() gives the key set that synthesize() and Stream take.
+/// mesh_key_set() gives the key set that synthesize() and StreamOf take.
 template <class Mesh>
 std::vector<Mesh> mesh_key_shapes(const KeySet& keys, const Mesh& neutral,
                                   const std::vector<std::string>& names,
@@ -624,7 +722,7 @@ std::vector<Mesh> mesh_key_shapes(const KeySet& keys, const Mesh& neutral,
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
-COART_PRECOMPILED_SYNTH template KeySet KeySet::from_model<>(const ModelInfo&, KeySet::Kind,
+COART_PRECOMPILED_SYNTH template KeySet KeySet::from_model<>(const ModelInfo&, KeyKind,
                                                              const std::string&);
 #endif
 }  // namespace coart

@@ -43,9 +43,9 @@ class SampleKeys {
 
  public:
   /// Keeps a reference to `set`: it must outlive the samples.
-  explicit SampleKeys(const KeySetOf<K>& set) : set_(&set) {
-    if (set.phone_keys.empty()) throw DimensionError(set.source + ": no key shapes");
-    phone_keys_.assign(set.phone_keys.size(), nullptr);
+  explicit SampleKeys(const KeySetOf<K>& set) : set_(&set), clamp_(set.frame_clamp()) {
+    if (set.size() == 0) throw DimensionError(set.source + ": no key shapes");
+    phone_keys_.assign(set.size(), nullptr);
     silence_ = &make_key(0, nullptr);
   }
   /// A temporary key set would dangle: samples of a key set made in the call do not compile.
@@ -59,9 +59,9 @@ class SampleKeys {
   /// Add the next sample: phone p's key, with `o` (replaced coefficients, a gain) when given.
   /// The samples of a phone without an override share one key, made on the phone's first use.
   void add(PhoneId p, const KeyOverrideOf<K>* o = nullptr) {
-    if (p >= set_->phone_keys.size())
+    if (p >= set_->size())
       throw DimensionError(set_->source + ": phone id " + std::to_string(p) +
-                           " beyond the key set's " + std::to_string(set_->phone_keys.size()));
+                           " beyond the key set's " + std::to_string(set_->size()));
     ptrs_.push_back(&make_key(p, o));
     phones_.push_back(p);
     gains_.push_back(set_->gain.empty() ? 1.0 : set_->gain[p] * (o ? o->gain : 1.0));
@@ -110,7 +110,7 @@ class SampleKeys {
           o += z;
         }
     }
-    set_->clamp(out);
+    clamp_.apply(o);
   }
 
   /// The frame of sparse sample weights (sample index, weight) into `out`, clamped.
@@ -121,14 +121,15 @@ class SampleKeys {
     v = T::coeffs(set_->origin);
     for (std::size_t k = 0; k < sample.size(); ++k)
       v += static_cast<Scalar>(weight[k]) * T::coeffs(*ptrs_[sample[k]]);
-    set_->clamp(out);
+    clamp_.apply(v);
   }
 
   /// The silence frame (the key set's phone 0) into `out`.
   void silence(K& out) const {
     using T = KeyShapeTraits<K>;
-    T::coeffs(out) = T::coeffs(*silence_) + T::coeffs(set_->origin);
-    set_->clamp(out);
+    auto v = T::coeffs(out);
+    v = T::coeffs(*silence_) + T::coeffs(set_->origin);
+    clamp_.apply(v);
   }
 
   /// The weights of a blend (renderer weights, or sparse sample weights) per phone, gains
@@ -152,7 +153,7 @@ class SampleKeys {
   const K& make_key(PhoneId p, const KeyOverrideOf<K>* o) {
     using T = KeyShapeTraits<K>;
     if (!o && phone_keys_[p]) return *phone_keys_[p];
-    const auto size = T::coeffs(set_->phone_keys[p]).size();
+    const auto size = KeyStorage<K>::coeffs(set_->phone_keys, p).size();
     if (size != T::coeffs(set_->origin).size())
       throw DimensionError(set_->source + ": the key of phone " + std::to_string(p) + " has " +
                            std::to_string(size) + " coefficients, the origin " +
@@ -181,6 +182,7 @@ class SampleKeys {
   }
 
   const KeySetOf<K>* set_;
+  FrameClamp<typename KeyShapeTraits<K>::Scalar> clamp_;  ///< the key set's, made once
   std::deque<K> keys_;                ///< the distinct keys, stable addresses as they are added
   std::vector<const K*> phone_keys_;  ///< per phone, its shared key once made (no override)
   std::vector<const K*> ptrs_;        ///< per sample, its key

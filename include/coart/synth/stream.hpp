@@ -11,21 +11,21 @@
 /// back, and later segments start there; frames can then differ from the offline result (only
 /// around the forced sample, and only when a longer n-gram would have crossed it).
 ///
-///     coart::Stream<Model> stream(model, keys, {.fps = 60});
-///     auto sink = [&](double t, const Eigen::RowVectorXd& frame) { ... };
+///     coart::Stream<Model> stream(model, keys, {.fps = 60});   // keys: a KeySet
+///     auto sink = [&](double t, const Eigen::VectorXd& frame) { ... };
 ///     for (const auto& phone : phones) stream.push(phone, sink);
 ///     stream.finish(sink);   // the rest, through the last phone's end
 ///
-/// Stream<M, Policy, S> plans with Planner<M, Policy, S> (synth/planner.hpp): a cost policy and
-/// a segment type of your own stream the same way; pass the policy as the second argument when
-/// it is not made from SynthOptions::plan. StreamOf<K, M, Policy, S> streams key shapes of any
-/// type K from a KeySetOf<K>; its sink receives (time, const K&):
+/// StreamOf<K, M, Policy, S> streams key shapes of any type K from a KeySetOf<K>, its sink
+/// receiving (time, const K&); Stream<M, Policy, S> is the stream of channel vectors (a KeySet,
+/// frames of Eigen::VectorXd). It plans with Planner<M, Policy, S> (synth/planner.hpp): a cost
+/// policy and a segment type of your own stream the same way; pass the policy as the second
+/// argument when it is not made from SynthOptions::plan.
 ///
 ///     coart::StreamOf<ArkitMouth, Model> stream(model, mouth, {.fps = 60});
 
 #include <coart/synth/synthesize.hpp>
 
-#include <memory>
 
 namespace coart {
 
@@ -33,8 +33,8 @@ struct StreamOptions {
   int max_lookahead = 0;  ///< samples waiting past the settled one before forcing; 0 = unbounded
 };
 
-/// Streaming into key shapes of any type K (a KeySetOf<K>: key_set_of<K>(), mesh_key_set()):
-/// the sink receives (time, const K&). Stream is the same over a channel KeySet.
+/// Streaming into key shapes of any type K (a KeySetOf<K>: a KeySet, key_set_of<K>(),
+/// mesh_key_set()): the sink receives (time, const K&).
 ///
 /// A stream keeps references to its model and its key set (a key set of meshes is large): both
 /// must outlive it, and temporaries do not compile. It copies the overrides (a few per sentence),
@@ -151,65 +151,9 @@ class StreamOf {
   double last_end_ = 0;
 };
 
-/// Streaming in channel space (a KeySet): the sink receives (time, const Eigen::RowVectorXd&).
-/// A stream keeps a reference to its model, which must outlive it (a temporary model does not
-/// compile); it copies the key set and the overrides.
+/// Streaming in channel space (a KeySet): the sink receives (time, const Eigen::VectorXd&), the
+/// frame over the key set's channels. Model and key set must outlive the stream.
 template <class M, class Policy = BackoffPolicy, class S = PlanSegment<M::degree, M::max_order>>
-class Stream {
- public:
-  using PlannerType = Planner<M, Policy, S>;
-  using PlanType = typename PlannerType::PlanType;
-
-  /// The policy made from `o.plan` (PlanOptions).
-  Stream(const M& model, const KeySet& keys, const SynthOptions& o = {}, StreamOptions so = {},
-         std::span<const KeyOverride> overrides = {}) requires
-      std::constructible_from<Policy, const PlanOptions&>
-      : Stream(model, Policy(o.plan), keys, o, so, overrides) {}
-
-  /// Any policy (o.plan is not used).
-  Stream(const M& model, Policy policy, const KeySet& keys, const SynthOptions& o = {},
-         StreamOptions so = {}, std::span<const KeyOverride> overrides = {})
-      : keys_(std::make_unique<const KeySetOf<Eigen::VectorXd>>(key_set_of<Eigen::VectorXd>(keys))),
-        stream_(model, std::move(policy), *keys_, o, so,
-                std::span<const KeyOverrideOf<Eigen::VectorXd>>(
-                    key_overrides_of<Eigen::VectorXd>(keys, overrides))),
-        row_(static_cast<Eigen::Index>(keys.channels.size())) {}
-
-  /// A temporary model would dangle: a model made in the call does not compile.
-  Stream(const M&& the_model_must_outlive_the_stream, const KeySet&, const SynthOptions& = {},
-         StreamOptions = {}, std::span<const KeyOverride> = {}) = delete;
-  Stream(const M&& the_model_must_outlive_the_stream, Policy, const KeySet&,
-         const SynthOptions& = {}, StreamOptions = {}, std::span<const KeyOverride> = {}) = delete;
-
-  /// Add the next phone; final frames go to sink(time, frame).
-  template <class Sink>
-  void push(const TimedPhone& p, Sink&& sink) {
-    stream_.push(p, rows(sink));
-  }
-
-  /// No more phones: the remaining frames, through `end` (NaN: the last phone's end).
-  template <class Sink>
-  void finish(Sink&& sink, double end = std::numeric_limits<double>::quiet_NaN()) {
-    stream_.finish(rows(sink), end);
-  }
-
-  /// The plan so far (committed segments only).
-  const PlanType& plan() const { return stream_.plan(); }
-  /// How many frames went to the sink so far.
-  std::size_t frames_emitted() const { return stream_.frames_emitted(); }
-
- private:
-  template <class Sink>
-  auto rows(Sink& sink) {
-    return [this, &sink](double t, const Eigen::VectorXd& frame) {
-      row_ = frame.transpose();
-      sink(t, static_cast<const Eigen::RowVectorXd&>(row_));
-    };
-  }
-
-  std::unique_ptr<const KeySetOf<Eigen::VectorXd>> keys_;  ///< a stable address when moved
-  StreamOf<Eigen::VectorXd, M, Policy, S> stream_;
-  Eigen::RowVectorXd row_;
-};
+using Stream = StreamOf<Eigen::VectorXd, M, Policy, S>;
 
 }  // namespace coart

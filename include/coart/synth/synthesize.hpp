@@ -13,7 +13,9 @@
 ///     coart::Animation a = coart::synthesize(model, phones, keys, {.fps = 60});
 ///     coart::write_motion("out.csv", a.track());
 ///
-/// Frames of any key-shape type K go the same way, from a KeySetOf<K> (synth/key_set.hpp):
+/// One function for every key-shape type K: the key set is a KeySetOf<K> (synth/key_set.hpp) and
+/// the result an AnimationOf<K>; KeySet and Animation are those of channel vectors. The first
+/// argument is the model, or a Planner of your own (a cost policy, a segment type).
 ///
 ///     auto mouth = coart::key_set_of<ArkitMouth>(keys);      // members <- channels by name
 ///     coart::AnimationOf<ArkitMouth> m = coart::synthesize(model, phones, mouth, {.fps = 60});
@@ -57,23 +59,43 @@ struct SynthOptions {
   std::optional<Dominance> dominance{};
 };
 
-struct Animation {
+namespace detail {
+/// Where an animation keeps its frames: one K each ...
+template <class K, bool Rows = KeyStorage<K>::rows>
+struct AnimationFrames {
+  std::vector<K> frames;  ///< #frames
+};
+/// ... or, for channel vectors, the rows of one matrix.
+template <class K>
+struct AnimationFrames<K, true> {
+  typename KeyStorage<K>::Sequence values;  ///< #frames by #C
+};
+}  // namespace detail
+
+/// An animation of key shapes of type K (synthesize()): its frames (`frames`, one K each; for
+/// channel vectors `values`, #frames by #C, the Animation), their times, and the sparse blend
+/// weights behind each frame.
+template <class K>
+struct AnimationOf : detail::AnimationFrames<K> {
   double fps = 60;
+  /// The names of K's coefficients when known (the key set's `channels`), else empty.
   std::vector<std::string> channels;
   std::vector<double> times;  ///< #frames
-  Eigen::MatrixXd values;     ///< #frames by #C
   /// Frame f's weights are weights[weight_begin[f] .. weight_begin[f + 1]) (CSR); a frame with
-  /// none holds the silence key. Overridden channel values are not expressible as weights.
+  /// none holds the silence key. Overridden values are not expressible as weights.
   std::vector<std::uint32_t> weight_begin;
   std::vector<KeyWeight> weights;
   std::array<double, 4> coverage{};  ///< exact, class, pooled, linear fractions of segments
   std::size_t samples = 0;
 
-  /// As a MotionTrack, for io/write.hpp (CSV, JSON).
-  MotionTrack track(std::string source = "coart synth") const {
+  /// Channel vectors: as a MotionTrack, for io/write.hpp (CSV, JSON). For any K,
+  /// learn/track_of.hpp's track_of(animation).
+  MotionTrack track(std::string source = "coart synth") const
+    requires KeyStorage<K>::rows
+  {
     MotionTrack t;
     t.times = times;
-    t.values = values;
+    t.values = this->values.template cast<double>();
     t.channels = channels;
     t.rate = fps;
     t.source = std::move(source);
@@ -82,21 +104,45 @@ struct Animation {
   }
 };
 
-/// An animation of key shapes of any type K (synthesize() with a KeySetOf<K>): one K per frame,
-/// and the sparse blend weights behind each frame as in Animation.
-template <class K>
-struct AnimationOf {
-  double fps = 60;
-  std::vector<std::string> channels;  ///< the names of K's coefficients when known, else empty
-  std::vector<double> times;          ///< #frames
-  std::vector<K> frames;              ///< #frames
-  /// Frame f's weights are weights[weight_begin[f] .. weight_begin[f + 1]) (CSR); a frame with
-  /// none holds the silence key. Overridden values are not expressible as weights.
-  std::vector<std::uint32_t> weight_begin;
-  std::vector<KeyWeight> weights;
-  std::array<double, 4> coverage{};  ///< exact, class, pooled, linear fractions of segments
-  std::size_t samples = 0;
-};
+/// The animation of channel vectors: `values` is #frames by #C over `channels`.
+using Animation = AnimationOf<Eigen::VectorXd>;
+
+/// The animation of a K that names its channels as the Animation of those channels (a copy; K's
+/// coefficients in double), for code and writers that take channel curves.
+template <NamedChannels K>
+Animation channel_animation(const AnimationOf<K>& a) {
+  if constexpr (std::same_as<K, Eigen::VectorXd>) {
+    return a;
+  } else {
+    Animation c;
+    c.fps = a.fps;
+    c.times = a.times;
+    c.weight_begin = a.weight_begin;
+    c.weights = a.weights;
+    c.coverage = a.coverage;
+    c.samples = a.samples;
+    c.channels = a.channels;
+    if constexpr (KeyStorage<K>::rows) {
+      c.values = a.values.template cast<double>();
+    } else {
+      if (c.channels.empty()) {
+        const auto names = channel_names<K>();
+        c.channels.assign(names.begin(), names.end());
+      }
+      const auto n = static_cast<Eigen::Index>(c.channels.size());
+      c.values.resize(static_cast<Eigen::Index>(a.frames.size()), n);
+      for (std::size_t f = 0; f < a.frames.size(); ++f) {
+        const auto v = KeyShapeTraits<K>::coeffs(a.frames[f]);
+        if (v.size() != n)
+          throw DimensionError("animation: frame " + std::to_string(f) + " has " +
+                               std::to_string(v.size()) + " coefficients for " +
+                               std::to_string(n) + " channels");
+        c.values.row(static_cast<Eigen::Index>(f)) = v.template cast<double>().transpose();
+      }
+    }
+    return c;
+  }
+}
 
 namespace detail {
 
@@ -118,7 +164,7 @@ class SynthSamples {
     if (!times.empty() && t < times.back())
       throw OptionError("phone " + std::to_string(index) + " ('" + p.label +
                         "') starts before the one before it: phones must come in time order");
-    if (p.id >= keys.key_set().phone_keys.size())
+    if (p.id >= keys.key_set().size())
       throw DimensionError("phone " + std::to_string(index) + " ('" + p.label +
                            "') is outside the model's phone set");
     const KeyOverrideOf<K>* ov = nullptr;
@@ -138,8 +184,8 @@ class SynthSamples {
  private:
   template <class M>
   static const KeySetOf<K>& checked(const M& model, const KeySetOf<K>& set, const SynthOptions& o) {
-    if (set.phone_keys.size() != model.info.phones.size())
-      throw DimensionError(set.source + ": " + std::to_string(set.phone_keys.size()) +
+    if (set.size() != model.info.phones.size())
+      throw DimensionError(set.source + ": " + std::to_string(set.size()) +
                            " key shapes for the model's " +
                            std::to_string(model.info.phones.size()) + " phones");
     if (!(o.fps > 0) || !std::isfinite(o.fps)) throw OptionError("synthesis: fps must be > 0");
@@ -161,23 +207,24 @@ inline std::size_t frame_count(double start, double end, double fps,
   return static_cast<std::size_t>(n);
 }
 
-/// Where synthesis writes its frames: one K each (AnimationOf<K>) ...
-template <class K>
-struct FramesOf {
+/// Where synthesis writes its frames: in place, one K each ...
+template <class K, bool Rows = KeyStorage<K>::rows>
+struct FrameWriter {
   AnimationOf<K>& a;
   void reserve(std::size_t n, const K& like) { a.frames.assign(n, like); }
   K& at(std::size_t f) { return a.frames[f]; }
   void done(std::size_t) {}
 };
-/// ... or the rows of a channel Animation.
-struct ChannelRows {
-  Animation& a;
-  Eigen::VectorXd frame{};
-  void reserve(std::size_t n, const Eigen::VectorXd& like) {
+/// ... or, for channel vectors, into one frame copied to its row of `values`.
+template <class K>
+struct FrameWriter<K, true> {
+  AnimationOf<K>& a;
+  K frame{};
+  void reserve(std::size_t n, const K& like) {
     a.values.resize(static_cast<Eigen::Index>(n), like.size());
     frame = like;
   }
-  Eigen::VectorXd& at(std::size_t) { return frame; }
+  K& at(std::size_t) { return frame; }
   void done(std::size_t f) { a.values.row(static_cast<Eigen::Index>(f)) = frame.transpose(); }
 };
 
@@ -256,90 +303,61 @@ void check_synthesis_input(const PhoneSequence& phones, const std::string& sourc
                         " phones");
 }
 
-/// synthesize() of any key-shape set, with `planner` (made from o.plan when null).
-template <class M, class Policy, class S, class K, class A, class Into>
-void synthesize_into(const M& model, Planner<M, Policy, S>* planner, const PhoneSequence& phones,
-                     const KeySetOf<K>& keys, const SynthOptions& o,
-                     std::span<const KeyOverrideOf<K>> overrides, A& a, Into into) {
+/// synthesize() with `planner` (made from o.plan when null): the one body behind it.
+template <class M, class Policy, class S, class K>
+AnimationOf<K> synthesize_with(const M& model, Planner<M, Policy, S>* planner,
+                               const PhoneSequence& phones, const KeySetOf<K>& keys,
+                               const SynthOptions& o, std::span<const KeyOverrideOf<K>> overrides) {
+  check_synthesis_input(phones, keys.source, overrides);
+  AnimationOf<K> a;
+  a.channels = keys.channels;
+  FrameWriter<K> into{a};
   SynthSamples<K> s(model, keys, o, overrides);
   for (std::size_t i = 0; i < phones.phones.size(); ++i) s.add(phones.phones[i], i);
-  if (o.dominance) return synthesize_dominance(model, s, phones, o, a, into);
-  if (planner) return synthesize_planned(*planner, s, phones, o, a, into);
-  Planner<M> own(model, o.plan);
-  synthesize_planned(own, s, phones, o, a, into);
-}
-
-/// synthesize() of a channel KeySet: its KeySetOf<Eigen::VectorXd>, into the rows of values.
-template <class M, class Policy, class S>
-Animation synthesize_channels(const M& model, Planner<M, Policy, S>* planner,
-                              const PhoneSequence& phones, const KeySet& keys,
-                              const SynthOptions& o, std::span<const KeyOverride> overrides) {
-  check_synthesis_input(phones, keys.source, overrides);
-  const auto set = key_set_of<Eigen::VectorXd>(keys);
-  const auto ov = key_overrides_of<Eigen::VectorXd>(keys, overrides);
-  Animation a;
-  a.channels = keys.channels;
-  synthesize_into(model, planner, phones, set, o,
-                  std::span<const KeyOverrideOf<Eigen::VectorXd>>(ov), a, ChannelRows{a});
+  if (o.dominance)
+    synthesize_dominance(model, s, phones, o, a, into);
+  else if (planner)
+    synthesize_planned(*planner, s, phones, o, a, into);
+  else {
+    Planner<M> own(model, o.plan);
+    synthesize_planned(own, s, phones, o, a, into);
+  }
   return a;
 }
 
+template <class T>
+inline constexpr bool is_planner = false;
+template <class M, class Policy, class S>
+inline constexpr bool is_planner<Planner<M, Policy, S>> = true;
 }  // namespace detail
 
-/// The offline synthesis of a whole phone sequence, in channel space (the key set's channels).
-template <class M>
-requires requires(const M& m) { m.info; }
-Animation synthesize(const M& model, const PhoneSequence& phones, const KeySet& keys,
-                     const SynthOptions& o = {}, std::span<const KeyOverride> overrides = {}) {
-  return detail::synthesize_channels(model, static_cast<Planner<M>*>(nullptr), phones, keys, o,
-                                     overrides);
-}
-
-/// The same with a planner of your own (a cost policy, a segment type: synth/planner.hpp);
-/// `o.plan` is not used, the planner's policy is.
-template <class M, class Policy, class S>
-Animation synthesize(Planner<M, Policy, S>& planner, const PhoneSequence& phones,
-                     const KeySet& keys, const SynthOptions& o = {},
-                     std::span<const KeyOverride> overrides = {}) {
-  return detail::synthesize_channels(planner.model(), &planner, phones, keys, o, overrides);
-}
-
-/// The offline synthesis into key shapes of any type K: frames of K (a Hana struct of ARKit
-/// weights, a mesh, ...), blended about the key set's origin exactly as the channel synthesis
-/// is. `keys` comes from key_set_of<K>() or mesh_key_set().
-template <class M, class K>
-requires requires(const M& m) { m.info; }
-AnimationOf<K> synthesize(const M& model, const PhoneSequence& phones, const KeySetOf<K>& keys,
+/// The offline synthesis of a whole phone sequence into key shapes of the key set's type K:
+/// channel vectors for a KeySet (an Animation over its channels), a Hana struct of ARKit
+/// weights, a mesh, ... (key_set_of<K>(), mesh_key_set()), all blended about the key set's
+/// origin the same way. `by` is the model, or a Planner of your own (a cost policy, a segment
+/// type: synth/planner.hpp; `o.plan` is then not used, the planner's policy is). `overrides`
+/// replace or scale the keys of single phone occurrences (KeyOverrideOf<K>).
+template <class By, class K>
+  requires(detail::is_planner<std::remove_cvref_t<By>> || requires(const By& m) { m.info; })
+AnimationOf<K> synthesize(By&& by, const PhoneSequence& phones, const KeySetOf<K>& keys,
                           const SynthOptions& o = {},
                           std::span<const KeyOverrideOf<std::type_identity_t<K>>> overrides = {}) {
-  detail::check_synthesis_input(phones, keys.source, overrides);
-  AnimationOf<K> a;
-  a.channels = keys.channels;
-  detail::synthesize_into(model, static_cast<Planner<M>*>(nullptr), phones, keys, o, overrides, a,
-                          detail::FramesOf<K>{a});
-  return a;
-}
-
-/// The same with a planner of your own.
-template <class M, class Policy, class S, class K>
-AnimationOf<K> synthesize(Planner<M, Policy, S>& planner, const PhoneSequence& phones,
-                          const KeySetOf<K>& keys, const SynthOptions& o = {},
-                          std::span<const KeyOverrideOf<std::type_identity_t<K>>> overrides = {}) {
-  detail::check_synthesis_input(phones, keys.source, overrides);
-  AnimationOf<K> a;
-  a.channels = keys.channels;
-  detail::synthesize_into(planner.model(), &planner, phones, keys, o, overrides, a,
-                          detail::FramesOf<K>{a});
-  return a;
+  using B = std::remove_cvref_t<By>;
+  if constexpr (detail::is_planner<B>) {
+    return detail::synthesize_with(by.model(), &by, phones, keys, o, overrides);
+  } else {
+    return detail::synthesize_with(static_cast<const B&>(by), static_cast<Planner<B>*>(nullptr),
+                                   phones, keys, o, overrides);
+  }
 }
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
-#define COART_DETAIL_INSTANCES(D, N)                                             \
-  COART_PRECOMPILED_MODELS(SYNTH, N)                                             \
-  template Animation synthesize<Model<Degree<D>, MaxOrder<N>>>(                  \
-      const Model<Degree<D>, MaxOrder<N>>&, const PhoneSequence&, const KeySet&, \
-      const SynthOptions&, std::span<const KeyOverride>);
+#define COART_DETAIL_INSTANCES(D, N)                                                       \
+  COART_PRECOMPILED_MODELS(SYNTH, N)                                                       \
+  template Animation detail::synthesize_with(                                              \
+      const Model<Degree<D>, MaxOrder<N>>&, Planner<Model<Degree<D>, MaxOrder<N>>>*,       \
+      const PhoneSequence&, const KeySet&, const SynthOptions&, std::span<const KeyOverride>);
 COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
 #undef COART_DETAIL_INSTANCES
 #endif
