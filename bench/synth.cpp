@@ -4,7 +4,9 @@
 // as #V x 3 vertices (15,639) and the full ICT mesh (26,719); streaming (push one phone, drain its
 // frames). References in the same run: the bare DP with constant edge costs (planning without the
 // model), a memcpy of the same output bytes per frame (the memory bound), and the Cohen-Massaro
-// baseline rendering the same frames from the same keys.
+// baseline rendering the same frames from the same keys. The offline synthesis end to end
+// (synthesize(): planning, sampling and rendering into an Animation of 9 clamped channels, and
+// into frames of the 28-channel ARKit struct).
 #include <coart/eval/cohen_massaro.hpp>
 #include <coart/learn/learner.hpp>
 #include <coart/model/dominance.hpp>
@@ -274,6 +276,54 @@ void BM_StreamPushPhone(benchmark::State& state) {
   state.counters["frames_per_phone"] =
       static_cast<double>(frames) / static_cast<double>(std::max<std::size_t>(i, 1));
 }
+/// The offline synthesis (synthesize()) of 2000 phones at 60 fps, from the phones to the finished
+/// animation: channel frames (9 channels, clamped to a range) and frames of the 28-channel ARKit
+/// struct, as the tool and a user's code run it.
+void BM_Synthesize(benchmark::State& state) {
+  const auto& m = model<M3>();
+  coart::KeySet keys;
+  for (int c = 0; c < 9; ++c) keys.channels.push_back("c" + std::to_string(c));
+  keys.phones = m.info.phones;
+  keys.phone_keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()), 9);
+  keys.origin = Eigen::VectorXd::Zero(9);
+  keys.gain.assign(m.info.phones.size(), 1.0);
+  keys.lo = Eigen::VectorXd::Constant(9, -0.5);
+  keys.hi = Eigen::VectorXd::Constant(9, 0.5);
+  coart::PhoneSequence seq;
+  seq.source = "bench";
+  const auto& p = phones(2000);
+  seq.phones = p.timed;
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    const auto a = coart::synthesize(m, seq, keys, {});
+    frames = a.times.size();
+    benchmark::DoNotOptimize(a.values.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(frames));
+}
+void BM_SynthesizeOf_Mouth28(benchmark::State& state) {
+  const auto& m = model<M3>();
+  coart::KeySet keys;
+  const auto names = coart::channel_names<Mouth28>();
+  for (auto n : names) keys.channels.emplace_back(n);
+  keys.phones = m.info.phones;
+  keys.phone_keys = Eigen::MatrixXd::Random(static_cast<Eigen::Index>(m.info.phones.size()),
+                                            static_cast<Eigen::Index>(names.size()))
+                        .cwiseAbs();
+  keys.origin = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
+  keys.gain.assign(m.info.phones.size(), 1.0);
+  const auto mouth = coart::key_set_of<Mouth28>(keys);
+  coart::PhoneSequence seq;
+  seq.source = "bench";
+  seq.phones = phones(2000).timed;
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    const auto a = coart::synthesize(m, seq, mouth, {});
+    frames = a.times.size();
+    benchmark::DoNotOptimize(a.frames.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(frames));
+}
 }  // namespace
 
 BENCHMARK(BM_Plan<N2>)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
@@ -303,3 +353,5 @@ BENCHMARK(BM_RenderRef_CohenMassaro<Mesh>)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_StreamPushPhone)->ArgName("clamped")->Arg(0)->Arg(1);
+BENCHMARK(BM_Synthesize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SynthesizeOf_Mouth28)->Unit(benchmark::kMillisecond);

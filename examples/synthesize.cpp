@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
                           track.values(0, 0) == frames.frames[0].jawOpen;
   std::printf("as a track to learn from: %lld frames of %zu channels\n",
               static_cast<long long>(track.frames()), track.channels.size());
-  const bool ok = n == anim.times.size() && frames.frames.size() == n && worst == 0 &&
-                  own < 1e-5 && same_track;
+  const bool ok =
+      n == anim.times.size() && frames.frames.size() == n && worst == 0 && own < 1e-5 && same_track;
   return ok ? 0 : 1;
 }

@@ -357,8 +357,8 @@ TEST_CASE("write_animation: frames of a K that names its channels are written as
   mouth.weight_begin = channels.weight_begin;
   mouth.weights = channels.weights;
   for (Eigen::Index f = 0; f < channels.values.rows(); ++f)
-    mouth.frames.push_back({static_cast<float>(channels.values(f, 0)),
-                            static_cast<float>(channels.values(f, 1))});
+    mouth.frames.push_back(
+        {static_cast<float>(channels.values(f, 0)), static_cast<float>(channels.values(f, 1))});
   const coart::Animation back = coart::channel_animation(mouth);
   CHECK(back.channels == channels.channels);
   CHECK(back.values == channels.values);
@@ -369,10 +369,9 @@ TEST_CASE("write_animation: frames of a K that names its channels are written as
     coart::OutputSet out;
     const std::string theirs = d / name, mine = d / (std::string("struct_") + name).c_str();
     coart::write_animation(out, theirs, {.animation = channels, .key_shapes = key_names}, {});
-    coart::write_animation(out, mine,
-                           coart::AnimationSourceOf<WrittenMouth>{.animation = mouth,
-                                                                  .key_shapes = key_names},
-                           {});
+    coart::write_animation(
+        out, mine,
+        coart::AnimationSourceOf<WrittenMouth>{.animation = mouth, .key_shapes = key_names}, {});
     out.commit();
     CHECK(coart::read_file(mine) == coart::read_file(theirs));  // byte for byte
   }

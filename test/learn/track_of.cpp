@@ -16,9 +16,9 @@
 #include <vector>
 
 namespace {
-struct Mouth28 {  // the 28 ARKit mouth channels, in the capture's order
+struct TrackMouth28 {  // the 28 ARKit mouth channels, in the capture's order
   BOOST_HANA_DEFINE_STRUCT(
-      Mouth28, (double, cheekPuff), (double, jawForward), (double, jawLeft), (double, jawOpen),
+      TrackMouth28, (double, cheekPuff), (double, jawForward), (double, jawLeft), (double, jawOpen),
       (double, jawRight), (double, mouthClose), (double, mouthDimpleLeft),
       (double, mouthDimpleRight), (double, mouthFrownLeft), (double, mouthFrownRight),
       (double, mouthFunnel), (double, mouthLeft), (double, mouthLowerDownLeft),
@@ -28,8 +28,8 @@ struct Mouth28 {  // the 28 ARKit mouth channels, in the capture's order
       (double, mouthSmileLeft), (double, mouthSmileRight), (double, mouthStretchLeft),
       (double, mouthStretchRight), (double, mouthUpperUpLeft), (double, mouthUpperUpRight));
 };
-struct Jaw {
-  BOOST_HANA_DEFINE_STRUCT(Jaw, (float, jawOpen), (float, mouthClose));
+struct TrackJaw {
+  BOOST_HANA_DEFINE_STRUCT(TrackJaw, (float, jawOpen), (float, mouthClose));
 };
 }  // namespace
 
@@ -37,17 +37,17 @@ TEST_CASE("track_of: frames of a struct learn what the capture they came from le
   const std::string b = coart_test::data_path("beat-reamey-26-103/26_reamey_0_103_103_head");
   const coart::MotionTrack capture = coart::read_beat_json(b + ".json");
   const coart::PhoneSequence phones = coart::read_textgrid(b + ".TextGrid");
-  // the user's frames: one Mouth28 per capture frame, each member from its channel
-  const auto names = coart::channel_names<Mouth28>();
-  std::vector<Mouth28> frames(static_cast<std::size_t>(capture.frames()));
+  // the user's frames: one TrackMouth28 per capture frame, each member from its channel
+  const auto names = coart::channel_names<TrackMouth28>();
+  std::vector<TrackMouth28> frames(static_cast<std::size_t>(capture.frames()));
   for (std::size_t i = 0; i < names.size(); ++i) {
     const Eigen::Index c = capture.channel_index(names[i]);
     REQUIRE(c >= 0);
     for (std::size_t f = 0; f < frames.size(); ++f)
-      coart::KeyShapeTraits<Mouth28>::coeffs(frames[f])[static_cast<Eigen::Index>(i)] =
+      coart::KeyShapeTraits<TrackMouth28>::coeffs(frames[f])[static_cast<Eigen::Index>(i)] =
           capture.values(static_cast<Eigen::Index>(f), c);
   }
-  const coart::MotionTrack t = coart::track_of<Mouth28>(frames, capture.times);
+  const coart::MotionTrack t = coart::track_of<TrackMouth28>(frames, capture.times);
   REQUIRE(t.frames() == capture.frames());
   CHECK(t.channels == std::vector<std::string>(names.begin(), names.end()));
   CHECK(t.times == capture.times);
@@ -68,9 +68,9 @@ TEST_CASE("track_of: frames of a struct learn what the capture they came from le
 }
 
 TEST_CASE("track_of: channel names from K, from the options, or c0, c1, ...; the rate") {
-  const std::vector<Jaw> jaw{{0.5f, 0.25f}, {1.0f, 0.0f}};
+  const std::vector<TrackJaw> jaw{{0.5f, 0.25f}, {1.0f, 0.0f}};
   const std::vector<double> times{1.0, 1.5};
-  const auto a = coart::track_of<Jaw>(jaw, times);
+  const auto a = coart::track_of<TrackJaw>(jaw, times);
   CHECK(a.channels == std::vector<std::string>{"jawOpen", "mouthClose"});
   CHECK(a.values(0, 0) == 0.5);
   CHECK(a.values(0, 1) == 0.25);
@@ -86,10 +86,9 @@ TEST_CASE("track_of: channel names from K, from the options, or c0, c1, ...; the
   REQUIRE(p.times.size() == 3);
   CHECK(p.times[2] == doctest::Approx(2.0 + 2.0 / 30));
   CHECK(p.values(2, 1) == 6);
-  const auto named = coart::track_of<Pair>(pairs, std::vector<double>{0, 1, 2},
-                                           {.channels = {"lip.x", "lip.y"},
-                                            .source = "my tracker",
-                                            .per_recording_origin = true});
+  const auto named = coart::track_of<Pair>(
+      pairs, std::vector<double>{0, 1, 2},
+      {.channels = {"lip.x", "lip.y"}, .source = "my tracker", .per_recording_origin = true});
   CHECK(named.channels == std::vector<std::string>{"lip.x", "lip.y"});
   CHECK(named.per_recording_origin);
   CHECK(named.source == "my tracker");
@@ -105,14 +104,16 @@ TEST_CASE("track_of: channel names from K, from the options, or c0, c1, ...; the
 }
 
 TEST_CASE("track_of: bad input names the frame") {
-  const std::vector<Jaw> jaw{{0.5f, 0.25f}, {1.0f, 0.0f}};
-  CHECK_THROWS_AS(coart::track_of<Jaw>(jaw, std::vector<double>{0.0}), coart::DimensionError);
-  CHECK_THROWS_WITH_AS(coart::track_of<Jaw>(jaw, std::vector<double>{1.0, 1.0}),
+  const std::vector<TrackJaw> jaw{{0.5f, 0.25f}, {1.0f, 0.0f}};
+  CHECK_THROWS_AS(coart::track_of<TrackJaw>(jaw, std::vector<double>{0.0}), coart::DimensionError);
+  CHECK_THROWS_WITH_AS(coart::track_of<TrackJaw>(jaw, std::vector<double>{1.0, 1.0}),
                        doctest::Contains("frame 1 at 1 s is not after frame 0"),
                        coart::OptionError);
-  CHECK_THROWS_AS(coart::track_of<Jaw>(jaw, std::vector<double>{0.0, NAN}), coart::OptionError);
-  CHECK_THROWS_AS(coart::track_of<Jaw>(jaw, std::vector<double>{0, 1}, {.channels = {"a", "b"}}),
-                  coart::OptionError);  // Jaw names its own
+  CHECK_THROWS_AS(coart::track_of<TrackJaw>(jaw, std::vector<double>{0.0, NAN}),
+                  coart::OptionError);
+  CHECK_THROWS_AS(
+      coart::track_of<TrackJaw>(jaw, std::vector<double>{0, 1}, {.channels = {"a", "b"}}),
+      coart::OptionError);  // TrackJaw names its own
   const std::vector<Eigen::VectorXd> ragged{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2)};
   CHECK_THROWS_WITH_AS(coart::track_of<Eigen::VectorXd>(ragged, std::vector<double>{0, 1}),
                        doctest::Contains("frame 1 has 2 coefficients, frame 0 3"),
@@ -120,5 +121,5 @@ TEST_CASE("track_of: bad input names the frame") {
   CHECK_THROWS_AS(coart::track_of<Eigen::VectorXd>(ragged, std::vector<double>{0, 1},
                                                    {.channels = {"only one"}}),
                   coart::DimensionError);
-  CHECK_THROWS_AS(coart::track_of<Jaw>(jaw, 0.0), coart::OptionError);
+  CHECK_THROWS_AS(coart::track_of<TrackJaw>(jaw, 0.0), coart::OptionError);
 }

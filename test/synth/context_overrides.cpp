@@ -32,8 +32,11 @@ coart::ContextKeys context_test_table() {
 coart::PhoneSequence context_test_phones() {
   coart::PhoneSequence s;
   s.source = "context test";
-  s.phones = {{0, 0.0, 0.1, "sil"}, {1, 0.1, 0.2, "A"}, {2, 0.2, 0.3, "B"},
-              {1, 0.3, 0.4, "A"},   {0, 0.4, 0.5, "sil"}};
+  s.phones = {{0, 0.0, 0.1, "sil"},
+              {1, 0.1, 0.2, "A"},
+              {2, 0.2, 0.3, "B"},
+              {1, 0.3, 0.4, "A"},
+              {0, 0.4, 0.5, "sil"}};
   return s;
 }
 }  // namespace
@@ -67,7 +70,10 @@ TEST_CASE("context_overrides: synthesis with them is synthesis with the keys mov
   keys.phones = model.info.phones;
   const auto n = static_cast<Eigen::Index>(model.info.phones.size());
   keys.phone_keys.conservativeResize(n, Eigen::NoChange);
-  for (Eigen::Index p = 3; p < n; ++p) keys.phone_keys.row(p) << 0.1 * p, 0.2 * p;
+  for (Eigen::Index p = 3; p < n; ++p) {
+    const auto d = static_cast<double>(p);
+    keys.phone_keys.row(p) << 0.1 * d, 0.2 * d;
+  }
   keys.gain.assign(model.info.phones.size(), 1.0);
   const auto phones = context_test_phones();
   coart::SynthOptions o;

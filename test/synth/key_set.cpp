@@ -10,7 +10,6 @@
 #include <cmath>
 #include <vector>
 
-
 TEST_CASE("resolve_key_name: phones, classes, prefixes, case, and ambiguity") {
   const auto i = coart_test::info();
   CHECK(*coart::resolve_key_name("AA", i).phone == 1);   // the phone (exact) before the class
@@ -160,7 +159,6 @@ TEST_CASE("the clamp applies to any K: per coefficient, also for meshes, when lo
   CHECK(out(0, 0) == 0);
 }
 
-
 namespace {
 struct KeySetMouth {  // two ARKit weights, named as the channels of key_set_test_weights()
   BOOST_HANA_DEFINE_STRUCT(KeySetMouth, (double, mouthClose), (double, jawOpen));
@@ -171,7 +169,10 @@ coart::KeySet key_set_test_weights() {
   k.channels = {"jawOpen", "mouthClose"};
   k.phones = coart_test::info().phones;
   k.phone_keys.resize(5, 2);
-  for (Eigen::Index p = 0; p < 5; ++p) k.phone_keys.row(p) << 0.25 * p, 0.25 * (4 - p);
+  for (Eigen::Index p = 0; p < 5; ++p) {
+    const auto d = static_cast<double>(p);
+    k.phone_keys.row(p) << 0.25 * d, 0.25 * (4 - d);
+  }
   k.origin = Eigen::Vector2d::Zero();
   k.gain.assign(5, 1.0);
   k.source = "weights";
@@ -183,9 +184,8 @@ TEST_CASE("one key set type: KeySet is KeySetOf of channel vectors; every K has 
   static_assert(std::is_same_v<coart::KeySet, coart::KeySetOf<Eigen::VectorXd>>);
   static_assert(std::is_same_v<coart::KeyOverride, coart::KeyOverrideOf<Eigen::VectorXd>>);
   static_assert(std::is_same_v<coart::KeySet::Storage::Sequence, Eigen::MatrixXd>);
-  static_assert(
-      std::is_same_v<coart::KeySetOf<coart_test::LipsJaw>::Storage::Sequence,
-                     std::vector<coart_test::LipsJaw>>);
+  static_assert(std::is_same_v<coart::KeySetOf<coart_test::LipsJaw>::Storage::Sequence,
+                               std::vector<coart_test::LipsJaw>>);
   static_assert(coart::NamedChannels<Eigen::VectorXd> && coart::NamedChannels<coart_test::LipsJaw>);
   static_assert(!coart::NamedChannels<Eigen::Vector3d>);  // no names: not written as curves
   auto k = coart_test::three_channels();

@@ -29,8 +29,8 @@ TEST_CASE("plan + render reproduce noise-free synthetic motion exactly (known an
   coart::Planner<DiModel> planner(model, coart::PlanOptions::paper());
   const auto plan = planner.plan(s.times, s.ids);
   CHECK(plan.segments.size() == s.times.size() - 1);
-  CHECK(plan.coverage()[0] == 1.0);      // every diphone seen: all exact
-  coart::KeySet set;  // the synthetic keys, about a zero origin
+  CHECK(plan.coverage()[0] == 1.0);  // every diphone seen: all exact
+  coart::KeySet set;                 // the synthetic keys, about a zero origin
   set.phone_keys = syn.keys;
   set.origin = Eigen::VectorXd::Zero(syn.keys.cols());
   coart::SampleKeys<Eigen::VectorXd> keys(set);

@@ -5,7 +5,6 @@
 
 #include <doctest/doctest.h>
 
-
 TEST_CASE("Renderer: weights and frames of a plan, silence outside it") {
   coart_test::LinearPlan plan;
   plan.times = {1.0, 2.0, 4.0};

@@ -13,7 +13,6 @@
 #include <limits>
 #include <random>
 
-
 namespace {
 /// SampleKeys<K>::frame against a straightforward reference, coefficient by coefficient: sample
 /// keys gain * (key - origin) (an override's values and gain at sample 2, phone 3, which samples
@@ -153,7 +152,6 @@ TEST_CASE("SampleKeys: a frame is one pass equal to the reference sum, for meshe
     CHECK(largest_frame_error(Eigen::VectorXd(Eigen::VectorXd::Zero(28)), clamp) <= exact);
   }
 }
-
 
 TEST_CASE("SampleKeys: the keys' storage does not change a frame (channel matrix, struct vector)") {
   // the same keys as the rows of a KeySet and as a std::vector of 3-arrays: bit for bit

@@ -393,8 +393,8 @@ TEST_CASE("one synthesize: the channel case is the generic one; model or planner
   const coart::Animation c = coart::channel_animation(a);
   CHECK(c.channels == std::vector<std::string>{"mouthClose", "jawOpen"});
   REQUIRE(c.values.rows() == by_model.values.rows());
-  const auto jc = std::find(keys.channels.begin(), keys.channels.end(), "jawOpen") -
-                  keys.channels.begin();
+  const auto jc =
+      std::find(keys.channels.begin(), keys.channels.end(), "jawOpen") - keys.channels.begin();
   for (Eigen::Index f = 0; f < c.values.rows(); ++f)
     CHECK(c.values(f, 1) == doctest::Approx(by_model.values(f, jc)).epsilon(1e-5));
   CHECK(c.times == by_model.times);

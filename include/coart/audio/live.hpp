@@ -78,6 +78,10 @@ class LiveAnimator {
         stream_(model, keys, synth_options(o), StreamOptions{o.max_lookahead}) {}
   LiveAnimator(const M&& the_model_must_outlive_the_animator, const KeySet&,
                const LiveOptions& = {}) = delete;
+  LiveAnimator(const M&, const KeySet&& the_key_set_must_outlive_the_animator,
+               const LiveOptions& = {}) = delete;
+  LiveAnimator(const M&& the_model_must_outlive_the_animator, const KeySet&&,
+               const LiveOptions& = {}) = delete;
   LiveAnimator(const LiveAnimator&) = delete;
   LiveAnimator& operator=(const LiveAnimator&) = delete;
 

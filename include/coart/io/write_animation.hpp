@@ -221,8 +221,8 @@ nlohmann::json animation_json(const Animation& a, std::span<const std::string> k
 
 /// The same for frames of a K that names its channels (the curves are its coefficients).
 template <NamedChannels K>
-  requires(!std::same_as<K, Eigen::VectorXd>)
-nlohmann::json animation_json(const AnimationOf<K>& a, std::span<const std::string> key_shapes) {
+requires(!std::same_as<K, Eigen::VectorXd>) nlohmann::json
+    animation_json(const AnimationOf<K>& a, std::span<const std::string> key_shapes) {
   return animation_json(channel_animation(a), key_shapes);
 }
 
@@ -357,17 +357,17 @@ AnimationWritten write_animation(OutputSet& out, const std::string& path, const 
 /// The same for frames of a K that names its channels: written as the curves of its
 /// coefficients (channel_animation()), exactly as the Animation of those channels is.
 template <NamedChannels K>
-  requires(!std::same_as<K, Eigen::VectorXd>)
-AnimationWritten write_animation(OutputSet& out, const std::string& path,
-                                 const AnimationSourceOf<K>& s, const AnimationWriteOptions& o) {
+requires(!std::same_as<K, Eigen::VectorXd>) AnimationWritten
+    write_animation(OutputSet& out, const std::string& path, const AnimationSourceOf<K>& s,
+                    const AnimationWriteOptions& o) {
   const Animation channels = channel_animation(s.animation);
   return write_animation(out, path, AnimationSource{channels, s.key_shapes, s.phones}, o);
 }
 
 /// The rig animated by frames of a K that names its channels, as animation_rig() of an Animation.
 template <NamedChannels K>
-  requires(!std::same_as<K, Eigen::VectorXd>)
-AnimatedRig animation_rig(const AnimationSourceOf<K>& s, const AnimationWriteOptions& o) {
+requires(!std::same_as<K, Eigen::VectorXd>) AnimatedRig
+    animation_rig(const AnimationSourceOf<K>& s, const AnimationWriteOptions& o) {
   const Animation channels = channel_animation(s.animation);
   return animation_rig(AnimationSource{channels, s.key_shapes, s.phones}, o);
 }

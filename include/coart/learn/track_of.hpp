@@ -34,14 +34,14 @@ namespace coart {
 struct TrackOfOptions {
   /// The channel names when K does not name its coefficients (#C); empty: `c0`, `c1`, ... Must
   /// be empty or agree with K's names when K has them.
-  std::vector<std::string> channels;
+  std::vector<std::string> channels{};
   /// Nominal frames per second; 0: from the times ((#frames - 1) / their span).
   double rate = 0;
-  std::string source = "frames";        ///< where the frames came from, for messages
-  std::string format = "key shapes";    ///< MotionTrack::format
-  std::vector<std::string> units;       ///< MotionTrack::units (empty: one unit)
-  bool per_recording_origin = false;    ///< MotionTrack::per_recording_origin (markers)
-  bool rest_origin = false;             ///< MotionTrack::rest_origin (landmarks)
+  std::string source = "frames";      ///< where the frames came from, for messages
+  std::string format = "key shapes";  ///< MotionTrack::format
+  std::vector<std::string> units{};   ///< MotionTrack::units (empty: one unit)
+  bool per_recording_origin = false;  ///< MotionTrack::per_recording_origin (markers)
+  bool rest_origin = false;           ///< MotionTrack::rest_origin (landmarks)
 };
 
 /// The frames (#frames key shapes of one size) at `times` (#frames seconds, strictly
@@ -60,9 +60,9 @@ MotionTrack track_of(std::span<const K> frames, std::span<const double> times,
     if (!std::isfinite(times[f]))
       throw OptionError(where + ": frame " + std::to_string(f) + ": the time is not finite");
     if (f > 0 && !(times[f] > times[f - 1]))
-      throw OptionError(where + ": frame " + std::to_string(f) + " at " +
-                        format_number(times[f]) + " s is not after frame " +
-                        std::to_string(f - 1) + " at " + format_number(times[f - 1]) + " s");
+      throw OptionError(where + ": frame " + std::to_string(f) + " at " + format_number(times[f]) +
+                        " s is not after frame " + std::to_string(f - 1) + " at " +
+                        format_number(times[f - 1]) + " s");
   }
   const Eigen::Index n = frames.empty() ? static_cast<Eigen::Index>(o.channels.size())
                                         : coefficient_count(frames.front());

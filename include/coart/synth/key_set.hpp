@@ -219,8 +219,8 @@ struct KeyStorage<Eigen::Matrix<S, Eigen::Dynamic, 1>> {
 /// channel_names()), or it is a channel vector, whose names its key set and animation keep in
 /// their `channels`. Such frames can be written as curves.
 template <class K>
-concept NamedChannels =
-    KeyShape<K> && (requires { KeyShapeTraits<K>::channel_names(); } || KeyStorage<K>::rows);
+concept NamedChannels = KeyShape<K> &&
+    (requires { KeyShapeTraits<K>::channel_names(); } || KeyStorage<K>::rows);
 
 /// One occurrence's override for key shapes of type K: `index` into the input phone sequence;
 /// the coefficients of `values` replace the key's (NaN = keep), then `gain` scales it about the
@@ -318,10 +318,9 @@ struct KeySetOf {
   /// With `blend` (a ModelInfo::blends name, e.g. "dominance"), Kind::solved takes the key
   /// shapes solved for that blending when the model has them.
   template <class = void>
-  static KeySetOf from_model(const ModelInfo& info, Kind kind = Kind::solved,
-                             const std::string& blend = "")
-    requires std::same_as<K, Eigen::VectorXd>
-  {
+  static KeySetOf from_model(
+      const ModelInfo& info, Kind kind = Kind::solved,
+      const std::string& blend = "") requires std::same_as<K, Eigen::VectorXd> {
     if (!info.key_shapes)
       throw OptionError("the model has no key shapes: give a key-shape file (--keys FILE)");
     const auto& ks = *info.key_shapes;
@@ -351,8 +350,8 @@ struct KeySetOf {
   /// of 1.3 opens the open vowels and closes the closures 30% further from the origin pose.
   void articulate(const Eigen::VectorXd& channel_gain) {
     using Scalar = typename KeyShapeTraits<K>::Scalar;
-    const auto n = channels.empty() ? static_cast<std::size_t>(coefficient_count(origin))
-                                    : channels.size();
+    const auto n =
+        channels.empty() ? static_cast<std::size_t>(coefficient_count(origin)) : channels.size();
     if (channel_gain.size() != static_cast<Eigen::Index>(n))
       throw DimensionError(source + ": " + std::to_string(channel_gain.size()) +
                            " articulation gains for " + std::to_string(n) + " channels");
@@ -374,8 +373,8 @@ struct KeySetOf {
 
   /// Channel vectors: clamp frames given as the rows of a matrix (#frames by #C).
   template <class Rows>
-    requires(Storage::rows && !std::same_as<std::remove_cvref_t<Rows>, K>)
-  void clamp(Rows&& frames) const {
+  requires(Storage::rows &&
+           !std::same_as<std::remove_cvref_t<Rows>, K>) void clamp(Rows&& frames) const {
     const auto c = frame_clamp();
     for (Eigen::Index r = 0; r < frames.rows(); ++r) c.apply(frames.row(r).transpose());
   }

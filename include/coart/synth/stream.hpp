@@ -26,7 +26,6 @@
 
 #include <coart/synth/synthesize.hpp>
 
-
 namespace coart {
 
 struct StreamOptions {

@@ -90,9 +90,7 @@ struct AnimationOf : detail::AnimationFrames<K> {
 
   /// Channel vectors: as a MotionTrack, for io/write.hpp (CSV, JSON). For any K,
   /// learn/track_of.hpp's track_of(animation).
-  MotionTrack track(std::string source = "coart synth") const
-    requires KeyStorage<K>::rows
-  {
+  MotionTrack track(std::string source = "coart synth") const requires KeyStorage<K>::rows {
     MotionTrack t;
     t.times = times;
     t.values = this->values.template cast<double>();
@@ -135,8 +133,8 @@ Animation channel_animation(const AnimationOf<K>& a) {
         const auto v = KeyShapeTraits<K>::coeffs(a.frames[f]);
         if (v.size() != n)
           throw DimensionError("animation: frame " + std::to_string(f) + " has " +
-                               std::to_string(v.size()) + " coefficients for " +
-                               std::to_string(n) + " channels");
+                               std::to_string(v.size()) + " coefficients for " + std::to_string(n) +
+                               " channels");
         c.values.row(static_cast<Eigen::Index>(f)) = v.template cast<double>().transpose();
       }
     }
@@ -329,6 +327,12 @@ template <class T>
 inline constexpr bool is_planner = false;
 template <class M, class Policy, class S>
 inline constexpr bool is_planner<Planner<M, Policy, S>> = true;
+/// What synthesize() plans with: a model (anything with `info`) or a Planner.
+template <class B>
+concept ModelOrPlanner = is_planner<std::remove_cvref_t<B>> ||
+    requires(const std::remove_cvref_t<B>& m) {
+  m.info;
+};
 }  // namespace detail
 
 /// The offline synthesis of a whole phone sequence into key shapes of the key set's type K:
@@ -337,8 +341,7 @@ inline constexpr bool is_planner<Planner<M, Policy, S>> = true;
 /// origin the same way. `by` is the model, or a Planner of your own (a cost policy, a segment
 /// type: synth/planner.hpp; `o.plan` is then not used, the planner's policy is). `overrides`
 /// replace or scale the keys of single phone occurrences (KeyOverrideOf<K>).
-template <class By, class K>
-  requires(detail::is_planner<std::remove_cvref_t<By>> || requires(const By& m) { m.info; })
+template <detail::ModelOrPlanner By, class K>
 AnimationOf<K> synthesize(By&& by, const PhoneSequence& phones, const KeySetOf<K>& keys,
                           const SynthOptions& o = {},
                           std::span<const KeyOverrideOf<std::type_identity_t<K>>> overrides = {}) {
@@ -353,10 +356,10 @@ AnimationOf<K> synthesize(By&& by, const PhoneSequence& phones, const KeySetOf<K
 
 #ifdef COART_PRECOMPILED
 // Compiled once, in coart::precompiled (core/precompiled.hpp).
-#define COART_DETAIL_INSTANCES(D, N)                                                       \
-  COART_PRECOMPILED_MODELS(SYNTH, N)                                                       \
-  template Animation detail::synthesize_with(                                              \
-      const Model<Degree<D>, MaxOrder<N>>&, Planner<Model<Degree<D>, MaxOrder<N>>>*,       \
+#define COART_DETAIL_INSTANCES(D, N)                                                 \
+  COART_PRECOMPILED_MODELS(SYNTH, N)                                                 \
+  template Animation detail::synthesize_with(                                        \
+      const Model<Degree<D>, MaxOrder<N>>&, Planner<Model<Degree<D>, MaxOrder<N>>>*, \
       const PhoneSequence&, const KeySet&, const SynthOptions&, std::span<const KeyOverride>);
 COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
 #undef COART_DETAIL_INSTANCES
