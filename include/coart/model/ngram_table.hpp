@@ -6,9 +6,10 @@
 /// number of occurrences and of relation points. Keys are std::array<PhoneId, N>.
 ///
 /// Layout: the entries are one vector sorted by key (iteration, files and reports come out the
-/// same every time), and find() goes through a flat open-addressing index over the keys (linear
-/// probing, load <= 1/2), so a lookup is a hash and one or two probes in a small array, not a walk
-/// of tree nodes. Entry addresses and indices stay valid until the table is next modified.
+/// same every time), and find() goes through a flat open-addressing index over the keys
+/// (NgramIndex, model/ngram_index.hpp), so a lookup is a hash and one or two probes in a small
+/// array, not a walk of tree nodes. Entry addresses and indices stay valid until the table is next
+/// modified.
 ///
 ///     coart::NgramTable<3, 3> t;
 ///     t[{aa, k, t}].error = 0.1;        // keys in increasing order append in O(1)
@@ -19,6 +20,7 @@
 /// number of entries in any order in O(n log n).
 
 #include <coart/core/polynomial.hpp>
+#include <coart/model/ngram_index.hpp>
 #include <coart/phone/phone_set.hpp>
 
 #include <algorithm>
@@ -48,92 +50,6 @@ struct NgramEntry {
   }
 };
 
-namespace detail {
-/// A 64-bit hash of an n-gram key: the ids packed (exact for N <= 4), then a multiplicative mix.
-template <std::size_t N>
-inline std::uint64_t ngram_hash(const std::array<PhoneId, N>& k) {
-  std::uint64_t h = 0;
-  for (std::size_t j = 0; j < N; ++j) h = (h << 16 | k[j]) ^ (j >= 4 ? h >> 29 : 0);
-  h ^= h >> 31;
-  return h * 0x9E3779B97F4A7C15ull;
-}
-
-/// A flat open-addressing map from n-gram key to a 32-bit index (linear probing, load <= 1/2):
-/// the lookup behind NgramTable::find and the learner's buckets.
-template <int N>
-class NgramIndex {
- public:
-  using Key = std::array<PhoneId, N>;
-  static constexpr std::uint32_t npos = 0xFFFFFFFFu;
-
-  std::uint32_t find(const Key& k) const {
-    if (slots_.empty()) return npos;
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t s = slot_of(k);; s = (s + 1) & mask) {
-      const Slot& x = slots_[s];
-      if (x.index == npos || same(x.key, k)) return x.index;
-    }
-  }
-  /// Add k -> index (k must be absent); `size` is the number of keys after it, for the growth.
-  void insert(const Key& k, std::uint32_t index, std::size_t size) {
-    if (2 * size > slots_.size()) grow(2 * size);
-    put(k, index);
-  }
-  /// The index of k, inserting `next` when absent (then `inserted` is set).
-  std::uint32_t find_or_insert(const Key& k, std::uint32_t next, bool& inserted) {
-    inserted = false;
-    if (const std::uint32_t i = find(k); i != npos) return i;
-    insert(k, next, static_cast<std::size_t>(next) + 1);
-    inserted = true;
-    return next;
-  }
-  /// Rebuild for keys(i), i < n, key i -> i.
-  template <class KeyOf>
-  void rebuild(std::size_t n, KeyOf&& key_of) {
-    slots_.clear();
-    grow(2 * n);
-    for (std::size_t i = 0; i < n; ++i) put(key_of(i), static_cast<std::uint32_t>(i));
-  }
-  void clear() { slots_.clear(); }
-
- private:
-  struct Slot {
-    Key key{};
-    std::uint32_t index = npos;
-  };
-  std::size_t slot_of(const Key& k) const {
-    return static_cast<std::size_t>(ngram_hash(k) >> shift_);
-  }
-  /// Element by element, without branches (std::array's == calls memcmp for a few bytes).
-  static bool same(const Key& a, const Key& b) {
-    bool eq = true;
-    for (std::size_t j = 0; j < N; ++j) eq &= a[j] == b[j];
-    return eq;
-  }
-  void put(const Key& k, std::uint32_t index) {
-    const std::size_t mask = slots_.size() - 1;
-    std::size_t s = slot_of(k);
-    while (slots_[s].index != npos) s = (s + 1) & mask;
-    slots_[s] = {k, index};
-  }
-  void grow(std::size_t at_least) {
-    std::size_t cap = 8;
-    int bits = 3;
-    while (cap < at_least) cap *= 2, ++bits;
-    if (cap <= slots_.size()) return;
-    std::vector<Slot> old;
-    old.swap(slots_);
-    shift_ = 64 - bits;
-    slots_.assign(cap, Slot{});
-    for (const Slot& x : old)
-      if (x.index != npos) put(x.key, x.index);
-  }
-
-  std::vector<Slot> slots_;  ///< empty, or a power of two >= 2 * keys
-  int shift_ = 61;
-};
-}  // namespace detail
-
 template <int N, int D>
 class NgramTable {
  public:
@@ -143,7 +59,7 @@ class NgramTable {
   using Entry = NgramEntry<N, D>;
   using value_type = std::pair<Key, Entry>;
   /// What index_of returns for a key that is not in the table.
-  static constexpr std::uint32_t npos = detail::NgramIndex<N>::npos;
+  static constexpr std::uint32_t npos = NgramIndex<N>::npos;
 
   /// The entry of `k`, or nullptr.
   const Entry* find(const Key& k) const {
@@ -206,7 +122,7 @@ class NgramTable {
   }
 
   std::vector<value_type> entries_;  ///< sorted by key
-  detail::NgramIndex<N> index_;
+  NgramIndex<N> index_;
 };
 
 }  // namespace coart

@@ -235,55 +235,29 @@ constexpr bool policy_first_found_wins() {
   else
     return true;
 }
-/// The planner's copy of one n-gram table's keys and errors: a flat open-addressing map (linear
-/// probing, load <= 1/2, the table's hash) from key to (error, entry index), so that pricing a
-/// candidate reads one slot and not the entry (the entry, with its curves, is read only for the
-/// segments the DP keeps). The table's entries must not move while it is used.
+/// The planner's copy of one n-gram table's keys and errors: an NgramIndex from key to (entry
+/// index, error), so that pricing a candidate reads one slot and not the entry (the entry, with
+/// its curves, is read only for the segments the DP keeps). The table's entries must not move
+/// while it is used.
 template <int N, int D>
 class ErrorIndex {
  public:
   using Table = NgramTable<N, D>;
-  struct Slot {
-    double error = 0;
-    NgramKey<N> key{};
-    std::uint32_t index = Table::npos;
-  };
+  using Slot = typename NgramIndex<N, double>::Slot;  ///< value: the entry's error
 
   void build(const Table& t) {
     table_ = &t;
-    std::size_t cap = 8;
-    int bits = 3;
-    while (cap < 2 * t.size()) cap *= 2, ++bits;
-    shift_ = 64 - bits;
-    slots_.assign(cap, Slot{});
-    for (std::uint32_t i = 0; i < t.size(); ++i) {
-      const auto& [key, entry] = t.at_index(i);
-      std::size_t s = slot_of(key);
-      while (slots_[s].index != Table::npos) s = (s + 1) & (cap - 1);
-      slots_[s] = {entry.error, key, i};
-    }
+    index_.rebuild(
+        t.size(), [&](std::size_t i) { return t.at_index(static_cast<std::uint32_t>(i)).first; },
+        [&](std::size_t i) { return t.at_index(static_cast<std::uint32_t>(i)).second.error; });
   }
   /// The slot of k, or nullptr.
-  const Slot* find(const NgramKey<N>& k) const {
-    if (slots_.empty()) return nullptr;
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t s = slot_of(k);; s = (s + 1) & mask) {
-      const Slot& x = slots_[s];
-      if (x.index == Table::npos) return nullptr;
-      bool eq = true;  // element by element, without branches
-      for (std::size_t j = 0; j < static_cast<std::size_t>(N); ++j) eq &= x.key[j] == k[j];
-      if (eq) return &x;
-    }
-  }
+  const Slot* find(const NgramKey<N>& k) const { return index_.find_slot(k); }
   const NgramEntry<N, D>& entry(const Slot& s) const { return table_->at_index(s.index).second; }
 
  private:
-  std::size_t slot_of(const NgramKey<N>& k) const {
-    return static_cast<std::size_t>(ngram_hash(k) >> shift_);
-  }
-  std::vector<Slot> slots_;
+  NgramIndex<N, double> index_;
   const Table* table_ = nullptr;
-  int shift_ = 61;
 };
 
 /// An ErrorIndex for the phone and for the class table of each order 2..MaxN.
@@ -396,7 +370,7 @@ class Planner {
       };
       const auto& [exact, cls] = std::get<N - 2>(indexes_.orders);
       if (const auto* x = exact.find(key))
-        if (offer(Level::exact, exact.entry(*x), x->error)) return;
+        if (offer(Level::exact, exact.entry(*x), x->value)) return;
       if (detail::policy_considers(policy_, Level::class_ngram, N)) {
         NgramKey<N> ck{};
         if (!model_.info.class_of.empty())
@@ -404,7 +378,7 @@ class Planner {
             ck[static_cast<std::size_t>(m)] =
                 model_.info.class_of_phone(key[static_cast<std::size_t>(m)]);
         if (const auto* x = cls.find(ck))
-          if (offer(Level::class_ngram, cls.entry(*x), x->error)) return;
+          if (offer(Level::class_ngram, cls.entry(*x), x->value)) return;
       }
       if (detail::policy_considers(policy_, Level::pooled, N)) {
         const auto& pooled = model_.template pooled<N>();
