@@ -65,3 +65,25 @@ TEST_CASE("far from every sample the nearest target is held; bad parameters are 
   d.timing = {1.5};
   CHECK_THROWS_AS(d.validate(2, "test"), coart::OptionError);
 }
+
+TEST_CASE("dominance_samples: the one builder of the samples a dominance blend needs") {
+  const std::vector<double> mids{0.1, 0.2}, durations{0.05, 0.15};
+  const std::vector<coart::PhoneId> phones{2, 1};
+  const std::vector<std::string> names{"sil", "OW", "M"};
+  const std::vector<std::uint8_t> class_of{0, 3, 5};
+  const coart::DominanceSamples s =
+      coart::dominance_samples(mids, durations, phones, names, class_of);
+  CHECK(s.size() == 2);
+  CHECK(s.mids == mids);
+  CHECK(s.durations == durations);
+  CHECK(s.classes == std::vector<coart::VisemeId>{5, 3});
+  CHECK(s.vowel == std::vector<std::uint8_t>{0, 1});
+  CHECK(coart::dominance_samples(mids, durations, phones, names, {}).classes ==
+        std::vector<coart::VisemeId>{0, 0});
+  const std::vector<double> one{0.1};
+  CHECK_THROWS_AS(coart::dominance_samples(mids, one, phones, names, class_of),
+                  coart::DimensionError);
+  const std::vector<coart::PhoneId> unknown{2, 3};
+  CHECK_THROWS_AS(coart::dominance_samples(mids, durations, unknown, names, class_of),
+                  coart::DimensionError);
+}

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,6 +50,32 @@ struct DominanceSamples {
   std::vector<std::uint8_t> vowel;
   std::size_t size() const { return mids.size(); }
 };
+
+/// The dominance samples of phones `phones` at `mids` (increasing) with `durations` (#S each):
+/// each sample's viseme class (class_of[phone]; class 0 for every phone when class_of is empty)
+/// and whether its phone is a vowel (is_vowel_name of phone_names[phone]). The one builder of
+/// DominanceSamples: learning, evaluation and synthesis all call it.
+inline DominanceSamples dominance_samples(std::span<const double> mids,
+                                          std::span<const double> durations,
+                                          std::span<const PhoneId> phones,
+                                          std::span<const std::string> phone_names,
+                                          std::span<const std::uint8_t> class_of) {
+  if (durations.size() != mids.size() || phones.size() != mids.size())
+    throw DimensionError("dominance samples: the times, durations and phones differ in length");
+  DominanceSamples s;
+  s.mids.assign(mids.begin(), mids.end());
+  s.durations.assign(durations.begin(), durations.end());
+  s.classes.reserve(phones.size());
+  s.vowel.reserve(phones.size());
+  for (const PhoneId id : phones) {
+    if (id >= phone_names.size() || (!class_of.empty() && id >= class_of.size()))
+      throw DimensionError("dominance samples: phone " + std::to_string(id) +
+                           " is not in the model's phone set");
+    s.classes.push_back(class_of.empty() ? VisemeId{0} : class_of[id]);
+    s.vowel.push_back(is_vowel_name(phone_names[id]) ? 1 : 0);
+  }
+  return s;
+}
 
 struct Dominance {
   std::vector<double> alpha{1.0};   ///< magnitude per class (or one shared value)

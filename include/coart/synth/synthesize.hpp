@@ -188,13 +188,8 @@ void synthesize_dominance(const M& model, const SynthSamples<K>& s, const PhoneS
                           const SynthOptions& o, A& a, Into into) {
   const Dominance& d = *o.dominance;
   d.validate(std::max<std::size_t>(model.info.classes.size(), 1), "synthesis: dominance");
-  DominanceSamples ds;
-  ds.mids = s.times;
-  ds.durations = s.durations;
-  for (auto id : s.phones) {
-    ds.classes.push_back(model.info.class_of.empty() ? VisemeId{0} : model.info.class_of_phone(id));
-    ds.vowel.push_back(is_vowel_name(model.info.phones.at(id)) ? 1 : 0);
-  }
+  const DominanceSamples ds =
+      dominance_samples(s.times, s.durations, s.phones, model.info.phones, model.info.class_of);
   a.fps = o.fps;
   a.samples = s.times.size();
   const double end = std::isnan(o.end) ? phones.end() : o.end;
