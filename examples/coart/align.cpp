@@ -436,7 +436,7 @@ int run_batch(const SpeechInput& in, std::vector<BatchItem> items, const BatchWr
         outputs.commit();
         report(i);
       } catch (const std::exception& e) {
-        std::string m = e.what();
+        std::string m = in_tool_words(e.what());
         if (m.rfind("coart: ", 0) != 0) m = "coart: " + m;
         if (m.find(it.audio) == std::string::npos) m = "coart: " + it.audio + ": " + m.substr(7);
         std::lock_guard<std::mutex> lock(mutex);

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace CLI {  // CLI/CLI.hpp in the files that add commands, not in every file of the tool
@@ -32,6 +33,22 @@ struct ShapeBounds;
 }  // namespace coart
 
 namespace coart::tool {
+
+/// A library message in the tool's words: the library names its parameters (EvalOptions::aperture,
+/// SpeechOptions::strict, learn_recipe("best"), learn_model()), the tool's users know them as
+/// options and commands (coart eval --aperture, --strict, coart learn --preset best, coart learn).
+inline std::string in_tool_words(std::string m) {
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 4> words{{
+      {"EvalOptions::aperture", "coart eval --aperture"},
+      {"SpeechOptions::strict", "--strict"},
+      {"learn_recipe(\"best\")", "coart learn --preset best"},
+      {"learn_model()", "coart learn"},
+  }};
+  for (const auto& [library, tool] : words)
+    for (std::size_t at; (at = m.find(library)) != std::string::npos;)
+      m.replace(at, library.size(), tool);
+  return m;
+}
 
 /// A registered subcommand's action, run after parsing; returns the exit code, or -1 when its
 /// subcommand was not the one given.

@@ -164,13 +164,13 @@ int main(int argc, char** argv) {
     std::printf("%s", app.help().c_str());
     return flushed(0);
   } catch (const coart::Error& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    std::fprintf(stderr, "%s\n", coart::tool::in_tool_words(e.what()).c_str());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "coart: out of memory: the input is too large for this machine\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "coart: %s\n", e.what());
+    std::fprintf(stderr, "coart: %s\n", coart::tool::in_tool_words(e.what()).c_str());
     return 1;
   }
 }

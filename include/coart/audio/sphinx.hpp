@@ -52,6 +52,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -546,6 +547,91 @@ inline std::pair<double, double> loud_silence(const Audio& a, const PhoneSequenc
   return worst;
 }
 
+/// The search of one alignment, as PocketSphinx's finite-state grammar will hold it: states
+/// 0 .. n_state - 1, arcs that each say one dictionary word (one phone) and null arcs.
+struct AlignGraph {
+  struct Arc {
+    int word = -1;             ///< -1: a silence, -2: inserted (not in the transcript)
+    std::string label, phone;  ///< coart's label, PocketSphinx's phone
+  };
+  std::unordered_map<std::string, Arc> arcs;  ///< by dictionary word
+  int n_state = 0, start = 0, final = 0;
+  std::vector<std::tuple<int, int, std::string>> trans;      // from, to, dict word
+  std::vector<std::tuple<int, int, std::string>> loop_arcs;  // phone loops of unknown words
+  std::vector<std::pair<int, int>> nulls, skip_nulls;        // skip_nulls: probability 1
+  std::vector<std::tuple<int, int, int32>> extra_nulls;      // from, to, log probability
+  std::vector<std::tuple<int, int, std::string, int32>> extra_arcs;
+};
+
+/// What reading an alignment notes beside its words: phones not in the transcript (insertions)
+/// and words not in the audio (skips), as warnings; and whether the transcript fits at all.
+class AlignmentNotes {
+ public:
+  AlignmentNotes(const std::vector<std::string>& words, std::vector<std::string>& warnings)
+      : words_(words), warnings_(warnings) {}
+
+  int last_word = -1;  ///< the last transcript word aligned
+
+  /// An inserted phone at t0..t1, joined to the insertion before it.
+  void inserted(double t0, double t1, const std::string& phone) {
+    if (!insertion_) insertion_ = Insertion{t0, t1, ""};
+    insertion_->end = t1;
+    insertion_->phones += " " + (phone == "+SPN+" ? std::string("(spoken noise)") : phone);
+  }
+  /// The insertion before word `next_word` (-1 or past the end: after the last word) is over.
+  void end_insertion(int next_word) {
+    if (!insertion_) return;
+    const std::string where = last_word < 0 ? "before " + quoted(next_word)
+                              : next_word < 0 || next_word >= static_cast<int>(words_.size())
+                                  ? "after " + quoted(last_word)
+                                  : "between " + quoted(last_word) + " and " + quoted(next_word);
+    char m[120];
+    std::snprintf(m, sizeof m, "%.2f s at %.2f..%.2f s ", insertion_->end - insertion_->start,
+                  insertion_->start, insertion_->end);
+    warnings_.push_back(m + where + " is not in the transcript: aligned as the phones" +
+                        insertion_->phones);
+    insertion_.reset();
+  }
+  /// Words last_word + 1 .. w - 1 are not said (at time t).
+  void skip_to(int w, double t) {
+    for (int k = last_word + 1; k < w; ++k) {
+      skipped_.push_back(k);
+      char m[80];
+      std::snprintf(m, sizeof m, " (word %d of %zu) is not in the audio: skipped at %.2f s", k + 1,
+                    words_.size(), t);
+      warnings_.push_back(quoted(k) + m);
+    }
+  }
+  /// Error unless every word was aligned, some phone was, and at most a third of the words
+  /// were skipped (a hint mostly wrong is no hint).
+  void check_fits(const std::string& source, bool any_phone) const {
+    const std::size_t n = words_.size();
+    const bool too_many = skipped_.size() > 2 && 3 * skipped_.size() > n;
+    if (last_word + 1 != static_cast<int>(n) || !any_phone || too_many)
+      throw Error(
+          "align: " + source + ": the transcript does not fit the audio (" +
+          (too_many
+               ? std::to_string(skipped_.size()) + " of " + std::to_string(n) + " words not heard"
+               : std::to_string(last_word + 1) + " of " + std::to_string(n) + " words aligned" +
+                     (last_word + 1 < static_cast<int>(n)
+                          ? ", first unaligned: " + quoted(last_word + 1)
+                          : std::string())) +
+          ")");
+  }
+
+ private:
+  struct Insertion {
+    double start = 0, end = 0;
+    std::string phones;
+  };
+  std::string quoted(int w) const { return "'" + words_[static_cast<std::size_t>(w)] + "'"; }
+
+  const std::vector<std::string>& words_;
+  std::vector<std::string>& warnings_;
+  std::optional<Insertion> insertion_;
+  std::vector<int> skipped_;
+};
+
 }  // namespace detail
 
 /// Forced alignment of transcripts with one loaded acoustic model and dictionary. One aligner
@@ -597,7 +683,28 @@ class SpeechAligner {
     const auto words = transcript_words(text);
     if (words.empty()) throw OptionError("align: the transcript has no words");
     std::vector<std::string> warnings;
-    std::vector<const std::vector<std::vector<std::string>>*> prons;
+    const Pronunciations prons = pronunciations(words, warnings);
+    check_phone_rate(audio, words, prons);
+    const detail::AlignGraph graph = alignment_graph(words, prons);
+    set_alignment_search(graph);
+    decoder_->decode(audio);
+    AudioAlignment r = read_alignment(audio, words, graph, warnings);
+    check_loud_silence(audio, r, warnings);
+    for (const auto& m : warnings)
+      if (o_.warn) o_.warn(m);
+    r.warnings = std::move(warnings);
+    return r;
+  }
+
+ private:
+  /// Each transcript word's pronunciations (nullptr: unknown, its phones recognized).
+  using Pronunciations = std::vector<const std::vector<std::vector<std::string>>*>;
+
+  /// The pronunciations of `words`: the dictionary's, or a number's spelled out; an unknown word
+  /// is an Error unless unknown_words_as_phones (then a warning).
+  Pronunciations pronunciations(const std::vector<std::string>& words,
+                                std::vector<std::string>& warnings) {
+    Pronunciations prons;
     for (const auto& w : words) {
       const auto* p = dict_->find(w);
       if (!p) p = spelled(w);
@@ -610,6 +717,12 @@ class SpeechAligner {
                            "' is not in the pronunciation dictionary: its phones are recognized");
       prons.push_back(p);
     }
+    return prons;
+  }
+
+  /// Error when the words need more phones a second than max_phones_per_second.
+  void check_phone_rate(const Audio& audio, const std::vector<std::string>& words,
+                        const Pronunciations& prons) const {
     std::size_t phones_needed = 0;
     for (const auto* p : prons) {
       std::size_t fewest = 1;  // an unknown word: one phone at the least
@@ -627,159 +740,162 @@ class SpeechAligner {
                     words.size(), phones_needed, o_.max_phones_per_second, audio.duration());
       throw Error("align: " + audio.source + ": " + m);
     }
-    ps_decoder_t* ps = decoder_->get();
-    const std::string prefix = "u" + std::to_string(utterance_++) + "_";
-    struct Arc {
-      int word = -1;             ///< -1: a silence, -2: inserted (not in the transcript)
-      std::string label, phone;  ///< coart's label, PocketSphinx's phone
-    };
-    std::unordered_map<std::string, Arc> arcs;
-    // states: boundary b_w (before word w's optional silence), b'_w (after it); word chains
-    int n_state = 0;
-    std::vector<std::tuple<int, int, std::string>> trans;      // from, to, dict word ("" = null)
-    std::vector<std::tuple<int, int, std::string>> loop_arcs;  // phone loops of unknown words
-    std::vector<std::pair<int, int>> nulls, skip_nulls;        // skip_nulls: probability 1
-    auto new_state = [&] { return n_state++; };
-    auto add_word = [&](const std::string& phone, int word, bool silence) {
-      const std::string name = prefix + std::to_string(arcs.size());
-      if (ps_add_word(ps, name.c_str(), phone.c_str(), FALSE) < 0)
+  }
+
+  /// Builds the search of one alignment: its words added to the decoder's dictionary as they
+  /// are needed, one per phone (named by the utterance's prefix and a count).
+  class GraphBuilder {
+   public:
+    GraphBuilder(ps_decoder_t* ps, std::string prefix, const std::vector<std::string>& words,
+                 detail::AlignGraph& g)
+        : ps_(ps), lmath_(ps_get_logmath(ps)), prefix_(std::move(prefix)), words_(words), g_(g) {}
+
+    int new_state() { return g_.n_state++; }
+    int32 log(double p) const { return logmath_log(lmath_, p); }
+    /// A dictionary word of one phone, for transcript word `word` (-1 a silence, -2 inserted).
+    std::string add_word(const std::string& phone, int word, bool silence) {
+      const std::string name = prefix_ + std::to_string(g_.arcs.size());
+      if (ps_add_word(ps_, name.c_str(), phone.c_str(), FALSE) < 0)
         throw Error("align: PocketSphinx does not know the phone '" + phone + "' (word '" +
-                    (word >= 0 ? words[static_cast<std::size_t>(word)] : std::string("sil")) +
+                    (word >= 0 ? words_[static_cast<std::size_t>(word)] : std::string("sil")) +
                     "')");
-      arcs[name] = {word, silence || phone[0] == '+' ? "sil" : phone, phone};
+      g_.arcs[name] = {word, silence || phone[0] == '+' ? "sil" : phone, phone};
       return name;
-    };
-    const double skip_p = o_.strict ? 0 : o_.skip_probability;
-    const double insert_p = o_.strict ? 0 : o_.insertion_probability;
-    std::unordered_map<std::string, std::string> inserted;  // phone -> its dictionary word
-    auto inserted_phone = [&](const std::string& ph) {
-      auto it = inserted.find(ph);
-      if (it == inserted.end()) it = inserted.emplace(ph, add_word(ph, -2, false)).first;
+    }
+    /// The one dictionary word of an inserted phone.
+    std::string inserted_phone(const std::string& ph) {
+      auto it = inserted_.find(ph);
+      if (it == inserted_.end()) it = inserted_.emplace(ph, add_word(ph, -2, false)).first;
       return it->second;
-    };
-    logmath_t* lmath = ps_get_logmath(ps);
-    std::vector<std::tuple<int, int, int32>> extra_nulls;  // from, to, log probability
-    std::vector<std::tuple<int, int, std::string, int32>> extra_arcs;
-    int b = new_state();
-    const int start = b;
-    for (std::size_t w = 0; w <= words.size(); ++w) {
-      if (insert_p > 0) {  // b -filler-> g -null-> b, and b -noise-> g (-noise-> g)*
-        const int g = new_state();
-        const int32 first = logmath_log(lmath, insert_p);
-        for (const auto& filler : detail::filler_phones()) {
-          int from = b;
-          for (std::size_t k = 0; k < filler.size(); ++k) {
-            const int to = k + 1 == filler.size() ? g : new_state();
-            extra_arcs.emplace_back(from, to, inserted_phone(filler[k]), k ? 0 : first);
-            from = to;
-          }
+    }
+    /// Insertions at boundary b: b -filler-> g -null-> b, and b -noise-> g (-noise-> g)*.
+    void insertions(int b, double insert_p, double insertion_continue) {
+      const int g = new_state();
+      const int32 first = log(insert_p);
+      for (const auto& filler : detail::filler_phones()) {
+        int from = b;
+        for (std::size_t k = 0; k < filler.size(); ++k) {
+          const int to = k + 1 == filler.size() ? g : new_state();
+          g_.extra_arcs.emplace_back(from, to, inserted_phone(filler[k]), k ? 0 : first);
+          from = to;
         }
-        extra_arcs.emplace_back(b, g, inserted_phone("+SPN+"), first);
-        extra_arcs.emplace_back(g, g, inserted_phone("+SPN+"),
-                                logmath_log(lmath, o_.insertion_continue));
-        extra_nulls.emplace_back(g, b, 0);
       }
-      const int after = new_state();
-      nulls.emplace_back(b, after);
-      trans.emplace_back(b, after, add_word("SIL", -1, true));
-      if (o_.noise) trans.emplace_back(b, after, add_word("+NSN+", -1, true));
-      if (w == words.size()) {
-        b = after;
-        break;
-      }
-      const int next = new_state();
-      if (skip_p > 0) extra_nulls.emplace_back(after, next, logmath_log(lmath, skip_p));
-      if (!prons[w]) {  // out of vocabulary: 1 .. n phones, any of them (n from its spelling)
-        const std::size_t n = std::clamp<std::size_t>(words[w].size(), 2, 12);
+      g_.extra_arcs.emplace_back(b, g, inserted_phone("+SPN+"), first);
+      g_.extra_arcs.emplace_back(g, g, inserted_phone("+SPN+"), log(insertion_continue));
+      g_.extra_nulls.emplace_back(g, b, 0);
+    }
+    /// Word w from state `after` to state `next`: a chain per pronunciation, or for an unknown
+    /// word 1 .. n phones, any of them (n from its spelling).
+    void word(std::size_t w, const std::vector<std::vector<std::string>>* prons, int after,
+              int next) {
+      if (!prons) {
+        const std::size_t n = std::clamp<std::size_t>(words_[w].size(), 2, 12);
         int s = after;
         for (std::size_t k = 0; k < n; ++k) {
           const int t = k + 1 == n ? next : new_state();
           for (const auto& ph : detail::sphinx_phones())
-            loop_arcs.emplace_back(s, t, add_word(ph, static_cast<int>(w), false));
+            g_.loop_arcs.emplace_back(s, t, add_word(ph, static_cast<int>(w), false));
           if (k > 0) {
-            nulls.emplace_back(s, next);
-            skip_nulls.emplace_back(s, next);
+            g_.nulls.emplace_back(s, next);
+            g_.skip_nulls.emplace_back(s, next);
           }
           s = t;
         }
-      } else {
-        for (const auto& pron : *prons[w]) {
-          int s = after;
-          for (std::size_t k = 0; k < pron.size(); ++k) {
-            const int t = k + 1 == pron.size() ? next : new_state();
-            trans.emplace_back(s, t, add_word(pron[k], static_cast<int>(w), false));
-            s = t;
-          }
+        return;
+      }
+      for (const auto& pron : *prons) {
+        int s = after;
+        for (std::size_t k = 0; k < pron.size(); ++k) {
+          const int t = k + 1 == pron.size() ? next : new_state();
+          g_.trans.emplace_back(s, t, add_word(pron[k], static_cast<int>(w), false));
+          s = t;
         }
       }
+    }
+
+   private:
+    ps_decoder_t* ps_;
+    logmath_t* lmath_;
+    std::string prefix_;
+    const std::vector<std::string>& words_;
+    detail::AlignGraph& g_;
+    std::unordered_map<std::string, std::string> inserted_;  // phone -> its dictionary word
+  };
+
+  /// The search: states b_w (before word w's optional silence) and b'_w (after it), each word's
+  /// chains between b'_w and b_(w+1); skips and insertions unless strict.
+  detail::AlignGraph alignment_graph(const std::vector<std::string>& words,
+                                     const Pronunciations& prons) {
+    detail::AlignGraph g;
+    GraphBuilder add(decoder_->get(), "u" + std::to_string(utterance_++) + "_", words, g);
+    const double skip_p = o_.strict ? 0 : o_.skip_probability;
+    const double insert_p = o_.strict ? 0 : o_.insertion_probability;
+    int b = add.new_state();
+    g.start = b;
+    for (std::size_t w = 0; w <= words.size(); ++w) {
+      if (insert_p > 0) add.insertions(b, insert_p, o_.insertion_continue);
+      const int after = add.new_state();
+      g.nulls.emplace_back(b, after);
+      g.trans.emplace_back(b, after, add.add_word("SIL", -1, true));
+      if (o_.noise) g.trans.emplace_back(b, after, add.add_word("+NSN+", -1, true));
+      if (w == words.size()) {
+        b = after;
+        break;
+      }
+      const int next = add.new_state();
+      if (skip_p > 0) g.extra_nulls.emplace_back(after, next, add.log(skip_p));
+      add.word(w, prons[w], after, next);
       b = next;
     }
-    fsg_model_t* fsg = fsg_model_init("coart_align", lmath, 1.0f, n_state);
-    fsg->start_state = start;
-    fsg->final_state = b;
+    g.final = b;
+    return g;
+  }
+
+  /// The graph as PocketSphinx's finite-state search, made the decoder's current search.
+  void set_alignment_search(const detail::AlignGraph& g) {
+    ps_decoder_t* ps = decoder_->get();
+    logmath_t* lmath = ps_get_logmath(ps);
+    fsg_model_t* fsg = fsg_model_init("coart_align", lmath, 1.0f, g.n_state);
+    fsg->start_state = g.start;
+    fsg->final_state = g.final;
     const int32 sil_logp = logmath_log(lmath, o_.silence_penalty);
     const int32 skip_logp = logmath_log(lmath, 1 - o_.silence_penalty);
-    for (auto& [from, to, name] : trans) {
-      const bool sil = arcs[name].word < 0;
+    for (auto& [from, to, name] : g.trans) {
+      const bool sil = g.arcs.at(name).word < 0;
       fsg_model_trans_add(fsg, from, to, sil ? sil_logp : 0, fsg_model_word_add(fsg, name.c_str()));
     }
     const int32 loop_logp = logmath_log(lmath, 0.02);
-    for (auto& [from, to, name] : loop_arcs)
+    for (auto& [from, to, name] : g.loop_arcs)
       fsg_model_trans_add(fsg, from, to, loop_logp, fsg_model_word_add(fsg, name.c_str()));
-    for (auto& [from, to, name, logp] : extra_arcs)
+    for (auto& [from, to, name, logp] : g.extra_arcs)
       fsg_model_trans_add(fsg, from, to, logp, fsg_model_word_add(fsg, name.c_str()));
-    for (auto [from, to] : nulls) {
-      const bool one =
-          std::find(skip_nulls.begin(), skip_nulls.end(), std::pair{from, to}) != skip_nulls.end();
+    for (auto [from, to] : g.nulls) {
+      const bool one = std::find(g.skip_nulls.begin(), g.skip_nulls.end(), std::pair{from, to}) !=
+                       g.skip_nulls.end();
       fsg_model_null_trans_add(fsg, from, to, one ? 0 : skip_logp);
     }
-    for (auto [from, to, logp] : extra_nulls) fsg_model_null_trans_add(fsg, from, to, logp);
+    for (auto [from, to, logp] : g.extra_nulls) fsg_model_null_trans_add(fsg, from, to, logp);
     glist_free(fsg_model_null_trans_closure(fsg, nullptr));
     const int set = ps_set_fsg(ps, "coart_align", fsg);
     fsg_model_free(fsg);
     if (set < 0 || ps_set_search(ps, "coart_align") < 0)
       throw Error("align: PocketSphinx cannot build the alignment search");
-    decoder_->decode(audio);
+  }
+
+  /// The decoded segments as words and phones: insertions and skipped words as warnings;
+  /// Error when the transcript does not fit the audio.
+  AudioAlignment read_alignment(const Audio& audio, const std::vector<std::string>& words,
+                                const detail::AlignGraph& g, std::vector<std::string>& warnings) {
     const auto segs = decoder_->segments();
     const double fr = decoder_->frame_rate();
-    const int n_frames = ps_get_n_frames(ps);
-
+    const int n_frames = ps_get_n_frames(decoder_->get());
     AudioAlignment r;
     r.duration = audio.duration();
     std::vector<LabelInterval> phones;
-    int last_word = -1;
-    std::vector<int> skipped;
-    struct Insertion {
-      double start = 0, end = 0;
-      std::string phones;
-    };
-    std::optional<Insertion> insertion;
-    auto quoted = [&](int w) { return "'" + words[static_cast<std::size_t>(w)] + "'"; };
-    auto end_insertion = [&](int next_word) {
-      if (!insertion) return;
-      const std::string where = last_word < 0 ? "before " + quoted(next_word)
-                                : next_word < 0 || next_word >= static_cast<int>(words.size())
-                                    ? "after " + quoted(last_word)
-                                    : "between " + quoted(last_word) + " and " + quoted(next_word);
-      char m[120];
-      std::snprintf(m, sizeof m, "%.2f s at %.2f..%.2f s ", insertion->end - insertion->start,
-                    insertion->start, insertion->end);
-      warnings.push_back(m + where + " is not in the transcript: aligned as the phones" +
-                         insertion->phones);
-      insertion.reset();
-    };
-    auto skip_to = [&](int w, double t) {  // words last_word+1 .. w-1 are not said
-      for (int k = last_word + 1; k < w; ++k) {
-        skipped.push_back(k);
-        char m[80];
-        std::snprintf(m, sizeof m, " (word %d of %zu) is not in the audio: skipped at %.2f s",
-                      k + 1, words.size(), t);
-        warnings.push_back(quoted(k) + m);
-      }
-    };
+    detail::AlignmentNotes notes(words, warnings);
     for (const auto& s : segs) {
-      auto it = arcs.find(s.word);
-      if (it == arcs.end()) continue;  // <s>, </s>
+      auto it = g.arcs.find(s.word);
+      if (it == g.arcs.end()) continue;  // <s>, </s>
       // the first frame starts at 0 and the last ends with the audio, shifted or not
       const double t0 = s.start == 0 ? 0.0 : std::min(r.duration, s.start / fr + o_.boundary_shift);
       const double t1 =
@@ -787,64 +903,51 @@ class SpeechAligner {
       phones.push_back({t0, t1, it->second.label, 0});
       const int w = it->second.word;
       if (w == -2) {
-        if (!insertion) insertion = Insertion{t0, t1, ""};
-        insertion->end = t1;
-        insertion->phones +=
-            " " + (it->second.phone == "+SPN+" ? std::string("(spoken noise)") : it->second.phone);
+        notes.inserted(t0, t1, it->second.phone);
       } else if (w >= 0) {
-        if (w != last_word) {
-          if (w < last_word) break;
-          end_insertion(w);
-          skip_to(w, t0);
+        if (w != notes.last_word) {
+          if (w < notes.last_word) break;
+          notes.end_insertion(w);
+          notes.skip_to(w, t0);
           r.words.push_back({t0, t1, words[static_cast<std::size_t>(w)], 0});
-          last_word = w;
+          notes.last_word = w;
         } else {
           r.words.back().end = t1;
         }
       }
     }
-    end_insertion(-1);
-    if (skip_p > 0 && !phones.empty() && last_word >= 0) {
-      skip_to(static_cast<int>(words.size()), phones.back().end);
-      last_word = static_cast<int>(words.size()) - 1;
+    notes.end_insertion(-1);
+    const double skip_p = o_.strict ? 0 : o_.skip_probability;
+    if (skip_p > 0 && !phones.empty() && notes.last_word >= 0) {
+      notes.skip_to(static_cast<int>(words.size()), phones.back().end);
+      notes.last_word = static_cast<int>(words.size()) - 1;
     }
-    // a hint mostly wrong is no hint: more than a third of its words skipped
-    const bool too_many = skipped.size() > 2 && 3 * skipped.size() > words.size();
-    if (last_word + 1 != static_cast<int>(words.size()) || phones.empty() || too_many)
-      throw Error("align: " + audio.source + ": the transcript does not fit the audio (" +
-                  (too_many ? std::to_string(skipped.size()) + " of " +
-                                  std::to_string(words.size()) + " words not heard"
-                            : std::to_string(last_word + 1) + " of " +
-                                  std::to_string(words.size()) + " words aligned" +
-                                  (last_word + 1 < static_cast<int>(words.size())
-                                       ? ", first unaligned: " + quoted(last_word + 1)
-                                       : std::string())) +
-                  ")");
+    notes.check_fits(audio.source, !phones.empty());
     if (phones.back().end < r.duration) phones.push_back({phones.back().end, r.duration, "sil", 0});
     r.score_per_frame = decoder_->score_per_frame();
     r.phones = detail::finish_phones(std::move(phones), audio.source, "PocketSphinx alignment");
-    if (o_.loud_silence_share > 0) {
-      double share = 0;
-      const auto [t0, t1] = detail::loud_silence(audio, r.phones, &share);
-      if (share >= o_.loud_silence_share) {
-        char m[160];
-        std::snprintf(m, sizeof m,
-                      "%.2f s aligned as silence at %.2f..%.2f s is as loud as speech: words "
-                      "missing from the transcript?",
-                      t1 - t0, t0, t1);
-        if (o_.strict)
-          throw Error("align: " + audio.source + ": the transcript does not fit the audio: " + m +
-                      " (--strict)");
-        warnings.push_back(m);
-      }
-    }
-    for (const auto& m : warnings)
-      if (o_.warn) o_.warn(m);
-    r.warnings = std::move(warnings);
     return r;
   }
 
- private:
+  /// A warning, or with strict an Error, when a long silence is as loud as speech (share of
+  /// loud frames >= loud_silence_share).
+  void check_loud_silence(const Audio& audio, const AudioAlignment& r,
+                          std::vector<std::string>& warnings) const {
+    if (!(o_.loud_silence_share > 0)) return;
+    double share = 0;
+    const auto [t0, t1] = detail::loud_silence(audio, r.phones, &share);
+    if (!(share >= o_.loud_silence_share)) return;
+    char m[160];
+    std::snprintf(m, sizeof m,
+                  "%.2f s aligned as silence at %.2f..%.2f s is as loud as speech: words "
+                  "missing from the transcript?",
+                  t1 - t0, t0, t1);
+    if (o_.strict)
+      throw Error("align: " + audio.source + ": the transcript does not fit the audio: " + m +
+                  " (SpeechOptions::strict)");
+    warnings.push_back(m);
+  }
+
   /// The pronunciations of a number token, spelled out (cached), or nullptr.
   const std::vector<std::vector<std::string>>* spelled(const std::string& token) {
     if (auto it = spelled_.find(token); it != spelled_.end()) return &it->second;

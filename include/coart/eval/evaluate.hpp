@@ -244,21 +244,8 @@ SampleKeySource sample_key_source(const ModelInfo& info, const MidpointSamples& 
     k.context = ks.context.sample_offsets(s.phones, PhoneSet::silence());
   if (source == KeySource::solved &&
       ks.solved.rows() != static_cast<Eigen::Index>(info.phones.size()))
-    throw OptionError("evaluate: the model has no solved key shapes (coart learn --preset best)");
+    throw OptionError("evaluate: the model has no solved key shapes (learn_recipe(\"best\"))");
   return k;
-}
-
-/// The samples as the dominance blends see them.
-template <class = void>
-DominanceSamples evaluation_dominance_samples(const ModelInfo& info, const MidpointSamples& s) {
-  DominanceSamples ds;
-  ds.mids = s.times;
-  for (std::size_t i = 0; i < s.times.size(); ++i) {
-    ds.durations.push_back(s.durations[i]);
-    ds.classes.push_back(info.class_of.empty() ? VisemeId{0} : info.class_of_phone(s.phones[i]));
-    ds.vowel.push_back(is_vowel_name(info.phones[s.phones[i]]) ? 1 : 0);
-  }
-  return ds;
 }
 
 /// Every method's prediction over r.times, in the table's order, into r.methods.
@@ -283,7 +270,8 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
       (context ? in_context : r.methods).push_back(std::move(mr));
     }
   };
-  const DominanceSamples ds = evaluation_dominance_samples(info, s);
+  const DominanceSamples ds =
+      dominance_samples(s.times, s.durations, s.phones, info.phones, info.class_of);
   add("learned", learned(st, s.phones, r.times, r.coverage), ks.solved);  // the learned curves
   const Eigen::MatrixXd none;
   if (const auto* b = info.blend("dominance")) {
@@ -387,7 +375,7 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
                          const PhoneSequence& phones, const EvalOptions& o,
                          const LearnedBlend& learned) {
   if (!info.key_shapes)
-    throw OptionError("evaluate: the model has no key shapes (learn it with coart learn)");
+    throw OptionError("evaluate: the model has no key shapes (learn it with learn_model())");
   const auto& ks = *info.key_shapes;
   const MotionTrack m = evaluation_track(ks, motion, phones);
   EvalResult r;
@@ -407,6 +395,24 @@ EvalResult evaluate_with(const ModelInfo& info, const MotionTrack& motion,
 }
 }  // namespace detail
 
+namespace detail {
+/// A plan's blend at `times` (increasing): each frame's samples and weights as the renderer
+/// finds them (no weights outside the samples).
+template <class P>
+BlendMatrix plan_blend(const P& plan, const std::vector<double>& times) {
+  Renderer<P> rd;
+  BlendMatrix w;
+  for (double t : times) {
+    const auto b = rd.weights(plan, t);
+    for (int k = 0; k < b.count; ++k)
+      w.add(static_cast<std::size_t>(b.sample[static_cast<std::size_t>(k)]),
+            b.weight[static_cast<std::size_t>(k)]);
+    w.end_row();
+  }
+  return w;
+}
+}  // namespace detail
+
 template <class M>
 EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequence& phones,
                     const EvalOptions& o = {}) {
@@ -417,16 +423,7 @@ EvalResult evaluate(const M& model, const MotionTrack& motion, const PhoneSequen
         Planner<M> planner(model, o.plan);
         const auto plan = planner.plan(st, ids);
         coverage = plan.coverage();
-        Renderer<Plan<M>> rd;
-        BlendMatrix w;
-        for (double t : times) {
-          const auto b = rd.weights(plan, t);
-          for (int k = 0; k < b.count; ++k)
-            w.add(static_cast<std::size_t>(b.sample[static_cast<std::size_t>(k)]),
-                  b.weight[static_cast<std::size_t>(k)]);
-          w.end_row();
-        }
-        return w;
+        return detail::plan_blend(plan, times);
       });
 }
 

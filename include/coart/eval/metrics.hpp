@@ -91,110 +91,141 @@ struct Aperture {
     throw OptionError(
         "lip aperture: no jawOpen/mouthClose, no ul/ll or lip62/lip66 lip points and no jaw.x "
         "(give an "
-        "expression: Aperture::parse, coart eval --aperture)");
+        "expression: Aperture::parse, EvalOptions::aperture)");
   }
 
   /// An aperture from an expression over channel names: a sum or difference of channels with
   /// optional coefficients (`jawOpen - mouthClose`, `jaw.x`, `0.5*jawOpen - 2 mouthClose`), or
   /// the distance between two points with `.x/.y/.z` channels (`dist(ul, ll)`). Throws
   /// OptionError naming an unknown channel or the place of a syntax error.
-  static Aperture parse(std::string_view expr, const std::vector<std::string>& channels) {
-    const std::string text(expr);
-    auto fail = [&](const std::string& why) -> Aperture {
-      throw OptionError("aperture '" + text + "': " + why);
-    };
-    auto find = [&](std::string_view n) -> Eigen::Index {
-      for (std::size_t i = 0; i < channels.size(); ++i)
-        if (channels[i] == n) return static_cast<Eigen::Index>(i);
-      return -1;
-    };
-    auto unknown = [&](std::string_view n) {
-      std::string known;
-      for (std::size_t i = 0; i < channels.size() && i < 12; ++i)
-        known += (i ? ", " : "") + channels[i];
-      if (channels.size() > 12) known += ", ...";
-      fail("no channel '" + std::string(n) + "' (the channels are " + known + ")");
-    };
-    auto is_space = [](char c) { return c == ' ' || c == '\t'; };
-    auto is_name = [&](char c) {
-      return !is_space(c) && c != '+' && c != '-' && c != '*' && c != '(' && c != ')' && c != ',';
-    };
-    std::size_t p = 0;
-    auto skip = [&] {
-      while (p < text.size() && is_space(text[p])) ++p;
-    };
-    auto name = [&]() -> std::string_view {
-      skip();
-      const std::size_t b = p;
-      while (p < text.size() && is_name(text[p])) ++p;
-      if (p == b)
-        fail("expected a channel name at character " + std::to_string(b + 1) +
-             (b < text.size() ? std::string(", found '") + text[b] + "'" : std::string()));
-      return std::string_view(text).substr(b, p - b);
-    };
+  static Aperture parse(std::string_view expr, const std::vector<std::string>& channels);
+};
+
+namespace detail {
+/// Aperture::parse's reader: the text, the place p in it, the channels it names.
+class ApertureParser {
+ public:
+  ApertureParser(std::string_view expr, const std::vector<std::string>& channels)
+      : text_(expr), channels_(channels) {}
+
+  Aperture parse() {
     Aperture ap;
-    ap.expression = text;
+    ap.expression = text_;
     skip();
-    if (text.compare(p, 5, "dist(") == 0) {
-      p += 5;
-      const std::string_view upper = name();
-      skip();
-      if (p >= text.size() || text[p] != ',') fail("expected 'dist(UPPER, LOWER)'");
-      ++p;
-      const std::string_view lower = name();
-      skip();
-      if (p >= text.size() || text[p] != ')') fail("expected ')' after dist(UPPER, LOWER");
-      ++p;
-      skip();
-      if (p != text.size()) fail("unexpected text after dist(...)");
-      ap.kind = distance;
-      for (const char* axis : {".x", ".y", ".z"}) {
-        const Eigen::Index u = find(std::string(upper) + axis), l = find(std::string(lower) + axis);
-        if ((u >= 0) != (l >= 0))
-          unknown(u >= 0 ? std::string(lower) + axis : std::string(upper) + axis);
-        if (u >= 0) ap.a.push_back(u), ap.b.push_back(l);
-      }
-      if (ap.a.empty()) unknown(std::string(upper) + ".x");
-      return ap;
+    if (text_.compare(p_, 5, "dist(") == 0) {
+      p_ += 5;
+      distance(ap);
+    } else {
+      sum(ap);
     }
-    ap.kind = linear;
+    return ap;
+  }
+
+ private:
+  /// dist(UPPER, LOWER): the points UPPER.x/.y/.z and LOWER.x/.y/.z, after "dist(".
+  void distance(Aperture& ap) {
+    const std::string_view upper = name();
+    skip();
+    if (p_ >= text_.size() || text_[p_] != ',') fail("expected 'dist(UPPER, LOWER)'");
+    ++p_;
+    const std::string_view lower = name();
+    skip();
+    if (p_ >= text_.size() || text_[p_] != ')') fail("expected ')' after dist(UPPER, LOWER");
+    ++p_;
+    skip();
+    if (p_ != text_.size()) fail("unexpected text after dist(...)");
+    ap.kind = Aperture::distance;
+    for (const char* axis : {".x", ".y", ".z"}) {
+      const Eigen::Index u = find(std::string(upper) + axis), l = find(std::string(lower) + axis);
+      if ((u >= 0) != (l >= 0))
+        unknown(u >= 0 ? std::string(lower) + axis : std::string(upper) + axis);
+      if (u >= 0) ap.a.push_back(u), ap.b.push_back(l);
+    }
+    if (ap.a.empty()) unknown(std::string(upper) + ".x");
+  }
+  /// [+-] [coefficient[*]] name, then more terms joined by + or -.
+  void sum(Aperture& ap) {
+    ap.kind = Aperture::linear;
     double sign = 1;
     for (;;) {
       skip();
-      if (p < text.size() && (text[p] == '+' || text[p] == '-')) {
-        if (text[p] == '-') sign = -sign;
-        ++p;
+      if (p_ < text_.size() && (text_[p_] == '+' || text_[p_] == '-')) {
+        if (text_[p_] == '-') sign = -sign;
+        ++p_;
         skip();
       }
-      // an optional coefficient: a number followed by '*' or a space
-      double coef = 1;
-      if (p < text.size() && ((text[p] >= '0' && text[p] <= '9') || text[p] == '.')) {
-        double v = 0;
-        const auto r = std::from_chars(text.data() + p, text.data() + text.size(), v);
-        const std::size_t e = static_cast<std::size_t>(r.ptr - text.data());
-        std::size_t q = e;
-        while (q < text.size() && is_space(text[q])) ++q;
-        if (r.ec == std::errc() && std::isfinite(v) && e < text.size() &&
-            (text[q] == '*' || q > e)) {
-          coef = v;
-          p = q < text.size() && text[q] == '*' ? q + 1 : q;
-        }
-      }
+      const double coef = coefficient();
       const std::string_view n = name();
       const Eigen::Index i = find(n);
       if (i < 0) unknown(n);
       ap.a.push_back(i);
       ap.weights.push_back(sign * coef);
       skip();
-      if (p == text.size()) break;
-      if (text[p] != '+' && text[p] != '-')
-        fail("expected '+' or '-' at character " + std::to_string(p + 1) + ", found '" + text[p] +
-             "'");
+      if (p_ == text_.size()) break;
+      if (text_[p_] != '+' && text_[p_] != '-')
+        fail("expected '+' or '-' at character " + std::to_string(p_ + 1) + ", found '" +
+             text_[p_] + "'");
       sign = 1;
     }
-    return ap;
   }
+  /// An optional coefficient: a number followed by '*' or a space (1 when there is none).
+  double coefficient() {
+    double coef = 1;
+    if (p_ < text_.size() && ((text_[p_] >= '0' && text_[p_] <= '9') || text_[p_] == '.')) {
+      double v = 0;
+      const auto r = std::from_chars(text_.data() + p_, text_.data() + text_.size(), v);
+      const std::size_t e = static_cast<std::size_t>(r.ptr - text_.data());
+      std::size_t q = e;
+      while (q < text_.size() && is_space(text_[q])) ++q;
+      if (r.ec == std::errc() && std::isfinite(v) && e < text_.size() &&
+          (text_[q] == '*' || q > e)) {
+        coef = v;
+        p_ = q < text_.size() && text_[q] == '*' ? q + 1 : q;
+      }
+    }
+    return coef;
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw OptionError("aperture '" + text_ + "': " + why);
+  }
+  Eigen::Index find(std::string_view n) const {
+    for (std::size_t i = 0; i < channels_.size(); ++i)
+      if (channels_[i] == n) return static_cast<Eigen::Index>(i);
+    return -1;
+  }
+  [[noreturn]] void unknown(std::string_view n) const {
+    std::string known;
+    for (std::size_t i = 0; i < channels_.size() && i < 12; ++i)
+      known += (i ? ", " : "") + channels_[i];
+    if (channels_.size() > 12) known += ", ...";
+    fail("no channel '" + std::string(n) + "' (the channels are " + known + ")");
+  }
+  static bool is_space(char c) { return c == ' ' || c == '\t'; }
+  static bool is_name(char c) {
+    return !is_space(c) && c != '+' && c != '-' && c != '*' && c != '(' && c != ')' && c != ',';
+  }
+  void skip() {
+    while (p_ < text_.size() && is_space(text_[p_])) ++p_;
+  }
+  std::string_view name() {
+    skip();
+    const std::size_t b = p_;
+    while (p_ < text_.size() && is_name(text_[p_])) ++p_;
+    if (p_ == b)
+      fail("expected a channel name at character " + std::to_string(b + 1) +
+           (b < text_.size() ? std::string(", found '") + text_[b] + "'" : std::string()));
+    return std::string_view(text_).substr(b, p_ - b);
+  }
+
+  std::string text_;
+  const std::vector<std::string>& channels_;
+  std::size_t p_ = 0;
 };
+}  // namespace detail
+
+inline Aperture Aperture::parse(std::string_view expr, const std::vector<std::string>& channels) {
+  return detail::ApertureParser(expr, channels).parse();
+}
 
 /// Scores over rows [first, last] of predicted vs truth; `bilabial_rows` are the frames nearest
 /// the P/B/M sample times.
