@@ -294,6 +294,38 @@ struct BlendFit {
   std::optional<ExponentChoice> exponent;  ///< when learned_c was Learn::by_folds
 };
 
+namespace detail {
+/// A piece's linear blend (linear_blend of its samples at its frames).
+inline BlendMatrix piece_linear_blend(const BlendPiece& p) {
+  return linear_blend(p.sample_times, p.times);
+}
+
+/// The options of the learned dominance blend ("dominance"): the features o asks for; with
+/// o.learned_c == Learn::by_folds the exponent per class or shared as the folds choose (the
+/// choice into `exponent`).
+template <class = void>
+DominanceFitOptions learned_dominance_options(const std::vector<BlendPiece>& pieces,
+                                              const ModelInfo& info, const Eigen::MatrixXd& means,
+                                              const Eigen::VectorXd& origin, double ridge,
+                                              const BlendFitOptions& o,
+                                              std::optional<ExponentChoice>& exponent) {
+  DominanceFitOptions learned;
+  learned.per_class_c = o.learned_c == Learn::yes;
+  learned.timing = o.learned_timing;
+  learned.undershoot = o.learned_undershoot;
+  if (o.learned_c == Learn::by_folds) {
+    if (o.progress) o.progress("choosing the dominance exponent by cross-validation");
+    DominanceFitOptions d = learned;
+    d.key_ridge = ridge;
+    d.shrink = o.shrink;
+    d.iterations = o.iterations;
+    exponent = choose_dominance_exponent(pieces, info, means, origin, d, o.folds);
+    learned.per_class_c = exponent->per_class;
+  }
+  return learned;
+}
+}  // namespace detail
+
 /// Fit every blending method of the table above on the dataset (phones moved by +lag); `info`
 /// needs the phone-mean key shapes (phone_mean_key_shapes). Key shapes go through the training
 /// PCA, like the phone means.
@@ -338,12 +370,12 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   {
     say("solving key shapes for linear blending");
     std::vector<BlendMatrix> w;
-    for (const auto& p : pieces) w.push_back(linear_blend(p.sample_times, p.times));
+    for (const auto& p : pieces) w.push_back(detail::piece_linear_blend(p));
     ModelInfo::Blend lin;
     lin.name = "linear";
     lin.linear = true;
     lin.keys = through_pca(solve_blend_keys(pieces, w, means, origin, fit.ridge));
-    fit_gain(lin, [](const BlendPiece& p) { return linear_blend(p.sample_times, p.times); });
+    fit_gain(lin, detail::piece_linear_blend);
     fit.blends.push_back(std::move(lin));
   }
   auto dominance = [&](const char* name, DominanceFitOptions d) {
@@ -366,19 +398,8 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   dominance("cohen_massaro_shared", shared);
   dominance("cohen_massaro", DominanceFitOptions{});
   if (o.learned) {
-    DominanceFitOptions learned;
-    learned.per_class_c = o.learned_c == Learn::yes;
-    learned.timing = o.learned_timing;
-    learned.undershoot = o.learned_undershoot;
-    if (o.learned_c == Learn::by_folds) {
-      say("choosing the dominance exponent by cross-validation");
-      DominanceFitOptions d = learned;
-      d.key_ridge = fit.ridge;
-      d.shrink = o.shrink;
-      d.iterations = o.iterations;
-      fit.exponent = choose_dominance_exponent(pieces, info, means, origin, d, o.folds);
-      learned.per_class_c = fit.exponent->per_class;
-    }
+    const DominanceFitOptions learned =
+        detail::learned_dominance_options(pieces, info, means, origin, fit.ridge, o, fit.exponent);
     if (learned.per_class_c || learned.timing || learned.undershoot) {
       dominance("dominance", learned);
     } else {  // nothing beyond per-class alpha and theta: the full-strength fit itself

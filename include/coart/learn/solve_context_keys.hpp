@@ -115,6 +115,80 @@ Eigen::MatrixXd start_offsets(const ContextKeys& all, const ContextKeys& part) {
 }
 }  // namespace detail
 
+namespace detail {
+/// Each fold's normal equations for the context offsets: gram (N x N), rhs (N x C), |r|^2 and
+/// its count, r the frame minus the synthesis with the phone keys alone.
+struct ContextNormalEquations {
+  std::vector<Eigen::MatrixXd> gram, rhs;
+  std::vector<double> rr, count;
+};
+
+/// The normal equations of k folds (piece u in fold u % k) for the contexts `all`: the model's
+/// plans of each piece's samples, the phone keys `keys` (#phones by #C, channel space) about the
+/// PCA mean.
+template <class M>
+ContextNormalEquations context_normal_equations(const M& model, const Dataset& ds, double lag,
+                                                const Eigen::MatrixXd& keys, const ContextKeys& all,
+                                                std::size_t k, const PlanOptions& plan_options) {
+  const auto N = static_cast<Eigen::Index>(all.keys.size()), C = keys.cols();
+  ContextNormalEquations e{std::vector<Eigen::MatrixXd>(k, Eigen::MatrixXd::Zero(N, N)),
+                           std::vector<Eigen::MatrixXd>(k, Eigen::MatrixXd::Zero(N, C)),
+                           std::vector<double>(k, 0), std::vector<double>(k, 0)};
+  const Eigen::RowVectorXd mu = model.info.key_shapes->pca_mean.transpose();
+  const Eigen::MatrixXd centred = keys.rowwise() - mu;
+  Planner<M> planner(model, plan_options);
+  Renderer<Plan<M>> renderer;
+  std::vector<Eigen::Index> idx;
+  std::vector<double> val;
+  for (std::size_t u = 0; u < ds.pieces.size(); ++u) {
+    const auto& piece = ds.pieces[u];
+    const MidpointSamples samples = midpoint_samples(piece.phones, lag, piece.times);
+    if (samples.times.size() < 2) continue;
+    const auto plan = planner.plan(samples.times, samples.phones);
+    const auto rows = context_rows(all, samples.phones);
+    const std::size_t f = u % k;
+    for (std::size_t t = 0; t < piece.times.size(); ++t) {
+      const auto b = renderer.weights(plan, piece.times[t]);
+      if (b.count == 0) continue;
+      Eigen::RowVectorXd r = piece.channels.row(static_cast<Eigen::Index>(t)) - mu;
+      idx.clear(), val.clear();
+      for (int m = 0; m < b.count; ++m) {
+        const auto s = static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)]);
+        const double w = b.weight[static_cast<std::size_t>(m)];
+        r -= w * centred.row(samples.phones[s]);
+        for (const Eigen::Index c : rows[s])
+          if (c >= 0) idx.push_back(c), val.push_back(w);
+      }
+      for (std::size_t a = 0; a < idx.size(); ++a) {
+        for (std::size_t b2 = 0; b2 < idx.size(); ++b2)
+          e.gram[f](idx[a], idx[b2]) += val[a] * val[b2];
+        e.rhs[f].row(idx[a]) += val[a] * r;
+      }
+      e.rr[f] += r.squaredNorm();
+      e.count[f] += static_cast<double>(C);
+    }
+  }
+  return e;
+}
+
+/// Each fold's own midpoint offsets (as rows of `all`'s keys), learned without it.
+template <class = void>
+std::vector<Eigen::MatrixXd> fold_start_offsets(const Dataset& ds, double lag,
+                                                const ContextKeys& all, std::size_t k,
+                                                std::size_t phones, double lambda) {
+  const ContextSamples cs = context_samples(ds, lag);
+  std::vector<Eigen::MatrixXd> fold_start(k);
+  for (std::size_t f = 0; f < k; ++f) {
+    std::vector<std::size_t> train;
+    for (std::size_t u = 0; u < cs.ids.size(); ++u)
+      if (u % k != f) train.push_back(u);
+    fold_start[f] = start_offsets(
+        all, fit_context_keys(cs, train, phones, lambda, ContextKeyOptions{}.iterations).second);
+  }
+  return fold_start;
+}
+}  // namespace detail
+
 /// Offsets for the contexts of `start` (learn_context_keys's), solved for the model's curves
 /// with the phone keys `keys` (#phones by #C, channel space: the model's solved keys).
 template <class M>
@@ -135,59 +209,14 @@ ContextSolve solve_context_keys(const M& model, const Dataset& ds, double lag,
       std::min<std::size_t>(static_cast<std::size_t>(std::max(2, o.folds)), ds.pieces.size());
   if (start.empty() || k < 2 || all.keys.size() > o.max_contexts) return out;
 
-  // each fold's normal equations: gram (N x N), rhs (N x C), |r|^2 and its count
-  std::vector<Eigen::MatrixXd> gram(k, Eigen::MatrixXd::Zero(N, N)),
-      rhs(k, Eigen::MatrixXd::Zero(N, C));
-  std::vector<double> rr(k, 0), count(k, 0);
-  const Eigen::RowVectorXd mu = ks.pca_mean.transpose();
-  const Eigen::MatrixXd centred = keys.rowwise() - mu;
-  Planner<M> planner(model, o.plan);
-  Renderer<Plan<M>> renderer;
-  std::vector<Eigen::Index> idx;
-  std::vector<double> val;
-  for (std::size_t u = 0; u < ds.pieces.size(); ++u) {
-    const auto& piece = ds.pieces[u];
-    const MidpointSamples samples = midpoint_samples(piece.phones, lag, piece.times);
-    if (samples.times.size() < 2) continue;
-    const auto plan = planner.plan(samples.times, samples.phones);
-    const auto rows = detail::context_rows(all, samples.phones);
-    const std::size_t f = u % k;
-    for (std::size_t t = 0; t < piece.times.size(); ++t) {
-      const auto b = renderer.weights(plan, piece.times[t]);
-      if (b.count == 0) continue;
-      Eigen::RowVectorXd r = piece.channels.row(static_cast<Eigen::Index>(t)) - mu;
-      idx.clear(), val.clear();
-      for (int m = 0; m < b.count; ++m) {
-        const auto s = static_cast<std::size_t>(b.sample[static_cast<std::size_t>(m)]);
-        const double w = b.weight[static_cast<std::size_t>(m)];
-        r -= w * centred.row(samples.phones[s]);
-        for (const Eigen::Index c : rows[s])
-          if (c >= 0) idx.push_back(c), val.push_back(w);
-      }
-      for (std::size_t a = 0; a < idx.size(); ++a) {
-        for (std::size_t b2 = 0; b2 < idx.size(); ++b2)
-          gram[f](idx[a], idx[b2]) += val[a] * val[b2];
-        rhs[f].row(idx[a]) += val[a] * r;
-      }
-      rr[f] += r.squaredNorm();
-      count[f] += static_cast<double>(C);
-    }
-  }
+  const detail::ContextNormalEquations e =
+      detail::context_normal_equations(model, ds, lag, keys, all, k, o.plan);
+  const auto& gram = e.gram;
+  const auto& rhs = e.rhs;
   Eigen::MatrixXd gram_all = Eigen::MatrixXd::Zero(N, N), rhs_all = Eigen::MatrixXd::Zero(N, C);
   for (std::size_t f = 0; f < k; ++f) gram_all += gram[f], rhs_all += rhs[f];
-
-  // each fold's own midpoint offsets, learned without it
-  const detail::ContextSamples cs = detail::context_samples(ds, lag);
-  std::vector<Eigen::MatrixXd> fold_start(k);
-  for (std::size_t f = 0; f < k; ++f) {
-    std::vector<std::size_t> train;
-    for (std::size_t u = 0; u < cs.ids.size(); ++u)
-      if (u % k != f) train.push_back(u);
-    fold_start[f] = detail::start_offsets(
-        all, detail::fit_context_keys(cs, train, model.info.phones.size(), o.lambda,
-                                      ContextKeyOptions{}.iterations)
-                 .second);
-  }
+  const std::vector<Eigen::MatrixXd> fold_start =
+      detail::fold_start_offsets(ds, lag, all, k, model.info.phones.size(), o.lambda);
   auto solve = [&](const Eigen::MatrixXd& g, const Eigen::MatrixXd& b, const Eigen::MatrixXd& o0,
                    double ridge) {
     Eigen::MatrixXd a = g;
@@ -199,10 +228,10 @@ ContextSolve solve_context_keys(const M& model, const Dataset& ds, double lag,
   };
   auto held_out = [&](std::size_t f, const Eigen::MatrixXd& off) {  // exact, from the sums
     return (off.transpose() * gram[f] * off).trace() - 2 * (off.transpose() * rhs[f]).trace() +
-           rr[f];
+           e.rr[f];
   };
   double total = 0;
-  for (double c : count) total += c;
+  for (double c : e.count) total += c;
   if (total == 0) return out;
   double best_error = 0;
   for (std::size_t f = 0; f < k; ++f) best_error += held_out(f, fold_start[f]);

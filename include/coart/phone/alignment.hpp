@@ -9,7 +9,7 @@
 /// unknown labels by the policy: an error naming the file and line by default.
 ///
 /// Example:
-///     auto seq = coart::read_alignment("take.TextGrid");     // coart/io/alignment.hpp
+///     auto seq = coart::read_alignment("take.TextGrid");     // coart/io/read.hpp
 ///     for (const auto& p : seq.phones) std::printf("%s %.2f\n", p.label.c_str(), p.mid());
 
 #include <coart/core/error.hpp>
