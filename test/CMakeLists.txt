@@ -127,10 +127,14 @@ coart_compile_fail(planner_diphone_policy synth/planner_diphone_policy_compile_f
 coart_compile_fail(key_shape_no_default synth/key_shape_no_default_compile_fail.cpp
                    "IS_NOT_A_KEY_SHAPE: make K default-constructible" MAX_LINES 36)
 # coart::precompiled and a program built with other assertion settings do not link together.
+# (Built with this build's flags, so that a sanitizer build links its runtime as the library does.)
 if(TARGET coart_precompiled)
+  separate_arguments(_build_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS}")
+  set(_other_asserts_flags -std=c++20 -O0 -DNDEBUG -DCOART_PRECOMPILED -I${PROJECT_SOURCE_DIR}/include
+                           -I${_eigen_inc} -I${Boost_INCLUDE_DIRS} ${_build_flags}
+                           -o ${CMAKE_CURRENT_BINARY_DIR}/precompiled_other_asserts)
   add_test(NAME compile_fail/precompiled_other_asserts
-           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-                   "-DFLAGS=-std=c++20;-O0;-DNDEBUG;-DCOART_PRECOMPILED;-I${PROJECT_SOURCE_DIR}/include;-I${_eigen_inc};-I${Boost_INCLUDE_DIRS};-o;${CMAKE_CURRENT_BINARY_DIR}/precompiled_other_asserts"
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${_other_asserts_flags}"
                    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/core/precompiled_other_asserts_compile_fail.cpp
                    "-DLIBS=$<TARGET_FILE:coart_precompiled>" -DEXPECT=precompiled_built_without_asserts
                    -DMAX_LINES=12 -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail.cmake)
