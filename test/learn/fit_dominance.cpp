@@ -5,12 +5,18 @@
 
 #include <cmath>
 
-TEST_CASE("fit_dominance: a shared dominance is recovered from frames it made") {
-  // 40 phones of 0.1 s cycling through 3 phones, frames at 100 fps, blended by theta 12, c 1
+namespace {
+// Three phones and silence, one viseme class besides silence.
+coart::ModelInfo three_phones() {
   coart::ModelInfo info;
   info.phones = {"sil", "AA", "B", "IY"};
   info.classes = {"sil", "v"};
   info.class_of = {0, 1, 1, 1};
+  return info;
+}
+
+// 40 phones of 0.1 s cycling through the three, frames at 100 fps (no frames yet).
+coart::BlendPiece cycling_piece() {
   coart::BlendPiece p;
   for (int i = 0; i < 40; ++i) {
     p.sample_times.push_back(0.05 + 0.1 * i);
@@ -18,6 +24,14 @@ TEST_CASE("fit_dominance: a shared dominance is recovered from frames it made") 
     p.durations.push_back(0.1);
   }
   for (int f = 5; f <= 395; ++f) p.times.push_back(f / 100.0);
+  return p;
+}
+}  // namespace
+
+TEST_CASE("fit_dominance: a shared dominance is recovered from frames it made") {
+  // 40 phones of 0.1 s cycling through 3 phones, frames at 100 fps, blended by theta 12, c 1
+  const coart::ModelInfo info = three_phones();
+  coart::BlendPiece p = cycling_piece();
   Eigen::MatrixXd keys(4, 2);
   keys << 0, 0, 1, 0, 0, 1, -1, -1;
   const Eigen::VectorXd origin = Eigen::Vector2d::Zero();
@@ -61,17 +75,8 @@ TEST_CASE("dominance_samples: classes and vowel flags from the model's phones") 
 
 TEST_CASE(
     "fit_dominance with key_ridge: keys solved with the parameters fit frames wrong keys miss") {
-  coart::ModelInfo info;
-  info.phones = {"sil", "AA", "B", "IY"};
-  info.classes = {"sil", "v"};
-  info.class_of = {0, 1, 1, 1};
-  coart::BlendPiece p;
-  for (int i = 0; i < 40; ++i) {
-    p.sample_times.push_back(0.05 + 0.1 * i);
-    p.phones.push_back(static_cast<coart::PhoneId>(1 + i % 3));
-    p.durations.push_back(0.1);
-  }
-  for (int f = 5; f <= 395; ++f) p.times.push_back(f / 100.0);
+  const coart::ModelInfo info = three_phones();
+  coart::BlendPiece p = cycling_piece();
   Eigen::MatrixXd truth(4, 2);
   truth << 0, 0, 1, 0, 0, 1, -1, -1;
   const Eigen::VectorXd origin = Eigen::Vector2d::Zero();
