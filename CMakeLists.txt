@@ -85,15 +85,13 @@ endif()
 target_compile_definitions(coart_dev_flags INTERFACE COART_ENABLE_ASSERTS)
 
 # coart::precompiled (optional): coart with the pipeline's heavy functions compiled once, into a
-# static library, and declared extern in every translation unit that links it (libigl's
-# IGL_STATIC_LIBRARY is the model; coart/core/precompiled.hpp says how). The sources are beside
-# the headers, in include/coart/precompiled/: one for the readers and writers, one for PCA, one
-# for the rest of preprocessing, one for learning, one for evaluation and synthesis, and for the
-# model types one for each function (the model file: two), so that they build in parallel.
-# coart_dev_lib is what coart's own targets link.
+# static library, and only declared in every translation unit that links it (libigl's
+# IGL_STATIC_LIBRARY is the model; coart/core/precompiled.hpp says how). The sources are the
+# bodies beside the headers, include/coart/<layer>/<name>.cpp, each with the instantiations it
+# compiles. coart_dev_lib is what coart's own targets link.
 if(COART_PRECOMPILED)
   file(GLOB COART_PRECOMPILED_SOURCES CONFIGURE_DEPENDS
-       "${CMAKE_CURRENT_SOURCE_DIR}/include/coart/precompiled/*.cpp")
+       "${CMAKE_CURRENT_SOURCE_DIR}/include/coart/*/*.cpp")
   add_library(coart_precompiled STATIC ${COART_PRECOMPILED_SOURCES})
   add_library(coart::precompiled ALIAS coart_precompiled)
   set_target_properties(coart_precompiled PROPERTIES EXPORT_NAME precompiled)
@@ -112,7 +110,7 @@ endif()
 
 if(COART_INSTALL)
   include(CMakePackageConfigHelpers)
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp" PATTERN "*.cpp")
   install(TARGETS coart EXPORT coartTargets)
   if(COART_PRECOMPILED AND PROJECT_IS_TOP_LEVEL)
     install(TARGETS coart_precompiled EXPORT coartTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -209,7 +209,9 @@ GainFit cross_validate_gain(const std::vector<BlendPiece>& pieces, BlendOf&& ble
   };
   auto articulation = [&](double ratio, bool with_gain, double& cost) {
     double a = ratio > 0 ? std::clamp(range_target / ratio, 1.0, 5.0) : 1.0;
-    const auto [A, B, S] = quadratic(with_gain);
+    const auto q = quadratic(with_gain);
+    // not a structured binding: clang 14 cannot capture one in the lambda below
+    const double A = q[0], B = q[1], S = q[2];
     const double base = A - 2 * B + S;  // a = 1
     auto se = [&](double x) { return x * x * A - 2 * x * B + S; };
     const double limit = (1 + max_cost) * (1 + max_cost) * base;

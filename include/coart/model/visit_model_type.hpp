@@ -21,6 +21,7 @@
 /// model_order_max (4) because every order multiplies the instantiations by eight.
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 #include <coart/model/model.hpp>
 
 #include <cstddef>
@@ -31,9 +32,34 @@
 namespace coart {
 
 /// The degrees and orders that visit_model_type instantiates (and coart::precompiled compiles:
-/// COART_PRECOMPILED_MODEL_GRID in core/precompiled.hpp lists the same grid).
+/// COART_MODEL_GRID in core/precompiled.hpp lists the same grid).
 inline constexpr int model_degree_min = 1, model_degree_max = 8;
 inline constexpr int model_order_min = 2, model_order_max = 4;
+
+namespace detail {
+// COART_MODEL_GRID (core/precompiled.hpp, what coart::precompiled compiles) must list exactly
+// the types visit_model_type visits: each pair once, all of them.
+#define COART_DETAIL_PAIR(D, N) {D, N},
+inline constexpr int model_grid[][2] = {COART_MODEL_GRID(COART_DETAIL_PAIR)};
+#undef COART_DETAIL_PAIR
+consteval bool model_grid_is_the_visited_one() {
+  constexpr int degrees = model_degree_max - model_degree_min + 1;
+  constexpr int orders = model_order_max - model_order_min + 1;
+  bool seen[degrees * orders] = {};
+  for (const auto& [d, n] : model_grid) {
+    if (d < model_degree_min || d > model_degree_max || n < model_order_min || n > model_order_max)
+      return false;
+    bool& s = seen[(n - model_order_min) * degrees + d - model_degree_min];
+    if (s) return false;
+    s = true;
+  }
+  for (bool s : seen)
+    if (!s) return false;
+  return true;
+}
+static_assert(model_grid_is_the_visited_one(),
+              "COART_MODEL_GRID (core/precompiled.hpp) must list the grid visit_model_type visits");
+}  // namespace detail
 
 namespace detail {
 template <int D, int N, int FirstDegree, int LastDegree, int LastOrder, class F>

@@ -15,10 +15,3 @@
 #include <coart/io/textgrid.hpp>
 #include <coart/io/write.hpp>
 #include <coart/io/write_animation.hpp>
-
-// How this library was built (core/error.hpp): a program must be built the same way.
-#ifdef COART_ENABLE_ASSERTS
-int coart::detail::precompiled_built_with_asserts() { return 1; }
-#else
-int coart::detail::precompiled_built_without_asserts() { return 0; }
-#endif
