@@ -193,21 +193,37 @@ std::string svg_bars(const std::string& title, const std::string& xlabel,
 
 /// "39.9" for 39.9, "12" for 12: seconds as people write them.
 std::string seconds(double v) { return num(v, 4); }
-}  // namespace
 
-std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
-                        const std::string& model_path, const std::string& motion_path,
-                        const std::string& player = "") {
-  const auto& rep = ev["report"];
-  const auto& methods = ev["methods"];
-  std::vector<std::string> shown;  // each method once: one identical to another is shown with it
-  for (const auto& id : method_order(methods))
-    if (!methods[id].contains("same_as")) shown.push_back(id);
-  const auto& times = rep["times"];
-  const double t0 = times.empty() ? 0 : times.front().get<double>(),
-               t1 = times.empty() ? 0 : times.back().get<double>();
-  const std::string keys = ev["keys"].get<std::string>();
-  std::ostringstream h;
+/// What the sections of the report read: the evaluation (coart eval --json with "report"), its
+/// methods each shown once (one identical to another is shown with it), the range scored, and
+/// the methods marked as used by synthesis and best.
+struct ReportData {
+  explicit ReportData(const nlohmann::json& e)
+      : ev(e), methods(e["methods"]), times(e["report"]["times"]) {
+    for (const auto& id : method_order(methods))
+      if (!methods[id].contains("same_as")) shown.push_back(id);
+    t0 = times.empty() ? 0 : times.front().get<double>();
+    t1 = times.empty() ? 0 : times.back().get<double>();
+    synthesis = ev.value("synthesis", "");
+    best = ev.value("best", "");
+  }
+  const nlohmann::json& ev;
+  const nlohmann::json& methods;
+  const nlohmann::json& times;
+  std::vector<std::string> shown;
+  double t0 = 0, t1 = 0;
+  std::string synthesis, best;
+};
+
+/// The marks after a method's name: used by synthesis, best RMSE.
+void method_marks(std::ostream& h, const ReportData& r, const std::string& id) {
+  if (id == r.synthesis) h << "<span class='mark synthesis'>used by synthesis</span>";
+  if (id == r.best) h << "<span class='mark best'>best RMSE</span>";
+}
+
+/// The page's head (its style) and the opening paragraph: what is scored, on what.
+void page_head(std::ostream& h, const ReportData& r, const std::string& model_path,
+               const std::string& motion_path) {
   h << "<!doctype html><html><head><meta charset='utf-8'><title>coart report</title><style>"
        "body{font-family:sans-serif;margin:24px;max-width:1200px;line-height:1.4}"
        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:4px "
@@ -221,12 +237,17 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
        "</style></head><body>";
   h << "<h1>coart report</h1><p>How well the model <code>" << html_escape(model_path)
     << "</code> predicts motion it did not learn from: the capture <code>"
-    << html_escape(motion_path) << "</code> from " << seconds(t0) << " to " << seconds(t1) << " s ("
-    << ev["frames"].get<std::size_t>() << " frames, " << ev["phones"].get<std::size_t>()
+    << html_escape(motion_path) << "</code> from " << seconds(r.t0) << " to " << seconds(r.t1)
+    << " s (" << r.ev["frames"].get<std::size_t>() << " frames, "
+    << r.ev["phones"].get<std::size_t>()
     << " phones: the frames from the first held-out phone's sample to the last), beside the "
        "baselines. Every method blends key shapes (one face pose per "
        "phone) over time; they differ in how. coart "
     << version_string << ".</p>";
+}
+
+/// The table of held-out scores, a row per method shown.
+void scores_table(std::ostream& h, const ReportData& r) {
   h << "<h2>Held-out scores</h2><table><tr><th>method</th>"
        "<th title='the key shapes the method blends'>key shapes</th>"
        "<th title='root-mean-square error against the capture'>RMSE [95% interval]</th>"
@@ -243,14 +264,12 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
   auto opt = [&](const nlohmann::json& x, int digits) {
     return x.is_number() ? num(x.get<double>(), digits) : std::string("-");
   };
-  const std::string synthesis = ev.value("synthesis", ""), best = ev.value("best", "");
-  for (const auto& id : shown) {
-    const auto& s = methods[id];
+  for (const auto& id : r.shown) {
+    const auto& s = r.methods[id];
     h << "<tr data-method='" << html_escape(id)
       << "'><td><span class='swatch' style='background:" << method_colour(id) << "'></span>"
-      << html_escape(shown_label(methods, id));
-    if (id == synthesis) h << "<span class='mark synthesis'>used by synthesis</span>";
-    if (id == best) h << "<span class='mark best'>best RMSE</span>";
+      << html_escape(shown_label(r.methods, id));
+    method_marks(h, r, id);
     h << "</td><td>" << html_escape(s["keys"].get<std::string>()) << "</td><td>"
       << num(s["rmse"].get<double>()) << ci(s, "rmse", 4) << "</td><td>"
       << num(s["corr"].get<double>(), 3) << ci(s, "corr", 3) << "</td><td>"
@@ -258,7 +277,13 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
       << opt(s["closure_hit_rate"], 2) << "</td><td>" << opt(s["jerk_ratio"], 2) << "</td></tr>";
   }
   h << "</table>";
-  for (const auto& n : method_notes(ev)) h << "<p class='note'>Note: " << html_escape(n) << "</p>";
+}
+
+/// Under the table: the notes on the methods, what each score means, and what each method does.
+void score_notes(std::ostream& h, const ReportData& r) {
+  const std::string keys = r.ev["keys"].get<std::string>();
+  for (const auto& n : method_notes(r.ev))
+    h << "<p class='note'>Note: " << html_escape(n) << "</p>";
   h << "<p class='note'><b>RMSE</b>: root-mean-square error between the prediction and the "
        "capture, over every channel and frame, in the channels' units (lower is better). "
        "<b>Correlation</b>: of the prediction with the capture, per channel, averaged (1 is "
@@ -275,16 +300,20 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
         : keys == "oracle" ? "oracle: every method blends each held-out phone's own pose."
                            : html_escape(keys) + ".")
     << "</p><h3>The methods</h3><dl>";
-  for (const auto& id : method_order(methods)) {
+  for (const auto& id : method_order(r.methods)) {
     h << "<dt><span class='swatch' style='background:"
-      << method_colour(methods[id].value("same_as", id)) << "'></span>"
+      << method_colour(r.methods[id].value("same_as", id)) << "'></span>"
       << html_escape(method_label(id)) << "</dt><dd>" << html_escape(method_description(id));
     h << ".";
-    if (id == synthesis) h << "<span class='mark synthesis'>used by synthesis</span>";
-    if (id == best) h << "<span class='mark best'>best RMSE</span>";
+    method_marks(h, r, id);
     h << "</dd>";
   }
-  h << "</dl><div class='plots'>";
+  h << "</dl>";
+}
+
+/// A bar plot of each score, the methods' bars with their intervals, and what they show.
+void score_bars(std::ostream& h, const ReportData& r) {
+  h << "<div class='plots'>";
   struct Plot {
     const char* key;
     const char* title;
@@ -298,8 +327,8 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
         Plot{"closure_hit_rate", "Closures at P/B/M", "share of bilabials closed", 1.0},
         Plot{"jerk_ratio", "Smoothness", "mean squared jerk / the capture's", 1.0}}) {
     std::vector<Bar> bars;
-    for (const auto& id : shown) {
-      const auto& s = methods[id];
+    for (const auto& id : r.shown) {
+      const auto& s = r.methods[id];
       Bar bar{method_label(id), s[p.key].is_number() ? s[p.key].get<double>() : NAN};
       bar.colour = method_colour(id);
       bar.method = id;
@@ -314,13 +343,17 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
   h << "</div><p class='note'>Bars: each method's score; whiskers: its 95% interval; the dashed "
        "line: the capture's own value (std: standard deviation; P/B/M: the bilabial phones, "
        "where the lips close).";
-  for (const auto& id : shown)
-    if (shown_label(methods, id) != method_label(id))
+  for (const auto& id : r.shown)
+    if (shown_label(r.methods, id) != method_label(id))
       h << " The bars of " << html_escape(method_label(id)) << " are also those of "
-        << html_escape(shown_label(methods, id).substr(method_label(id).size() + 3))
+        << html_escape(shown_label(r.methods, id).substr(method_label(id).size() + 3))
         << " (the same predictions).";
   h << "</p>";
-  const auto& c = ev["coverage"];
+}
+
+/// How the n-gram curves covered the held-out phones.
+void coverage_paragraph(std::ostream& h, const ReportData& r) {
+  const auto& c = r.ev["coverage"];
   h << "<p>How the paper's n-gram curves covered the held-out phones: "
     << num(100 * c["exact"].get<double>(), 3)
     << "% of the segments by an n-gram of those very phones seen in training, "
@@ -328,6 +361,10 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     << num(100 * c["pooled"].get<double>(), 3)
     << "% by the curve pooled over all n-grams of its order, "
     << num(100 * c["linear"].get<double>(), 3) << "% by linear interpolation (no curve).</p>";
+}
+
+/// The learned curves of the most frequent n-grams, a plot each.
+void ngram_plots(std::ostream& h, const ReportData& r) {
   h << "<h2>Learned co-articulation curves (as the paper's Figures 4 and 5)</h2><p>The paper's "
        "n-gram model for the most frequent diphones and triphones of the training data: across "
        "an n-gram, from its first phone's sample to its last's, each curve is the weight "
@@ -337,7 +374,7 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
     static const char* const words[] = {"first", "second", "third", "fourth", "fifth"};
     return k < 5 ? std::string(words[k]) : std::to_string(k + 1) + "th";
   };
-  for (const auto& g : rep["ngrams"]) {
+  for (const auto& g : r.ev["report"]["ngrams"]) {
     std::vector<Series> ss;
     std::string name;
     for (const auto& p : g["phones"]) name += (name.empty() ? "" : "-") + p.get<std::string>();
@@ -356,141 +393,196 @@ std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
                   "weight of the key shape", ss, 380, 260);
   }
   h << "</div>";
-  if (sweep) {
-    Series s;
-    s.name = "C(D), the total fitting error";
-    for (const auto& row : (*sweep)["sweep"])
-      s.x.push_back(row["degree"].get<double>()), s.y.push_back(row["C"].get<double>());
-    h << "<h2>Total fitting error by polynomial degree (as the paper's Figure 6)</h2><p>C(D): the "
-         "error left after fitting every training n-gram's curves with polynomials of degree D. "
-         "Where it stops falling, a higher degree buys little.</p>"
-      << svg_plot("C(D)", "polynomial degree D", "total fitting error C(D)", {s});
-  }
-  if (!player.empty())
-    h << "<h2>The held-out phones, synthesized</h2><p>The model's animation of the held-out "
-         "phones ("
-      << seconds(t0) << "-" << seconds(t1)
-      << " s, the range scored above) on the rig, as synthesis writes it, played in the "
-         "browser. The phone row: the alignment.</p>"
-      << player;
+}
+
+/// C(D) of `coart sweep --json`, plotted.
+void sweep_section(std::ostream& h, const nlohmann::json& sweep) {
+  Series s;
+  s.name = "C(D), the total fitting error";
+  for (const auto& row : sweep["sweep"])
+    s.x.push_back(row["degree"].get<double>()), s.y.push_back(row["C"].get<double>());
+  h << "<h2>Total fitting error by polynomial degree (as the paper's Figure 6)</h2><p>C(D): the "
+       "error left after fitting every training n-gram's curves with polynomials of degree D. "
+       "Where it stops falling, a higher degree buys little.</p>"
+    << svg_plot("C(D)", "polynomial degree D", "total fitting error C(D)", {s});
+}
+
+/// The player of the held-out phones synthesized (its HTML made by player_section()).
+void player_part(std::ostream& h, const ReportData& r, const std::string& player) {
+  h << "<h2>The held-out phones, synthesized</h2><p>The model's animation of the held-out "
+       "phones ("
+    << seconds(r.t0) << "-" << seconds(r.t1)
+    << " s, the range scored above) on the rig, as synthesis writes it, played in the "
+       "browser. The phone row: the alignment.</p>"
+    << player;
+}
+
+/// The capture and each method's prediction of the report's channels, a plot a channel.
+void trajectory_plots(std::ostream& h, const ReportData& r) {
   h << "<h2>Held-out trajectories</h2><p>The capture (solid black) and each method's prediction "
        "of a few channels over the held-out range.</p><div class='plots'>";
-  for (const auto& [name, tr] : rep["trajectories"].items()) {
+  for (const auto& [name, tr] : r.ev["report"]["trajectories"].items()) {
     std::vector<Series> ss;
     std::vector<std::string> ids = {"truth"};
-    for (const auto& id : shown) ids.push_back(id);
+    for (const auto& id : r.shown) ids.push_back(id);
     for (const auto& id : ids) {
       if (!tr.contains(id)) continue;
       Series s;
-      s.name = id == "truth" ? "capture" : shown_label(methods, id);
+      s.name = id == "truth" ? "capture" : shown_label(r.methods, id);
       s.colour = method_colour(id);
       s.method = id;
-      s.dashed = id != "truth" && id != synthesis;
-      for (std::size_t i = 0; i < times.size(); ++i)
-        s.x.push_back(times[i].get<double>()), s.y.push_back(tr[id][i].get<double>());
+      s.dashed = id != "truth" && id != r.synthesis;
+      for (std::size_t i = 0; i < r.times.size(); ++i)
+        s.x.push_back(r.times[i].get<double>()), s.y.push_back(tr[id][i].get<double>());
       ss.push_back(std::move(s));
     }
     h << svg_plot(name, "time in the take (s)", name + " (channel units)", ss, 1150, 280);
   }
-  h << "</div></body></html>\n";
+  h << "</div>";
+}
+}  // namespace
+
+std::string report_html(const nlohmann::json& ev, const nlohmann::json* sweep,
+                        const std::string& model_path, const std::string& motion_path,
+                        const std::string& player = "") {
+  const ReportData r(ev);
+  std::ostringstream h;
+  page_head(h, r, model_path, motion_path);
+  scores_table(h, r);
+  score_notes(h, r);
+  score_bars(h, r);
+  coverage_paragraph(h, r);
+  ngram_plots(h, r);
+  if (sweep) sweep_section(h, *sweep);
+  if (!player.empty()) player_part(h, r, player);
+  trajectory_plots(h, r);
+  h << "</body></html>\n";
   return h.str();
 }
+
+namespace {
+/// The options of coart report.
+struct ReportArgs {
+  std::string model, motion, align, range, sweep;
+  std::string channels = "jawOpen,mouthClose,mouthFunnel";
+  std::string out;
+  bool player = false;
+  OutputOptions output;  ///< --rig and --target-map for --player
+  std::string wav;
+  const CLI::Option* channels_given = nullptr;
+};
+
+void add_report_options(CLI::App* cmd, ReportArgs& a) {
+  cmd->add_option("--model", a.model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--motion", a.motion, "Held-out motion")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--align", a.align, "Its alignment")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--range", a.range, "START:END seconds to score");
+  cmd->add_option("--sweep", a.sweep, "C(D) from `coart sweep --json` to plot")
+      ->check(CLI::ExistingFile);
+  a.channels_given = cmd->add_option("--channels", a.channels,
+                                     "Channels whose trajectories to plot (comma-separated)")
+                         ->capture_default_str();
+  cmd->add_option("-o,--output", a.out, "The .html to write")->required();
+  cmd->add_flag("--player", a.player,
+                "Add a player: the held-out phones synthesized with the model on the rig, "
+                "played in the page (three.js, inline)");
+  cmd->add_option("--rig", a.output.rig,
+                  "Rig .glb for --player (default: the bundled ICT FaceKit head)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--target-map", a.output.target_map, "Its target map, as for synth")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--wav", a.wav, "The held-out take's speech, for --player")
+      ->check(CLI::ExistingFile);
+}
+
+/// --sweep read and checked for what report_html reads, so that a bad file fails before the
+/// evaluation.
+nlohmann::json read_sweep(const std::string& path) {
+  nlohmann::json sw = parse_json(read_file(path), path);
+  const auto rows = JsonAt(sw, path)["sweep"];
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i]["degree"].number();
+    rows[i]["C"].number();
+  }
+  return sw;
+}
+
+/// The evaluation of the report: the model on the held-out motion, with the trajectories of
+/// --channels (each a channel of the motion when given).
+EvalJob report_job(const ReportArgs& a) {
+  EvalJob job;
+  job.load_model(a.model);
+  job.motion = read_motion_file(a.motion);
+  job.phones = read_alignment(a.align);
+  if (!a.range.empty()) std::tie(job.range_start, job.range_end) = parse_range(a.range);
+  job.report = true;
+  for (auto c : split(a.channels, ",", false)) {
+    job.report_channels.emplace_back(trim(c));
+    const auto& have = job.motion.channels;
+    if (a.channels_given->count() > 0 &&
+        std::find(have.begin(), have.end(), job.report_channels.back()) == have.end())
+      throw OptionError("--channels: '" + job.report_channels.back() + "' is not a channel of " +
+                        a.motion);
+  }
+  return job;
+}
+
+/// --player: the phones of the range scored synthesized with the model on the rig, as the
+/// player's HTML (`media` holds the speech read before the evaluation).
+std::string report_player(const ReportArgs& a, const EvalJob& job, const nlohmann::json& ev,
+                          PlayerMedia media, const std::string& script) {
+  SynthJob s;
+  s.model_bytes = job.model_bytes;
+  s.model_path = job.model_path;
+  s.degree = job.degree;
+  s.max_order = job.max_order;
+  s.phones = job.phones;
+  s.phones.phones.clear();
+  for (const auto& p : job.phones.phones)  // the phones of the scored range
+    if (p.end > job.range_start && p.start < job.range_end) s.phones.phones.push_back(p);
+  if (s.phones.empty()) throw OptionError("--player: no phones in the range scored");
+  media.glb = animation_glb(run_synth(s), a.output);
+  media.glb_path = a.output.rig.empty() ? "ict-mouth.glb" : a.output.rig;
+  media.phones = s.phones;
+  const auto& times = ev["report"]["times"];  // the timeline: the range scored
+  if (!times.empty()) media.range = {times.front().get<double>(), times.back().get<double>()};
+  return player_section(media, script);
+}
+
+int run_report(const ReportArgs& a) {
+  if (std::filesystem::path(a.out).extension() != ".html")
+    throw OptionError("-o " + a.out + ": the report is written as .html");
+  if (!a.player && (!a.output.rig.empty() || !a.wav.empty() || !a.output.target_map.empty()))
+    throw OptionError("--rig, --target-map and --wav go with --player");
+  check_outputs_distinct({a.model, a.motion, a.align, a.sweep, a.output.rig, a.wav}, {a.out});
+  // the player first: its inputs and its script are checked before the evaluation
+  std::string script;
+  PlayerMedia media;
+  if (a.player) {
+    script = player_script();
+    media = read_player_media("", a.wav, "");  // the rig is read when it is animated
+  }
+  nlohmann::json sw;  // read first: a bad sweep file fails before the evaluation
+  if (!a.sweep.empty()) sw = read_sweep(a.sweep);
+  const EvalJob job = report_job(a);
+  const nlohmann::json ev = run_eval(job);
+  const std::string section = a.player ? report_player(a, job, ev, std::move(media), script) : "";
+  write_file_atomically(
+      a.out, report_html(ev, a.sweep.empty() ? nullptr : &sw, a.model, a.motion, section));
+  std::printf("wrote %s\n", a.out.c_str());
+  return 0;
+}
+}  // namespace
 
 Action add_report(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "report",
       "One self-contained HTML page: learned curves, C(D), held-out trajectories, scores");
-  auto model = std::make_shared<std::string>();
-  auto motion = std::make_shared<std::string>();
-  auto align = std::make_shared<std::string>();
-  auto range = std::make_shared<std::string>();
-  auto sweep = std::make_shared<std::string>();
-  auto channels = std::make_shared<std::string>("jawOpen,mouthClose,mouthFunnel");
-  auto out = std::make_shared<std::string>();
-  auto player = std::make_shared<bool>(false);
-  auto output = std::make_shared<OutputOptions>();
-  auto wav = std::make_shared<std::string>();
-  cmd->add_option("--model", *model, "Model file (.coart)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--motion", *motion, "Held-out motion")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--align", *align, "Its alignment")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--range", *range, "START:END seconds to score");
-  cmd->add_option("--sweep", *sweep, "C(D) from `coart sweep --json` to plot")
-      ->check(CLI::ExistingFile);
-  auto* channels_given = cmd->add_option("--channels", *channels,
-                                         "Channels whose trajectories to plot (comma-separated)")
-                             ->capture_default_str();
-  cmd->add_option("-o,--output", *out, "The .html to write")->required();
-  cmd->add_flag("--player", *player,
-                "Add a player: the held-out phones synthesized with the model on the rig, "
-                "played in the page (three.js, inline)");
-  cmd->add_option("--rig", output->rig,
-                  "Rig .glb for --player (default: the bundled ICT FaceKit head)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--target-map", output->target_map, "Its target map, as for synth")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--wav", *wav, "The held-out take's speech, for --player")
-      ->check(CLI::ExistingFile);
+  auto a = std::make_shared<ReportArgs>();
+  add_report_options(cmd, *a);
   return [=]() {
     if (!cmd->parsed()) return -1;
-    if (std::filesystem::path(*out).extension() != ".html")
-      throw OptionError("-o " + *out + ": the report is written as .html");
-    if (!*player && (!output->rig.empty() || !wav->empty() || !output->target_map.empty()))
-      throw OptionError("--rig, --target-map and --wav go with --player");
-    check_outputs_distinct({*model, *motion, *align, *sweep, output->rig, *wav}, {*out});
-    // the player first: its inputs and its script are checked before the evaluation
-    std::string script;
-    PlayerMedia media;
-    if (*player) {
-      script = player_script();
-      media = read_player_media("", *wav, "");  // the rig is read when it is animated
-    }
-    nlohmann::json sw;  // read first: a bad sweep file fails before the evaluation
-    if (!sweep->empty()) {
-      sw = parse_json(read_file(*sweep), *sweep);
-      const auto rows = JsonAt(sw, *sweep)["sweep"];  // what report_html reads
-      for (std::size_t i = 0; i < rows.size(); ++i) {
-        rows[i]["degree"].number();
-        rows[i]["C"].number();
-      }
-    }
-    EvalJob job;
-    job.load_model(*model);
-    job.motion = read_motion_file(*motion);
-    job.phones = read_alignment(*align);
-    if (!range->empty()) std::tie(job.range_start, job.range_end) = parse_range(*range);
-    job.report = true;
-    for (auto c : split(*channels, ",", false)) {
-      job.report_channels.emplace_back(trim(c));
-      const auto& have = job.motion.channels;
-      if (channels_given->count() > 0 &&
-          std::find(have.begin(), have.end(), job.report_channels.back()) == have.end())
-        throw OptionError("--channels: '" + job.report_channels.back() + "' is not a channel of " +
-                          *motion);
-    }
-    const nlohmann::json ev = run_eval(job);
-    std::string section;
-    if (*player) {
-      SynthJob s;
-      s.model_bytes = job.model_bytes;
-      s.model_path = job.model_path;
-      s.degree = job.degree;
-      s.max_order = job.max_order;
-      s.phones = job.phones;
-      s.phones.phones.clear();
-      for (const auto& p : job.phones.phones)  // the phones of the scored range
-        if (p.end > job.range_start && p.start < job.range_end) s.phones.phones.push_back(p);
-      if (s.phones.empty()) throw OptionError("--player: no phones in the range scored");
-      media.glb = animation_glb(run_synth(s), *output);
-      media.glb_path = output->rig.empty() ? "ict-mouth.glb" : output->rig;
-      media.phones = s.phones;
-      const auto& times = ev["report"]["times"];  // the timeline: the range scored
-      if (!times.empty()) media.range = {times.front().get<double>(), times.back().get<double>()};
-      section = player_section(media, script);
-    }
-    write_file_atomically(
-        *out, report_html(ev, sweep->empty() ? nullptr : &sw, *model, *motion, section));
-    std::printf("wrote %s\n", out->c_str());
-    return 0;
+    return run_report(*a);
   };
 }
 
