@@ -352,36 +352,90 @@ void write_phones(OutputSet& out, const std::string& path, const AudioAlignment&
 /// Write one recording's outputs (called one file at a time).
 using BatchWriter = std::function<void(OutputSet&, const BatchItem&, const AudioAlignment&)>;
 
-/// Align (or recognize) every item, `jobs` decoders at once (0: one per hardware thread), the
-/// dictionary loaded once; each file's outputs written as it finishes (atomically, through
-/// `write`). A failing file is reported on stderr and the others go on. Prints a summary (or its
-/// JSON); returns the exit status: 1 when any file failed.
-int run_batch(const SpeechInput& in, std::vector<BatchItem> items, const BatchWriter& write,
-              bool compare_words, bool json, const char* verb) {
-  const std::size_t n = items.size();
-  struct Result {
-    AudioAlignment r;
-    double seconds = 0;
-    std::string error;
-    std::optional<AlignmentComparison> compare;
-  };
-  std::vector<Result> results(n);
-  SpeechOptions so = in.options();
-  so.model.check();
-  std::shared_ptr<const PronunciationDictionary> dict;
+/// One recording's result in a batch: its alignment and the seconds it took, or its error, and
+/// its comparison with the reference.
+struct BatchResult {
+  AudioAlignment r;
+  double seconds = 0;
+  std::string error;
+  std::optional<AlignmentComparison> compare;
+};
+
+/// The dictionary of a batch, loaded once: when any recording has a transcript, or words are
+/// recognized; else none.
+std::shared_ptr<const PronunciationDictionary> batch_dictionary(
+    const SpeechOptions& so, const std::vector<BatchItem>& items) {
   if (so.recognition == SpeechOptions::Recognition::words ||
       std::any_of(items.begin(), items.end(),
                   [](const BatchItem& i) { return !i.transcript.empty(); }))
-    dict = std::make_shared<PronunciationDictionary>(PronunciationDictionary::load(so.model.dict));
-  std::size_t jobs = in.jobs ? in.jobs : std::max(1u, std::thread::hardware_concurrency());
-  jobs = std::min(jobs, n);
-  std::atomic<std::size_t> next{0};
-  std::mutex mutex;  // outputs, stderr, progress
-  std::size_t done = 0, failed = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  auto report = [&](std::size_t i) {  // under the mutex
+    return std::make_shared<PronunciationDictionary>(PronunciationDictionary::load(so.model.dict));
+  return nullptr;
+}
+
+/// The decoders of one thread of a batch, each made when first needed.
+struct BatchDecoders {
+  const SpeechOptions& so;
+  std::shared_ptr<const PronunciationDictionary> dict;
+  std::optional<SpeechAligner> aligner;
+  std::optional<SpeechRecognizer> recognizer;
+};
+
+/// The comparison of an alignment with the item's reference: its phones, or with
+/// `compare_words` its words.
+AlignmentComparison compare_with_reference(const BatchItem& it, const AudioAlignment& r,
+                                           bool compare_words) {
+  if (!compare_words) return compare_alignments(read_alignment(it.reference), r.phones);
+  std::unordered_map<std::string, PhoneId> v;
+  const auto ref = words_as_sequence(reference_words(it.reference), v);
+  const auto hyp = words_as_sequence(r.words, v);
+  std::vector<std::string> names(v.size() + 1, "sil");
+  for (const auto& [w, id] : v) names[id] = w;
+  return compare_alignments(ref, hyp, PhoneSet(names));
+}
+
+/// Read one recording, align it (with a transcript) or recognize it, and compare it with its
+/// reference.
+void decode_item(const BatchItem& it, bool compare_words, BatchDecoders& d, BatchResult& res) {
+  if (!it.error.empty()) throw IoError(Location{it.audio}, it.error);
+  const std::string words = it.transcript.empty() ? "" : transcript_of(it.transcript);
+  if (!it.transcript.empty() && transcript_words(words).empty())
+    throw OptionError(it.transcript + ": no words");
+  const Audio a = read_audio(it.audio);
+  const auto s0 = std::chrono::steady_clock::now();
+  if (!it.transcript.empty()) {
+    if (!d.aligner) d.aligner.emplace(d.so, d.dict);
+    res.r = d.aligner->align(a, words);
+  } else {
+    if (!d.recognizer) d.recognizer.emplace(d.so, d.dict);
+    res.r = d.recognizer->recognize(a);
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+  res.r.phones.source = it.audio;
+  if (!it.reference.empty()) res.compare = compare_with_reference(it, res.r, compare_words);
+}
+
+/// A failed recording's message: "coart: AUDIO: ...", in the tool's words.
+std::string batch_error(const std::exception& e, const BatchItem& it) {
+  std::string m = in_tool_words(e.what());
+  if (m.rfind("coart: ", 0) != 0) m = "coart: " + m;
+  if (m.find(it.audio) == std::string::npos) m = "coart: " + it.audio + ": " + m.substr(7);
+  return m;
+}
+
+/// A batch run: its recordings and their results, the progress, and the summary.
+struct Batch {
+  const std::vector<BatchItem>& items;
+  std::vector<BatchResult> results;
+  bool compare_words = false;
+  const char* verb = "";
+  std::size_t jobs = 1, done = 0, failed = 0;
+  double wall = 0;  ///< seconds, the whole batch
+
+  /// Item `i` is done (called under the batch's mutex): its error or warnings on stderr, and the
+  /// progress.
+  void report(std::size_t i) {
     ++done;
-    const Result& res = results[i];
+    const BatchResult& res = results[i];
     if (!res.error.empty()) {
       ++failed;
       progress_done();
@@ -392,131 +446,342 @@ int run_batch(const SpeechInput& in, std::vector<BatchItem> items, const BatchWr
         std::fprintf(stderr, "coart: warning: %s: %s\n", printable_message(items[i].audio).c_str(),
                      printable_message(m).c_str());
     }
-    progress(std::string(verb) + " " + std::to_string(done) + " of " + std::to_string(n) +
-             " files" + (failed ? " (" + std::to_string(failed) + " failed)" : ""));
-  };
-  auto worker = [&] {
-    std::optional<SpeechAligner> aligner;
-    std::optional<SpeechRecognizer> recognizer;
-    std::unordered_map<std::string, PhoneId> vocabulary;
-    for (std::size_t i; (i = next++) < n;) {
-      const BatchItem& it = items[i];
-      Result& res = results[i];
-      try {
-        if (!it.error.empty()) throw IoError(Location{it.audio}, it.error);
-        const std::string words = it.transcript.empty() ? "" : transcript_of(it.transcript);
-        if (!it.transcript.empty() && transcript_words(words).empty())
-          throw OptionError(it.transcript + ": no words");
-        const Audio a = read_audio(it.audio);
-        const auto s0 = std::chrono::steady_clock::now();
-        if (!it.transcript.empty()) {
-          if (!aligner) aligner.emplace(so, dict);
-          res.r = aligner->align(a, words);
-        } else {
-          if (!recognizer) recognizer.emplace(so, dict);
-          res.r = recognizer->recognize(a);
-        }
-        res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
-        res.r.phones.source = it.audio;
-        if (!it.reference.empty()) {
-          if (compare_words) {
-            std::unordered_map<std::string, PhoneId> v;
-            const auto ref = words_as_sequence(reference_words(it.reference), v);
-            const auto hyp = words_as_sequence(res.r.words, v);
-            std::vector<std::string> names(v.size() + 1, "sil");
-            for (const auto& [w, id] : v) names[id] = w;
-            res.compare = compare_alignments(ref, hyp, PhoneSet(names));
-          } else {
-            res.compare = compare_alignments(read_alignment(it.reference), res.r.phones);
-          }
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        OutputSet outputs;
-        write(outputs, it, res.r);
-        outputs.commit();
-        report(i);
-      } catch (const std::exception& e) {
-        std::string m = in_tool_words(e.what());
-        if (m.rfind("coart: ", 0) != 0) m = "coart: " + m;
-        if (m.find(it.audio) == std::string::npos) m = "coart: " + it.audio + ": " + m.substr(7);
-        std::lock_guard<std::mutex> lock(mutex);
-        res.error = m;
-        report(i);
-      }
-    }
-  };
-  {
-    std::vector<std::thread> threads;
-    for (std::size_t k = 1; k < jobs; ++k) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
+    progress(std::string(verb) + " " + std::to_string(done) + " of " +
+             std::to_string(items.size()) + " files" +
+             (failed ? " (" + std::to_string(failed) + " failed)" : ""));
   }
-  progress_done();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  double audio_seconds = 0;
-  std::size_t recognized = 0, warned = 0;
-  AlignmentComparison pooled;
-  bool compared = false;
-  nlohmann::json files = nlohmann::json::array();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Result& res = results[i];
-    nlohmann::json f{{"speech", items[i].audio}};
-    if (!res.error.empty()) {
-      f["error"] = res.error;
-    } else {
-      audio_seconds += res.r.duration;
-      recognized += res.r.recognized;
-      warned += !res.r.warnings.empty();
-      f.update({{"output", items[i].output},
-                {"mode", res.r.recognized ? "recognized" : "aligned"},
-                {"duration", res.r.duration},
-                {"phones", res.r.phones.size()},
-                {"words", res.r.words.size()},
-                {"seconds", res.seconds},
-                {"warnings", res.r.warnings}});
-      if (res.compare) {
-        f["compare"] = comparison_json(*res.compare, compare_words);
-        pooled.add(*res.compare);
-        compared = true;
+
+  /// What the summary adds up over the files.
+  struct Totals {
+    double audio_seconds = 0;
+    std::size_t recognized = 0, warned = 0;
+    AlignmentComparison pooled;
+    bool compared = false;
+  };
+
+  /// Each file's figures (per_file of --json), added up in `t`.
+  nlohmann::json files(Totals& t) const {
+    nlohmann::json files = nlohmann::json::array();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const BatchResult& res = results[i];
+      nlohmann::json f{{"speech", items[i].audio}};
+      if (!res.error.empty()) {
+        f["error"] = res.error;
+      } else {
+        t.audio_seconds += res.r.duration;
+        t.recognized += res.r.recognized;
+        t.warned += !res.r.warnings.empty();
+        f.update({{"output", items[i].output},
+                  {"mode", res.r.recognized ? "recognized" : "aligned"},
+                  {"duration", res.r.duration},
+                  {"phones", res.r.phones.size()},
+                  {"words", res.r.words.size()},
+                  {"seconds", res.seconds},
+                  {"warnings", res.r.warnings}});
+        if (res.compare) {
+          f["compare"] = comparison_json(*res.compare, compare_words);
+          t.pooled.add(*res.compare);
+          t.compared = true;
+        }
       }
+      files.push_back(std::move(f));
     }
-    files.push_back(std::move(f));
+    return files;
   }
-  nlohmann::json s{{"files", n},
-                   {"failed", failed},
-                   {"recognized", recognized},
-                   {"with_warnings", warned},
-                   {"audio_seconds", audio_seconds},
-                   {"seconds", wall},
-                   {"jobs", jobs},
-                   {"real_time_factor", wall > 0 ? audio_seconds / wall : 0}};
-  if (compared) s["compare"] = comparison_json(pooled, compare_words);
-  if (json) {
-    s["per_file"] = std::move(files);
-    std::cout << dump_json(s, 2) << "\n";
-  } else {
+
+  /// The summary as text: the totals, the files that failed or warned, the pooled comparison.
+  void print(const Totals& t) const {
+    const std::size_t n = items.size();
     std::printf(
         "%s %zu of %zu files (%zu recognized without a transcript, %zu with warnings): "
         "%.1f s of audio in %.1f s (%.1fx real time, %zu jobs)\n",
-        verb, n - failed, n, recognized, warned, audio_seconds, wall,
-        wall > 0 ? audio_seconds / wall : 0, jobs);
+        verb, n - failed, n, t.recognized, t.warned, t.audio_seconds, wall,
+        wall > 0 ? t.audio_seconds / wall : 0, jobs);
     for (std::size_t i = 0; i < n; ++i)
       if (!results[i].error.empty())
         std::printf("  failed: %s\n", items[i].audio.c_str());
       else if (!results[i].r.warnings.empty())
         std::printf("  %zu warning%s: %s\n", results[i].r.warnings.size(),
                     results[i].r.warnings.size() > 1 ? "s" : "", items[i].audio.c_str());
-    if (compared)
+    if (t.compared)
       std::printf(
           "against the references: %s error rate %.1f%% (%zu reference %s), %zu "
           "boundaries of matched %s: median %.1f ms, %.1f%% within 20 ms, %.1f%% within "
           "50 ms, bias %+.1f ms\n",
-          compare_words ? "word" : "phone", 100 * pooled.phone_error_rate(),
-          pooled.reference_phones, compare_words ? "words" : "phones", pooled.errors.size(),
-          compare_words ? "words" : "phones", 1e3 * pooled.median(), 100 * pooled.within(0.02),
-          100 * pooled.within(0.05), 1e3 * pooled.bias());
+          compare_words ? "word" : "phone", 100 * t.pooled.phone_error_rate(),
+          t.pooled.reference_phones, compare_words ? "words" : "phones", t.pooled.errors.size(),
+          compare_words ? "words" : "phones", 1e3 * t.pooled.median(), 100 * t.pooled.within(0.02),
+          100 * t.pooled.within(0.05), 1e3 * t.pooled.bias());
   }
-  return failed ? 1 : 0;
+
+  /// Print the summary (or its JSON); the exit status: 1 when any file failed.
+  int summary(bool json) const {
+    Totals t;
+    nlohmann::json per_file = files(t);
+    nlohmann::json s{{"files", items.size()},
+                     {"failed", failed},
+                     {"recognized", t.recognized},
+                     {"with_warnings", t.warned},
+                     {"audio_seconds", t.audio_seconds},
+                     {"seconds", wall},
+                     {"jobs", jobs},
+                     {"real_time_factor", wall > 0 ? t.audio_seconds / wall : 0}};
+    if (t.compared) s["compare"] = comparison_json(t.pooled, compare_words);
+    if (json) {
+      s["per_file"] = std::move(per_file);
+      std::cout << dump_json(s, 2) << "\n";
+    } else {
+      print(t);
+    }
+    return failed ? 1 : 0;
+  }
+};
+
+/// Align (or recognize) every item, `jobs` decoders at once (0: one per hardware thread), the
+/// dictionary loaded once; each file's outputs written as it finishes (atomically, through
+/// `write`). A failing file is reported on stderr and the others go on. Prints a summary (or its
+/// JSON); returns the exit status: 1 when any file failed.
+int run_batch(const SpeechInput& in, std::vector<BatchItem> items, const BatchWriter& write,
+              bool compare_words, bool json, const char* verb) {
+  const std::size_t n = items.size();
+  Batch batch{items, std::vector<BatchResult>(n), compare_words, verb};
+  SpeechOptions so = in.options();
+  so.model.check();
+  const std::shared_ptr<const PronunciationDictionary> dict = batch_dictionary(so, items);
+  batch.jobs = std::min<std::size_t>(
+      in.jobs ? in.jobs : std::max(1u, std::thread::hardware_concurrency()), n);
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;  // outputs, stderr, progress
+  const auto t0 = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    BatchDecoders decoders{so, dict, std::nullopt, std::nullopt};
+    for (std::size_t i; (i = next++) < n;) {
+      const BatchItem& it = items[i];
+      BatchResult& res = batch.results[i];
+      try {
+        decode_item(it, compare_words, decoders, res);
+        std::lock_guard<std::mutex> lock(mutex);
+        OutputSet outputs;
+        write(outputs, it, res.r);
+        outputs.commit();
+        batch.report(i);
+      } catch (const std::exception& e) {
+        const std::string m = batch_error(e, it);
+        std::lock_guard<std::mutex> lock(mutex);
+        res.error = m;
+        batch.report(i);
+      }
+    }
+  };
+  {
+    std::vector<std::thread> threads;
+    for (std::size_t k = 1; k < batch.jobs; ++k) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+  }
+  progress_done();
+  batch.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return batch.summary(json);
+}
+}  // namespace
+
+namespace {
+/// The options of coart align.
+struct AlignArgs {
+  SpeechInput in;
+  std::string out, compare;
+  bool json = false;
+  std::string ext = ".TextGrid";
+  bool compare_words = false;
+};
+
+void add_align_options(CLI::App* cmd, AlignArgs& a) {
+  a.in.add(cmd);
+  cmd->add_option("-o,--output", a.out,
+                  "Phones to write: .TextGrid (words and phones tiers), .lab (start end phone) or "
+                  ".json; several recordings: a folder (STEM.TextGrid each, see --ext)");
+  cmd->add_option("--compare", a.compare,
+                  "Reference alignment (TextGrid or label file): print phone error rate and "
+                  "boundary accuracy against it; several recordings: a folder of STEM.TextGrid "
+                  "or STEM.lab")
+      ->check(CLI::ExistingPath);
+  cmd->add_flag("--compare-words", a.compare_words,
+                "Several recordings: compare word boundaries with the references' words (their "
+                "words tier, or a label file of words; sil and sp are silence)");
+  cmd->add_option("--ext", a.ext,
+                  "Several recordings: the outputs' format, .TextGrid, .lab or .json")
+      ->capture_default_str();
+  cmd->add_flag("--json", a.json, "Print the summary as JSON");
+}
+
+/// Several recordings: each one's phones written into the -o folder.
+int align_batch(const AlignArgs& a) {
+  const std::string e = lower_extension("x" + a.ext);
+  if (e != ".textgrid" && e != ".lab" && e != ".json")
+    throw OptionError("--ext " + a.ext + ": unknown phone format (use .TextGrid, .lab or .json)");
+  if (!a.compare.empty() && !fs::is_directory(a.compare))
+    throw OptionError("--compare " + a.compare + ": several recordings compare with a folder");
+  auto items = a.in.gather(a.out, a.ext, "", "", a.compare);
+  make_output_folder(a.out, "-o");
+  return run_batch(
+      a.in, std::move(items),
+      [](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
+        write_phones(o, it.output, r);
+      },
+      a.compare_words, a.json, "aligned");
+}
+
+/// One recording: the options it takes checked before any work.
+void check_align_one(const AlignArgs& a) {
+  if (a.compare_words) throw OptionError("--compare-words: for several recordings");
+  if (!a.compare.empty() && fs::is_directory(a.compare))
+    throw OptionError("--compare " + a.compare + ": a folder, for several recordings");
+  if (a.out.empty() && a.compare.empty())
+    throw OptionError("align: give -o PHONES (.TextGrid, .lab, .json) and/or --compare REF");
+  if (!a.out.empty()) {
+    const std::string e = lower_extension(a.out);
+    if (e != ".textgrid" && e != ".lab" && e != ".json")
+      throw OptionError("-o " + a.out + ": unknown phone format (use .TextGrid, .lab or .json)");
+  }
+  check_outputs_distinct({a.in.audio[0], a.in.transcript, a.compare}, {a.out});
+}
+
+/// The summary of one recording printed: what was found, how fast, and against --compare.
+void print_align_one(const AlignArgs& a, const AudioAlignment& r, double seconds,
+                     const nlohmann::json& s) {
+  std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.1fx real time)%s%s\n",
+              r.recognized ? "recognized" : "aligned", a.in.audio[0].c_str(), r.phones.size(),
+              r.words.size(), r.duration, seconds, seconds > 0 ? r.duration / seconds : 0,
+              a.out.empty() ? "" : "; wrote ", a.out.c_str());
+  if (!a.compare.empty()) {
+    const auto& c = s["compare"];
+    std::printf(
+        "against %s: phone error rate %.1f%% (%zu reference phones), %zu boundaries of matched "
+        "phones: median %.1f ms, %.1f%% within 20 ms, %.1f%% within 50 ms, bias %+.1f ms\n",
+        a.compare.c_str(), 100 * c["phone_error_rate"].get<double>(),
+        c["reference_phones"].get<std::size_t>(), c["boundaries"].get<std::size_t>(),
+        c["median_ms"].get<double>(), 100 * c["within_20ms"].get<double>(),
+        100 * c["within_50ms"].get<double>(), c["bias_ms"].get<double>());
+  }
+}
+
+/// One recording: its phones written to -o and compared with --compare.
+int align_one(const AlignArgs& a) {
+  check_align_one(a);
+  double seconds = 0;
+  const AudioAlignment r = a.in.run(&seconds);
+  OutputSet outputs;
+  if (!a.out.empty()) write_phones(outputs, a.out, r);
+  outputs.commit();
+  nlohmann::json s{{"speech", a.in.audio[0]},
+                   {"mode", r.recognized ? "recognized" : "aligned"},
+                   {"duration", r.duration},
+                   {"phones", r.phones.size()},
+                   {"words", r.words.size()},
+                   {"seconds", seconds},
+                   {"real_time_factor", seconds > 0 ? r.duration / seconds : 0}};
+  if (!a.out.empty()) s["output"] = a.out;
+  if (!a.compare.empty()) {
+    const PhoneSequence ref = read_alignment(a.compare);
+    const AlignmentComparison c = compare_alignments(ref, r.phones);
+    s["compare"] = comparison_json(c, false);
+    s["compare"]["reference"] = a.compare;
+  }
+  if (a.json) {
+    std::cout << dump_json(s, 2) << "\n";
+    return 0;
+  }
+  print_align_one(a, r, seconds, s);
+  return 0;
+}
+
+/// The options of coart animate.
+struct AnimateArgs {
+  SpeechInput in;
+  std::string model, out;
+  OutputOptions output;
+  std::string phones_out;
+  bool json = false;
+  SynthJob job;
+  std::string ext = ".glb";
+  std::function<void()> articulation;  ///< fills job's articulation after parsing
+};
+
+void add_animate_options(CLI::App* cmd, AnimateArgs& a) {
+  a.in.add(cmd);
+  cmd->add_option("--model", a.model, "Model file (.coart; default: the bundled model)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--keys", a.job.keys, "Key shapes: model, means, or a key-set JSON file")
+      ->capture_default_str();
+  cmd->add_option("--fps", a.job.fps, "Frames per second")
+      ->check(finite_range(1.0, 1000.0))
+      ->capture_default_str();
+  add_max_frames(cmd, a.job);
+  cmd->add_option("-o,--output", a.out,
+                  "Animation: .glb (the rig, animated; starts with the audio), .json, .csv, or "
+                  ".tsv, .xml or .dat (mouth cues); several recordings: a folder (STEM.glb each, "
+                  "see --ext)")
+      ->required();
+  add_output_options(cmd, a.output);
+  cmd->add_option("--phones", a.phones_out,
+                  "Also write the timed phones (.TextGrid, .lab, .json); several recordings: a "
+                  "folder (STEM.TextGrid each)");
+  cmd->add_option(
+         "--ext", a.ext,
+         "Several recordings: the animations' format, .glb, .json, .csv, .tsv, .xml or .dat")
+      ->capture_default_str();
+  a.articulation = add_articulation_options(cmd, a.job);
+  cmd->add_flag("--json", a.json, "Print the summary as JSON");
+}
+
+/// Several recordings: each one's animation (and phones) written into the folders.
+int animate_batch(AnimateArgs& a) {
+  check_output_format("x" + a.ext, a.output);
+  auto items = a.in.gather(a.out, a.ext, a.phones_out, ".TextGrid", "");
+  make_output_folder(a.out, "-o");
+  if (!a.phones_out.empty()) make_output_folder(a.phones_out, "--phones");
+  a.job.load_model(a.model);
+  return run_batch(
+      a.in, std::move(items),
+      [&a](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
+        a.job.phones = r.phones;
+        const SynthResult sr = run_synth(a.job);
+        OutputOptions oo = a.output;
+        oo.sound_file = it.audio;
+        write_animation(o, it.output, sr, oo);
+        if (!it.phones_output.empty()) write_phones(o, it.phones_output, r);
+      },
+      false, a.json, "animated");
+}
+
+/// One recording: its animation (and phones) written, both or neither.
+int animate_one(AnimateArgs& a) {
+  check_output_format(a.out, a.output);
+  a.output.sound_file = a.in.audio[0];
+  check_outputs_distinct({a.in.audio[0], a.in.transcript, a.model, a.job.keys, a.output.rig,
+                          a.output.target_map, a.output.head_motion},
+                         {a.out, a.phones_out});
+  a.job.load_model(a.model);
+  const AudioAlignment r = a.in.run();
+  a.job.phones = r.phones;
+  const SynthResult sr = run_synth(a.job);
+  OutputSet outputs;  // both or neither
+  nlohmann::json s = sr.summary;
+  s.update(write_animation(outputs, a.out, sr, a.output));
+  if (!a.phones_out.empty()) write_phones(outputs, a.phones_out, r);
+  outputs.commit();
+  s["output"] = a.out;
+  s["speech"] = a.in.audio[0];
+  s["mode"] = r.recognized ? "recognized" : "aligned";
+  s["duration"] = r.duration;
+  if (a.json) {
+    std::cout << dump_json(s, 2) << "\n";
+    return 0;
+  }
+  std::printf("%s %s: %zu phones, %.2f s; wrote %s (%zu frames at %g fps)\n",
+              r.recognized ? "recognized" : "aligned", a.in.audio[0].c_str(), r.phones.size(),
+              r.duration, a.out.c_str(), s["frames"].get<std::size_t>(), a.job.fps);
+  return 0;
 }
 }  // namespace
 
@@ -525,97 +790,13 @@ Action add_align(CLI::App& app) {
       "align",
       "Time the phones of a speech recording: forced alignment of its text, or phone "
       "recognition without one");
-  auto in = std::make_shared<SpeechInput>();
-  auto out = std::make_shared<std::string>();
-  auto compare = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
-  auto ext = std::make_shared<std::string>(".TextGrid");
-  auto compare_words = std::make_shared<bool>(false);
-  in->add(cmd);
-  cmd->add_option("-o,--output", *out,
-                  "Phones to write: .TextGrid (words and phones tiers), .lab (start end phone) or "
-                  ".json; several recordings: a folder (STEM.TextGrid each, see --ext)");
-  cmd->add_option("--compare", *compare,
-                  "Reference alignment (TextGrid or label file): print phone error rate and "
-                  "boundary accuracy against it; several recordings: a folder of STEM.TextGrid "
-                  "or STEM.lab")
-      ->check(CLI::ExistingPath);
-  cmd->add_flag("--compare-words", *compare_words,
-                "Several recordings: compare word boundaries with the references' words (their "
-                "words tier, or a label file of words; sil and sp are silence)");
-  cmd->add_option("--ext", *ext,
-                  "Several recordings: the outputs' format, .TextGrid, .lab or .json")
-      ->capture_default_str();
-  cmd->add_flag("--json", *json, "Print the summary as JSON");
+  auto a = std::make_shared<AlignArgs>();
+  add_align_options(cmd, *a);
   return [=]() {
     if (!cmd->parsed()) return -1;
-    if (in->audio.empty() && in->list.empty())
+    if (a->in.audio.empty() && a->in.list.empty())
       throw OptionError("align: give a speech recording (or several, a folder, or --list FILE)");
-    if (in->batch()) {
-      const std::string e = lower_extension("x" + *ext);
-      if (e != ".textgrid" && e != ".lab" && e != ".json")
-        throw OptionError("--ext " + *ext +
-                          ": unknown phone format (use .TextGrid, .lab or .json)");
-      if (!compare->empty() && !std::filesystem::is_directory(*compare))
-        throw OptionError("--compare " + *compare + ": several recordings compare with a folder");
-      auto items = in->gather(*out, *ext, "", "", *compare);
-      make_output_folder(*out, "-o");
-      return run_batch(
-          *in, std::move(items),
-          [](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
-            write_phones(o, it.output, r);
-          },
-          *compare_words, *json, "aligned");
-    }
-    if (*compare_words) throw OptionError("--compare-words: for several recordings");
-    if (!compare->empty() && std::filesystem::is_directory(*compare))
-      throw OptionError("--compare " + *compare + ": a folder, for several recordings");
-    if (out->empty() && compare->empty())
-      throw OptionError("align: give -o PHONES (.TextGrid, .lab, .json) and/or --compare REF");
-    if (!out->empty()) {
-      const std::string e = lower_extension(*out);
-      if (e != ".textgrid" && e != ".lab" && e != ".json")
-        throw OptionError("-o " + *out + ": unknown phone format (use .TextGrid, .lab or .json)");
-    }
-    check_outputs_distinct({in->audio[0], in->transcript, *compare}, {*out});
-    double seconds = 0;
-    const AudioAlignment r = in->run(&seconds);
-    OutputSet outputs;
-    if (!out->empty()) write_phones(outputs, *out, r);
-    outputs.commit();
-    nlohmann::json s{{"speech", in->audio[0]},
-                     {"mode", r.recognized ? "recognized" : "aligned"},
-                     {"duration", r.duration},
-                     {"phones", r.phones.size()},
-                     {"words", r.words.size()},
-                     {"seconds", seconds},
-                     {"real_time_factor", seconds > 0 ? r.duration / seconds : 0}};
-    if (!out->empty()) s["output"] = *out;
-    if (!compare->empty()) {
-      const PhoneSequence ref = read_alignment(*compare);
-      const AlignmentComparison c = compare_alignments(ref, r.phones);
-      s["compare"] = comparison_json(c, false);
-      s["compare"]["reference"] = *compare;
-    }
-    if (*json) {
-      std::cout << dump_json(s, 2) << "\n";
-      return 0;
-    }
-    std::printf("%s %s: %zu phones, %zu words, %.2f s of audio in %.2f s (%.1fx real time)%s%s\n",
-                r.recognized ? "recognized" : "aligned", in->audio[0].c_str(), r.phones.size(),
-                r.words.size(), r.duration, seconds, seconds > 0 ? r.duration / seconds : 0,
-                out->empty() ? "" : "; wrote ", out->c_str());
-    if (!compare->empty()) {
-      const auto& c = s["compare"];
-      std::printf(
-          "against %s: phone error rate %.1f%% (%zu reference phones), %zu boundaries of matched "
-          "phones: median %.1f ms, %.1f%% within 20 ms, %.1f%% within 50 ms, bias %+.1f ms\n",
-          compare->c_str(), 100 * c["phone_error_rate"].get<double>(),
-          c["reference_phones"].get<std::size_t>(), c["boundaries"].get<std::size_t>(),
-          c["median_ms"].get<double>(), 100 * c["within_20ms"].get<double>(),
-          100 * c["within_50ms"].get<double>(), c["bias_ms"].get<double>());
-    }
-    return 0;
+    return a->in.batch() ? align_batch(*a) : align_one(*a);
   };
 }
 
@@ -624,87 +805,14 @@ Action add_animate(CLI::App& app) {
       "animate",
       "Animate the mouth from a speech recording: align (or recognize) its phones, "
       "then synthesize as coart synth does");
-  auto in = std::make_shared<SpeechInput>();
-  auto model = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto output = std::make_shared<OutputOptions>();
-  auto phones_out = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
-  auto job = std::make_shared<SynthJob>();
-  in->add(cmd);
-  cmd->add_option("--model", *model, "Model file (.coart; default: the bundled model)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--keys", job->keys, "Key shapes: model, means, or a key-set JSON file")
-      ->capture_default_str();
-  cmd->add_option("--fps", job->fps, "Frames per second")
-      ->check(finite_range(1.0, 1000.0))
-      ->capture_default_str();
-  add_max_frames(cmd, *job);
-  auto ext = std::make_shared<std::string>(".glb");
-  cmd->add_option("-o,--output", *out,
-                  "Animation: .glb (the rig, animated; starts with the audio), .json, .csv, or "
-                  ".tsv, .xml or .dat (mouth cues); several recordings: a folder (STEM.glb each, "
-                  "see --ext)")
-      ->required();
-  add_output_options(cmd, *output);
-  cmd->add_option("--phones", *phones_out,
-                  "Also write the timed phones (.TextGrid, .lab, .json); several recordings: a "
-                  "folder (STEM.TextGrid each)");
-  cmd->add_option(
-         "--ext", *ext,
-         "Several recordings: the animations' format, .glb, .json, .csv, .tsv, .xml or .dat")
-      ->capture_default_str();
-  const auto articulation = add_articulation_options(cmd, *job);
-  cmd->add_flag("--json", *json, "Print the summary as JSON");
+  auto a = std::make_shared<AnimateArgs>();
+  add_animate_options(cmd, *a);
   return [=]() {
     if (!cmd->parsed()) return -1;
-    articulation();
-    if (in->audio.empty() && in->list.empty())
+    a->articulation();
+    if (a->in.audio.empty() && a->in.list.empty())
       throw OptionError("animate: give a speech recording (or several, a folder, or --list FILE)");
-    if (in->batch()) {
-      check_output_format("x" + *ext, *output);
-      auto items = in->gather(*out, *ext, *phones_out, ".TextGrid", "");
-      make_output_folder(*out, "-o");
-      if (!phones_out->empty()) make_output_folder(*phones_out, "--phones");
-      job->load_model(*model);
-      return run_batch(
-          *in, std::move(items),
-          [job, output](OutputSet& o, const BatchItem& it, const AudioAlignment& r) {
-            job->phones = r.phones;
-            const SynthResult sr = run_synth(*job);
-            OutputOptions oo = *output;
-            oo.sound_file = it.audio;
-            write_animation(o, it.output, sr, oo);
-            if (!it.phones_output.empty()) write_phones(o, it.phones_output, r);
-          },
-          false, *json, "animated");
-    }
-    check_output_format(*out, *output);
-    output->sound_file = in->audio[0];
-    check_outputs_distinct({in->audio[0], in->transcript, *model, job->keys, output->rig,
-                            output->target_map, output->head_motion},
-                           {*out, *phones_out});
-    job->load_model(*model);
-    const AudioAlignment r = in->run();
-    job->phones = r.phones;
-    const SynthResult sr = run_synth(*job);
-    OutputSet outputs;  // both or neither
-    nlohmann::json s = sr.summary;
-    s.update(write_animation(outputs, *out, sr, *output));
-    if (!phones_out->empty()) write_phones(outputs, *phones_out, r);
-    outputs.commit();
-    s["output"] = *out;
-    s["speech"] = in->audio[0];
-    s["mode"] = r.recognized ? "recognized" : "aligned";
-    s["duration"] = r.duration;
-    if (*json) {
-      std::cout << dump_json(s, 2) << "\n";
-      return 0;
-    }
-    std::printf("%s %s: %zu phones, %.2f s; wrote %s (%zu frames at %g fps)\n",
-                r.recognized ? "recognized" : "aligned", in->audio[0].c_str(), r.phones.size(),
-                r.duration, out->c_str(), s["frames"].get<std::size_t>(), job->fps);
-    return 0;
+    return a->in.batch() ? animate_batch(*a) : animate_one(*a);
   };
 }
 
