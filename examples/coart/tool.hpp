@@ -260,6 +260,9 @@ void add_output_options(CLI::App* cmd, OutputOptions& o);
 void check_output_format(const std::string& path, const OutputOptions& o);
 /// Add --max-frames (the longest animation synthesized) to a command that synthesizes.
 void add_max_frames(CLI::App* cmd, SynthJob& job);
+/// The lag of synth's and live's --lag: seconds (|lag| <= 5) added to the phone midpoints, or
+/// "model" for the model's training lag; OptionError for anything else.
+void set_lag(SynthJob& job, const std::string& lag);
 /// Dispatch on the model file's order and degree; write .csv or .json.
 SynthResult run_synth(const SynthJob& job);
 /// The key set run_synth plans the n-gram curves with (the job's keys, articulation, distinct

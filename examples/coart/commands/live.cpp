@@ -226,6 +226,133 @@ void put_line(const std::string& line) {
                   std::string("cannot write: ") + (errno ? std::strerror(errno) : "write failed"));
 }
 
+/// The frames of a live run, each written as one line as soon as it comes (put_line): JSON lines
+/// after a header line of the rate and channels, or Live Link Face CSV after its header; each
+/// frame's latency from the arrival of its audio measured.
+class FrameLines {
+ public:
+  FrameLines(const LiveJob& job, const KeySet& keys, double fps, Arrivals& arrivals)
+      : channels_(keys.channels), fps_(fps), arrivals_(arrivals) {
+    if (job.format != "livelink") return;
+    std::vector<std::string> dropped;
+    rows_ = std::make_unique<LiveLinkFaceRows>(keys.channels, job.model_path, 60, &dropped);
+    if (!dropped.empty())
+      std::fprintf(stderr, "coart: note: %zu channels are no Live Link Face column\n",
+                   dropped.size());
+  }
+
+  void operator()(double t, const Eigen::VectorXd& f) {
+    line_.clear();
+    if (!header_) {
+      header_ = true;
+      if (rows_) {
+        line_ = rows_->header();
+      } else {
+        nlohmann::json h{{"rate", fps_}, {"channels", channels_}};
+        line_ = h.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+      }
+    }
+    if (rows_)
+      rows_->append_row(
+          line_, t, [&](Eigen::Index c) { return f[c]; }, frame_);
+    else
+      append_json_line(t, f);
+    put_line(line_);
+    ++frame_;
+    latency_.add(std::chrono::duration<double>(Clock::now() - arrivals_.of(t)).count());
+  }
+
+  const LatencyStats& latency() const { return latency_; }
+
+ private:
+  /// {"time":T,"values":[...]} and a newline.
+  void append_json_line(double t, const Eigen::VectorXd& f) {
+    line_ += "{\"time\":";
+    detail::append_number(line_, t);
+    line_ += ",\"values\":[";
+    for (Eigen::Index c = 0; c < f.size(); ++c) {
+      if (c) line_ += ',';
+      // as the JSON files: a blend's far tail (3e-25) is 0
+      const double v = f[c];
+      detail::append_number(line_, std::isfinite(v) && std::abs(v) >= 1e-6 ? v : 0.0);
+    }
+    line_ += "]}\n";
+  }
+
+  const std::vector<std::string>& channels_;
+  double fps_;
+  Arrivals& arrivals_;
+  std::unique_ptr<LiveLinkFaceRows> rows_;
+  LatencyStats latency_;
+  std::string line_;
+  bool header_ = false;
+  std::size_t frame_ = 0;
+};
+
+/// The live options of the job, with the model's training lag for --lag model.
+LiveOptions live_options(const LiveJob& job, double model_lag) {
+  LiveOptions lo = job.live;
+  lo.speech.stream_ci_phones = !job.triphones;
+  lo.fps = job.fps;
+  lo.sample_lag = job.lag_from_model ? model_lag : job.lag;
+  return lo;
+}
+
+/// Feed the audio to `live` a chunk at a time: standard input (`in`) as it arrives, or the
+/// recording `played` at the pace it plays (as fast as it is processed with --fast), each
+/// chunk's arrival noted. Returns the samples fed.
+template <class M>
+std::size_t feed_live(const LiveJob& job, StdinPcm* in, const Audio& played, LiveAnimator<M>& live,
+                      Arrivals& arrivals, FrameLines& lines) {
+  const auto chunk = static_cast<std::size_t>(std::max(1.0, std::round(job.chunk * live_rate)));
+  std::vector<float> samples;
+  std::size_t fed = 0;
+  const Clock::time_point start = Clock::now();
+  if (in) {
+    while (in->next(samples, chunk)) {
+      fed += samples.size();
+      arrivals.add(fed, Clock::now());
+      live.feed(samples.data(), samples.size(), lines);
+    }
+    return fed;
+  }
+  for (std::size_t at = 0; at < played.samples.size(); at += chunk) {
+    const std::size_t n = std::min(chunk, played.samples.size() - at);
+    fed = at + n;
+    if (!job.fast)  // the chunk's last sample plays at its time
+      std::this_thread::sleep_until(
+          start + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(static_cast<double>(fed) / live_rate)));
+    arrivals.add(fed, Clock::now());
+    live.feed(played.samples.data() + at, n, lines);
+  }
+  return fed;
+}
+
+/// On exit, on stderr: the latency (--latency) and the phones against the reference (--compare).
+template <class M>
+void report_live(const LiveJob& job, const LiveAnimator<M>& live, const LatencyStats& latency,
+                 double fps, const std::optional<PhoneSequence>& reference) {
+  if (job.latency) {
+    std::fprintf(stderr,
+                 "coart live: %zu frames at %g fps, %zu phones, %.2f s of audio; latency (audio "
+                 "in to frame out) median %.3f s, 95th percentile %.3f s, max %.3f s%s\n",
+                 latency.size(), fps, live.phones().size(), live.fed(), latency.median(),
+                 latency.quantile(0.95), latency.max(),
+                 job.fast ? " (--fast: not paced, not real time)" : "");
+  }
+  if (reference) {
+    PhoneSequence streamed;
+    streamed.phones = live.phones();
+    const AlignmentComparison c = compare_alignments(*reference, streamed);
+    std::fprintf(stderr,
+                 "coart live: against %s: phone error rate %.1f%% (%zu reference phones), "
+                 "%zu boundaries of matched phones: median %.1f ms, %.1f%% within 50 ms\n",
+                 job.compare.c_str(), 100 * c.phone_error_rate(), c.reference_phones,
+                 c.errors.size(), 1e3 * c.median(), 100 * c.within(0.05));
+  }
+}
+
 int run_live(LiveJob& job) {
   // the audio: checked (and a file read) before any output
   std::unique_ptr<StdinPcm> in;
@@ -241,98 +368,15 @@ int run_live(LiveJob& job) {
   return visit_model_file(job.model_bytes, job.model_path, [&]<class M>(const M& m) {
     require_phone_set(m.info.phones, PhoneSet::arpabet(), "ARPAbet", Location{job.model_path});
     const KeySet keys = planned_key_set(m.info, job);
-    LiveOptions lo = job.live;
-    lo.speech.stream_ci_phones = !job.triphones;
-    lo.fps = job.fps;
-    lo.sample_lag = job.lag_from_model ? m.info.lag : job.lag;
+    const LiveOptions lo = live_options(job, m.info.lag);
     LiveAnimator<M> live(m, keys, lo);
-    std::unique_ptr<LiveLinkFaceRows> rows;
-    if (job.format == "livelink") {
-      std::vector<std::string> dropped;
-      rows = std::make_unique<LiveLinkFaceRows>(keys.channels, job.model_path, 60, &dropped);
-      if (!dropped.empty())
-        std::fprintf(stderr, "coart: note: %zu channels are no Live Link Face column\n",
-                     dropped.size());
-    }
     Arrivals arrivals;
-    LatencyStats latency;
-    std::string line;
-    bool header = false;
-    std::size_t frame = 0;
-    auto sink = [&](double t, const Eigen::VectorXd& f) {
-      line.clear();
-      if (!header) {
-        header = true;
-        if (rows) {
-          line = rows->header();
-        } else {
-          nlohmann::json h{{"rate", lo.fps}, {"channels", keys.channels}};
-          line = h.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-        }
-      }
-      if (rows) {
-        rows->append_row(
-            line, t, [&](Eigen::Index c) { return f[c]; }, frame);
-      } else {
-        line += "{\"time\":";
-        detail::append_number(line, t);
-        line += ",\"values\":[";
-        for (Eigen::Index c = 0; c < f.size(); ++c) {
-          if (c) line += ',';
-          // as the JSON files: a blend's far tail (3e-25) is 0
-          const double v = f[c];
-          detail::append_number(line, std::isfinite(v) && std::abs(v) >= 1e-6 ? v : 0.0);
-        }
-        line += "]}\n";
-      }
-      put_line(line);
-      ++frame;
-      latency.add(std::chrono::duration<double>(Clock::now() - arrivals.of(t)).count());
-    };
-    const auto chunk = static_cast<std::size_t>(std::max(1.0, std::round(job.chunk * live_rate)));
-    std::vector<float> samples;
-    std::size_t fed = 0;
-    const Clock::time_point start = Clock::now();
-    if (in) {
-      while (in->next(samples, chunk)) {
-        fed += samples.size();
-        arrivals.add(fed, Clock::now());
-        live.feed(samples.data(), samples.size(), sink);
-      }
-    } else {
-      for (std::size_t at = 0; at < played.samples.size(); at += chunk) {
-        const std::size_t n = std::min(chunk, played.samples.size() - at);
-        fed = at + n;
-        if (!job.fast)  // the chunk's last sample plays at its time
-          std::this_thread::sleep_until(
-              start + std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>(static_cast<double>(fed) / live_rate)));
-        arrivals.add(fed, Clock::now());
-        live.feed(played.samples.data() + at, n, sink);
-      }
-    }
-    if (fed == 0)
+    FrameLines lines(job, keys, lo.fps, arrivals);
+    if (feed_live(job, in.get(), played, live, arrivals, lines) == 0)
       throw IoError(Location{"standard input"},
                     "no audio (expected raw 16 kHz mono 16-bit little-endian PCM)");
-    live.finish(sink);
-    if (job.latency) {
-      std::fprintf(stderr,
-                   "coart live: %zu frames at %g fps, %zu phones, %.2f s of audio; latency (audio "
-                   "in to frame out) median %.3f s, 95th percentile %.3f s, max %.3f s%s\n",
-                   latency.size(), lo.fps, live.phones().size(), live.fed(), latency.median(),
-                   latency.quantile(0.95), latency.max(),
-                   job.fast ? " (--fast: not paced, not real time)" : "");
-    }
-    if (reference) {
-      PhoneSequence streamed;
-      streamed.phones = live.phones();
-      const AlignmentComparison c = compare_alignments(*reference, streamed);
-      std::fprintf(stderr,
-                   "coart live: against %s: phone error rate %.1f%% (%zu reference phones), "
-                   "%zu boundaries of matched phones: median %.1f ms, %.1f%% within 50 ms\n",
-                   job.compare.c_str(), 100 * c.phone_error_rate(), c.reference_phones,
-                   c.errors.size(), 1e3 * c.median(), 100 * c.within(0.05));
-    }
+    live.finish(lines);
+    report_live(job, live, lines.latency(), lo.fps, reference);
     return 0;
   });
 }
@@ -403,10 +447,7 @@ Action add_live(CLI::App& app) {
                                   "': give '-' for standard input, or --play FILE for a file");
     if (job->fast && job->play.empty())
       throw OptionError("live: --fast is for --play FILE (standard input comes at its own pace)");
-    if (*lag == "model")
-      job->lag_from_model = true;
-    else if (!try_parse_double(*lag, job->lag) || std::abs(job->lag) > 5)
-      throw OptionError("--lag '" + *lag + "': expected seconds (|lag| <= 5) or 'model'");
+    set_lag(*job, *lag);
     return run_live(*job);
   };
 }

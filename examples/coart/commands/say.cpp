@@ -284,117 +284,146 @@ Speech festival_say(const std::string& text, const SayFolder& dir, const std::st
   write_file_atomically((dir / "speech.segs").string(), segs);
   return speech;
 }
+
+/// The options of coart say.
+struct SayArgs {
+  std::string text, model, out, wav, csv;
+  OutputOptions output;
+  std::string voice;
+  bool json = false;
+  SynthJob job;
+  const CLI::Option* out_option = nullptr;
+  const CLI::Option* voice_option = nullptr;
+  std::function<void()> articulation;  ///< fills job's articulation after parsing
+};
+
+void add_say_options(CLI::App* cmd, SayArgs& a) {
+  cmd->add_option("text", a.text, "What to say (required but with --voice list)");
+  a.out_option = cmd->add_option(
+      "-o,--output", a.out,
+      "Animation: .glb (the rig, animated), .json, .csv, or .tsv, .xml or .dat (mouth cues)");
+  cmd->add_option("--wav", a.wav, "Write the speech here (in sync with the animation)");
+  cmd->add_option("--csv", a.csv, "Also write the curves as CSV");
+  cmd->add_option("--model", a.model, "Model file (default: the bundled model)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--keys", a.job.keys, "Key shapes: model, means, or a key-set JSON file")
+      ->capture_default_str();
+  add_output_options(cmd, a.output);
+  cmd->add_option("--fps", a.job.fps, "Frames per second")
+      ->check(finite_range(1.0, 1000.0))
+      ->capture_default_str();
+  add_max_frames(cmd, a.job);
+  a.voice_option =
+      cmd->add_option("--voice", a.voice,
+                      "Festival voice, one of those installed (default: cmu_us_slt_arctic_hts, "
+                      "Debian's festvox-us-slt-hts, when installed, else kal_diphone); --voice "
+                      "alone or --voice list lists those installed")
+          ->expected(0, 1);
+  a.articulation = add_articulation_options(cmd, a.job);
+  cmd->add_flag("--json", a.json, "Print the summary as JSON");
+}
+
+/// --voice list: the voices installed, and the default among them.
+int list_voices(bool json) {
+  const SayFolder tmp;
+  if (!have_command("festival"))
+    throw OptionError(
+        "coart say needs Festival: install the Debian packages festival and "
+        "festvox-us-slt-hts (scripts/setup does)");
+  const std::vector<std::string> voices = installed_voices(tmp);
+  const std::string chosen = default_voice(voices);
+  if (json) {
+    std::cout << dump_json({{"voices", voices}, {"default", chosen}}, 2) << "\n";
+    return 0;
+  }
+  std::printf("Festival voices installed (--voice NAME):\n");
+  for (const auto& v : voices) std::printf("  %s%s\n", v.c_str(), v == chosen ? "  (default)" : "");
+  if (voices.empty()) std::printf("  none: install festvox-us-slt-hts\n");
+  return 0;
+}
+
+/// The outputs checked before Festival speaks; returns the options of --csv: curves (or Live
+/// Link Face), never cues, without -o's DAT options or the rig's target map.
+OutputOptions check_say_outputs(SayArgs& a) {
+  check_output_format(a.out, a.output);
+  a.output.sound_file = a.wav;
+  OutputOptions csv_output = a.output;
+  if (csv_output.format == "rhubarb") csv_output.format = "auto";
+  csv_output.dat_frame_rate = 0;  // the DAT options are -o's
+  csv_output.dat_preston_blair = false;
+  if (csv_output.format != "livelink") csv_output.head_motion.clear();
+  csv_output.target_map.clear();                           // the rig's, for -o .glb
+  if (!a.csv.empty() && lower_extension(a.csv) != ".csv")  // curves, never cues (.tsv)
+    throw OptionError("--csv " + a.csv + ": the curves are written as .csv");
+  if (!a.csv.empty()) check_output_format(a.csv, csv_output);
+  check_outputs_distinct(
+      {a.model, a.job.keys, a.output.rig, a.output.target_map, a.output.head_motion},
+      {a.out, a.csv, a.wav});
+  return csv_output;
+}
+
+/// The summary printed: what was said (a long text by its start), and what was written.
+void print_said(const SayArgs& a, const nlohmann::json& s, const std::string& voice_used) {
+  std::string said = a.text;
+  if (said.size() > 60) {
+    std::size_t cut = 57;  // not inside a UTF-8 sequence
+    while (cut > 0 && (static_cast<unsigned char>(said[cut]) & 0xC0) == 0x80) --cut;
+    said = said.substr(0, cut) + "...";
+  }
+  std::printf("said \"%s\" (%s): %zu phones, %.2f s; wrote %s (%zu frames at %g fps)%s%s%s%s\n",
+              said.c_str(), voice_used.c_str(), a.job.phones.size(), a.job.phones.end(),
+              a.out.c_str(), s["frames"].get<std::size_t>(), a.job.fps, a.wav.empty() ? "" : ", ",
+              a.wav.c_str(), a.csv.empty() ? "" : ", ", a.csv.c_str());
+}
+
+/// Speak the text with Festival, animate its phones, and write the animation, the curves and
+/// the speech: all three or none.
+int run_say(SayArgs& a) {
+  if (a.text.empty() && a.out_option->count() == 0)
+    throw OptionError("say: give the text to say and -o OUT (--voice list lists the voices)");
+  if (a.out_option->count() == 0) throw OptionError("say: give -o OUT, the animation to write");
+  a.articulation();
+  if (a.text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw OptionError("say: the text is empty");
+  const SayFolder tmp;
+  const OutputOptions csv_output = check_say_outputs(a);
+  progress("Festival: speaking");
+  std::string voice_used;
+  const Speech speech = festival_say(a.text, tmp, a.voice, &voice_used);
+  progress_done();
+  a.job.load_model(a.model);
+  a.job.phones = read_alignment((tmp / "speech.segs").string());
+  const SynthResult r = run_synth(a.job);
+  OutputSet outputs;  // all three or none
+  nlohmann::json s = r.summary;
+  s.update(write_animation(outputs, a.out, r, a.output));
+  if (!a.csv.empty()) write_animation(outputs, a.csv, r, csv_output);
+  if (!a.wav.empty()) outputs.add_written(a.wav, [&](std::FILE* f) { return speech.write_wav(f); });
+  outputs.commit();
+  s["output"] = a.out;
+  s["phones"] = a.job.phones.size();
+  s["duration"] = a.job.phones.end();
+  s["voice"] = voice_used;
+  s["sample_rate"] = speech.rate;
+  if (a.json) {
+    std::cout << dump_json(s, 2) << "\n";
+    return 0;
+  }
+  print_said(a, s, voice_used);
+  return 0;
+}
 }  // namespace
 
 Action add_say(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "say", "Speak TEXT with Festival and animate the mouth in sync (glTF, CSV, WAV)");
-  auto text = std::make_shared<std::string>();
-  auto model = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto wav = std::make_shared<std::string>();
-  auto csv = std::make_shared<std::string>();
-  auto output = std::make_shared<OutputOptions>();
-  auto voice = std::make_shared<std::string>();
-  auto json = std::make_shared<bool>(false);
-  auto job = std::make_shared<SynthJob>();
-  cmd->add_option("text", *text, "What to say (required but with --voice list)");
-  auto* out_option = cmd->add_option(
-      "-o,--output", *out,
-      "Animation: .glb (the rig, animated), .json, .csv, or .tsv, .xml or .dat (mouth cues)");
-  cmd->add_option("--wav", *wav, "Write the speech here (in sync with the animation)");
-  cmd->add_option("--csv", *csv, "Also write the curves as CSV");
-  cmd->add_option("--model", *model, "Model file (default: the bundled model)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--keys", job->keys, "Key shapes: model, means, or a key-set JSON file")
-      ->capture_default_str();
-  add_output_options(cmd, *output);
-  cmd->add_option("--fps", job->fps, "Frames per second")
-      ->check(finite_range(1.0, 1000.0))
-      ->capture_default_str();
-  add_max_frames(cmd, *job);
-  auto* voice_option =
-      cmd->add_option("--voice", *voice,
-                      "Festival voice, one of those installed (default: cmu_us_slt_arctic_hts, "
-                      "Debian's festvox-us-slt-hts, when installed, else kal_diphone); --voice "
-                      "alone or --voice list lists those installed")
-          ->expected(0, 1);
-  const auto articulation = add_articulation_options(cmd, *job);
-  cmd->add_flag("--json", *json, "Print the summary as JSON");
+  auto a = std::make_shared<SayArgs>();
+  add_say_options(cmd, *a);
   return [=]() {
     if (!cmd->parsed()) return -1;
-    if (voice_option->count() > 0 && (voice->empty() || *voice == "list")) {
-      const SayFolder tmp;
-      if (!have_command("festival"))
-        throw OptionError(
-            "coart say needs Festival: install the Debian packages festival and "
-            "festvox-us-slt-hts (scripts/setup does)");
-      const std::vector<std::string> voices = installed_voices(tmp);
-      const std::string chosen = default_voice(voices);
-      if (*json) {
-        std::cout << dump_json({{"voices", voices}, {"default", chosen}}, 2) << "\n";
-        return 0;
-      }
-      std::printf("Festival voices installed (--voice NAME):\n");
-      for (const auto& v : voices)
-        std::printf("  %s%s\n", v.c_str(), v == chosen ? "  (default)" : "");
-      if (voices.empty()) std::printf("  none: install festvox-us-slt-hts\n");
-      return 0;
-    }
-    if (text->empty() && out_option->count() == 0)
-      throw OptionError("say: give the text to say and -o OUT (--voice list lists the voices)");
-    if (out_option->count() == 0) throw OptionError("say: give -o OUT, the animation to write");
-    articulation();
-    if (text->find_first_not_of(" \t\r\n") == std::string::npos)
-      throw OptionError("say: the text is empty");
-    const SayFolder tmp;
-    check_output_format(*out, *output);
-    output->sound_file = *wav;
-    OutputOptions csv_output = *output;  // --csv: curves (or Live Link Face), never cues
-    if (csv_output.format == "rhubarb") csv_output.format = "auto";
-    csv_output.dat_frame_rate = 0;  // the DAT options are -o's
-    csv_output.dat_preston_blair = false;
-    if (csv_output.format != "livelink") csv_output.head_motion.clear();
-    csv_output.target_map.clear();                         // the rig's, for -o .glb
-    if (!csv->empty() && lower_extension(*csv) != ".csv")  // curves, never cues (.tsv)
-      throw OptionError("--csv " + *csv + ": the curves are written as .csv");
-    if (!csv->empty()) check_output_format(*csv, csv_output);
-    check_outputs_distinct(
-        {*model, job->keys, output->rig, output->target_map, output->head_motion},
-        {*out, *csv, *wav});
-    progress("Festival: speaking");
-    std::string voice_used;
-    const Speech speech = festival_say(*text, tmp, *voice, &voice_used);
-    progress_done();
-    job->load_model(*model);
-    job->phones = read_alignment((tmp / "speech.segs").string());
-    const SynthResult r = run_synth(*job);
-    OutputSet outputs;  // all three or none
-    nlohmann::json s = r.summary;
-    s.update(write_animation(outputs, *out, r, *output));
-    if (!csv->empty()) write_animation(outputs, *csv, r, csv_output);
-    if (!wav->empty()) outputs.add_written(*wav, [&](std::FILE* f) { return speech.write_wav(f); });
-    outputs.commit();
-    s["output"] = *out;
-    s["phones"] = job->phones.size();
-    s["duration"] = job->phones.end();
-    s["voice"] = voice_used;
-    s["sample_rate"] = speech.rate;
-    if (*json) {
-      std::cout << dump_json(s, 2) << "\n";
-      return 0;
-    }
-    std::string said = *text;  // a long text is shown by its start
-    if (said.size() > 60) {
-      std::size_t cut = 57;  // not inside a UTF-8 sequence
-      while (cut > 0 && (static_cast<unsigned char>(said[cut]) & 0xC0) == 0x80) --cut;
-      said = said.substr(0, cut) + "...";
-    }
-    std::printf("said \"%s\" (%s): %zu phones, %.2f s; wrote %s (%zu frames at %g fps)%s%s%s%s\n",
-                said.c_str(), voice_used.c_str(), job->phones.size(), job->phones.end(),
-                out->c_str(), s["frames"].get<std::size_t>(), job->fps, wav->empty() ? "" : ", ",
-                wav->c_str(), csv->empty() ? "" : ", ", csv->c_str());
-    return 0;
+    if (a->voice_option->count() > 0 && (a->voice.empty() || a->voice == "list"))
+      return list_voices(a->json);
+    return run_say(*a);
   };
 }
 

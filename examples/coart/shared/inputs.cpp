@@ -22,8 +22,9 @@
 
 namespace coart::tool {
 
-void add_input_options(CLI::App* cmd, InputOptions& o) {
-  o.cmd = cmd;
+namespace {
+/// The input pairs: --motion and --align, --list, --folder, --raw-landmarks and --range.
+void add_recording_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option(
       "--motion", o.motion,
       "Motion file (.json .csv .trc .c3d .ema .est .npy .npz); repeat, one per --align");
@@ -40,6 +41,10 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option(
       "--range", o.range,
       "START:END seconds of the input pair before it to use (alignment time), e.g. 0:39.9");
+}
+
+/// What the dataset is made of: the channels, the lag, the PCA subspace and the normalization.
+void add_dataset_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--channels", o.channels,
                   "Channel name patterns (default: ARKit mouth channels; expr*,jaw.* for FLAME)")
       ->capture_default_str();
@@ -68,6 +73,11 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_flag("--raw-pca", o.raw_pca,
                 "Choose the PCA subspace on the raw channels (default: channels of different "
                 "units, FLAME's jaw radians and expression coefficients, weigh the same)");
+}
+
+/// The learning recipe's fields: the n-gram order, shrinkage, the preset, the dominance blend,
+/// the gains, the default articulation and the context keys.
+void add_recipe_options(CLI::App* cmd, InputOptions& o) {
   cmd->add_option("--order", o.recipe.order, "Highest n-gram order, 2..4")
       ->check(finite_range(model_order_min, model_order_max))
       ->capture_default_str();
@@ -110,6 +120,14 @@ void add_input_options(CLI::App* cmd, InputOptions& o) {
                   "synthesis's default articulation aims at")
       ->check(finite_range(0.1, 2.0))
       ->capture_default_str();
+}
+}  // namespace
+
+void add_input_options(CLI::App* cmd, InputOptions& o) {
+  o.cmd = cmd;
+  add_recording_options(cmd, o);
+  add_dataset_options(cmd, o);
+  add_recipe_options(cmd, o);
 }
 
 namespace {

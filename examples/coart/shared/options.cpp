@@ -1,5 +1,5 @@
 // Options shared by the tool's commands: numeric validators, --range, --raw-landmarks,
-// --max-frames, and the articulation options of the commands that synthesize.
+// --max-frames, --lag, and the articulation options of the commands that synthesize.
 #include "tool.hpp"
 
 #include <CLI/CLI.hpp>
@@ -49,6 +49,13 @@ void add_max_frames(CLI::App* cmd, SynthJob& job) {
          "Refuse an animation of more frames (a guard against absurd phone times)")
       ->check(finite_range(1, 1e12))
       ->default_str(std::to_string(job.max_frames));
+}
+
+void set_lag(SynthJob& job, const std::string& lag) {
+  if (lag == "model")
+    job.lag_from_model = true;
+  else if (!try_parse_double(lag, job.lag) || std::abs(job.lag) > 5)
+    throw OptionError("--lag '" + lag + "': expected seconds (|lag| <= 5) or 'model'");
 }
 
 std::function<void()> add_articulation_options(CLI::App* cmd, SynthJob& job) {
