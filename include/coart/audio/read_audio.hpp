@@ -135,6 +135,61 @@ inline void check_audio(const Audio& a, const AudioOptions& o = {}) {
                                             " is below " + std::to_string(o.silence_peak) + ")");
 }
 
+namespace detail {
+/// The error for audio of `seconds`, longer than `max_duration`.
+inline ParseError audio_too_long(const std::string& path, double seconds, double max_duration) {
+  return ParseError(Location{path}, "audio of " + std::to_string(std::lround(seconds)) +
+                                        " s is longer than the limit of " +
+                                        std::to_string(std::lround(max_duration)) + " s");
+}
+
+/// Decode every frame of the open file `f`, each down-mixed to mono (the mean of its channels);
+/// more than `max_duration` seconds is refused as soon as decoding passes it.
+inline std::vector<float> read_mono(SNDFILE* f, const SF_INFO& info, const std::string& path,
+                                    double max_duration) {
+  const double max_frames = max_duration * info.samplerate;
+  const auto ch = static_cast<std::size_t>(info.channels);
+  std::vector<float> buf(4096 * ch);
+  std::vector<float> mono;
+  if (info.frames > 0 && info.frames < (sf_count_t(1) << 32))
+    mono.reserve(static_cast<std::size_t>(info.frames));
+  for (;;) {
+    const sf_count_t n = sf_readf_float(f, buf.data(), 4096);
+    if (n <= 0) break;
+    if (static_cast<double>(mono.size() + static_cast<std::size_t>(n)) > max_frames)
+      throw audio_too_long(
+          path, static_cast<double>(mono.size() + static_cast<std::size_t>(n)) / info.samplerate,
+          max_duration);
+    for (sf_count_t i = 0; i < n; ++i) {
+      float s = 0;
+      for (std::size_t c = 0; c < ch; ++c) s += buf[static_cast<std::size_t>(i) * ch + c];
+      mono.push_back(s / static_cast<float>(ch));
+    }
+  }
+  if (sf_error(f) != SF_ERR_NO_ERROR)
+    throw ParseError(Location{path},
+                     "audio data unreadable: " + detail::sndfile_reason(sf_strerror(f)));
+  return mono;
+}
+
+/// Whether libsndfile's log of the open file `f` says that its data chunk claims more than the
+/// file holds (a line "data : 70990 (should be 35473)").
+inline bool sndfile_data_short(SNDFILE* f) {
+  std::string log(4096, '\0');
+  sf_command(f, SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
+  log.resize(log.find('\0'));
+  bool short_data = false;
+  for (std::size_t at = log.find("data :"); at != std::string::npos;
+       at = log.find("data :", at + 1)) {
+    const auto eol = log.find('\n', at);
+    if (log.substr(at, eol == std::string::npos ? std::string::npos : eol - at).find("should be") !=
+        std::string::npos)
+      short_data = true;
+  }
+  return short_data;
+}
+}  // namespace detail
+
 /// Read an audio file, down-mix to mono, resample to options.rate. Throws ParseError naming the
 /// file for anything that is not usable speech audio.
 inline Audio read_audio(const std::string& path, const AudioOptions& options = {}) {
@@ -157,49 +212,14 @@ inline Audio read_audio(const std::string& path, const AudioOptions& options = {
   a.format = detail::sndfile_format_name(info.format) + ", " + std::to_string(info.samplerate) +
              " Hz, " + std::to_string(info.channels) +
              (info.channels == 1 ? " channel" : " channels");
-  const double max_frames = options.max_duration * info.samplerate;
-  auto too_long = [&](double seconds) {
-    return ParseError(Location{path}, "audio of " + std::to_string(std::lround(seconds)) +
-                                          " s is longer than the limit of " +
-                                          std::to_string(std::lround(options.max_duration)) + " s");
-  };
-  if (info.frames != SF_COUNT_MAX && static_cast<double>(info.frames) > max_frames)
-    throw too_long(static_cast<double>(info.frames) / info.samplerate);
-  const auto ch = static_cast<std::size_t>(info.channels);
-  std::vector<float> buf(4096 * ch);
-  std::vector<float> mono;
-  if (info.frames > 0 && info.frames < (sf_count_t(1) << 32))
-    mono.reserve(static_cast<std::size_t>(info.frames));
-  for (;;) {
-    const sf_count_t n = sf_readf_float(f.get(), buf.data(), 4096);
-    if (n <= 0) break;
-    if (static_cast<double>(mono.size() + static_cast<std::size_t>(n)) > max_frames)
-      throw too_long(static_cast<double>(mono.size() + static_cast<std::size_t>(n)) /
-                     info.samplerate);
-    for (sf_count_t i = 0; i < n; ++i) {
-      float s = 0;
-      for (std::size_t c = 0; c < ch; ++c) s += buf[static_cast<std::size_t>(i) * ch + c];
-      mono.push_back(s / static_cast<float>(ch));
-    }
-  }
-  if (sf_error(f.get()) != SF_ERR_NO_ERROR)
-    throw ParseError(Location{path},
-                     "audio data unreadable: " + detail::sndfile_reason(sf_strerror(f.get())));
-  // libsndfile reports a data chunk that claims more than the file holds in its log
-  std::string log(4096, '\0');
-  sf_command(f.get(), SFC_GET_LOG_INFO, log.data(), static_cast<int>(log.size()));
-  log.resize(log.find('\0'));
-  bool short_data = false;  // a line "data : 70990 (should be 35473)"
-  for (std::size_t at = log.find("data :"); at != std::string::npos;
-       at = log.find("data :", at + 1)) {
-    const auto eol = log.find('\n', at);
-    if (log.substr(at, eol == std::string::npos ? std::string::npos : eol - at).find("should be") !=
-        std::string::npos)
-      short_data = true;
-  }
+  if (info.frames != SF_COUNT_MAX &&
+      static_cast<double>(info.frames) > options.max_duration * info.samplerate)
+    throw detail::audio_too_long(path, static_cast<double>(info.frames) / info.samplerate,
+                                 options.max_duration);
+  std::vector<float> mono = detail::read_mono(f.get(), info, path, options.max_duration);
   if ((info.frames > 0 && info.frames != SF_COUNT_MAX &&
        static_cast<sf_count_t>(mono.size()) < info.frames) ||
-      short_data)
+      detail::sndfile_data_short(f.get()))
     throw ParseError(Location{path},
                      "audio is truncated: the header states more samples than the file holds (" +
                          std::to_string(mono.size()) + " read)");
