@@ -50,6 +50,23 @@ struct NgramEntry {
   }
 };
 
+namespace detail {
+/// The positions of `keys` in key order, of equal keys the last one only. Of the order only (not
+/// of the curves' degree), so the tables of every degree share one sort.
+template <int N>
+std::vector<std::uint32_t> last_of_each_key(const std::vector<NgramKey<N>>& keys) {
+  std::vector<std::uint32_t> order(keys.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+  std::vector<std::uint32_t> kept;
+  kept.reserve(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (i + 1 == order.size() || keys[order[i + 1]] != keys[order[i]]) kept.push_back(order[i]);
+  return kept;
+}
+}  // namespace detail
+
 template <int N, int D>
 class NgramTable {
  public:
@@ -87,13 +104,13 @@ class NgramTable {
   /// Replace the contents by `entries` in any order; of equal keys the last one stays (as a run
   /// of operator[] assignments would leave it).
   void assign(std::vector<value_type> entries) {
-    std::stable_sort(entries.begin(), entries.end(),
-                     [](const value_type& a, const value_type& b) { return a.first < b.first; });
+    std::vector<Key> keys;
+    keys.reserve(entries.size());
+    for (const auto& e : entries) keys.push_back(e.first);
+    const std::vector<std::uint32_t> kept = detail::last_of_each_key<N>(keys);
     entries_.clear();
-    entries_.reserve(entries.size());
-    for (std::size_t i = 0; i < entries.size(); ++i)
-      if (i + 1 == entries.size() || entries[i + 1].first != entries[i].first)
-        entries_.push_back(std::move(entries[i]));
+    entries_.reserve(kept.size());
+    for (const std::uint32_t i : kept) entries_.push_back(std::move(entries[i]));
     rebuild_index();
   }
   /// Room for n entries (no reallocation while appending up to n).

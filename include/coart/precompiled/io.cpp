@@ -1,8 +1,5 @@
-// coart::precompiled: the instantiations of the readers and writers, and of the model file's
-// untyped parts (model/model_file.hpp; core/precompiled.hpp).
+// coart::precompiled: the instantiations of the readers and writers (core/precompiled.hpp).
 #define COART_PRECOMPILED_IO
-
-#include <coart/model/model_file.hpp>
 
 #include <coart/io/beat_json.hpp>
 #include <coart/io/eval_json.hpp>
