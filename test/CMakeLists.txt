@@ -85,6 +85,16 @@ add_test(NAME layers/include_order
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(layers/include_order PROPERTIES LABELS unit)
 
+# --- Functions short enough to read: none over 80 lines in the library or the tool
+# (scripts/long-functions lists them, longest first).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME style/long_functions
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/long-functions
+                   ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/examples/coart)
+  set_tests_properties(style/long_functions PROPERTIES LABELS unit)
+endif()
+
 # --- Compile-fail: misuse stops with coart's message.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 # coart_compile_fail(NAME SOURCE EXPECT [MAX_LINES N] [NO_SECOND_ERROR]): SOURCE must not compile
