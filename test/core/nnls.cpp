@@ -55,7 +55,8 @@ TEST_CASE("NNLS equals brute-force enumeration of active sets on random systems"
                                             {4, solve<4>}, {5, solve<5>}, {6, solve<6>},
                                             {8, solve<8>}};
   for (const auto& [n, nnls] : solvers) {
-    CAPTURE(n);
+    const int size = n;  // CAPTURE cannot take a structured binding on clang 14
+    CAPTURE(size);
     std::mt19937 rng(static_cast<unsigned>(1234 + n));
     std::normal_distribution<double> g(0, 1);
     std::uniform_int_distribution<int> rows(1, 30);

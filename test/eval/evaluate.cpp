@@ -43,7 +43,8 @@ TEST_CASE("paper-faithful settings reproduce DESIGN.md's reference figures withi
   // Cohen-Massaro 0.0683 (theta 20/s). Lag 0: 0.0819, 0.0813, 0.0810.
   for (auto [lag, learned, linear, cm] : {std::array<double, 4>{0.15, 0.0694, 0.0685, 0.0683},
                                           std::array<double, 4>{0.0, 0.0819, 0.0813, 0.0810}}) {
-    CAPTURE(lag);
+    const double shown_lag = lag;  // CAPTURE cannot take a structured binding on clang 14
+    CAPTURE(shown_lag);
     const auto s = train(lag, 0);
     coart::EvalOptions o;
     o.range_start = 39.9;

@@ -74,7 +74,8 @@ TEST_CASE("OBJ: a shape of another topology, and files that are not meshes") {
            {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1 0 3\n", ":4: expected a vertex number, found '0'"},
            {"v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n",
             ":3: face vertex -3 is before the first vertex (2 so far)"}}) {
-    CAPTURE(text);
+    const std::string& obj = text;  // CAPTURE cannot take a structured binding on clang 14
+    CAPTURE(obj);
     CHECK_THROWS_WITH_AS(coart::read_obj_mesh(temp_file("badv.obj", text)),
                          doctest::Contains(expect.c_str()), coart::ParseError);
   }

@@ -70,9 +70,9 @@ TEST_CASE("material names: ICT FaceKit's, Ready Player Me's and others by what t
       {"iris_pupil", Surface::pupil},
       {"Cornea", Surface::cornea},
       {"Body", Surface::skin}};
-  for (const auto& [name, surface] : cases) {
-    CAPTURE(name);
-    CHECK(coart::material_surface(name) == surface);
+  for (const auto& c : cases) {
+    CAPTURE(c.first);  // not a structured binding: clang 14 cannot capture one
+    CHECK(coart::material_surface(c.first) == c.second);
   }
   // the looks: linear colours (glTF's), named as asked
   const coart::RigMaterial skin = coart::default_material("M_Face");

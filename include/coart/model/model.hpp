@@ -131,6 +131,29 @@ struct CurveInfo {
   VisemeId class_of_phone(PhoneId p) const { return class_of.at(p); }
 };
 
+/// Data-driven key shapes: phone means in the training channel space (ModelBundle::KeyShapes; at
+/// namespace scope so that std::optional<ModelKeyShapes> sees it complete, on clang too).
+struct ModelKeyShapes {
+  std::vector<std::string> channels;  ///< #C channel names
+  Eigen::MatrixXd means;              ///< #phones by #C; rows of unseen phones are NaN
+  std::vector<std::uint32_t> counts;  ///< samples per phone
+  Eigen::VectorXd pca_mean;           ///< #C
+  Eigen::MatrixXd pca_basis;          ///< #C by K
+  /// Key shapes solved by least squares for this model's own blending of the training frames
+  /// (learn/solve_key_shapes.hpp): #phones by #C, or empty. Model file version 3.
+  Eigen::MatrixXd solved;
+  double solved_ridge = 0;  ///< the ridge toward the phone means they were solved with
+  /// The range of each channel over the training frames (#C each, or empty): output that is
+  /// articulated beyond the fit is clamped to it. Model file version 5.
+  Eigen::VectorXd lo, hi;
+  /// Where the training recordings were moved to (prep/normalize.hpp; empty: not normalized):
+  /// held-out recordings are moved there too before they are scored. Model file version 6.
+  RecordingFrame frame;
+  /// Context-dependent offsets of the key shapes (model/context_keys.hpp; empty = none), in
+  /// these channels. Model file version 7.
+  ContextKeys context;
+};
+
 /// What travels with the curves, learned on the same training data: the key shapes (phone means,
 /// solved keys, channel ranges, the recording frame, context offsets), the Cohen-Massaro
 /// baseline's parameters, and the blending methods with their keys and calibration (gain,
@@ -140,26 +163,7 @@ struct ModelBundle {
   double cm_c = 1;       ///< its exponent
 
   /// Data-driven key shapes (optional): phone means in the training channel space.
-  struct KeyShapes {
-    std::vector<std::string> channels;  ///< #C channel names
-    Eigen::MatrixXd means;              ///< #phones by #C; rows of unseen phones are NaN
-    std::vector<std::uint32_t> counts;  ///< samples per phone
-    Eigen::VectorXd pca_mean;           ///< #C
-    Eigen::MatrixXd pca_basis;          ///< #C by K
-    /// Key shapes solved by least squares for this model's own blending of the training frames
-    /// (learn/solve_key_shapes.hpp): #phones by #C, or empty. Model file version 3.
-    Eigen::MatrixXd solved;
-    double solved_ridge = 0;  ///< the ridge toward the phone means they were solved with
-    /// The range of each channel over the training frames (#C each, or empty): output that is
-    /// articulated beyond the fit is clamped to it. Model file version 5.
-    Eigen::VectorXd lo, hi;
-    /// Where the training recordings were moved to (prep/normalize.hpp; empty: not normalized):
-    /// held-out recordings are moved there too before they are scored. Model file version 6.
-    RecordingFrame frame;
-    /// Context-dependent offsets of the key shapes (model/context_keys.hpp; empty = none), in
-    /// these channels. Model file version 7.
-    ContextKeys context;
-  };
+  using KeyShapes = ModelKeyShapes;
   std::optional<KeyShapes> key_shapes;
 
   /// A blending method fitted on the same training data (model file version 4): the baselines
