@@ -539,7 +539,7 @@ std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation = nullpt
     mesh["weights"] = std::vector<float>(rig.shapes.size(), 0.0f);
     mesh["extras"] = {{"targetNames", rig.names}};
   }
-  b.doc["meshes"] = {mesh};
+  b.doc["meshes"] = nlohmann::json::array({mesh});  // not `= {mesh}`: clang reads that as a copy
   if (!materials.empty()) b.doc["materials"] = std::move(materials);
   if (animation) {
     if (rig.shapes.empty()) throw OptionError("glTF rig: an animation needs morph targets");
