@@ -5,7 +5,10 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <string_view>
 
 namespace {
 template <class M>
@@ -44,9 +47,12 @@ TEST_CASE("visit_model_file loads the bytes into the type the header names") {
           coart::visit_model_file<coart::ModelTypes<3, 4, 2, 3>>(bytes, "q.coart",
                                                                  [](const auto&) {});
         }) == "coart: q.coart: degree 2 is not supported (degrees 3..4)");
-  // a max order that Model allows but the visitor does not compile
-  using Order5 = coart::Model<coart::Degree<1>, coart::MaxOrder<5>>;
-  const std::string five = bytes_of_learned<Order5>();
+  // a max order that Model allows but the visitor does not compile (nor coart::precompiled: the
+  // file of a quadratic model, its header saying max order 5)
+  std::string five = bytes;
+  five[13] = 5;
+  const std::uint32_t crc = coart::detail::crc32(std::string_view(five).substr(0, five.size() - 4));
+  std::memcpy(five.data() + five.size() - 4, &crc, 4);
   CHECK(parse_error_of([&] {
           coart::visit_model_file<Part>(five, "o5.coart", [](const auto&) {});
         }) == "coart: o5.coart: max order 5 is not supported (orders 2..3)");
