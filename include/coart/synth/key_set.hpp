@@ -317,29 +317,10 @@ struct KeySetOf {
   /// means when the model has none, see has_solved()).
   /// With `blend` (a blend_method_name, e.g. "dominance"), Kind::solved takes the key
   /// shapes solved for that blending when the model has them.
-  template <class = void>
+  COART_FUNCTION
   static KeySetOf from_model(
       const ModelInfo& info, Kind kind = Kind::solved,
-      const std::string& blend = "") requires std::same_as<K, Eigen::VectorXd> {
-    if (!info.key_shapes)
-      throw OptionError("the model has no key shapes: give a key-shape file (--keys FILE)");
-    const auto& ks = *info.key_shapes;
-    KeySetOf s;
-    s.channels = ks.channels;
-    s.phones = info.phones;
-    const auto* b = blend.empty() ? nullptr : info.find_blend(blend);
-    const bool for_blend = kind == Kind::solved && b && b->keys.size() > 0;
-    const bool solved = kind == Kind::solved && (for_blend || has_solved(info));
-    s.phone_keys = for_blend ? b->keys : solved ? ks.solved : data_key_shapes(info);
-    s.origin = ks.pca_mean;
-    s.lo = ks.lo;
-    s.hi = ks.hi;
-    s.gain.assign(info.phones.size(), 1.0);
-    s.source = for_blend ? "the model's key shapes solved for " + blend
-               : solved  ? "the model's solved key shapes"
-                         : "the model's phone means";
-    return s;
-  }
+      const std::string& blend = "") requires std::same_as<K, Eigen::VectorXd>;
   static bool has_solved(const ModelInfo& info) {
     return info.key_shapes &&
            info.key_shapes->solved.rows() == static_cast<Eigen::Index>(info.phones.size());
@@ -719,9 +700,8 @@ std::vector<Mesh> mesh_key_shapes(const KeySet& keys, const Mesh& neutral,
   return detail::mesh_deltas(keys, neutral, names, shapes, missing);
 }
 
-#ifdef COART_PRECOMPILED
-// Compiled once, in coart::precompiled (core/precompiled.hpp).
-COART_PRECOMPILED_SYNTH template KeySet KeySet::from_model<>(const ModelInfo&, KeyKind,
-                                                             const std::string&);
-#endif
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/synth/key_set.cpp>
+#endif

@@ -318,6 +318,16 @@ AnimationOf<K> synthesize_with(const M& model, Planner<M, Policy, S>* planner,
   return a;
 }
 
+/// synthesize() with the model's own planner (made from o.plan): what the library compiles for
+/// its model types (the planner's type is not named here, so that declaring those instances
+/// costs a translation unit nothing).
+template <class M, class K>
+AnimationOf<K> synthesize_model(const M& model, const PhoneSequence& phones,
+                                const KeySetOf<K>& keys, const SynthOptions& o,
+                                std::span<const KeyOverrideOf<K>> overrides) {
+  return synthesize_with(model, static_cast<Planner<M>*>(nullptr), phones, keys, o, overrides);
+}
+
 template <class T>
 inline constexpr bool is_planner = false;
 template <class M, class Policy, class S>
@@ -344,19 +354,21 @@ AnimationOf<K> synthesize(By&& by, const PhoneSequence& phones, const KeySetOf<K
   if constexpr (detail::is_planner<B>) {
     return detail::synthesize_with(by.model(), &by, phones, keys, o, overrides);
   } else {
-    return detail::synthesize_with(static_cast<const B&>(by), static_cast<Planner<B>*>(nullptr),
-                                   phones, keys, o, overrides);
+    return detail::synthesize_model(static_cast<const B&>(by), phones, keys, o, overrides);
   }
 }
 
 #ifdef COART_PRECOMPILED
-// Compiled once, in coart::precompiled (core/precompiled.hpp).
-#define COART_DETAIL_INSTANCES(D, N)                                                 \
-  COART_PRECOMPILED_MODELS(SYNTH, N)                                                 \
-  template Animation detail::synthesize_with(                                        \
-      const Model<Degree<D>, MaxOrder<N>>&, Planner<Model<Degree<D>, MaxOrder<N>>>*, \
-      const PhoneSequence&, const KeySet&, const SynthOptions&, std::span<const KeyOverride>);
-COART_PRECOMPILED_MODEL_GRID(COART_DETAIL_INSTANCES)
+// Compiled once, in coart::precompiled (synth/synthesize.cpp; core/precompiled.hpp).
+#define COART_DETAIL_INSTANCES(D, N)                                             \
+  extern template Animation detail::synthesize_model(                            \
+      const Model<Degree<D>, MaxOrder<N>>&, const PhoneSequence&, const KeySet&, \
+      const SynthOptions&, std::span<const KeyOverride>);
+COART_MODEL_GRID(COART_DETAIL_INSTANCES)
 #undef COART_DETAIL_INSTANCES
 #endif
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/synth/synthesize.cpp>
+#endif
