@@ -1,3 +1,4 @@
+#include <coart/io/json.hpp>
 #include <coart/io/read.hpp>
 #include <coart/io/write_alignment.hpp>
 

@@ -53,16 +53,7 @@ bool write_csv(const std::vector<std::string>& channels, const std::vector<doubl
 }  // namespace detail
 
 /// A track as CSV text.
-template <class = void>
-std::string motion_to_csv(const MotionTrack& t) {
-  std::string s;
-  detail::write_csv(t.channels, t.times, t.values, [&](std::string& chunk) {
-    s += chunk;
-    chunk.clear();
-    return true;
-  });
-  return s;
-}
+COART_FUNCTION std::string motion_to_csv(const MotionTrack& t);
 
 /// The CSV of motion_to_csv() written to `f` a piece at a time (what OutputSet::add_written
 /// takes): memory stays small however long the track. False when a write failed.
@@ -76,45 +67,16 @@ inline bool write_motion_csv(std::FILE* f, const std::vector<std::string>& chann
 }
 
 /// A track as JSON.
-template <class = void>
-nlohmann::json motion_to_json(const MotionTrack& t) {
-  nlohmann::json frames = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < t.frames(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < t.channel_count(); ++j) {
-      const double v = t.values(i, j);
-      row.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
-    }
-    frames.push_back(std::move(row));
-  }
-  return {{"rate", t.rate},
-          {"channels", t.channels},
-          {"times", t.times},
-          {"frames", std::move(frames)}};
-}
+COART_FUNCTION nlohmann::json motion_to_json(const MotionTrack& t);
 
 /// A track as CSV or JSON text, chosen by the extension of `path` (.csv, .json).
-template <class = void>
-std::string motion_text(const std::string& path, const MotionTrack& t) {
-  std::string ext(path.size() >= 5 ? path.substr(path.size() - 5) : path);
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".json")  // a channel name read from a file may not be UTF-8
-    return motion_to_json(t).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  if (ext.size() >= 4 && ext.substr(ext.size() - 4) == ".csv") return motion_to_csv(t);
-  throw IoError(Location{path}, "unknown output format: use .csv or .json");
-}
+COART_FUNCTION std::string motion_text(const std::string& path, const MotionTrack& t);
 
 /// Write a track as CSV or JSON, chosen by the extension (.csv, .json); atomically.
-template <class = void>
-void write_motion(const std::string& path, const MotionTrack& t) {
-  write_file_atomically(path, motion_text(path, t));
-}
+COART_FUNCTION void write_motion(const std::string& path, const MotionTrack& t);
 
-#ifdef COART_PRECOMPILED
-// Compiled once, in coart::precompiled (core/precompiled.hpp).
-COART_PRECOMPILED_IO template std::string motion_to_csv<>(const MotionTrack&);
-COART_PRECOMPILED_IO template nlohmann::json motion_to_json<>(const MotionTrack&);
-COART_PRECOMPILED_IO template std::string motion_text<>(const std::string&, const MotionTrack&);
-COART_PRECOMPILED_IO template void write_motion<>(const std::string&, const MotionTrack&);
-#endif
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/io/write.cpp>
+#endif
