@@ -39,13 +39,11 @@
 #include <coart/core/text.hpp>
 #include <coart/io/gltf.hpp>
 #include <coart/io/json.hpp>
-#include <coart/io/live_link_csv.hpp>
 #include <coart/io/rhubarb.hpp>
 #include <coart/io/rig_targets.hpp>
 #include <coart/io/write.hpp>
 #include <coart/phone/alignment.hpp>
 #include <coart/synth/synthesize.hpp>
-#include <coart/synth/visemes.hpp>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -190,34 +188,11 @@ inline AnimationFormat animation_format(const std::string& path, const Animation
 /// (3e-25) are no motion, only digits.
 inline constexpr double animation_json_zero = 1e-6;
 
-namespace detail {
-/// `t` with the values below animation_json_zero in magnitude set to 0.
-inline MotionTrack without_dust(MotionTrack t) {
-  t.values =
-      t.values.unaryExpr([](double v) { return std::abs(v) < animation_json_zero ? 0.0 : v; });
-  return t;
-}
-}  // namespace detail
-
 /// The animation as JSON: the curves (motion_to_json of its track) and, per frame, the sparse
 /// key-shape weights `[[key, weight], ...]` over `key_shapes` (written as `key_shapes`); values
 /// and weights below animation_json_zero in magnitude are written as 0.
-template <class = void>
-nlohmann::json animation_json(const Animation& a, std::span<const std::string> key_shapes) {
-  nlohmann::json j = motion_to_json(detail::without_dust(a.track()));
-  nlohmann::json weights = nlohmann::json::array();
-  for (std::size_t f = 0; f + 1 < a.weight_begin.size(); ++f) {
-    nlohmann::json row = nlohmann::json::array();
-    for (auto k = a.weight_begin[f]; k < a.weight_begin[f + 1]; ++k)
-      row.push_back({a.weights[k].phone, std::abs(a.weights[k].weight) < animation_json_zero
-                                             ? 0.0f
-                                             : a.weights[k].weight});
-    weights.push_back(std::move(row));
-  }
-  j["key_shapes"] = std::vector<std::string>(key_shapes.begin(), key_shapes.end());
-  j["weights"] = std::move(weights);
-  return j;
-}
+COART_FUNCTION nlohmann::json animation_json(const Animation& a,
+                                             std::span<const std::string> key_shapes);
 
 /// The same for frames of a K that names its channels (the curves are its coefficients).
 template <NamedChannels K>
@@ -226,133 +201,18 @@ requires(!std::same_as<K, Eigen::VectorXd>) nlohmann::json
   return animation_json(channel_animation(a), key_shapes);
 }
 
-namespace detail {
-/// The rig `o.rig` animated by `values` over `channels`; with the viseme weights beside them
-/// when `!visemes_only` and the source's key shapes are ARPAbet phones.
-template <class = void>
-AnimatedRig animation_rig(const AnimationSource& s, const std::vector<std::string>& channels,
-                          const Eigen::MatrixXd& values, bool visemes_only,
-                          const AnimationWriteOptions& o) {
-  if (o.rig.empty()) throw OptionError("a .glb animation needs a rig .glb to animate");
-  const Animation& r = s.animation;
-  WeightAnimation a;
-  a.name = "coart";
-  a.names = channels;
-  a.weights = values.cast<float>();
-  if (!visemes_only && !s.key_shapes.empty()) try {  // beside the channels, for a viseme rig
-      const VisemeWeights v = blend_visemes(r, s.key_shapes);
-      a.secondary_from = a.names.size();
-      a.names.insert(a.names.end(), v.names.begin(), v.names.end());
-      Eigen::MatrixXf w(a.weights.rows(), a.weights.cols() + v.weights.cols());
-      w << a.weights, v.weights.cast<float>();
-      a.weights = std::move(w);
-    } catch (const OptionError&) {  // key shapes of other phones: no visemes
-    }
-  for (double t : r.times) a.times.push_back(static_cast<float>(t));
-  if (s.phones)
-    for (const auto& p : s.phones->phones) a.phones.push_back({p.start, p.end, p.label});
-  std::optional<TargetMap> map;
-  if (!o.target_map.empty()) map = read_target_map(o.target_map);
-  return animate_rig(read_file(o.rig), o.rig, a, map ? &*map : nullptr);
-}
-
-inline nlohmann::json rig_summary(const AnimatedRig& rig, const std::string& path) {
-  return {{"path", path},
-          {"meshes", rig.plan.meshes.size()},
-          {"targets", rig.plan.target_count()},
-          {"animated", rig.plan.matched()},
-          {"unused_channels", rig.plan.unused_curves()}};
-}
-}  // namespace detail
-
 /// The rig `o.rig` (with `o.target_map`) animated by the animation's channels, and beside them
 /// the Oculus viseme weights when its key shapes are ARPAbet phones (what write_animation()
 /// writes for a .glb without `oculus_visemes`). ParseError naming the rig when no target is driven.
-template <class = void>
-AnimatedRig animation_rig(const AnimationSource& s, const AnimationWriteOptions& o) {
-  return detail::animation_rig(s, s.animation.channels, s.animation.values, false, o);
-}
+COART_FUNCTION AnimatedRig animation_rig(const AnimationSource& s, const AnimationWriteOptions& o);
 
 /// Write `s` to `path` in animation_format(path, o) as one of the outputs of `out` (nothing is
 /// on disk under `path` before out.commit()). CSV is streamed, so a long take is not held twice
 /// in memory. Throws OptionError for a path the options do not fit or `oculus_visemes` without
 /// ARPAbet key shapes, and the readers' errors (the rig, the target map) naming the file.
-template <class = void>
-AnimationWritten write_animation(OutputSet& out, const std::string& path, const AnimationSource& s,
-                                 const AnimationWriteOptions& o) {
-  AnimationWritten w;
-  w.format = animation_format(path, o);
-  if (o.head_motion && w.format != AnimationFormat::live_link_csv)
-    throw OptionError(path + ": head motion goes into Live Link Face CSV only");
-  const Animation& a = s.animation;
-  std::optional<VisemeWeights> fit;
-  if (o.oculus_visemes) {
-    if (s.key_shapes.empty())
-      throw OptionError(path + ": Oculus viseme weights need the phones of the blend weights");
-    try {
-      fit = blend_visemes(a, s.key_shapes);
-    } catch (const Error& e) {
-      throw OptionError(path + ": " + std::string(e.what()).substr(7));
-    }
-    w.summary["visemes"] = {
-        {"set", "oculus"}, {"from", "blend weights"}, {"count", fit->names.size()}};
-  }
-  // the curves written: the channels, or the viseme weights of the blend
-  const auto& channels = fit ? fit->names : a.channels;
-  const Eigen::MatrixXd& values = fit ? fit->weights : a.values;
-  auto track = [&] {  // as a MotionTrack (a copy), for the writers that take one
-    MotionTrack t = a.track();
-    t.channels = channels;
-    t.values = values;
-    return t;
-  };
-  switch (w.format) {
-    case AnimationFormat::glb: {
-      const AnimatedRig rig = detail::animation_rig(s, channels, values, fit.has_value(), o);
-      w.rig_report = rig.plan.report();
-      w.summary["rig"] = detail::rig_summary(rig, o.rig);
-      out.add(path, rig.glb);
-      break;
-    }
-    case AnimationFormat::curves_json:
-      if (fit) {
-        nlohmann::json j = motion_to_json(detail::without_dust(track()));
-        j["visemes"] = w.summary["visemes"];
-        out.add(path, dump_json(j) + "\n");
-      } else {
-        out.add(path, dump_json(animation_json(a, s.key_shapes)) + "\n");
-      }
-      break;
-    case AnimationFormat::curves_csv:
-      out.add_written(path,
-                      [&](std::FILE* f) { return write_motion_csv(f, channels, a.times, values); });
-      break;
-    case AnimationFormat::live_link_csv: {
-      std::vector<std::string> filled;
-      out.add(path,
-              live_link_face_csv(track(), {.head = o.head_motion}, &w.dropped_channels, &filled));
-      if (o.head_motion)
-        w.summary["head_motion"] = {{"source", o.head_motion->source}, {"columns", filled}};
-      break;
-    }
-    case AnimationFormat::rhubarb_tsv:
-    case AnimationFormat::rhubarb_json:
-    case AnimationFormat::rhubarb_xml:
-    case AnimationFormat::rhubarb_dat: {
-      const auto cues = animation_mouth_cues(
-          a, s.key_shapes, a.times.empty() ? 0.0 : a.times.back(), o.rhubarb_shapes);
-      out.add(path,
-              w.format == AnimationFormat::rhubarb_tsv    ? mouth_cues_tsv(cues, o.rhubarb_shapes)
-              : w.format == AnimationFormat::rhubarb_json ? mouth_cues_json(cues, o.sound_file)
-              : w.format == AnimationFormat::rhubarb_xml
-                  ? mouth_cues_xml(cues, o.sound_file)
-                  : mouth_cues_dat(cues, o.rhubarb_shapes, o.rhubarb_dat));
-      w.summary["mouth_cues"] = cues.size();
-      break;
-    }
-  }
-  return w;
-}
+COART_FUNCTION AnimationWritten write_animation(OutputSet& out, const std::string& path,
+                                                const AnimationSource& s,
+                                                const AnimationWriteOptions& o);
 
 /// The same for frames of a K that names its channels: written as the curves of its
 /// coefficients (channel_animation()), exactly as the Animation of those channels is.
@@ -372,14 +232,8 @@ requires(!std::same_as<K, Eigen::VectorXd>) AnimatedRig
   return animation_rig(AnimationSource{channels, s.key_shapes, s.phones}, o);
 }
 
-#ifdef COART_PRECOMPILED
-// Compiled once, in coart::precompiled (core/precompiled.hpp).
-COART_PRECOMPILED_IO template nlohmann::json animation_json<>(const Animation&,
-                                                              std::span<const std::string>);
-COART_PRECOMPILED_IO template AnimatedRig animation_rig<>(const AnimationSource&,
-                                                          const AnimationWriteOptions&);
-COART_PRECOMPILED_IO template AnimationWritten write_animation<>(OutputSet&, const std::string&,
-                                                                 const AnimationSource&,
-                                                                 const AnimationWriteOptions&);
-#endif
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/io/write_animation.cpp>
+#endif

@@ -1,17 +1,5 @@
-// coart::precompiled: the instantiations of the readers and writers, and of the model file's
-// untyped parts (model/model_file.hpp; core/precompiled.hpp).
+// coart::precompiled: the instantiations of the model file's untyped parts
+// (model/model_file.hpp; core/precompiled.hpp).
 #define COART_PRECOMPILED_IO
 
 #include <coart/model/model_file.hpp>
-
-#include <coart/io/beat_json.hpp>
-#include <coart/io/eval_json.hpp>
-#include <coart/io/gltf.hpp>
-#include <coart/io/key_set_json.hpp>
-#include <coart/io/model_json.hpp>
-#include <coart/io/read.hpp>
-#include <coart/io/rhubarb.hpp>
-#include <coart/io/rig_targets.hpp>
-#include <coart/io/textgrid.hpp>
-#include <coart/io/write.hpp>
-#include <coart/io/write_animation.hpp>
