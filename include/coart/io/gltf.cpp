@@ -170,10 +170,13 @@ void add_animation(GltfBuilder& b, const WeightAnimation& a, const TargetPlan& p
 }
 }  // namespace detail
 
-COART_FUNCTION_BODY
-std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation, float drop_below,
-                       float normal_drop_below) {
-  using RowMesh = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+namespace detail {
+using GlbRows = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+/// The checks of rig_to_glb(): a mesh, shapes of its size, triangles in range, finite numbers,
+/// drop thresholds >= 0, one material in range per triangle, material numbers in [0, 1].
+COART_FUNCTION
+void check_glb_rig(const Rig& rig, float drop_below, float normal_drop_below) {
   const auto nv = rig.neutral.rows();
   const auto nf = rig.triangles.rows();
   if (nv == 0 || nf == 0) throw DimensionError("glTF rig: empty mesh");
@@ -207,17 +210,15 @@ std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation, float d
       throw NumericError("glTF rig: material '" + m.name +
                          "': colour, alpha and roughness must be numbers in [0, 1]");
   }
-  detail::GltfBuilder b;
-  b.doc = {{"asset", {{"version", "2.0"}, {"generator", "coart"}}},
-           {"scene", 0},
-           {"scenes", {{{"nodes", {0}}}}},
-           {"nodes", {{{"mesh", 0}, {"name", "face"}}}},
-           {"bufferViews", nlohmann::json::array()},
-           {"accessors", nlohmann::json::array()}};
-  // the normals of the whole mesh: of the neutral, and each shape's turn of them averaged once
-  // over each vertex's neighbours, so that the tiny folded triangles of a mouth corner, which two
-  // shapes fold two ways, shade as one crease
-  const RowMesh normals = detail::vertex_normals(rig, rig.neutral);
+}
+
+/// Each shape's turn of the neutral's `normals`, averaged once over each vertex's neighbours
+/// (rig_to_glb()).
+COART_FUNCTION
+std::vector<GlbRows> smoothed_normal_turns(const Rig& rig, const GlbRows& normals) {
+  using RowMesh = GlbRows;
+  const auto nv = rig.neutral.rows();
+  const auto nf = rig.triangles.rows();
   std::vector<std::pair<int, int>> edges;
   for (Eigen::Index f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
@@ -242,141 +243,185 @@ std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation, float d
     }
     turns.push_back(std::move(smooth));
   }
-  // the primitives: one per material with triangles (one for all when the rig has none)
-  struct Part {
-    int material = -1;
-    std::vector<Eigen::Index> tris, vertices;
+  return turns;
+}
+
+/// One morph target attribute of a primitive of `n` vertices (POSITION or NORMAL offsets, n by
+/// 3): offsets no larger than `drop` in every coordinate are stored as zero, and sparse when that
+/// is smaller; `zero` is the accessor of a shape that moves none of the vertices (-1: none yet).
+COART_FUNCTION
+int morph_offsets(GltfBuilder& b, int& zero, Eigen::Index n, bool small, GlbRows delta, float drop,
+                  bool bounds) {
+  using RowMesh = GlbRows;
+  std::vector<std::uint32_t> moved;
+  for (Eigen::Index v = 0; v < n; ++v) {
+    if (delta.row(v).cwiseAbs().maxCoeff() > drop)
+      moved.push_back(static_cast<std::uint32_t>(v));
+    else
+      delta.row(v).setZero();
+  }
+  if (moved.empty()) {
+    if (zero < 0)
+      zero = b.accessor({{"componentType", 5126},
+                         {"count", n},
+                         {"type", "VEC3"},
+                         {"min", {0, 0, 0}},
+                         {"max", {0, 0, 0}}});
+    return zero;
+  }
+  const std::size_t index_bytes = small ? 2 : 4;
+  const bool sparse = moved.size() * (12 + index_bytes) < static_cast<std::size_t>(n) * 12;
+  if (!sparse) {
+    if (bounds) return b.vec3(delta, 34962);
+    return b.accessor(
+        {{"bufferView", b.view(delta.data(), static_cast<std::size_t>(delta.size()) * 4, 34962)},
+         {"componentType", 5126},
+         {"count", n},
+         {"type", "VEC3"}});
+  }
+  RowMesh values(static_cast<Eigen::Index>(moved.size()), 3);
+  for (std::size_t i = 0; i < moved.size(); ++i)
+    values.row(static_cast<Eigen::Index>(i)) = delta.row(moved[i]);
+  std::vector<std::uint16_t> m16(moved.begin(), moved.end());
+  const int iv =
+      small ? b.view(m16.data(), m16.size() * 2) : b.view(moved.data(), moved.size() * 4);
+  const int vv = b.view(values.data(), static_cast<std::size_t>(values.size()) * 4);
+  nlohmann::json acc = {{"componentType", 5126},
+                        {"count", n},
+                        {"type", "VEC3"},
+                        {"sparse",
+                         {{"count", moved.size()},
+                          {"indices", {{"bufferView", iv}, {"componentType", small ? 5123 : 5125}}},
+                          {"values", {{"bufferView", vv}}}}}};
+  if (bounds) {  // the zeros of the unmoved vertices count toward min/max
+    auto mn = detail::GltfBuilder::minmax(values, true),
+         mx = detail::GltfBuilder::minmax(values, false);
+    if (moved.size() < static_cast<std::size_t>(n))
+      for (auto& x : mn) x = std::min(x, 0.0f);
+    if (moved.size() < static_cast<std::size_t>(n))
+      for (auto& x : mx) x = std::max(x, 0.0f);
+    acc["min"] = mn;
+    acc["max"] = mx;
+  }
+  return b.accessor(std::move(acc));
+}
+
+/// The triangles of one material in rig_to_glb(), and their vertices.
+struct GlbPart {
+  int material = -1;
+  std::vector<Eigen::Index> tris, vertices;
+};
+
+/// The primitive of `part` (its vertices, normals, indices and morph targets) added to
+/// `primitives`, and its material to `materials`.
+COART_FUNCTION
+void add_glb_primitive(GltfBuilder& b, const Rig& rig, const GlbRows& normals,
+                       const std::vector<GlbRows>& turns, GlbPart& part, float drop_below,
+                       float normal_drop_below, nlohmann::json& primitives,
+                       nlohmann::json& materials) {
+  using RowMesh = GlbRows;
+  const auto nv = rig.neutral.rows();
+  const std::size_t nm = rig.materials.size();
+  std::vector<int> local(static_cast<std::size_t>(nv), -1);
+  if (nm == 0) {  // every vertex, as the rig has them
+    for (Eigen::Index v = 0; v < nv; ++v) local[static_cast<std::size_t>(v)] = 0;
+  } else {
+    for (auto f : part.tris)
+      for (int k = 0; k < 3; ++k) local[static_cast<std::size_t>(rig.triangles(f, k))] = 0;
+  }
+  for (Eigen::Index v = 0; v < nv; ++v)
+    if (local[static_cast<std::size_t>(v)] == 0)
+      local[static_cast<std::size_t>(v)] = static_cast<int>(part.vertices.size()),
+      part.vertices.push_back(v);
+  const auto n = static_cast<Eigen::Index>(part.vertices.size());
+  auto rows = [&](const auto& m) {
+    RowMesh out(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i)
+      out.row(i) = m.row(part.vertices[static_cast<std::size_t>(i)]);
+    return out;
   };
-  std::vector<Part> parts(std::max<std::size_t>(nm, 1));
+  const int position = b.vec3(rows(rig.neutral), 34962);
+  const RowMesh part_normals = rows(normals);
+  const int normal =
+      b.accessor({{"bufferView", b.view(part_normals.data(),
+                                        static_cast<std::size_t>(part_normals.size()) * 4, 34962)},
+                  {"componentType", 5126},
+                  {"count", n},
+                  {"type", "VEC3"}});
+  const bool small = n <= 65535;
+  std::vector<std::uint16_t> i16;
+  std::vector<std::uint32_t> i32;
+  for (auto f : part.tris)
+    for (int k = 0; k < 3; ++k) {
+      const int v = local[static_cast<std::size_t>(rig.triangles(f, k))];
+      small ? i16.push_back(static_cast<std::uint16_t>(v))
+            : i32.push_back(static_cast<std::uint32_t>(v));
+    }
+  const int index_view =
+      small ? b.view(i16.data(), i16.size() * 2, 34963) : b.view(i32.data(), i32.size() * 4, 34963);
+  const int indices = b.accessor({{"bufferView", index_view},
+                                  {"componentType", small ? 5123 : 5125},
+                                  {"count", part.tris.size() * 3},
+                                  {"type", "SCALAR"}});
+  int zero = -1;  // the offsets of a shape that moves none of the part's vertices: no data
+  auto offsets = [&](RowMesh delta, float drop, bool bounds) {
+    return morph_offsets(b, zero, n, small, std::move(delta), drop, bounds);
+  };
+  nlohmann::json targets = nlohmann::json::array();
+  for (std::size_t s = 0; s < rig.shapes.size(); ++s) {
+    const int position_offsets = offsets(rows(rig.shapes[s] - rig.neutral), drop_below, true);
+    targets.push_back({{"POSITION", position_offsets},
+                       {"NORMAL", offsets(rows(turns[s]), normal_drop_below, false)}});
+  }
+  nlohmann::json prim = {{"attributes", {{"POSITION", position}, {"NORMAL", normal}}},
+                         {"indices", indices},
+                         {"mode", 4}};
+  if (part.material >= 0) {
+    const auto& m = rig.materials[static_cast<std::size_t>(part.material)];
+    nlohmann::json mat = {
+        {"name", m.name},
+        {"pbrMetallicRoughness",
+         {{"baseColorFactor", m.color}, {"metallicFactor", 0}, {"roughnessFactor", m.roughness}}},
+        {"doubleSided", true}};
+    if (m.blend) mat["alphaMode"] = "BLEND";
+    prim["material"] = materials.size();
+    materials.push_back(std::move(mat));
+  }
+  if (!rig.shapes.empty()) prim["targets"] = std::move(targets);
+  primitives.push_back(std::move(prim));
+}
+}  // namespace detail
+
+COART_FUNCTION_BODY
+std::string rig_to_glb(const Rig& rig, const WeightAnimation* animation, float drop_below,
+                       float normal_drop_below) {
+  using RowMesh = detail::GlbRows;
+  detail::check_glb_rig(rig, drop_below, normal_drop_below);
+  const auto nf = rig.triangles.rows();
+  const std::size_t nm = rig.materials.size();
+  detail::GltfBuilder b;
+  b.doc = {{"asset", {{"version", "2.0"}, {"generator", "coart"}}},
+           {"scene", 0},
+           {"scenes", {{{"nodes", {0}}}}},
+           {"nodes", {{{"mesh", 0}, {"name", "face"}}}},
+           {"bufferViews", nlohmann::json::array()},
+           {"accessors", nlohmann::json::array()}};
+  // the normals of the whole mesh: of the neutral, and each shape's turn of them averaged once
+  // over each vertex's neighbours, so that the tiny folded triangles of a mouth corner, which two
+  // shapes fold two ways, shade as one crease
+  const RowMesh normals = detail::vertex_normals(rig, rig.neutral);
+  const std::vector<RowMesh> turns = detail::smoothed_normal_turns(rig, normals);
+  // the primitives: one per material with triangles (one for all when the rig has none)
+  std::vector<detail::GlbPart> parts(std::max<std::size_t>(nm, 1));
   for (std::size_t m = 0; m < nm; ++m) parts[m].material = static_cast<int>(m);
   for (Eigen::Index f = 0; f < nf; ++f)
     parts[nm ? static_cast<std::size_t>(rig.triangle_materials[static_cast<std::size_t>(f)]) : 0]
         .tris.push_back(f);
   nlohmann::json primitives = nlohmann::json::array(), materials = nlohmann::json::array();
-  for (auto& part : parts) {
-    if (part.tris.empty()) continue;
-    std::vector<int> local(static_cast<std::size_t>(nv), -1);
-    if (nm == 0) {  // every vertex, as the rig has them
-      for (Eigen::Index v = 0; v < nv; ++v) local[static_cast<std::size_t>(v)] = 0;
-    } else {
-      for (auto f : part.tris)
-        for (int k = 0; k < 3; ++k) local[static_cast<std::size_t>(rig.triangles(f, k))] = 0;
-    }
-    for (Eigen::Index v = 0; v < nv; ++v)
-      if (local[static_cast<std::size_t>(v)] == 0)
-        local[static_cast<std::size_t>(v)] = static_cast<int>(part.vertices.size()),
-        part.vertices.push_back(v);
-    const auto n = static_cast<Eigen::Index>(part.vertices.size());
-    auto rows = [&](const auto& m) {
-      RowMesh out(n, 3);
-      for (Eigen::Index i = 0; i < n; ++i)
-        out.row(i) = m.row(part.vertices[static_cast<std::size_t>(i)]);
-      return out;
-    };
-    const int position = b.vec3(rows(rig.neutral), 34962);
-    const RowMesh part_normals = rows(normals);
-    const int normal = b.accessor(
-        {{"bufferView",
-          b.view(part_normals.data(), static_cast<std::size_t>(part_normals.size()) * 4, 34962)},
-         {"componentType", 5126},
-         {"count", n},
-         {"type", "VEC3"}});
-    const bool small = n <= 65535;
-    std::vector<std::uint16_t> i16;
-    std::vector<std::uint32_t> i32;
-    for (auto f : part.tris)
-      for (int k = 0; k < 3; ++k) {
-        const int v = local[static_cast<std::size_t>(rig.triangles(f, k))];
-        small ? i16.push_back(static_cast<std::uint16_t>(v))
-              : i32.push_back(static_cast<std::uint32_t>(v));
-      }
-    const int index_view = small ? b.view(i16.data(), i16.size() * 2, 34963)
-                                 : b.view(i32.data(), i32.size() * 4, 34963);
-    const int indices = b.accessor({{"bufferView", index_view},
-                                    {"componentType", small ? 5123 : 5125},
-                                    {"count", part.tris.size() * 3},
-                                    {"type", "SCALAR"}});
-    int zero = -1;  // the offsets of a shape that moves none of the part's vertices: no data
-    // One morph target attribute (POSITION or NORMAL offsets, n by 3): offsets no larger than
-    // `drop` in every coordinate are stored as zero, and sparse when that is smaller.
-    auto offsets = [&](RowMesh delta, float drop, bool bounds) {
-      std::vector<std::uint32_t> moved;
-      for (Eigen::Index v = 0; v < n; ++v) {
-        if (delta.row(v).cwiseAbs().maxCoeff() > drop)
-          moved.push_back(static_cast<std::uint32_t>(v));
-        else
-          delta.row(v).setZero();
-      }
-      if (moved.empty()) {
-        if (zero < 0)
-          zero = b.accessor({{"componentType", 5126},
-                             {"count", n},
-                             {"type", "VEC3"},
-                             {"min", {0, 0, 0}},
-                             {"max", {0, 0, 0}}});
-        return zero;
-      }
-      const std::size_t index_bytes = small ? 2 : 4;
-      const bool sparse = moved.size() * (12 + index_bytes) < static_cast<std::size_t>(n) * 12;
-      if (!sparse) {
-        if (bounds) return b.vec3(delta, 34962);
-        return b.accessor(
-            {{"bufferView",
-              b.view(delta.data(), static_cast<std::size_t>(delta.size()) * 4, 34962)},
-             {"componentType", 5126},
-             {"count", n},
-             {"type", "VEC3"}});
-      }
-      RowMesh values(static_cast<Eigen::Index>(moved.size()), 3);
-      for (std::size_t i = 0; i < moved.size(); ++i)
-        values.row(static_cast<Eigen::Index>(i)) = delta.row(moved[i]);
-      std::vector<std::uint16_t> m16(moved.begin(), moved.end());
-      const int iv =
-          small ? b.view(m16.data(), m16.size() * 2) : b.view(moved.data(), moved.size() * 4);
-      const int vv = b.view(values.data(), static_cast<std::size_t>(values.size()) * 4);
-      nlohmann::json acc = {
-          {"componentType", 5126},
-          {"count", n},
-          {"type", "VEC3"},
-          {"sparse",
-           {{"count", moved.size()},
-            {"indices", {{"bufferView", iv}, {"componentType", small ? 5123 : 5125}}},
-            {"values", {{"bufferView", vv}}}}}};
-      if (bounds) {  // the zeros of the unmoved vertices count toward min/max
-        auto mn = detail::GltfBuilder::minmax(values, true),
-             mx = detail::GltfBuilder::minmax(values, false);
-        if (moved.size() < static_cast<std::size_t>(n))
-          for (auto& x : mn) x = std::min(x, 0.0f);
-        if (moved.size() < static_cast<std::size_t>(n))
-          for (auto& x : mx) x = std::max(x, 0.0f);
-        acc["min"] = mn;
-        acc["max"] = mx;
-      }
-      return b.accessor(std::move(acc));
-    };
-    nlohmann::json targets = nlohmann::json::array();
-    for (std::size_t s = 0; s < rig.shapes.size(); ++s) {
-      const int position_offsets = offsets(rows(rig.shapes[s] - rig.neutral), drop_below, true);
-      targets.push_back({{"POSITION", position_offsets},
-                         {"NORMAL", offsets(rows(turns[s]), normal_drop_below, false)}});
-    }
-    nlohmann::json prim = {{"attributes", {{"POSITION", position}, {"NORMAL", normal}}},
-                           {"indices", indices},
-                           {"mode", 4}};
-    if (part.material >= 0) {
-      const auto& m = rig.materials[static_cast<std::size_t>(part.material)];
-      nlohmann::json mat = {
-          {"name", m.name},
-          {"pbrMetallicRoughness",
-           {{"baseColorFactor", m.color}, {"metallicFactor", 0}, {"roughnessFactor", m.roughness}}},
-          {"doubleSided", true}};
-      if (m.blend) mat["alphaMode"] = "BLEND";
-      prim["material"] = materials.size();
-      materials.push_back(std::move(mat));
-    }
-    if (!rig.shapes.empty()) prim["targets"] = std::move(targets);
-    primitives.push_back(std::move(prim));
-  }
+  for (auto& part : parts)
+    if (!part.tris.empty())
+      detail::add_glb_primitive(b, rig, normals, turns, part, drop_below, normal_drop_below,
+                                primitives, materials);
   nlohmann::json mesh = {{"name", "face"}, {"primitives", std::move(primitives)}};
   if (!rig.shapes.empty()) {
     mesh["weights"] = std::vector<float>(rig.shapes.size(), 0.0f);
@@ -434,18 +479,54 @@ Glb parse_glb(std::string_view bytes, const std::string& source) {
 }
 namespace detail {
 
-COART_FUNCTION_BODY
-void check_gltf_references(const Glb& g) {
-  const JsonAt j(g.doc, g.source);
-  auto count = [&](const char* key) -> std::size_t { return j.has(key) ? j[key].size() : 0; };
-  auto ref = [&](const JsonAt& v, const char* key) {
+/// The references of a glTF document `j` (check_gltf_references()).
+struct GltfRefs {
+  const JsonAt& j;
+  /// The length of the array `key` (0: none).
+  std::size_t count(const char* key) const { return j.has(key) ? j[key].size() : 0; }
+  /// The index `v` into the array `key`, refused when out of range.
+  std::size_t ref(const JsonAt& v, const char* key) const {
     const std::size_t i = v.index(), n = count(key);
     if (i >= n)
       v.fail(std::to_string(i) + " is out of range: the rig has " + std::to_string(n) + " " + key);
     return i;
-  };
-  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
+  }
+  /// The whole number `o[key]`, else `otherwise`.
+  static std::size_t whole(const JsonAt& o, const char* key, std::size_t otherwise) {
     return o.has(key) ? o[key].index() : otherwise;
+  }
+};
+
+/// The bytes of a glTF component type (0: none).
+inline std::size_t gltf_component_bytes(std::size_t type) {
+  return type == 5120 || type == 5121   ? 1
+         : type == 5122 || type == 5123 ? 2
+         : type == 5125 || type == 5126 ? 4
+                                        : 0;
+}
+
+/// The components of a glTF accessor type (0: none).
+inline std::size_t gltf_components(const std::string& type) {
+  for (const auto& [name, n] : {std::pair<const char*, std::size_t>{"SCALAR", 1},
+                                {"VEC2", 2},
+                                {"VEC3", 3},
+                                {"VEC4", 4},
+                                {"MAT2", 4},
+                                {"MAT3", 9},
+                                {"MAT4", 16}})
+    if (type == name) return n;
+  return 0;
+}
+
+/// The buffers (the first, without a uri, is the BIN chunk of `g`) and the bufferViews inside
+/// them: the length of each bufferView.
+COART_FUNCTION
+std::vector<std::size_t> check_gltf_views(const GltfRefs& refs, const Glb& g) {
+  const JsonAt& j = refs.j;
+  auto count = [&](const char* key) { return refs.count(key); };
+  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
+  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
+    return GltfRefs::whole(o, key, otherwise);
   };
   // buffers (the first, without a uri, is the BIN chunk) and bufferViews inside them
   std::vector<std::size_t> buffer_len;
@@ -474,24 +555,21 @@ void check_gltf_references(const Glb& g) {
     }
     view_len.push_back(len);
   }
-  // accessors inside their bufferViews
-  auto component_bytes = [](std::size_t type) -> std::size_t {
-    return type == 5120 || type == 5121   ? 1
-           : type == 5122 || type == 5123 ? 2
-           : type == 5125 || type == 5126 ? 4
-                                          : 0;
+  return view_len;
+}
+
+/// The accessors inside their bufferViews (`view_len`): the count of each.
+COART_FUNCTION
+std::vector<std::size_t> check_gltf_accessors(const GltfRefs& refs,
+                                              const std::vector<std::size_t>& view_len) {
+  const JsonAt& j = refs.j;
+  auto count = [&](const char* key) { return refs.count(key); };
+  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
+  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
+    return GltfRefs::whole(o, key, otherwise);
   };
-  auto components = [](const std::string& type) -> std::size_t {
-    for (const auto& [name, n] : {std::pair<const char*, std::size_t>{"SCALAR", 1},
-                                  {"VEC2", 2},
-                                  {"VEC3", 3},
-                                  {"VEC4", 4},
-                                  {"MAT2", 4},
-                                  {"MAT3", 9},
-                                  {"MAT4", 16}})
-      if (type == name) return n;
-    return 0;
-  };
+  auto component_bytes = [](std::size_t type) { return gltf_component_bytes(type); };
+  auto components = [](const std::string& type) { return gltf_components(type); };
   std::vector<std::size_t> accessor_count;
   for (std::size_t a = 0; a < count("accessors"); ++a) {
     const auto acc = j["accessors"][a];
@@ -520,6 +598,21 @@ void check_gltf_references(const Glb& g) {
     }
     accessor_count.push_back(n);
   }
+  return accessor_count;
+}
+
+/// The meshes' attributes, targets and indices (into the BIN chunk of `g`), with the count of
+/// each accessor.
+COART_FUNCTION
+void check_gltf_meshes(const GltfRefs& refs, const Glb& g,
+                       const std::vector<std::size_t>& accessor_count) {
+  const JsonAt& j = refs.j;
+  auto count = [&](const char* key) { return refs.count(key); };
+  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
+  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
+    return GltfRefs::whole(o, key, otherwise);
+  };
+  auto component_bytes = [](std::size_t type) { return gltf_component_bytes(type); };
   // meshes: attributes, targets and indices
   for (std::size_t m = 0; m < count("meshes"); ++m) {
     const auto mesh = j["meshes"][m];
@@ -559,6 +652,14 @@ void check_gltf_references(const Glb& g) {
       }
     }
   }
+}
+
+/// The nodes, scenes and animations.
+COART_FUNCTION
+void check_gltf_nodes(const GltfRefs& refs) {
+  const JsonAt& j = refs.j;
+  auto count = [&](const char* key) { return refs.count(key); };
+  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
   // nodes, scenes, animations
   for (std::size_t n = 0; n < count("nodes"); ++n) {
     const auto node = j["nodes"][n];
@@ -587,6 +688,16 @@ void check_gltf_references(const Glb& g) {
       if (ch["target"].has("node")) ref(ch["target"]["node"], "nodes");
     }
   }
+}
+
+COART_FUNCTION_BODY
+void check_gltf_references(const Glb& g) {
+  const JsonAt j(g.doc, g.source);
+  const GltfRefs refs{j};
+  const std::vector<std::size_t> view_len = check_gltf_views(refs, g);
+  const std::vector<std::size_t> accessor_count = check_gltf_accessors(refs, view_len);
+  check_gltf_meshes(refs, g, accessor_count);
+  check_gltf_nodes(refs);
 }
 }  // namespace detail
 

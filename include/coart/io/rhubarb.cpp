@@ -9,26 +9,31 @@
 
 namespace coart {
 
-COART_FUNCTION_BODY
-std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span<const char> shapes,
-                                 double end, std::string_view extended) {
-  check_rhubarb_extended_shapes(extended);
-  if (times.size() != shapes.size()) throw DimensionError("mouth cues: #times != #shapes");
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])))
-      throw OptionError("mouth cues: frame times must be finite and increase (frame " +
-                        std::to_string(i) + ")");
-    if (!is_rhubarb_shape(shapes[i]))
-      throw OptionError(std::string("mouth cues: '") + shapes[i] + "' is not a shape A-H or X");
-  }
-  // centiseconds
+namespace detail {
+/// A run of one mouth shape `s` from centisecond `a` to `b` (mouth_cues()).
+struct CueRun {
+  long long a, b;
+  char s;
+};
+
+/// Neighbouring runs of one shape joined.
+inline void merge_equal_runs(std::vector<CueRun>& runs) {
+  std::vector<CueRun> out;
+  for (const auto& r : runs)
+    if (!out.empty() && out.back().s == r.s)
+      out.back().b = r.b;
+    else
+      out.push_back(r);
+  runs = std::move(out);
+}
+
+/// The runs of one shape per frame (`shapes` at `times`, in seconds) in centiseconds, cut at
+/// `stop`.
+COART_FUNCTION
+std::vector<CueRun> cue_runs(std::span<const double> times, std::span<const char> shapes,
+                             long long stop) {
   auto cs = [](double t) { return static_cast<long long>(std::llround(t * 100)); };
-  struct Run {
-    long long a, b;
-    char s;
-  };
-  std::vector<Run> runs;
-  const long long stop = cs(end);
+  std::vector<CueRun> runs;
   for (std::size_t i = 0; i < times.size(); ++i) {
     const long long a = std::max(0LL, cs(times[i]));
     const long long b = std::min(stop, i + 1 < times.size() ? cs(times[i + 1]) : stop);
@@ -38,15 +43,12 @@ std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span<const 
     else
       runs.push_back({a, b, shapes[i]});
   }
-  auto merge_equal = [&]() {
-    std::vector<Run> out;
-    for (const auto& r : runs)
-      if (!out.empty() && out.back().s == r.s)
-        out.back().b = r.b;
-      else
-        out.push_back(r);
-    runs = std::move(out);
-  };
+  return runs;
+}
+
+/// Pauses inside speech: an X shorter than 12 cs takes the shape before it, one up to 35 cs a
+/// B (a C before a B).
+inline void fill_speech_pauses(std::vector<CueRun>& runs) {
   // pauses inside speech
   for (std::size_t i = 1; i + 1 < runs.size(); ++i) {
     if (runs[i].s != 'X') continue;
@@ -56,8 +58,13 @@ std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span<const 
     else if (d <= 35)
       runs[i].s = runs[i + 1].s == 'B' ? 'C' : 'B';
   }
-  merge_equal();
-  // minimum duration 7 cs
+}
+
+/// Runs shorter than 7 cs: a closure (A) takes the time from a neighbour that can spare it, any
+/// other joins its longer neighbour.
+COART_FUNCTION
+void keep_min_cue_duration(std::vector<CueRun>& runs) {
+  auto merge_equal = [&]() { merge_equal_runs(runs); };
   constexpr long long min_cs = 7;
   for (bool changed = true; changed;) {
     changed = false;
@@ -90,6 +97,28 @@ std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span<const 
       break;
     }
   }
+}
+}  // namespace detail
+
+COART_FUNCTION_BODY
+std::vector<MouthCue> mouth_cues(std::span<const double> times, std::span<const char> shapes,
+                                 double end, std::string_view extended) {
+  check_rhubarb_extended_shapes(extended);
+  if (times.size() != shapes.size()) throw DimensionError("mouth cues: #times != #shapes");
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])))
+      throw OptionError("mouth cues: frame times must be finite and increase (frame " +
+                        std::to_string(i) + ")");
+    if (!is_rhubarb_shape(shapes[i]))
+      throw OptionError(std::string("mouth cues: '") + shapes[i] + "' is not a shape A-H or X");
+  }
+  // centiseconds
+  const long long stop = static_cast<long long>(std::llround(end * 100));
+  std::vector<detail::CueRun> runs = detail::cue_runs(times, shapes, stop);
+  detail::fill_speech_pauses(runs);
+  detail::merge_equal_runs(runs);
+  // minimum duration 7 cs
+  detail::keep_min_cue_duration(runs);
   auto sec = [](long long c) { return static_cast<double>(c) / 100; };
   std::vector<MouthCue> cues;
   if (runs.empty() || runs.front().a > 0)

@@ -120,42 +120,43 @@ TargetMap read_target_map(const std::string& path) {
   return parse_target_map(detail::read_file(path), path);
 }
 
-COART_FUNCTION_BODY
-TargetPlan plan_targets(const nlohmann::json& doc, const std::string& source,
-                        const std::vector<std::string>& curves, std::size_t secondary_from,
-                        const TargetMap* map) {
-  TargetPlan plan;
-  plan.source = source;
-  plan.curves = curves;
-  plan.secondary_from = std::min(secondary_from, curves.size());
-  const detail::JsonAt j(doc, source);
-  // the map's curve names, resolved once: exactly, then by key, then as a viseme
+namespace detail {
+/// How each entry of `map` drives targets: its curve names resolved to curves, exactly, then by
+/// key, then as a viseme (ParseError naming the map for a name that is no curve).
+COART_FUNCTION
+std::vector<TargetDrive> target_map_drives(const TargetMap& m,
+                                           const std::vector<std::string>& curves) {
+  const TargetMap* map = &m;
   std::vector<TargetDrive> map_drive;
-  std::vector<char> map_used;
-  if (map)
-    for (const auto& e : map->entries) {
-      TargetDrive d;
-      d.by_map = true;
-      for (const auto& [name, w] : e.terms) {
-        std::optional<std::size_t> c;
-        for (std::size_t k = 0; k < curves.size() && !c; ++k)
-          if (curves[k] == name) c = k;
-        if (!c) c = detail::find_curve(curves, 0, curves.size(), target_key(name));
-        if (!c) c = detail::find_curve(curves, 0, curves.size(), target_key("viseme_" + name));
-        if (!c) {
-          std::string known;
-          for (std::size_t k = 0; k < curves.size() && k < 80; ++k)
-            known += (k ? ", " : "") + curves[k];
-          throw ParseError(
-              Location{map->source},
-              e.pointer + ": '" + name + "' is no curve of this animation (curves: " + known + ")");
-        }
-        d.terms.emplace_back(*c, w);
+  for (const auto& e : map->entries) {
+    TargetDrive d;
+    d.by_map = true;
+    for (const auto& [name, w] : e.terms) {
+      std::optional<std::size_t> c;
+      for (std::size_t k = 0; k < curves.size() && !c; ++k)
+        if (curves[k] == name) c = k;
+      if (!c) c = detail::find_curve(curves, 0, curves.size(), target_key(name));
+      if (!c) c = detail::find_curve(curves, 0, curves.size(), target_key("viseme_" + name));
+      if (!c) {
+        std::string known;
+        for (std::size_t k = 0; k < curves.size() && k < 80; ++k)
+          known += (k ? ", " : "") + curves[k];
+        throw ParseError(
+            Location{map->source},
+            e.pointer + ": '" + name + "' is no curve of this animation (curves: " + known + ")");
       }
-      map_drive.push_back(std::move(d));
+      d.terms.emplace_back(*c, w);
     }
-  if (map) map_used.assign(map->entries.size(), 0);
-  if (!j.has("meshes")) return plan;
+    map_drive.push_back(std::move(d));
+  }
+  return map_drive;
+}
+
+/// The meshes of a rig's glTF JSON `j` with morph targets: their nodes, names and target names
+/// (no target driven yet).
+COART_FUNCTION
+std::vector<MeshTargets> rig_mesh_targets(const JsonAt& j) {
+  std::vector<MeshTargets> out;
   const auto meshes = j["meshes"];
   // the nodes that show each mesh, and their names
   std::vector<std::vector<std::pair<int, std::string>>> nodes_of(meshes.size());
@@ -204,106 +205,149 @@ TargetPlan plan_targets(const nlohmann::json& doc, const std::string& source,
       for (std::size_t t = 0; t < count; ++t) mt.targets[t] = (*names)[t].string();
     }
     mt.drive.assign(count, std::nullopt);
-    plan.meshes.push_back(std::move(mt));
+    out.push_back(std::move(mt));
   }
-  if (map) {
-    // each OBJECT of the map: the meshes it names (a node's name, exactly, then in three.js's
-    // spelling; then a mesh's name; then a mesh's index); none: an OBJECT/NAME key is a name
-    std::vector<std::vector<std::size_t>> scope(map->entries.size());
-    for (std::size_t e = 0; e < map->entries.size(); ++e) {
-      const auto& en = map->entries[e];
-      if (!en.mesh) continue;
-      for (int tier = 0; tier < 4 && scope[e].empty(); ++tier)
-        for (std::size_t k = 0; k < plan.meshes.size(); ++k) {
-          const auto& mt = plan.meshes[k];
-          bool hit = false;
-          for (const auto& n : mt.node_names)
-            hit = hit || (!n.empty() && ((tier == 0 && *en.mesh == n) ||
-                                         (tier == 1 && *en.mesh == detail::three_js_name(n))));
-          hit = hit || (tier == 2 && *en.mesh == mt.name) ||
-                (tier == 3 && *en.mesh == std::to_string(mt.mesh));
-          if (hit) scope[e].push_back(k);
-        }
-      if (en.index && scope[e].empty()) {
-        std::string known;
-        for (std::size_t k = 0; k < plan.meshes.size(); ++k)
-          known += (k ? ", " : "") + plan.meshes[k].label();
-        throw ParseError(Location{map->source},
-                         en.pointer +
-                             ": the rig has no object (node or mesh) with morph targets "
-                             "named or numbered '" +
-                             *en.mesh + "' (it has: " + known + ")");
+  return out;
+}
+
+/// The meshes of `plan` each entry of `m` names by its OBJECT (ParseError naming the map for an
+/// OBJECT/INDEX key that names none, or an index beyond its targets).
+COART_FUNCTION
+std::vector<std::vector<std::size_t>> target_map_scope(const TargetPlan& plan, const TargetMap& m) {
+  const TargetMap* map = &m;
+  // each OBJECT of the map: the meshes it names (a node's name, exactly, then in three.js's
+  // spelling; then a mesh's name; then a mesh's index); none: an OBJECT/NAME key is a name
+  std::vector<std::vector<std::size_t>> scope(map->entries.size());
+  for (std::size_t e = 0; e < map->entries.size(); ++e) {
+    const auto& en = map->entries[e];
+    if (!en.mesh) continue;
+    for (int tier = 0; tier < 4 && scope[e].empty(); ++tier)
+      for (std::size_t k = 0; k < plan.meshes.size(); ++k) {
+        const auto& mt = plan.meshes[k];
+        bool hit = false;
+        for (const auto& n : mt.node_names)
+          hit = hit || (!n.empty() && ((tier == 0 && *en.mesh == n) ||
+                                       (tier == 1 && *en.mesh == detail::three_js_name(n))));
+        hit = hit || (tier == 2 && *en.mesh == mt.name) ||
+              (tier == 3 && *en.mesh == std::to_string(mt.mesh));
+        if (hit) scope[e].push_back(k);
       }
-      if (en.index)
-        for (std::size_t k : scope[e])
-          if (*en.index >= plan.meshes[k].targets.size())
-            throw ParseError(Location{map->source},
-                             en.pointer + ": '" + plan.meshes[k].label() + "' has " +
-                                 std::to_string(plan.meshes[k].targets.size()) +
-                                 " morph targets (0-based)");
+    if (en.index && scope[e].empty()) {
+      std::string known;
+      for (std::size_t k = 0; k < plan.meshes.size(); ++k)
+        known += (k ? ", " : "") + plan.meshes[k].label();
+      throw ParseError(Location{map->source},
+                       en.pointer +
+                           ": the rig has no object (node or mesh) with morph targets "
+                           "named or numbered '" +
+                           *en.mesh + "' (it has: " + known + ")");
     }
-    auto in_scope = [&](std::size_t e, std::size_t k) {
-      return std::find(scope[e].begin(), scope[e].end(), k) != scope[e].end();
-    };
-    const std::size_t n_entries = map->entries.size();
-    // OBJECT/INDEX first, then OBJECT/NAME, then names alone; names exactly, then by key
-    for (std::size_t k = 0; k < plan.meshes.size(); ++k) {
-      auto& mt = plan.meshes[k];
-      for (std::size_t t = 0; t < mt.targets.size(); ++t) {
-        const std::string& name = mt.targets[t];
-        std::optional<std::size_t> hit;
-        auto first = [&](auto&& matches) {
-          for (std::size_t e = 0; e < n_entries && !hit; ++e)
-            if (matches(map->entries[e], e)) hit = e;
-        };
+    if (en.index)
+      for (std::size_t k : scope[e])
+        if (*en.index >= plan.meshes[k].targets.size())
+          throw ParseError(Location{map->source},
+                           en.pointer + ": '" + plan.meshes[k].label() + "' has " +
+                               std::to_string(plan.meshes[k].targets.size()) +
+                               " morph targets (0-based)");
+  }
+  return scope;
+}
+
+/// The targets `map` drives (`map_drive`: its entries' drives), each by the first entry that
+/// names it: OBJECT/INDEX, then OBJECT/NAME, then names alone; a note for an entry that names
+/// none.
+COART_FUNCTION
+void apply_target_map(TargetPlan& plan, const TargetMap& m,
+                      const std::vector<TargetDrive>& map_drive) {
+  const TargetMap* map = &m;
+  std::vector<char> map_used(map->entries.size(), 0);
+  const std::vector<std::vector<std::size_t>> scope = target_map_scope(plan, m);
+  auto in_scope = [&](std::size_t e, std::size_t k) {
+    return std::find(scope[e].begin(), scope[e].end(), k) != scope[e].end();
+  };
+  const std::size_t n_entries = map->entries.size();
+  // OBJECT/INDEX first, then OBJECT/NAME, then names alone; names exactly, then by key
+  for (std::size_t k = 0; k < plan.meshes.size(); ++k) {
+    auto& mt = plan.meshes[k];
+    for (std::size_t t = 0; t < mt.targets.size(); ++t) {
+      const std::string& name = mt.targets[t];
+      std::optional<std::size_t> hit;
+      auto first = [&](auto&& matches) {
+        for (std::size_t e = 0; e < n_entries && !hit; ++e)
+          if (matches(map->entries[e], e)) hit = e;
+      };
+      first([&](const TargetMap::Entry& en, std::size_t e) {
+        return en.index && *en.index == t && in_scope(e, k);
+      });
+      if (!name.empty()) {
         first([&](const TargetMap::Entry& en, std::size_t e) {
-          return en.index && *en.index == t && in_scope(e, k);
+          return !en.index && in_scope(e, k) && en.target == name;
         });
-        if (!name.empty()) {
-          first([&](const TargetMap::Entry& en, std::size_t e) {
-            return !en.index && in_scope(e, k) && en.target == name;
-          });
-          first([&](const TargetMap::Entry& en, std::size_t e) {
-            return !en.index && in_scope(e, k) && target_key(en.target) == target_key(name);
-          });
-          first([&](const TargetMap::Entry& en, std::size_t e) {
-            return !en.index && scope[e].empty() && en.key == name;
-          });
-          first([&](const TargetMap::Entry& en, std::size_t e) {
-            return !en.index && scope[e].empty() && target_key(en.key) == target_key(name);
-          });
-        }
-        if (hit) {
-          mt.drive[t] = map_drive[*hit];
-          map_used[*hit] = 1;
-        }
+        first([&](const TargetMap::Entry& en, std::size_t e) {
+          return !en.index && in_scope(e, k) && target_key(en.target) == target_key(name);
+        });
+        first([&](const TargetMap::Entry& en, std::size_t e) {
+          return !en.index && scope[e].empty() && en.key == name;
+        });
+        first([&](const TargetMap::Entry& en, std::size_t e) {
+          return !en.index && scope[e].empty() && target_key(en.key) == target_key(name);
+        });
+      }
+      if (hit) {
+        mt.drive[t] = map_drive[*hit];
+        map_used[*hit] = 1;
       }
     }
-    for (std::size_t e = 0; e < n_entries; ++e)
-      if (!map_used[e])
-        plan.notes.push_back(map->source + ": '" + map->entries[e].key +
-                             "' names no target of the rig");
   }
+  for (std::size_t e = 0; e < n_entries; ++e)
+    if (!map_used[e])
+      plan.notes.push_back(map->source + ": '" + map->entries[e].key +
+                           "' names no target of the rig");
+}
+
+/// The targets still undriven whose names are those of curves from..to (by key; Oculus' spelling
+/// of a viseme; XLeft and XRight taking X): the number driven.
+COART_FUNCTION
+std::size_t drive_targets_by_name(TargetPlan& plan, std::size_t from, std::size_t to) {
+  const std::vector<std::string>& curves = plan.curves;
+  std::size_t n = 0;
+  for (auto& mt : plan.meshes)
+    for (std::size_t t = 0; t < mt.targets.size(); ++t) {
+      if (mt.drive[t] || mt.targets[t].empty()) continue;
+      const std::string key = target_key(mt.targets[t]);
+      auto c = detail::find_curve(curves, from, to, key);
+      if (!c && from == plan.secondary_from)  // Oculus' spelling of a viseme: `PP`, `ih`
+        if (const auto v = oculus_viseme_index(mt.targets[t]))
+          c = detail::find_curve(curves, from, to, target_key(oculus_viseme_targets[*v]));
+      for (const char* side : {"left", "right"})  // XLeft with no curve of its own takes X
+        if (!c && key.size() > std::strlen(side) && key.ends_with(side))
+          c = detail::find_curve(curves, from, to, key.substr(0, key.size() - std::strlen(side)));
+      if (c) {
+        mt.drive[t] = TargetDrive{{{*c, 1.0}}, false};
+        ++n;
+      }
+    }
+  return n;
+}
+}  // namespace detail
+
+COART_FUNCTION_BODY
+TargetPlan plan_targets(const nlohmann::json& doc, const std::string& source,
+                        const std::vector<std::string>& curves, std::size_t secondary_from,
+                        const TargetMap* map) {
+  TargetPlan plan;
+  plan.source = source;
+  plan.curves = curves;
+  plan.secondary_from = std::min(secondary_from, curves.size());
+  const detail::JsonAt j(doc, source);
+  const std::vector<TargetDrive> map_drive =
+      map ? detail::target_map_drives(*map, curves) : std::vector<TargetDrive>{};
+  if (!j.has("meshes")) return plan;
+  plan.meshes = detail::rig_mesh_targets(j);
+  if (map) detail::apply_target_map(plan, *map, map_drive);
   // by name: primary curves, then (only where no primary matched anywhere) secondary ones
   auto by_name = [&](std::size_t from, std::size_t to) {
-    std::size_t n = 0;
-    for (auto& mt : plan.meshes)
-      for (std::size_t t = 0; t < mt.targets.size(); ++t) {
-        if (mt.drive[t] || mt.targets[t].empty()) continue;
-        const std::string key = target_key(mt.targets[t]);
-        auto c = detail::find_curve(curves, from, to, key);
-        if (!c && from == plan.secondary_from)  // Oculus' spelling of a viseme: `PP`, `ih`
-          if (const auto v = oculus_viseme_index(mt.targets[t]))
-            c = detail::find_curve(curves, from, to, target_key(oculus_viseme_targets[*v]));
-        for (const char* side : {"left", "right"})  // XLeft with no curve of its own takes X
-          if (!c && key.size() > std::strlen(side) && key.ends_with(side))
-            c = detail::find_curve(curves, from, to, key.substr(0, key.size() - std::strlen(side)));
-        if (c) {
-          mt.drive[t] = TargetDrive{{{*c, 1.0}}, false};
-          ++n;
-        }
-      }
-    return n;
+    return detail::drive_targets_by_name(plan, from, to);
   };
   const std::size_t primary = by_name(0, plan.secondary_from);
   if (primary == 0) {
