@@ -2,6 +2,7 @@
 #include <coart/prep/motion_track.hpp>
 
 #include <doctest/doctest.h>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
 #include <random>

@@ -13,10 +13,7 @@
 
 #include <Eigen/Core>
 
-#include <algorithm>
 #include <cctype>
-#include <cmath>
-#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -77,62 +74,19 @@ inline std::vector<Eigen::Index> match_channels(const std::vector<std::string>& 
 }
 
 /// A track with only the given columns.
-template <class = void>
-MotionTrack select_channels(const MotionTrack& track, const std::vector<Eigen::Index>& columns) {
-  MotionTrack out = track.without_frames();
-  out.channels.clear();
-  out.units.clear();
-  out.times = track.times;
-  out.values.resize(track.frames(), static_cast<Eigen::Index>(columns.size()));
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    out.values.col(static_cast<Eigen::Index>(k)) = track.values.col(columns[k]);
-    out.channels.push_back(track.channels[static_cast<std::size_t>(columns[k])]);
-    if (track.units.size() == track.channels.size())
-      out.units.push_back(track.units[static_cast<std::size_t>(columns[k])]);
-  }
-  return out;
-}
+COART_FUNCTION MotionTrack select_channels(const MotionTrack& track,
+                                           const std::vector<Eigen::Index>& columns);
 
-template <class = void>
-MotionTrack select_channels(const MotionTrack& track, std::string_view patterns) {
-  return select_channels(track, match_channels(track.channels, patterns));
-}
+/// A track with only the channels matching comma-separated glob patterns (match_channels).
+COART_FUNCTION MotionTrack select_channels(const MotionTrack& track, std::string_view patterns);
 
 /// Channel weights that give every unit group (MotionTrack::units) the same mean variance per
 /// channel in `data` (#frames by #C): 1 / sqrt(the group's mean channel variance). All ones when
 /// the channels share one unit (units empty or all equal), or a group does not move.
-template <class = void>
-Eigen::VectorXd channel_weights(const Eigen::MatrixXd& data,
-                                const std::vector<std::string>& units) {
-  const Eigen::Index C = data.cols();
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(C);
-  if (static_cast<Eigen::Index>(units.size()) != C || data.rows() < 2 ||
-      std::all_of(units.begin(), units.end(), [&](const std::string& u) { return u == units[0]; }))
-    return w;
-  const Eigen::RowVectorXd mean = data.colwise().mean();
-  const Eigen::VectorXd var = (data.rowwise() - mean).colwise().squaredNorm().transpose() /
-                              static_cast<double>(data.rows() - 1);
-  std::map<std::string_view, std::pair<double, int>> groups;  // unit -> variance sum, channels
-  for (Eigen::Index c = 0; c < C; ++c) {
-    auto& g = groups[units[static_cast<std::size_t>(c)]];
-    g.first += var[c];
-    ++g.second;
-  }
-  for (const auto& [unit, g] : groups)
-    if (!(g.first > 0)) return w;
-  for (Eigen::Index c = 0; c < C; ++c) {
-    const auto& g = groups[units[static_cast<std::size_t>(c)]];
-    w[c] = 1 / std::sqrt(g.first / g.second);
-  }
-  return w;
-}
-
-#ifdef COART_PRECOMPILED
-// Compiled once, in coart::precompiled (core/precompiled.hpp).
-COART_PRECOMPILED_PREP template MotionTrack select_channels<>(const MotionTrack&,
-                                                              const std::vector<Eigen::Index>&);
-COART_PRECOMPILED_PREP template MotionTrack select_channels<>(const MotionTrack&, std::string_view);
-COART_PRECOMPILED_PREP template Eigen::VectorXd channel_weights<>(const Eigen::MatrixXd&,
-                                                                  const std::vector<std::string>&);
-#endif
+COART_FUNCTION Eigen::VectorXd channel_weights(const Eigen::MatrixXd& data,
+                                               const std::vector<std::string>& units);
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/prep/motion_track.cpp>
+#endif
