@@ -1,4 +1,5 @@
 #include <coart/learn/solve_key_shapes.hpp>
+#include <coart/synth/render.hpp>
 
 #include "../synth/beat_model.hpp"
 

@@ -44,9 +44,14 @@ TEST_CASE("visit_model_file loads the bytes into the type the header names") {
           coart::visit_model_file<coart::ModelTypes<3, 4, 2, 3>>(bytes, "q.coart",
                                                                  [](const auto&) {});
         }) == "coart: q.coart: degree 2 is not supported (degrees 3..4)");
-  // a max order that Model allows but the visitor does not compile
+  // a max order that Model allows but the visitor does not compile (nor the library's learning,
+  // core/precompiled.hpp: the phones and classes of a learned model, the curves left empty)
   using Order5 = coart::Model<coart::Degree<1>, coart::MaxOrder<5>>;
-  const std::string five = bytes_of_learned<Order5>();
+  Order5 o5;
+  o5.info = coart::model_from_bytes<coart::Model<coart::Degree<1>, coart::MaxOrder<3>>>(
+                bytes_of_learned<coart::Model<coart::Degree<1>, coart::MaxOrder<3>>>(), "o3.coart")
+                .info;
+  const std::string five = coart::model_to_bytes(o5);
   CHECK(parse_error_of([&] {
           coart::visit_model_file<Part>(five, "o5.coart", [](const auto&) {});
         }) == "coart: o5.coart: max order 5 is not supported (orders 2..3)");

@@ -36,22 +36,8 @@ struct PhoneSample {
 };
 
 /// The middle frame of each phone whose midpoint lies inside the track.
-template <class = void>
-std::vector<PhoneSample> phone_samples(const std::vector<double>& times,
-                                       const PhoneSequence& phones) {
-  std::vector<PhoneSample> s;
-  if (times.empty()) return s;
-  std::size_t f = 0;
-  for (std::size_t p = 0; p < phones.phones.size(); ++p) {
-    const double mid = phones.phones[p].mid();
-    if (mid < times.front() || mid > times.back()) continue;
-    while (f + 1 < times.size() && times[f + 1] <= mid) ++f;
-    std::size_t best = f;
-    if (f + 1 < times.size() && times[f + 1] - mid < mid - times[f]) best = f + 1;
-    s.push_back({phones.phones[p].id, static_cast<Eigen::Index>(best), times[best], p});
-  }
-  return s;
-}
+COART_FUNCTION std::vector<PhoneSample> phone_samples(const std::vector<double>& times,
+                                                      const PhoneSequence& phones);
 
 /// Each phone's mean sample: the rows `frames(u)` (#frames by #C, any per-utterance matrix) at
 /// the sample frames `samples[u]`, summed per phone over every utterance u and divided by the
@@ -114,10 +100,8 @@ void for_each_occurrence(const Utterance& u, const std::vector<PhoneSample>& s,
     f(key, i, static_cast<const std::vector<Relation<N>>&>(scratch));
   }
 }
-
-#ifdef COART_PRECOMPILED
-// Compiled once, in coart::precompiled (core/precompiled.hpp).
-COART_PRECOMPILED_LEARN template std::vector<PhoneSample> phone_samples<>(
-    const std::vector<double>&, const PhoneSequence&);
-#endif
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/learn/relations.cpp>
+#endif
