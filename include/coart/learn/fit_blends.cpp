@@ -123,6 +123,77 @@ DominanceFitOptions learned_dominance_options(const std::vector<BlendPiece>& pie
   }
   return learned;
 }
+
+/// What every method's fit in fit_blends() shares: the training pieces, the phone means and
+/// the PCA origin they are solved about, the ridge, the options.
+struct BlendFitSetup {
+  const ModelInfo& info;
+  const ModelInfo::KeyShapes& ks;
+  const std::vector<BlendPiece>& pieces;
+  const Eigen::MatrixXd& means;
+  const Eigen::VectorXd& origin;
+  const BlendFitOptions& o;
+  double ridge = 0;
+
+  void say(const std::string& m) const {
+    if (o.progress) o.progress(m);
+  }
+  /// The blend's output gain and articulation, by cross-validation with its own blending.
+  template <class BlendOf>
+  void fit_gain(ModelInfo::Blend& bl, BlendOf&& blend_of) const {
+    say("cross-validating the output gain of " + bl.name());
+    GainFit g = cross_validate_gain(pieces, blend_of, means, origin, ridge, o.folds, o.range_target,
+                                    o.articulation_cost);
+    if (!o.gain) {  // the keys as solved, articulated from the range ratio they keep
+      g.gain.setOnes();
+      g.range_ratio = g.solved_range_ratio;
+      g.articulation = g.solved_articulation;
+    }
+    bl.gain = g.gain;
+    bl.articulation = g.articulation;
+    bl.keys = scale_about(bl.keys, origin, g.gain);
+  }
+};
+
+/// Key shapes through the training PCA, like the phone means.
+template <class = void>
+Eigen::MatrixXd through_pca(const BlendFitSetup& s, const Eigen::MatrixXd& k) {
+  const Eigen::RowVectorXd mu = s.origin.transpose();
+  return pca_reconstruct(s.ks, k.rowwise() - mu);
+}
+
+/// Linear blending with key shapes solved for it.
+template <class = void>
+ModelInfo::Blend fit_linear_blend(const BlendFitSetup& s) {
+  s.say("solving key shapes for linear blending");
+  std::vector<BlendMatrix> w;
+  for (const auto& p : s.pieces) w.push_back(piece_linear_blend(p));
+  ModelInfo::Blend lin;
+  lin.method = BlendMethod::linear;
+  lin.linear = true;
+  lin.keys = through_pca(s, solve_blend_keys(s.pieces, w, s.means, s.origin, s.ridge));
+  s.fit_gain(lin, piece_linear_blend);
+  return lin;
+}
+
+/// A dominance blend (`method`) fitted with the options `d`, its key shapes solved with it.
+template <class = void>
+ModelInfo::Blend fit_dominance_blend(const BlendFitSetup& s, BlendMethod method,
+                                     DominanceFitOptions d) {
+  s.say("fitting " + std::string(blend_method_name(method)));
+  d.key_ridge = s.ridge;
+  d.shrink = s.o.shrink;
+  d.iterations = s.o.iterations;
+  const DominanceFitResult r = fit_dominance(s.pieces, s.info, s.means, s.origin, d);
+  ModelInfo::Blend bl;
+  bl.method = method;
+  bl.dominance = r.dominance;
+  bl.keys = through_pca(s, r.keys);
+  s.fit_gain(bl, [&](const BlendPiece& p) {
+    return r.dominance.blend(dominance_samples(p, s.info), p.times);
+  });
+  return bl;
+}
 }  // namespace detail
 
 COART_FUNCTION_BODY
@@ -133,71 +204,27 @@ BlendFit fit_blends(const Dataset& ds, double lag, const ModelInfo& info,
   const std::vector<BlendPiece> pieces = blend_pieces(ds, lag);
   if (pieces.empty()) throw OptionError("fitting blends: no training piece has two samples");
   const Eigen::MatrixXd means = data_key_shapes(info);
-  const Eigen::VectorXd& origin = ks.pca_mean;
-  auto say = [&](const std::string& m) {
-    if (o.progress) o.progress(m);
-  };
+  detail::BlendFitSetup s{info, ks, pieces, means, ks.pca_mean, o, 0};
   BlendFit fit;
   if (o.ridge > 0) {
     fit.ridge = o.ridge;
   } else {
-    say("choosing the key-shape ridge by cross-validation");
-    fit.search = choose_key_ridge(pieces, means, origin, o.folds);
+    s.say("choosing the key-shape ridge by cross-validation");
+    fit.search = choose_key_ridge(pieces, means, s.origin, o.folds);
     fit.ridge = fit.search.best;
   }
-  const Eigen::RowVectorXd mu = origin.transpose();
-  auto through_pca = [&](const Eigen::MatrixXd& k) -> Eigen::MatrixXd {
-    return pca_reconstruct(ks, k.rowwise() - mu);
-  };
-  // each method's output gain, by cross-validation with the method's own blending
-  auto fit_gain = [&](ModelInfo::Blend& bl, auto&& blend_of) {
-    say("cross-validating the output gain of " + bl.name());
-    GainFit g = cross_validate_gain(pieces, blend_of, means, origin, fit.ridge, o.folds,
-                                    o.range_target, o.articulation_cost);
-    if (!o.gain) {  // the keys as solved, articulated from the range ratio they keep
-      g.gain.setOnes();
-      g.range_ratio = g.solved_range_ratio;
-      g.articulation = g.solved_articulation;
-    }
-    bl.gain = g.gain;
-    bl.articulation = g.articulation;
-    bl.keys = scale_about(bl.keys, origin, g.gain);
-  };
-  {
-    say("solving key shapes for linear blending");
-    std::vector<BlendMatrix> w;
-    for (const auto& p : pieces) w.push_back(detail::piece_linear_blend(p));
-    ModelInfo::Blend lin;
-    lin.method = BlendMethod::linear;
-    lin.linear = true;
-    lin.keys = through_pca(solve_blend_keys(pieces, w, means, origin, fit.ridge));
-    fit_gain(lin, detail::piece_linear_blend);
-    fit.blends.push_back(std::move(lin));
-  }
-  auto dominance = [&](BlendMethod method, DominanceFitOptions d) {
-    say("fitting " + std::string(blend_method_name(method)));
-    d.key_ridge = fit.ridge;
-    d.shrink = o.shrink;
-    d.iterations = o.iterations;
-    const DominanceFitResult r = fit_dominance(pieces, info, means, origin, d);
-    ModelInfo::Blend bl;
-    bl.method = method;
-    bl.dominance = r.dominance;
-    bl.keys = through_pca(r.keys);
-    fit_gain(bl, [&](const BlendPiece& p) {
-      return r.dominance.blend(dominance_samples(p, info), p.times);
-    });
-    fit.blends.push_back(std::move(bl));
-  };
+  s.ridge = fit.ridge;
+  fit.blends.push_back(detail::fit_linear_blend(s));
   DominanceFitOptions shared;
   shared.per_class = false;
-  dominance(BlendMethod::cohen_massaro_shared, shared);
-  dominance(BlendMethod::cohen_massaro, DominanceFitOptions{});
+  fit.blends.push_back(detail::fit_dominance_blend(s, BlendMethod::cohen_massaro_shared, shared));
+  fit.blends.push_back(
+      detail::fit_dominance_blend(s, BlendMethod::cohen_massaro, DominanceFitOptions{}));
   if (o.learned) {
-    const DominanceFitOptions learned =
-        detail::learned_dominance_options(pieces, info, means, origin, fit.ridge, o, fit.exponent);
+    const DominanceFitOptions learned = detail::learned_dominance_options(
+        pieces, info, means, s.origin, fit.ridge, o, fit.exponent);
     if (learned.per_class_c || learned.timing || learned.undershoot) {
-      dominance(BlendMethod::dominance, learned);
+      fit.blends.push_back(detail::fit_dominance_blend(s, BlendMethod::dominance, learned));
     } else {  // nothing beyond per-class alpha and theta: the full-strength fit itself
       ModelInfo::Blend bl = fit.blends.back();
       bl.method = BlendMethod::dominance;
