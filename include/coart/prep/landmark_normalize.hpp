@@ -76,10 +76,21 @@ struct LandmarkNormalizeResult {
 
 namespace detail {
 template <int D>
-LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
-                                              const LandmarkNormalizeOptions& o) {
-  using Points = Eigen::Matrix<double, D, Eigen::Dynamic>;
-  using Point = Eigen::Matrix<double, D, 1>;
+using LandmarkPoints = Eigen::Matrix<double, D, Eigen::Dynamic>;
+template <int D>
+using LandmarkTransform = Eigen::Matrix<double, D + 1, D + 1>;
+
+/// Where a landmark track's points are: the columns of the skull points (o.skull, in order) and
+/// of every point it has, and the places among the skull points of the origin and eye corners.
+template <int D>
+struct LandmarkFitColumns {
+  std::vector<std::array<Eigen::Index, D>> skull, all;
+  Eigen::Index origin = 0, eye_right = 0, eye_left = 0;
+};
+
+template <int D>
+LandmarkFitColumns<D> landmark_fit_columns(const MotionTrack& in,
+                                           const LandmarkNormalizeOptions& o) {
   static constexpr const char* axis[] = {".x", ".y", ".z"};
   auto columns = [&](int i) {
     std::array<Eigen::Index, D> c{};
@@ -91,11 +102,11 @@ LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
     }
     return c;
   };
-  std::vector<std::array<Eigen::Index, D>> skull, all;
-  for (int i : o.skull) skull.push_back(columns(i));
-  if (skull.size() < 3) throw OptionError("landmark normalization needs 3 skull points or more");
+  LandmarkFitColumns<D> c;
+  for (int i : o.skull) c.skull.push_back(columns(i));
+  if (c.skull.size() < 3) throw OptionError("landmark normalization needs 3 skull points or more");
   for (int i = 0; i < landmark_count; ++i)
-    if (in.channel_index(landmark_point_name(i) + ".x") >= 0) all.push_back(columns(i));
+    if (in.channel_index(landmark_point_name(i) + ".x") >= 0) c.all.push_back(columns(i));
   const auto index_of = [&](int point) {
     const auto it = std::find(o.skull.begin(), o.skull.end(), point);
     if (it == o.skull.end())
@@ -103,37 +114,43 @@ LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
                         " must be one of the skull points");
     return static_cast<Eigen::Index>(it - o.skull.begin());
   };
-  const Eigen::Index origin = index_of(o.origin), er = index_of(o.eye_right),
-                     el = index_of(o.eye_left);
+  c.origin = index_of(o.origin);
+  c.eye_right = index_of(o.eye_right);
+  c.eye_left = index_of(o.eye_left);
+  return c;
+}
+
+/// The points at the columns `cols` of frame f, D by #points.
+template <int D>
+LandmarkPoints<D> landmark_points(const MotionTrack& in, Eigen::Index f,
+                                  const std::vector<std::array<Eigen::Index, D>>& cols) {
+  LandmarkPoints<D> p(D, static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t j = 0; j < cols.size(); ++j)
+    for (int d = 0; d < D; ++d)
+      p(d, static_cast<Eigen::Index>(j)) = in.values(f, cols[j][static_cast<std::size_t>(d)]);
+  return p;
+}
+
+/// The points moved by the similarity t.
+template <int D>
+LandmarkPoints<D> apply_similarity(const LandmarkTransform<D>& t, const LandmarkPoints<D>& p) {
+  return (t.template topLeftCorner<D, D>() * p).colwise() + t.template topRightCorner<D, 1>();
+}
+
+/// The reference head: the Procrustes mean of the skull points of the `complete` frames.
+template <int D>
+LandmarkPoints<D> reference_head(const MotionTrack& in, const std::vector<Eigen::Index>& complete,
+                                 const std::vector<std::array<Eigen::Index, D>>& skull) {
+  using Points = LandmarkPoints<D>;
   const auto k = static_cast<Eigen::Index>(skull.size());
-  auto points = [&](Eigen::Index f, const std::vector<std::array<Eigen::Index, D>>& cols) {
-    Points p(D, static_cast<Eigen::Index>(cols.size()));
-    for (std::size_t j = 0; j < cols.size(); ++j)
-      for (int d = 0; d < D; ++d)
-        p(d, static_cast<Eigen::Index>(j)) = in.values(f, cols[j][static_cast<std::size_t>(d)]);
-    return p;
-  };
-  std::vector<Eigen::Index> complete;
-  for (Eigen::Index f = 0; f < in.frames(); ++f)
-    if (points(f, skull).allFinite()) complete.push_back(f);
-  LandmarkNormalizeResult r{in};
-  r.frames_fitted = static_cast<Eigen::Index>(complete.size());
-  for (const auto& c : all)  // frames without a fit keep no point
-    for (Eigen::Index col : c) r.track.values.col(col).setConstant(std::nan(""));
-  if (complete.empty()) return r;
-  using Transform = Eigen::Matrix<double, D + 1, D + 1>;
-  auto apply = [](const Transform& t, const Points& p) -> Points {
-    return (t.template topLeftCorner<D, D>() * p).colwise() + t.template topRightCorner<D, 1>();
-  };
-  // the reference head: the Procrustes mean of the skull points
-  Points ref = points(complete.front(), skull);
+  Points ref = landmark_points<D>(in, complete.front(), skull);
   for (int iteration = 0; iteration < 3; ++iteration) {
     Points sum = Points::Zero(D, k);
     Eigen::Matrix<double, D, D> rotations = Eigen::Matrix<double, D, D>::Zero();
     for (Eigen::Index f : complete) {
-      const Points p = points(f, skull);
-      const Transform t = Eigen::umeyama(p, ref, true);
-      sum += apply(t, p);
+      const Points p = landmark_points<D>(in, f, skull);
+      const LandmarkTransform<D> t = Eigen::umeyama(p, ref, true);
+      sum += apply_similarity<D>(t, p);
       rotations += t.template topLeftCorner<D, D>();
     }
     ref = sum / static_cast<double>(complete.size());
@@ -149,8 +166,16 @@ LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
     }
     ref = mean.transpose() * ref;
   }
-  // the shared frame: origin, eye line along x, y up (z toward the viewer), eye distance
-  const Point eye = ref.col(el) - ref.col(er);
+  return ref;
+}
+
+/// The shared frame (the file comment) of the reference head: origin, eye line along x, y up (z
+/// toward the viewer), eye distance. NumericError naming `in` when the eye corners coincide.
+template <int D>
+LandmarkTransform<D> shared_landmark_frame(const MotionTrack& in, const LandmarkPoints<D>& ref,
+                                           const LandmarkFitColumns<D>& c,
+                                           const LandmarkNormalizeOptions& o) {
+  const Eigen::Matrix<double, D, 1> eye = ref.col(c.eye_left) - ref.col(c.eye_right);
   if (!(eye.norm() > 0))
     throw NumericError("landmark normalization: " + in.source + ": the eye corners coincide");
   Eigen::Matrix<double, D, D> rot;
@@ -162,19 +187,40 @@ LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
   }
   Eigen::Matrix<double, D, D> flip = Eigen::Matrix<double, D, D>::Identity();
   for (int d = 1; d < D; ++d) flip(d, d) = -1;
-  Transform shared = Transform::Identity();
+  LandmarkTransform<D> shared = LandmarkTransform<D>::Identity();
   shared.template topLeftCorner<D, D>() = (o.eye_distance / eye.norm()) * flip * rot;
-  shared.template topRightCorner<D, 1>() = -shared.template topLeftCorner<D, D>() * ref.col(origin);
+  shared.template topRightCorner<D, 1>() =
+      -shared.template topLeftCorner<D, D>() * ref.col(c.origin);
+  return shared;
+}
+
+template <int D>
+LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
+                                              const LandmarkNormalizeOptions& o) {
+  using Points = LandmarkPoints<D>;
+  using Transform = LandmarkTransform<D>;
+  const LandmarkFitColumns<D> c = landmark_fit_columns<D>(in, o);
+  const auto k = static_cast<Eigen::Index>(c.skull.size());
+  std::vector<Eigen::Index> complete;
+  for (Eigen::Index f = 0; f < in.frames(); ++f)
+    if (landmark_points<D>(in, f, c.skull).allFinite()) complete.push_back(f);
+  LandmarkNormalizeResult r{in};
+  r.frames_fitted = static_cast<Eigen::Index>(complete.size());
+  for (const auto& cols : c.all)  // frames without a fit keep no point
+    for (Eigen::Index col : cols) r.track.values.col(col).setConstant(std::nan(""));
+  if (complete.empty()) return r;
+  const Points ref = reference_head<D>(in, complete, c.skull);
+  const Transform shared = shared_landmark_frame<D>(in, ref, c, o);
   double moved = 0, residual = 0;
   r.scale_min = INFINITY, r.scale_max = 0;
   for (Eigen::Index f : complete) {
-    const Points p = points(f, skull);
+    const Points p = landmark_points<D>(in, f, c.skull);
     const Transform fit = Eigen::umeyama(p, ref, true);
     const Transform t = shared * fit;
-    const Points out = apply(t, points(f, all));
-    for (std::size_t j = 0; j < all.size(); ++j)
+    const Points out = apply_similarity<D>(t, landmark_points<D>(in, f, c.all));
+    for (std::size_t j = 0; j < c.all.size(); ++j)
       for (int d = 0; d < D; ++d)
-        r.track.values(f, all[j][static_cast<std::size_t>(d)]) =
+        r.track.values(f, c.all[j][static_cast<std::size_t>(d)]) =
             out(d, static_cast<Eigen::Index>(j));
     const Eigen::Matrix<double, D, D> lin = fit.template topLeftCorner<D, D>();
     const double s = std::pow(std::abs(lin.determinant()), 1.0 / D);
@@ -182,8 +228,12 @@ LandmarkNormalizeResult normalize_landmarks_d(const MotionTrack& in,
     const double angle = std::acos(std::clamp((rf.trace() - (D - 2)) / 2, -1.0, 1.0));
     r.rotation_max_deg = std::max(r.rotation_max_deg, angle * 180 / std::numbers::pi);
     r.scale_min = std::min(r.scale_min, s), r.scale_max = std::max(r.scale_max, s);
-    moved += (apply(shared, p) - apply(t, p)).colwise().squaredNorm().sum();
-    residual += (apply(t, p) - apply(shared, ref)).colwise().squaredNorm().sum();
+    moved +=
+        (apply_similarity<D>(shared, p) - apply_similarity<D>(t, p)).colwise().squaredNorm().sum();
+    residual += (apply_similarity<D>(t, p) - apply_similarity<D>(shared, ref))
+                    .colwise()
+                    .squaredNorm()
+                    .sum();
   }
   const double n = static_cast<double>(complete.size() * static_cast<std::size_t>(k));
   r.skull_motion_rms = std::sqrt(moved / n);
