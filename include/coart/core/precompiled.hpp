@@ -25,7 +25,8 @@
 /// template parameter of its own is declared `COART_FUNCTION` and defined `COART_FUNCTION_BODY`:
 /// header-only a function template with one defaulted parameter nobody names (its body is then
 /// compiled only in a translation unit that calls it, not in every one that includes it; called
-/// as `f(x)`), precompiled an ordinary function, compiled once. A function template a user calls
+/// as `f(x)`), precompiled an ordinary function, compiled once; a helper only the bodies use is
+/// declared `COART_FUNCTION` where it is defined, in the `.cpp`. A function template a user calls
 /// with types of their own (a key-shape type) keeps its body in the header; the types the library
 /// compiles for it are declared `extern template` under COART_PRECOMPILED there, and defined in
 /// the `.cpp`.
@@ -49,52 +50,3 @@
 #define COART_MODEL_DEGREES(X, N) X(1, N) X(2, N) X(3, N) X(4, N) X(5, N) X(6, N) X(7, N) X(8, N)
 #define COART_MODEL_GRID(X) COART_MODEL_DEGREES(X, 2) COART_MODEL_DEGREES(X, 3) COART_MODEL_DEGREES(X, 4)
 // clang-format on
-
-// The older scheme (extern instantiation lists in the headers, group macros defined by the
-// sources in coart/precompiled/), while headers move to the one above.
-#ifdef COART_PRECOMPILED
-#ifndef COART_PRECOMPILED_IO
-#define COART_PRECOMPILED_IO extern
-#endif
-#ifndef COART_PRECOMPILED_PCA
-#define COART_PRECOMPILED_PCA extern
-#endif
-#ifndef COART_PRECOMPILED_PREP
-#define COART_PRECOMPILED_PREP extern
-#endif
-#ifndef COART_PRECOMPILED_LEARN
-#define COART_PRECOMPILED_LEARN extern
-#endif
-#ifndef COART_PRECOMPILED_EVAL
-#define COART_PRECOMPILED_EVAL extern
-#endif
-#ifndef COART_PRECOMPILED_SYNTH
-#define COART_PRECOMPILED_SYNTH extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_LEARN
-#define COART_PRECOMPILED_MODELS_LEARN(n) extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_BYTES
-#define COART_PRECOMPILED_MODELS_BYTES(n) extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SOLVE
-#define COART_PRECOMPILED_MODELS_SOLVE(n) extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_EVAL
-#define COART_PRECOMPILED_MODELS_EVAL(n) extern
-#endif
-#ifndef COART_PRECOMPILED_MODELS_SYNTH
-#define COART_PRECOMPILED_MODELS_SYNTH(n) extern
-#endif
-
-#define COART_PRECOMPILED_MODEL_GRID(X) COART_MODEL_GRID(X)
-
-/// The prefix of the instantiations of function `fn` (LEARN: learn; BYTES: model_to_bytes and
-/// model_from_bytes; SOLVE: solve_key_shapes; EVAL: evaluate; SYNTH: synthesize) for the model
-/// types of max order `n`: COART_PRECOMPILED_MODELS_<fn>(n), `extern` unless a library source
-/// defines it. Each library source compiles one function for every type (the model file: some
-/// orders), because the types of one function share most of their instantiations (the n-gram
-/// tables and relations of each order, the planner, the renderer): that split builds in half the
-/// time of a split by type.
-#define COART_PRECOMPILED_MODELS(fn, n) COART_PRECOMPILED_MODELS_##fn(n)
-#endif

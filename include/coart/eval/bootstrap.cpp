@@ -47,7 +47,7 @@ struct BootstrapLayout {
 
 /// Each prediction's metrics on the original frames, in res.metrics (DimensionError for a
 /// prediction whose shape differs from the truth's).
-template <class = void>
+COART_FUNCTION
 void score_original_frames(const Eigen::MatrixXd& truth,
                            const std::vector<Eigen::MatrixXd>& predictions, double fps,
                            const std::vector<Eigen::Index>& bilabial_rows, const Aperture& aperture,
@@ -65,7 +65,7 @@ void score_original_frames(const Eigen::MatrixXd& truth,
 }
 
 /// The options checked and the blocks (or segments) laid out over F frames.
-template <class = void>
+COART_FUNCTION
 BootstrapLayout bootstrap_layout(Eigen::Index F, Eigen::Index C, Eigen::Index M, double fps,
                                  const BootstrapOptions& o) {
   if (!(o.block_seconds > 0) || !std::isfinite(o.block_seconds))
@@ -108,7 +108,7 @@ struct BootstrapColumns {
 /// Prefix sums over the frames (F + 1 rows, BootstrapColumns) of the per-frame values, centred
 /// per column (correlation and std do not see the shift, and the pooled sums lose less to
 /// cancellation).
-template <class = void>
+COART_FUNCTION
 BootstrapRows frame_prefix_sums(const Eigen::MatrixXd& truth,
                                 const std::vector<Eigen::MatrixXd>& predictions,
                                 const std::vector<Eigen::Index>& bilabial_rows,
@@ -156,7 +156,7 @@ BootstrapRows frame_prefix_sums(const Eigen::MatrixXd& truth,
 
 /// Squared jerk summed over the channels, per window start f (windows f .. f + 3): truth, then
 /// each method; prefix sums over f (F + 1 rows, 1 + M columns).
-template <class = void>
+COART_FUNCTION
 BootstrapRows jerk_prefix_sums(const Eigen::MatrixXd& truth,
                                const std::vector<Eigen::MatrixXd>& predictions, double fps,
                                const BootstrapLayout& l) {
@@ -176,7 +176,7 @@ BootstrapRows jerk_prefix_sums(const Eigen::MatrixXd& truth,
 /// The resampled metric values: values[(m * metric_count + k) * R + r] for method m, metric k
 /// and resample r of R = o.resamples. Each resample draws its blocks (or segments) with `rng`,
 /// adds their sums and turns them into the metrics.
-template <class = void>
+COART_FUNCTION
 std::vector<double> resampled_values(const BootstrapRows& prefix, const BootstrapRows& jerk,
                                      const BootstrapLayout& l, const BootstrapOptions& o) {
   using std::size_t;
@@ -259,7 +259,7 @@ inline double original_estimate(const BootstrapResult& res, std::size_t m, Metri
 
 /// res.method and res.difference from the resampled values (resampled_values' layout, R per
 /// method and metric): the estimates on the original frames, the percentile intervals.
-template <class = void>
+COART_FUNCTION
 void bootstrap_intervals(const std::vector<double>& values, std::size_t R, double level,
                          bool closure, BootstrapResult& res) {
   using std::size_t;

@@ -25,7 +25,7 @@ inline double closure_level(const std::vector<double>& truth_aperture, double qu
 }
 
 /// Aperture of every row of a track.
-template <class = void>
+COART_FUNCTION
 std::vector<double> apertures(const Eigen::MatrixXd& x, const Aperture& aperture) {
   std::vector<double> a(static_cast<std::size_t>(x.rows()));
   for (Eigen::Index f = 0; f < x.rows(); ++f) a[static_cast<std::size_t>(f)] = aperture(x.row(f));

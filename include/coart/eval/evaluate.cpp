@@ -17,7 +17,7 @@ namespace coart {
 namespace detail {
 /// The test motion as the model sees it: the model's channels (a missing one: DimensionError),
 /// moved into the training recordings' frame when the model was normalized, short gaps filled.
-template <class = void>
+COART_FUNCTION
 MotionTrack evaluation_track(const ModelInfo::KeyShapes& ks, const MotionTrack& motion,
                              const PhoneSequence& phones) {
   std::vector<Eigen::Index> cols;
@@ -41,7 +41,7 @@ MotionTrack evaluation_track(const ModelInfo::KeyShapes& ks, const MotionTrack& 
 
 /// The test samples: the phones inside the range whose midpoint (plus the model's lag) lies in
 /// the motion; at least two.
-template <class = void>
+COART_FUNCTION
 MidpointSamples evaluation_samples(const ModelInfo& info, const PhoneSequence& phones,
                                    const std::vector<double>& times, const EvalOptions& o) {
   MidpointSamples s = midpoint_samples(phones, info.lag, times, [&](const TimedPhone& p) {
@@ -56,7 +56,7 @@ MidpointSamples evaluation_samples(const ModelInfo& info, const PhoneSequence& p
 }
 
 /// r.times and r.truth: the frames of `m` from the first to the last sample; returns their count.
-template <class = void>
+COART_FUNCTION
 Eigen::Index take_scored_frames(const MotionTrack& m, const std::vector<double>& st,
                                 const std::string& source, EvalResult& r) {
   Eigen::Index first = -1, last = -1;
@@ -126,7 +126,7 @@ struct SampleKeySource {
   }
 };
 
-template <class = void>
+COART_FUNCTION
 SampleKeySource sample_key_source(const ModelInfo& info, const MidpointSamples& s,
                                   const EvalResult& r, KeySource source) {
   const auto& ks = *info.key_shapes;
@@ -153,7 +153,7 @@ SampleKeySource sample_key_source(const ModelInfo& info, const MidpointSamples& 
 }
 
 /// Every method's prediction over r.times, in the table's order, into r.methods.
-template <class = void>
+COART_FUNCTION
 void predict_methods(const ModelInfo& info, const MidpointSamples& s, const EvalOptions& o,
                      const SampleKeySource& keys, const LearnedBlend& learned, EvalResult& r) {
   const auto& ks = *info.key_shapes;
@@ -235,7 +235,7 @@ void predict_methods(const ModelInfo& info, const MidpointSamples& s, const Eval
 
 /// Every method's scores and metrics over all of r.truth's frames (r.fps, r.bilabial_rows), and
 /// the named shortcuts; returns the predictions, for the bootstrap.
-template <class = void>
+COART_FUNCTION
 std::vector<Eigen::MatrixXd> score_every_method(const ModelInfo& info, const Aperture& ap,
                                                 const EvalOptions& o, EvalResult& r) {
   std::vector<Eigen::MatrixXd> preds;
@@ -256,7 +256,7 @@ std::vector<Eigen::MatrixXd> score_every_method(const ModelInfo& info, const Ape
 
 /// Every method's scores and metrics over the n scored frames, the named shortcuts, and the
 /// paired bootstrap when asked for and the span holds two blocks.
-template <class = void>
+COART_FUNCTION
 void score_methods(const ModelInfo& info, const MidpointSamples& s, Eigen::Index n,
                    const Aperture& ap, const EvalOptions& o, EvalResult& r) {
   std::vector<Eigen::Index> bilabial;

@@ -12,7 +12,7 @@
 namespace coart {
 
 namespace detail {
-template <class = void>
+COART_FUNCTION
 class BeatSax : public nlohmann::json_sax<nlohmann::json> {
  public:
   explicit BeatSax(std::string source) : src_(std::move(source)) {}

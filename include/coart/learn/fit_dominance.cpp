@@ -85,7 +85,7 @@ class DominanceObjective {
 /// Step 1: one dominance shared by every class, a coarse grid over (theta, c) and then the
 /// optimizer on (log theta, log c). With o.key_ridge > 0 each candidate is scored with the keys
 /// solved for it; `keys` is left holding the keys of the one kept (and f blends with them).
-template <class = void>
+COART_FUNCTION
 Dominance fit_shared_dominance(DominanceObjective& f, const Eigen::MatrixXd& prior,
                                const DominanceFitOptions& o, Eigen::MatrixXd& keys) {
   Dominance shared;
@@ -196,7 +196,7 @@ struct DominanceParameters {
 /// Step 2: the full parameter vector by the optimizer, from the shared fit. With o.key_ridge > 0
 /// the keys and the parameters alternate for o.rounds rounds, and `keys` ends solved for the
 /// result (f blends with them).
-template <class = void>
+COART_FUNCTION
 Dominance fit_class_dominance(DominanceObjective& f, const Dominance& shared, double shared_rmse,
                               const Eigen::MatrixXd& prior, const DominanceFitOptions& o,
                               Eigen::MatrixXd& keys) {
@@ -230,7 +230,7 @@ Dominance fit_class_dominance(DominanceObjective& f, const Dominance& shared, do
 
 /// fit_dominance on the thinned pieces: step 1, then step 2 when anything beyond the shared
 /// dominance is asked for.
-template <class = void>
+COART_FUNCTION
 DominanceFitResult fit_dominance_thin(const std::vector<BlendPiece>& pieces, const ModelInfo& info,
                                       const Eigen::MatrixXd& keys, const Eigen::VectorXd& origin,
                                       const DominanceFitOptions& o) {

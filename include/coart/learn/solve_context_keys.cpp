@@ -17,7 +17,7 @@ namespace coart {
 
 namespace detail {
 /// The context rows (into `ck.keys`) of each sample of `ids`, -1 where unknown.
-template <class = void>
+COART_FUNCTION
 std::vector<std::array<Eigen::Index, 4>> context_rows(const ContextKeys& ck,
                                                       const std::vector<PhoneId>& ids) {
   using Key = ContextKeys::Key;
@@ -34,7 +34,7 @@ std::vector<std::array<Eigen::Index, 4>> context_rows(const ContextKeys& ck,
 }
 
 /// `ck` with a phone shift (any, p, any) of zero for every phone it has contexts of.
-template <class = void>
+COART_FUNCTION
 ContextKeys with_phone_shifts(const ContextKeys& ck) {
   using Key = ContextKeys::Key;
   std::map<Key, std::pair<Eigen::Index, std::uint32_t>> rows;  // row in ck (-1: new), count
@@ -60,7 +60,7 @@ ContextKeys with_phone_shifts(const ContextKeys& ck) {
 }
 
 /// The midpoint offsets of `fold`'s complement, as rows of `all`'s keys (zero where unseen).
-template <class = void>
+COART_FUNCTION
 Eigen::MatrixXd start_offsets(const ContextKeys& all, const ContextKeys& part) {
   Eigen::MatrixXd o =
       Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(all.keys.size()), all.offsets.cols());
@@ -128,7 +128,7 @@ ContextNormalEquations context_normal_equations(const M& model, const Dataset& d
 }
 
 /// Each fold's own midpoint offsets (as rows of `all`'s keys), learned without it.
-template <class = void>
+COART_FUNCTION
 std::vector<Eigen::MatrixXd> fold_start_offsets(const Dataset& ds, double lag,
                                                 const ContextKeys& all, std::size_t k,
                                                 std::size_t phones, double lambda) {

@@ -15,7 +15,7 @@ namespace coart {
 namespace detail {
 /// The principal axes inside the subspace spanned by the orthonormal columns of c (d by k):
 /// d by k, ordered by decreasing variance (into `var`), each with its largest entry positive.
-template <class = void>
+COART_FUNCTION
 Eigen::MatrixXd principal_axes(const Eigen::MatrixXd& centered, const Eigen::MatrixXd& c,
                                Eigen::VectorXd& var) {
   const double denom = static_cast<double>(std::max<Eigen::Index>(centered.rows() - 1, 1));
