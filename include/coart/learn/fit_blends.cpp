@@ -102,7 +102,7 @@ inline BlendMatrix piece_linear_blend(const BlendPiece& p) {
 /// The options of the learned dominance blend ("dominance"): the features o asks for; with
 /// o.learned_c == Learn::by_folds the exponent per class or shared as the folds choose (the
 /// choice into `exponent`).
-template <class = void>
+COART_FUNCTION
 DominanceFitOptions learned_dominance_options(const std::vector<BlendPiece>& pieces,
                                               const ModelInfo& info, const Eigen::MatrixXd& means,
                                               const Eigen::VectorXd& origin, double ridge,
@@ -156,14 +156,14 @@ struct BlendFitSetup {
 };
 
 /// Key shapes through the training PCA, like the phone means.
-template <class = void>
+COART_FUNCTION
 Eigen::MatrixXd through_pca(const BlendFitSetup& s, const Eigen::MatrixXd& k) {
   const Eigen::RowVectorXd mu = s.origin.transpose();
   return pca_reconstruct(s.ks, k.rowwise() - mu);
 }
 
 /// Linear blending with key shapes solved for it.
-template <class = void>
+COART_FUNCTION
 ModelInfo::Blend fit_linear_blend(const BlendFitSetup& s) {
   s.say("solving key shapes for linear blending");
   std::vector<BlendMatrix> w;
@@ -177,7 +177,7 @@ ModelInfo::Blend fit_linear_blend(const BlendFitSetup& s) {
 }
 
 /// A dominance blend (`method`) fitted with the options `d`, its key shapes solved with it.
-template <class = void>
+COART_FUNCTION
 ModelInfo::Blend fit_dominance_blend(const BlendFitSetup& s, BlendMethod method,
                                      DominanceFitOptions d) {
   s.say("fitting " + std::string(blend_method_name(method)));
