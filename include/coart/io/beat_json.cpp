@@ -12,7 +12,7 @@
 namespace coart {
 
 namespace detail {
-COART_FUNCTION
+template <class = void>
 class BeatSax : public nlohmann::json_sax<nlohmann::json> {
  public:
   explicit BeatSax(std::string source) : src_(std::move(source)) {}

@@ -12,7 +12,7 @@ namespace coart {
 namespace detail {
 /// Reading one key-set file: its channels (the model's, or those the file names), checked
 /// numbers, and key names resolved against the model; errors name the file and JSON pointer.
-COART_FUNCTION
+template <class = void>
 class KeySetJsonReader {
  public:
   using Values = std::vector<std::pair<Eigen::Index, double>>;
