@@ -14,14 +14,13 @@
 ///     if (coart::equals_ci(coart::extension_of("take.CSV"), "csv")) ...
 
 #include <coart/core/error.hpp>
+#include <coart/core/precompiled.hpp>
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -36,38 +35,7 @@ inline constexpr std::size_t max_stream_bytes = std::size_t(1) << 30;
 /// a directory, a read error). Only regular files are read, and the standard input or an
 /// inherited descriptor named `/dev/stdin` or `/dev/fd/N` (a pipe: read up to max_stream_bytes);
 /// a FIFO, a device or a socket found under another name is refused, so it cannot block.
-inline std::string read_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (fs::is_directory(st)) throw IoError(Location{path}, "is a directory, not a file");
-  const bool stream = path == "/dev/stdin" || path.rfind("/dev/fd/", 0) == 0 ||
-                      path.rfind("/proc/self/fd/", 0) == 0;
-  if (fs::exists(st) && !fs::is_regular_file(st) && !stream)
-    throw IoError(Location{path}, "is not a regular file (a FIFO, a device or a socket)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(Location{path}, "cannot open for reading");
-  std::string data;
-  if (!fs::is_regular_file(st)) {  // a pipe: read to its end, bounded
-    char buf[65536];
-    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-      data.append(buf, static_cast<std::size_t>(in.gcount()));
-      if (data.size() > max_stream_bytes)
-        throw IoError(Location{path}, "more than " + std::to_string(max_stream_bytes >> 20) +
-                                          " MiB: read it from a file");
-    }
-    if (in.bad()) throw IoError(Location{path}, "read failed");
-    return data;
-  }
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw IoError(Location{path}, "cannot read");
-  data.resize(static_cast<std::size_t>(size));
-  in.seekg(0);
-  if (!data.empty() && !in.read(data.data(), static_cast<std::streamsize>(data.size())))
-    throw IoError(Location{path}, "read failed");
-  return data;
-}
+COART_FUNCTION std::string read_file(const std::string& path);
 
 /// `v` for a message: 6 significant digits ("1.79769e+308", not 309 digits), "nan", "inf".
 inline std::string format_number(double v) {
@@ -227,3 +195,7 @@ inline std::vector<std::string> split_sentences(std::string_view text, std::size
 }
 
 }  // namespace coart
+
+#ifndef COART_PRECOMPILED
+#include <coart/core/text.cpp>
+#endif

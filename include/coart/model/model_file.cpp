@@ -4,6 +4,9 @@
 // that each model type adds little code of its own.
 #include <coart/model/model_file.hpp>
 
+#include <coart/core/output_set.hpp>
+#include <coart/core/text.hpp>
+
 #define COART_DETAIL_INSIDE
 #include <coart/detail/text.hpp>
 #undef COART_DETAIL_INSIDE
@@ -755,6 +758,16 @@ M model_from_bytes(std::string_view bytes, const std::string& source) {
   detail::validate_model_curves(m, source);
   return m;
 }
+
+namespace detail {
+COART_FUNCTION_BODY
+std::string read_model_file(const std::string& path) { return read_file(path); }
+
+COART_FUNCTION_BODY
+void write_model_file(const std::string& path, std::string_view bytes) {
+  write_file_atomically(path, bytes);
+}
+}  // namespace detail
 
 #ifdef COART_PRECOMPILED
 #define COART_DETAIL_INSTANCES(D, N)                                                      \

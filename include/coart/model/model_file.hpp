@@ -35,9 +35,7 @@
 /// so another version, a truncated file or a flipped byte gives a clear coart::ParseError; then
 /// every field (finite numbers in range, unique names, consistent counts), naming the field.
 
-#include <coart/core/output_set.hpp>
 #include <coart/core/precompiled.hpp>
-#include <coart/core/text.hpp>
 #include <coart/model/model.hpp>
 
 #include <array>
@@ -88,16 +86,23 @@ std::string model_to_bytes(const M& m);
 template <class M>
 M model_from_bytes(std::string_view bytes, const std::string& source);
 
+namespace detail {
+/// The bytes of the file at `path` (an Error naming it when it cannot be read).
+COART_FUNCTION std::string read_model_file(const std::string& path);
+/// `bytes` to `path`, atomically (core/output_set.hpp).
+COART_FUNCTION void write_model_file(const std::string& path, std::string_view bytes);
+}  // namespace detail
+
 /// Writes model_to_bytes(m) to `path` atomically (a reader never sees half a file).
 template <class M>
 void save_model(const std::string& path, const M& m) {
-  write_file_atomically(path, model_to_bytes(m));
+  detail::write_model_file(path, model_to_bytes(m));
 }
 
 /// model_from_bytes of the file at `path` (ParseError naming it).
 template <class M>
 M load_model(const std::string& path) {
-  return model_from_bytes<M>(read_file(path), path);
+  return model_from_bytes<M>(detail::read_model_file(path), path);
 }
 
 }  // namespace coart
