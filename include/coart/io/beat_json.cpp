@@ -12,7 +12,6 @@
 namespace coart {
 
 namespace detail {
-COART_FUNCTION
 class BeatSax : public nlohmann::json_sax<nlohmann::json> {
  public:
   explicit BeatSax(std::string source) : src_(std::move(source)) {}
@@ -138,7 +137,7 @@ class BeatSax : public nlohmann::json_sax<nlohmann::json> {
 namespace detail {
 template <class Input>
 MotionTrack beat_json_from(Input&& input, const std::string& source) {
-  detail::BeatSax<> sax(source);
+  detail::BeatSax sax(source);
   const bool ok = nlohmann::json::sax_parse(std::forward<Input>(input), &sax);
   if (!ok || !sax.error.empty()) {
     if (sax.error_byte > 0)

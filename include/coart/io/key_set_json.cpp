@@ -12,7 +12,6 @@ namespace coart {
 namespace detail {
 /// Reading one key-set file: its channels (the model's, or those the file names), checked
 /// numbers, and key names resolved against the model; errors name the file and JSON pointer.
-COART_FUNCTION
 class KeySetJsonReader {
  public:
   using Values = std::vector<std::pair<Eigen::Index, double>>;
@@ -83,8 +82,8 @@ namespace detail {
 /// `unresolved`).
 COART_FUNCTION
 void fill_phone_keys(KeySet& s, const ModelInfo& info,
-                     const std::vector<KeySetJsonReader<>::Named>& named,
-                     const KeySetJsonReader<>& reader, std::vector<std::string>& unresolved) {
+                     const std::vector<KeySetJsonReader::Named>& named,
+                     const KeySetJsonReader& reader, std::vector<std::string>& unresolved) {
   const auto P = static_cast<Eigen::Index>(info.phones.size());
   std::vector<int> phone_key(static_cast<std::size_t>(P), -1), class_key(info.classes.size(), -1);
   for (std::size_t k = 0; k < named.size(); ++k) {
@@ -108,7 +107,7 @@ void fill_phone_keys(KeySet& s, const ModelInfo& info,
 
 /// The "overrides" array: index, optional gain, optional channel values (NaN = keep).
 COART_FUNCTION
-std::vector<KeyOverride> read_key_overrides(const JsonAt& overrides, KeySetJsonReader<>& reader,
+std::vector<KeyOverride> read_key_overrides(const JsonAt& overrides, KeySetJsonReader& reader,
                                             Eigen::Index C) {
   std::vector<KeyOverride> out;
   for (std::size_t i = 0; i < overrides.size(); ++i) {
@@ -139,11 +138,11 @@ KeySetFile parse_key_set_json(std::string_view text, const ModelInfo& info,
   KeySet& s = out.key_set;
   s.source = source;
   s.phones = info.phones;
-  detail::KeySetJsonReader<> reader(s, info);
+  detail::KeySetJsonReader reader(s, info);
   // first pass: the channel names
-  detail::KeySetJsonReader<>::Values neutral;
+  detail::KeySetJsonReader::Values neutral;
   if (j.has("neutral")) neutral = reader.values_of(j["neutral"]);
-  std::vector<detail::KeySetJsonReader<>::Named> named;
+  std::vector<detail::KeySetJsonReader::Named> named;
   j["keys"].for_each_member([&](const std::string& name, const detail::JsonAt& obj) {
     named.push_back({name, reader.values_of(obj), obj});
   });
