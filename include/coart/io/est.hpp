@@ -62,146 +62,167 @@ inline MotionTrack est_finish(std::string source, std::string format,
   t.validate();
   return t;
 }
-}  // namespace detail
 
-inline MotionTrack parse_est(std::string_view data, const std::string& source) {
-  if (data.substr(0, 8) != "EST_File") {
-    // the headerless MOCHA ASCII .ema
-    static const std::vector<std::string> mocha = {
-        "ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y", "ul_y", "ll_y", "tt_y",
-        "tb_x", "td_x", "v_x",  "****", "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
-    std::vector<double> times, values, presence;
-    detail::LineCursor lines(data);
-    std::string_view line;
-    while (lines.next(line)) {
-      const auto f = detail::split_ws(line);
-      if (f.empty()) continue;
-      const Location where = Location::at_line(source, lines.line());
-      if (f.size() != 22)
-        throw ParseError(where,
-                         "expected 22 columns (time, presence, 20 MOCHA channels) or an 'EST_File "
-                         "Track' header, found " +
-                             std::to_string(f.size()) + " columns");
-      times.push_back(detail::parse_double(f[0], where, "a time"));
-      presence.push_back(detail::parse_double(f[1], where, "a presence flag"));
-      for (std::size_t k = 2; k < 22; ++k)
-        values.push_back(detail::parse_double(f[k], where, "a coordinate"));
-    }
-    if (times.empty()) throw ParseError(Location{source}, "empty file: no EMA frames");
-    return detail::est_finish(source, "MOCHA EMA (ASCII, headerless)", mocha, times, values,
-                              presence);
+// the headerless MOCHA ASCII .ema
+inline MotionTrack parse_mocha_ema(std::string_view data, const std::string& source) {
+  static const std::vector<std::string> mocha = {
+      "ui_x", "li_x", "ul_x", "ll_x", "tt_x", "ui_y", "li_y", "ul_y", "ll_y", "tt_y",
+      "tb_x", "td_x", "v_x",  "****", "bn_x", "tb_y", "td_y", "v_y",  "****", "bn_y"};
+  std::vector<double> times, values, presence;
+  LineCursor lines(data);
+  std::string_view line;
+  while (lines.next(line)) {
+    const auto f = split_ws(line);
+    if (f.empty()) continue;
+    const Location where = Location::at_line(source, lines.line());
+    if (f.size() != 22)
+      throw ParseError(where,
+                       "expected 22 columns (time, presence, 20 MOCHA channels) or an 'EST_File "
+                       "Track' header, found " +
+                           std::to_string(f.size()) + " columns");
+    times.push_back(parse_double(f[0], where, "a time"));
+    presence.push_back(parse_double(f[1], where, "a presence flag"));
+    for (std::size_t k = 2; k < 22; ++k)
+      values.push_back(parse_double(f[k], where, "a coordinate"));
   }
+  if (times.empty()) throw ParseError(Location{source}, "empty file: no EMA frames");
+  return est_finish(source, "MOCHA EMA (ASCII, headerless)", mocha, times, values, presence);
+}
 
-  // EST header
-  std::size_t pos = 0, line_no = 0;
+/// An EST Track header, read up to and including its EST_Header_End line.
+struct EstHeader {
+  std::size_t pos = 0, line_no = 0;  // where the records start; the header's last line
   std::string type, byte_order = "01";
   std::uint64_t frames = 0, channels = 0;
+  std::vector<std::string> names;  // NumChannels names, "ch<k>" for those not named
+};
+
+inline EstHeader read_est_header(std::string_view data, const std::string& source) {
+  EstHeader h;
   bool have_frames = false, have_channels = false, ended = false;
-  std::vector<std::string> names;
   std::vector<std::size_t> name_lines;
-  while (pos < data.size()) {
-    const auto e = data.find('\n', pos);
-    const auto line = detail::trim(
-        data.substr(pos, e == std::string_view::npos ? std::string_view::npos : e - pos));
-    pos = e == std::string_view::npos ? data.size() : e + 1;
-    ++line_no;
-    const Location where = Location::at_line(source, line_no);
+  while (h.pos < data.size()) {
+    const auto e = data.find('\n', h.pos);
+    const auto line =
+        trim(data.substr(h.pos, e == std::string_view::npos ? std::string_view::npos : e - h.pos));
+    h.pos = e == std::string_view::npos ? data.size() : e + 1;
+    ++h.line_no;
+    const Location where = Location::at_line(source, h.line_no);
     if (line == "EST_Header_End") {
       ended = true;
       break;
     }
-    const auto f = detail::split_ws(line);
+    const auto f = split_ws(line);
     if (f.empty()) continue;
-    if (line_no == 1) {
+    if (h.line_no == 1) {
       if (f.size() < 2 || f[1] != "Track")
-        throw ParseError(where, "expected 'EST_File Track', found " + detail::quoted(line));
+        throw ParseError(where, "expected 'EST_File Track', found " + quoted(line));
       continue;
     }
     const std::string_view value = f.size() >= 2 ? f[1] : std::string_view();
     if (f[0] == "DataType")
-      type = std::string(value);
+      h.type = std::string(value);
     else if (f[0] == "ByteOrder")
-      byte_order = std::string(value);
+      h.byte_order = std::string(value);
     else if (f[0] == "NumFrames")
-      frames = detail::parse_count(value, where, "NumFrames", data.size()), have_frames = true;
+      h.frames = parse_count(value, where, "NumFrames", data.size()), have_frames = true;
     else if (f[0] == "NumChannels")
-      channels = detail::parse_count(value, where, "NumChannels", 4096), have_channels = true;
+      h.channels = parse_count(value, where, "NumChannels", 4096), have_channels = true;
     else if (f[0].substr(0, 8) == "Channel_") {
-      const auto idx = detail::parse_count(f[0].substr(8), where, "a channel index", 4095);
-      if (names.size() <= idx) names.resize(idx + 1), name_lines.resize(idx + 1);
-      names[idx] = std::string(value);
-      name_lines[idx] = line_no;
+      const auto idx = parse_count(f[0].substr(8), where, "a channel index", 4095);
+      if (h.names.size() <= idx) h.names.resize(idx + 1), name_lines.resize(idx + 1);
+      h.names[idx] = std::string(value);
+      name_lines[idx] = h.line_no;
     }
   }
-  const Location head = Location::at_line(source, line_no);
+  const Location head = Location::at_line(source, h.line_no);
   if (!ended) throw ParseError(head, "file ends before EST_Header_End");
   if (!have_frames || !have_channels)
     throw ParseError(head, "the header lacks NumFrames or NumChannels");
-  if (names.size() > channels)
+  if (h.names.size() > h.channels)
     throw ParseError(Location::at_line(source, name_lines.back()),
                      "channel index beyond NumChannels");
-  names.resize(channels);
-  for (std::size_t k = 0; k < names.size(); ++k)
-    if (names[k].empty()) names[k] = "ch" + std::to_string(k);
+  h.names.resize(h.channels);
+  for (std::size_t k = 0; k < h.names.size(); ++k)
+    if (h.names[k].empty()) h.names[k] = "ch" + std::to_string(k);
+  return h;
+}
 
+// the float32 records after a binary header
+inline MotionTrack parse_est_binary(std::string_view data, const std::string& source,
+                                    const EstHeader& h) {
+  const Location head = Location::at_line(source, h.line_no);
+  const std::size_t pos = h.pos, frames = h.frames, width = 2 + h.channels;
+  if (h.byte_order != "01" && h.byte_order != "10")
+    throw ParseError(head, "ByteOrder must be 01 (little-endian) or 10 (big-endian), found '" +
+                               h.byte_order + "'");
+  const bool swap = h.byte_order == "10";
+  const std::size_t have = data.size() - pos, need = frames * width * 4;
+  if (frames > have / (width * 4) || need != have)
+    throw ParseError(Location::at_byte(source, pos),
+                     "NumFrames " + std::to_string(frames) + " x " + std::to_string(width) +
+                         " float32 needs " + std::to_string(frames * width * 4) +
+                         " bytes, the file has " + std::to_string(have));
   std::vector<double> times, values, presence;
-  const std::size_t width = 2 + channels;
-  if (type == "binary") {
-    if (byte_order != "01" && byte_order != "10")
-      throw ParseError(head, "ByteOrder must be 01 (little-endian) or 10 (big-endian), found '" +
-                                 byte_order + "'");
-    const bool swap = byte_order == "10";
-    const std::size_t have = data.size() - pos, need = frames * width * 4;
-    if (frames > have / (width * 4) || need != have)
-      throw ParseError(Location::at_byte(source, pos),
-                       "NumFrames " + std::to_string(frames) + " x " + std::to_string(width) +
-                           " float32 needs " + std::to_string(frames * width * 4) +
-                           " bytes, the file has " + std::to_string(have));
-    times.reserve(frames);
-    values.reserve(frames * channels);
-    for (std::size_t i = 0; i < frames; ++i)
-      for (std::size_t k = 0; k < width; ++k) {
-        unsigned char b[4];
-        std::memcpy(b, data.data() + pos + (i * width + k) * 4, 4);
-        if (swap) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
-        float v;
-        std::memcpy(&v, b, 4);
-        if (!std::isfinite(v))
-          throw ParseError(Location::at_byte(source, pos + (i * width + k) * 4),
-                           "not a finite number");
-        if (k == 0)
-          times.push_back(v);
-        else if (k == 1)
-          presence.push_back(v);
-        else
-          values.push_back(v);
-      }
-    return detail::est_finish(
-        source, std::string("MOCHA EST (binary, ") + (swap ? "big" : "little") + "-endian)", names,
-        times, values, presence);
-  }
-  if (type != "ascii")
-    throw ParseError(head, "DataType must be ascii or binary, found '" + type + "'");
-  detail::LineCursor lines(data.substr(pos));
+  times.reserve(frames);
+  values.reserve(frames * h.channels);
+  for (std::size_t i = 0; i < frames; ++i)
+    for (std::size_t k = 0; k < width; ++k) {
+      unsigned char b[4];
+      std::memcpy(b, data.data() + pos + (i * width + k) * 4, 4);
+      if (swap) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+      float v;
+      std::memcpy(&v, b, 4);
+      if (!std::isfinite(v))
+        throw ParseError(Location::at_byte(source, pos + (i * width + k) * 4),
+                         "not a finite number");
+      if (k == 0)
+        times.push_back(v);
+      else if (k == 1)
+        presence.push_back(v);
+      else
+        values.push_back(v);
+    }
+  return est_finish(source,
+                    std::string("MOCHA EST (binary, ") + (swap ? "big" : "little") + "-endian)",
+                    h.names, times, values, presence);
+}
+
+// the text records after an ascii header
+inline MotionTrack parse_est_ascii(std::string_view data, const std::string& source,
+                                   const EstHeader& h) {
+  const std::size_t frames = h.frames, width = 2 + h.channels;
+  std::vector<double> times, values, presence;
+  LineCursor lines(data.substr(h.pos));
   std::string_view line;
   while (lines.next(line)) {
-    const auto f = detail::split_ws(line);
+    const auto f = split_ws(line);
     if (f.empty()) continue;
-    const Location where = Location::at_line(source, line_no + lines.line());
+    const Location where = Location::at_line(source, h.line_no + lines.line());
     if (f.size() != width)
       throw ParseError(where, "expected " + std::to_string(width) + " columns, found " +
                                   std::to_string(f.size()));
     if (times.size() >= frames)
       throw ParseError(where, "more frames than NumFrames (" + std::to_string(frames) + ")");
-    times.push_back(detail::parse_double(f[0], where, "a time"));
-    presence.push_back(detail::parse_double(f[1], where, "a presence flag"));
-    for (std::size_t k = 2; k < width; ++k)
-      values.push_back(detail::parse_double(f[k], where, "a value"));
+    times.push_back(parse_double(f[0], where, "a time"));
+    presence.push_back(parse_double(f[1], where, "a presence flag"));
+    for (std::size_t k = 2; k < width; ++k) values.push_back(parse_double(f[k], where, "a value"));
   }
   if (times.size() != frames)
     throw ParseError(Location{source}, "NumFrames says " + std::to_string(frames) +
                                            ", the file has " + std::to_string(times.size()));
-  return detail::est_finish(source, "MOCHA EST (ASCII)", names, times, values, presence);
+  return est_finish(source, "MOCHA EST (ASCII)", h.names, times, values, presence);
+}
+}  // namespace detail
+
+inline MotionTrack parse_est(std::string_view data, const std::string& source) {
+  if (data.substr(0, 8) != "EST_File") return detail::parse_mocha_ema(data, source);
+  const detail::EstHeader h = detail::read_est_header(data, source);
+  if (h.type == "binary") return detail::parse_est_binary(data, source, h);
+  if (h.type != "ascii")
+    throw ParseError(Location::at_line(source, h.line_no),
+                     "DataType must be ascii or binary, found '" + h.type + "'");
+  return detail::parse_est_ascii(data, source, h);
 }
 
 inline MotionTrack read_est(const std::string& path) {
