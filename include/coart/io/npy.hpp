@@ -36,6 +36,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace coart {
@@ -212,10 +213,9 @@ inline std::string npy_string(const unsigned char* b, char kind, std::size_t siz
   return s;
 }
 
-}  // namespace detail
-
-/// Parse a whole `.npy` file. `source` names it in errors ("take.npz/poses.npy").
-inline NpyArray parse_npy(std::string_view data, const std::string& source) {
+// the magic, the version and the header length: where the header starts, and its length
+inline std::pair<std::size_t, std::size_t> npy_header_span(std::string_view data,
+                                                           const std::string& source) {
   const auto* u = reinterpret_cast<const unsigned char*>(data.data());
   if (data.size() < 10 || data.substr(0, 6) != std::string_view("\x93NUMPY", 6))
     throw ParseError(Location::at_byte(source, 0),
@@ -230,14 +230,18 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
   const std::size_t len_bytes = major == 1 ? 2 : 4, start = 8 + len_bytes;
   if (data.size() < start)
     throw ParseError(Location::at_byte(source, 8), "file ends inside the header length");
-  const auto header_len = static_cast<std::size_t>(detail::npy_load_uint(u + 8, len_bytes, false));
+  const auto header_len = static_cast<std::size_t>(npy_load_uint(u + 8, len_bytes, false));
   if (header_len > data.size() - start)
     throw ParseError(Location::at_byte(source, 8),
                      "header length " + std::to_string(header_len) + " exceeds the file (" +
                          std::to_string(data.size() - start) + " bytes after it)");
+  return {start, header_len};
+}
 
-  NpyArray a;
-  detail::NpyHeader h(data.substr(start, header_len), start, source);
+// the header's dict: descr, fortran_order and shape into a
+inline void npy_read_dict(std::string_view header, std::size_t start, const std::string& source,
+                          NpyArray& a) {
+  NpyHeader h(header, start, source);
   bool have_descr = false, have_order = false, have_shape = false;
   h.expect('{', "'{'");
   while (!h.eat('}')) {
@@ -265,9 +269,10 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
   if (!have_descr || !have_order || !have_shape)
     throw ParseError(Location::at_byte(source, start),
                      "NPY header lacks 'descr', 'fortran_order' or 'shape'");
+}
 
-  // dtype: byte order, kind, item size
-  const Location at_descr = Location::at_byte(source, start);
+// dtype: byte order, kind, item size into a; whether the items are big-endian
+inline bool npy_dtype(const Location& at_descr, NpyArray& a) {
   const std::string& d = a.descr;
   std::size_t size = 0;
   bool digits_ok = d.size() >= 3;
@@ -289,9 +294,12 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
                                    "' (expected b1, i1-i8, u1-u8, f2, f4, f8, U<n> or S<n>, with "
                                    "byte order <, >, = or |)");
   if (a.kind == 'U') a.item_size = size * 4;
-  const bool big = order == '>' || (order == '=' && std::endian::native == std::endian::big);
+  return order == '>' || (order == '=' && std::endian::native == std::endian::big);
+}
 
-  // the data: exactly prod(shape) items, checked before allocating
+// prod(shape), checked for overflow and against the `have` bytes of data at `offset`
+inline std::size_t npy_item_count(const NpyArray& a, const Location& at_descr,
+                                  const std::string& source, std::size_t offset, std::size_t have) {
   std::size_t count = 1;
   constexpr auto max = std::numeric_limits<std::size_t>::max();
   for (auto dim : a.shape) {
@@ -305,14 +313,16 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
       if (dim > npy_max_empty_dimension)
         throw ParseError(at_descr, "shape " + a.describe() + ": an empty array with a dimension " +
                                        "above " + std::to_string(npy_max_empty_dimension));
-  const std::size_t offset = start + header_len, have = data.size() - offset;
   if (count * a.item_size != have)
     throw ParseError(Location::at_byte(source, offset),
                      "shape " + a.describe() + " needs " + std::to_string(count * a.item_size) +
                          " bytes of data, the file has " + std::to_string(have));
+  return count;
+}
 
-  // file order -> C order: walk the file's items with a multi-index (first index fastest when
-  // Fortran), placing each at its C offset
+// file order -> C order: walk the file's items with a multi-index (first index fastest when
+// Fortran), placing each at its C offset
+inline void npy_read_items(const unsigned char* p, std::size_t count, bool big, NpyArray& a) {
   const std::size_t nd = a.shape.size();
   std::vector<std::size_t> c_stride(nd, 1), idx(nd, 0);
   for (std::size_t k = nd; k-- > 1;) c_stride[k - 1] = c_stride[k] * a.shape[k];
@@ -328,17 +338,33 @@ inline NpyArray parse_npy(std::string_view data, const std::string& source) {
       for (std::size_t k = nd; k-- > 0 && ++idx[k] == a.shape[k];) idx[k] = 0;
     }
   };
-  const unsigned char* p = u + offset;
   const bool reorder = a.fortran_order && nd > 1;
   if (a.is_string()) {
     a.strings.resize(count);
     for (std::size_t i = 0; i < count; ++i, p += a.item_size, advance())
-      a.strings[reorder ? c_offset() : i] = detail::npy_string(p, a.kind, a.item_size, big);
+      a.strings[reorder ? c_offset() : i] = npy_string(p, a.kind, a.item_size, big);
   } else {
     a.values.resize(count);
     for (std::size_t i = 0; i < count; ++i, p += a.item_size, advance())
-      a.values[reorder ? c_offset() : i] = detail::npy_number(p, a.kind, a.item_size, big);
+      a.values[reorder ? c_offset() : i] = npy_number(p, a.kind, a.item_size, big);
   }
+}
+
+}  // namespace detail
+
+/// Parse a whole `.npy` file. `source` names it in errors ("take.npz/poses.npy").
+inline NpyArray parse_npy(std::string_view data, const std::string& source) {
+  const auto [start, header_len] = detail::npy_header_span(data, source);
+  NpyArray a;
+  detail::npy_read_dict(data.substr(start, header_len), start, source, a);
+  const Location at_descr = Location::at_byte(source, start);
+  const bool big = detail::npy_dtype(at_descr, a);
+  // the data: exactly prod(shape) items, checked before allocating
+  const std::size_t offset = start + header_len;
+  const std::size_t count =
+      detail::npy_item_count(a, at_descr, source, offset, data.size() - offset);
+  detail::npy_read_items(reinterpret_cast<const unsigned char*>(data.data()) + offset, count, big,
+                         a);
   return a;
 }
 
