@@ -122,16 +122,11 @@ std::vector<std::string> drop_eye_covers(Rig& rig) {
   return dropped;
 }
 
-/// Give the eyeballs of an untextured rig a pupil and an iris, and their shells a cornea (the
-/// rules above). Returns the number of eyes painted.
+namespace detail {
+/// The connected parts of a rig's triangles: for each vertex, the root of its part (union-find
+/// over the triangles' vertices).
 template <class = void>
-std::size_t paint_eyes(Rig& rig, float pupil = 0.12f, float iris = 0.33f) {
-  const auto nf = rig.triangles.rows();
-  if (rig.materials.empty()) return 0;
-  if (rig.triangle_materials.size() != static_cast<std::size_t>(nf))
-    throw DimensionError("rig: " + std::to_string(rig.triangle_materials.size()) +
-                         " triangle materials for " + std::to_string(nf) + " triangles");
-  // the connected parts of each material's triangles: union-find over their vertices
+std::vector<Eigen::Index> triangle_part_roots(const Rig& rig) {
   std::vector<Eigen::Index> part(static_cast<std::size_t>(rig.neutral.rows()));
   for (std::size_t v = 0; v < part.size(); ++v) part[v] = static_cast<Eigen::Index>(v);
   auto root = [&](Eigen::Index v) {
@@ -140,42 +135,52 @@ std::size_t paint_eyes(Rig& rig, float pupil = 0.12f, float iris = 0.33f) {
           part[static_cast<std::size_t>(part[static_cast<std::size_t>(v)])];
     return v;
   };
-  for (Eigen::Index f = 0; f < nf; ++f)
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f)
     for (int k = 1; k < 3; ++k) {
       const auto a = root(rig.triangles(f, 0)), b = root(rig.triangles(f, k));
       if (a != b) part[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
     }
-  struct Eye {
-    Eigen::Index root;
-    std::size_t material;
-    Eigen::RowVector3f lo = Eigen::RowVector3f::Constant(INFINITY), hi = -lo;
-    Eigen::RowVector3f centre() const { return (lo + hi) / 2; }
-    float radius() const { return std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2; }
-  };
-  std::vector<Eye> eyes, shells;
-  auto eye_of = [&](std::vector<Eye>& list, Eigen::Index r, std::size_t m) -> Eye& {
+  for (std::size_t v = 0; v < part.size(); ++v) part[v] = root(static_cast<Eigen::Index>(v));
+  return part;
+}
+
+/// One connected part of one material's triangles, with its bounding box.
+struct PaintedEye {
+  Eigen::Index root;
+  std::size_t material;
+  Eigen::RowVector3f lo = Eigen::RowVector3f::Constant(INFINITY), hi = -lo;
+  Eigen::RowVector3f centre() const { return (lo + hi) / 2; }
+  float radius() const { return std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 2; }
+};
+
+/// The parts of the eyeball materials (eyes) and of the eye-white materials (shells).
+template <class = void>
+void find_eyes(const Rig& rig, const std::vector<Eigen::Index>& roots,
+               std::vector<PaintedEye>& eyes, std::vector<PaintedEye>& shells) {
+  auto eye_of = [&](std::vector<PaintedEye>& list, Eigen::Index r, std::size_t m) -> PaintedEye& {
     for (auto& e : list)
       if (e.root == r && e.material == m) return e;
     list.push_back({r, m});
     return list.back();
   };
-  for (Eigen::Index f = 0; f < nf; ++f) {
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f) {
     const auto m = static_cast<std::size_t>(rig.triangle_materials[static_cast<std::size_t>(f)]);
     const Surface s = material_surface(rig.materials.at(m).name);
     if (s != Surface::eyeball && s != Surface::eye_white) continue;
-    Eye& e = eye_of(s == Surface::eyeball ? eyes : shells, root(rig.triangles(f, 0)), m);
+    PaintedEye& e = eye_of(s == Surface::eyeball ? eyes : shells,
+                           roots[static_cast<std::size_t>(rig.triangles(f, 0))], m);
     for (int k = 0; k < 3; ++k)
       e.lo = e.lo.cwiseMin(rig.neutral.row(rig.triangles(f, k))),
       e.hi = e.hi.cwiseMax(rig.neutral.row(rig.triangles(f, k)));
   }
-  // a shell holds an eyeball whose centre lies within it
-  std::vector<const Eye*> held;
-  for (const auto& s : shells)
-    if (std::any_of(eyes.begin(), eyes.end(), [&](const Eye& e) {
-          return (e.centre().array() > s.lo.array()).all() &&
-                 (e.centre().array() < s.hi.array()).all();
-        }))
-      held.push_back(&s);
+}
+
+/// The front triangles of the eyes get a pupil or an iris material, those of the shells that
+/// hold an eye a cornea, by their distance from the part's centre.
+template <class = void>
+void paint_eye_triangles(Rig& rig, const std::vector<Eigen::Index>& roots,
+                         const std::vector<PaintedEye>& eyes,
+                         const std::vector<const PaintedEye*>& held, float pupil, float iris) {
   // the new materials, one of each kind per painted material
   std::vector<int> as_pupil(rig.materials.size(), -1), as_iris(rig.materials.size(), -1),
       as_cornea(rig.materials.size(), -1);
@@ -186,15 +191,15 @@ std::size_t paint_eyes(Rig& rig, float pupil = 0.12f, float iris = 0.33f) {
     }
     return slot[m];
   };
-  for (Eigen::Index f = 0; f < nf; ++f) {
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f) {
     const auto m = static_cast<std::size_t>(rig.triangle_materials[static_cast<std::size_t>(f)]);
     if (m >= as_pupil.size()) continue;  // a material added here
-    const auto r = root(rig.triangles(f, 0));
-    const Eye* eye = nullptr;
+    const auto r = roots[static_cast<std::size_t>(rig.triangles(f, 0))];
+    const PaintedEye* eye = nullptr;
     bool shell = false;
     for (const auto& e : eyes)
       if (e.root == r && e.material == m) eye = &e;
-    for (const Eye* s : held)
+    for (const PaintedEye* s : held)
       if (s->root == r && s->material == m) eye = s, shell = true;
     if (!eye) continue;
     Eigen::RowVector3f c = Eigen::RowVector3f::Zero();
@@ -213,6 +218,30 @@ std::size_t paint_eyes(Rig& rig, float pupil = 0.12f, float iris = 0.33f) {
       rig.triangle_materials[static_cast<std::size_t>(f)] = add(as_iris, m, Surface::iris, "_iris");
     }
   }
+}
+}  // namespace detail
+
+/// Give the eyeballs of an untextured rig a pupil and an iris, and their shells a cornea (the
+/// rules above). Returns the number of eyes painted.
+template <class = void>
+std::size_t paint_eyes(Rig& rig, float pupil = 0.12f, float iris = 0.33f) {
+  const auto nf = rig.triangles.rows();
+  if (rig.materials.empty()) return 0;
+  if (rig.triangle_materials.size() != static_cast<std::size_t>(nf))
+    throw DimensionError("rig: " + std::to_string(rig.triangle_materials.size()) +
+                         " triangle materials for " + std::to_string(nf) + " triangles");
+  const std::vector<Eigen::Index> roots = detail::triangle_part_roots(rig);
+  std::vector<detail::PaintedEye> eyes, shells;
+  detail::find_eyes(rig, roots, eyes, shells);
+  // a shell holds an eyeball whose centre lies within it
+  std::vector<const detail::PaintedEye*> held;
+  for (const auto& s : shells)
+    if (std::any_of(eyes.begin(), eyes.end(), [&](const detail::PaintedEye& e) {
+          return (e.centre().array() > s.lo.array()).all() &&
+                 (e.centre().array() < s.hi.array()).all();
+        }))
+      held.push_back(&s);
+  detail::paint_eye_triangles(rig, roots, eyes, held, pupil, iris);
   return eyes.size();
 }
 
