@@ -125,36 +125,21 @@ class PraatReader {
   std::string src_;
 };
 
-}  // namespace detail
+struct PraatTier {
+  std::string name;
+  std::vector<LabelInterval> intervals;
+};
 
-COART_FUNCTION_BODY
-PhoneSequence parse_textgrid(std::string data, const std::string& source,
-                             const TextGridOptions& options) {
-  const std::string text = detail::to_utf8(std::move(data), source);
-  if (text.find("ooBinaryFile") != std::string::npos && text.find("ooBinaryFile") < 64)
-    throw ParseError(Location{source}, "binary TextGrid: save it from Praat as a text file");
-  const bool long_form =
-      text.find("xmin =") != std::string::npos || text.find("xmin=") != std::string::npos;
-  detail::PraatReader r(detail::praat_tokens(text, source), source);
-  if (r.string("\"ooTextFile\"") != "ooTextFile")
-    throw ParseError(Location::at_line(source, 1), "not a Praat text file");
-  const std::string cls = r.string("the object class");
-  if (cls != "TextGrid")
-    throw ParseError(Location::at_line(source, 2), "expected a TextGrid, found a " + cls);
-  r.number("the TextGrid xmin");
-  r.number("the TextGrid xmax");
-  r.flag("<exists>");
-  const auto tiers = r.count("the tier count");
-
-  struct Tier {
-    std::string name;
-    std::vector<LabelInterval> intervals;
-  };
-  std::vector<Tier> found;
+/// The `tiers` tiers after a TextGrid's header (a TextTier's points skipped), and nothing after
+/// them.
+COART_FUNCTION
+std::vector<PraatTier> read_praat_tiers(PraatReader& r, std::uint64_t tiers) {
+  const std::string& source = r.source();
+  std::vector<PraatTier> found;
   for (std::uint64_t k = 0; k < tiers; ++k) {
     const std::size_t class_line = r.line();
     const std::string tier_class = r.string("a tier class (\"IntervalTier\" or \"TextTier\")");
-    Tier tier;
+    PraatTier tier;
     tier.name = r.string("the tier name");
     r.number("the tier xmin");
     r.number("the tier xmax");
@@ -185,8 +170,15 @@ PhoneSequence parse_textgrid(std::string data, const std::string& source,
     throw ParseError(Location::at_line(source, r.line()),
                      "more after the " + std::to_string(tiers) +
                          " declared tiers: a tier or interval count lower than the file holds");
+  return found;
+}
 
-  const Tier* chosen = nullptr;
+/// The tier the options ask for: by index, by name, or the "phones" tier (the only tier when
+/// there is one).
+COART_FUNCTION
+const PraatTier& choose_praat_tier(const std::vector<PraatTier>& found, const std::string& source,
+                                   const TextGridOptions& options) {
+  const PraatTier* chosen = nullptr;
   std::string names;
   for (const auto& t : found) names += (names.empty() ? "\"" : ", \"") + t.name + "\"";
   if (options.tier_index > 0) {
@@ -201,16 +193,41 @@ PhoneSequence parse_textgrid(std::string data, const std::string& source,
                                                 : std::vector<std::string>{options.tier};
     for (const auto& w : wanted)
       for (const auto& t : found)
-        if (!chosen && detail::equals_ci(t.name, w)) chosen = &t;
+        if (!chosen && equals_ci(t.name, w)) chosen = &t;
     if (!chosen && options.tier.empty() && found.size() == 1) chosen = &found[0];
     if (!chosen)
       throw OptionError(source + ": no tier named \"" +
                         (options.tier.empty() ? "phones" : options.tier) + "\"; the tiers are " +
                         (names.empty() ? "none" : names));
   }
-  return to_phone_sequence(chosen->intervals, source,
+  return *chosen;
+}
+
+}  // namespace detail
+
+COART_FUNCTION_BODY
+PhoneSequence parse_textgrid(std::string data, const std::string& source,
+                             const TextGridOptions& options) {
+  const std::string text = detail::to_utf8(std::move(data), source);
+  if (text.find("ooBinaryFile") != std::string::npos && text.find("ooBinaryFile") < 64)
+    throw ParseError(Location{source}, "binary TextGrid: save it from Praat as a text file");
+  const bool long_form =
+      text.find("xmin =") != std::string::npos || text.find("xmin=") != std::string::npos;
+  detail::PraatReader r(detail::praat_tokens(text, source), source);
+  if (r.string("\"ooTextFile\"") != "ooTextFile")
+    throw ParseError(Location::at_line(source, 1), "not a Praat text file");
+  const std::string cls = r.string("the object class");
+  if (cls != "TextGrid")
+    throw ParseError(Location::at_line(source, 2), "expected a TextGrid, found a " + cls);
+  r.number("the TextGrid xmin");
+  r.number("the TextGrid xmax");
+  r.flag("<exists>");
+  const auto tiers = r.count("the tier count");
+  const std::vector<detail::PraatTier> found = detail::read_praat_tiers(r, tiers);
+  const detail::PraatTier& chosen = detail::choose_praat_tier(found, source, options);
+  return to_phone_sequence(chosen.intervals, source,
                            std::string("TextGrid (") + (long_form ? "long" : "short") +
-                               " text, tier \"" + chosen->name + "\")",
+                               " text, tier \"" + chosen.name + "\")",
                            options.alignment);
 }
 
