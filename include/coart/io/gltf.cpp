@@ -56,20 +56,8 @@ std::size_t crop_to_moving(Rig& rig, float threshold) {
     throw OptionError("crop threshold " + detail::format_number(threshold) +
                       ": expected a finite distance >= 0");
   const auto nv = rig.neutral.rows();
-  // the parts: union-find over the triangles' vertices
-  std::vector<Eigen::Index> part(static_cast<std::size_t>(nv));
-  for (Eigen::Index v = 0; v < nv; ++v) part[static_cast<std::size_t>(v)] = v;
-  auto root = [&](Eigen::Index v) {
-    while (part[static_cast<std::size_t>(v)] != v)
-      v = part[static_cast<std::size_t>(v)] =
-          part[static_cast<std::size_t>(part[static_cast<std::size_t>(v)])];
-    return v;
-  };
-  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f)
-    for (int k = 1; k < 3; ++k) {
-      const auto a = root(rig.triangles(f, 0)), b = root(rig.triangles(f, k));
-      if (a != b) part[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-    }
+  const std::vector<Eigen::Index> part = detail::triangle_part_roots(rig);
+  auto root = [&](Eigen::Index v) { return part[static_cast<std::size_t>(v)]; };
   std::vector<char> moves(static_cast<std::size_t>(nv), 0);  // by root
   for (const auto& s : rig.shapes)
     for (Eigen::Index v = 0; v < nv; ++v)
@@ -523,14 +511,9 @@ inline std::size_t gltf_components(const std::string& type) {
 COART_FUNCTION
 std::vector<std::size_t> check_gltf_views(const GltfRefs& refs, const Glb& g) {
   const JsonAt& j = refs.j;
-  auto count = [&](const char* key) { return refs.count(key); };
-  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
-  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
-    return GltfRefs::whole(o, key, otherwise);
-  };
   // buffers (the first, without a uri, is the BIN chunk) and bufferViews inside them
   std::vector<std::size_t> buffer_len;
-  for (std::size_t b = 0; b < count("buffers"); ++b) {
+  for (std::size_t b = 0; b < refs.count("buffers"); ++b) {
     const auto buf = j["buffers"][b];
     const std::size_t len = buf["byteLength"].index();
     if (len == 0) buf["byteLength"].fail("0: a buffer holds at least 1 byte");
@@ -540,10 +523,11 @@ std::vector<std::size_t> check_gltf_views(const GltfRefs& refs, const Glb& g) {
     buffer_len.push_back(len);
   }
   std::vector<std::size_t> view_len;
-  for (std::size_t v = 0; v < count("bufferViews"); ++v) {
+  for (std::size_t v = 0; v < refs.count("bufferViews"); ++v) {
     const auto view = j["bufferViews"][v];
-    const std::size_t b = ref(view["buffer"], "buffers");
-    const std::size_t offset = whole(view, "byteOffset", 0), len = view["byteLength"].index();
+    const std::size_t b = refs.ref(view["buffer"], "buffers");
+    const std::size_t offset = GltfRefs::whole(view, "byteOffset", 0),
+                      len = view["byteLength"].index();
     if (len == 0) view["byteLength"].fail("0: a bufferView holds at least 1 byte");
     if (offset > buffer_len[b] || len > buffer_len[b] - offset)
       view.fail("bytes " + std::to_string(offset) + " + " + std::to_string(len) +
@@ -563,29 +547,22 @@ COART_FUNCTION
 std::vector<std::size_t> check_gltf_accessors(const GltfRefs& refs,
                                               const std::vector<std::size_t>& view_len) {
   const JsonAt& j = refs.j;
-  auto count = [&](const char* key) { return refs.count(key); };
-  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
-  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
-    return GltfRefs::whole(o, key, otherwise);
-  };
-  auto component_bytes = [](std::size_t type) { return gltf_component_bytes(type); };
-  auto components = [](const std::string& type) { return gltf_components(type); };
   std::vector<std::size_t> accessor_count;
-  for (std::size_t a = 0; a < count("accessors"); ++a) {
+  for (std::size_t a = 0; a < refs.count("accessors"); ++a) {
     const auto acc = j["accessors"][a];
-    const std::size_t bytes = component_bytes(acc["componentType"].index());
+    const std::size_t bytes = gltf_component_bytes(acc["componentType"].index());
     if (bytes == 0)
       acc["componentType"].fail(std::to_string(acc["componentType"].index()) +
                                 " is not a glTF component type");
-    const std::size_t comps = components(acc["type"].string());
+    const std::size_t comps = gltf_components(acc["type"].string());
     if (comps == 0) acc["type"].fail("'" + acc["type"].string() + "' is not a glTF accessor type");
     const std::size_t n = acc["count"].index();
     if (n == 0) acc["count"].fail("0: an accessor has at least 1 element");
     if (acc.has("bufferView")) {
-      const std::size_t v = ref(acc["bufferView"], "bufferViews");
+      const std::size_t v = refs.ref(acc["bufferView"], "bufferViews");
       const auto view = j["bufferViews"][v];
-      const std::size_t elem = bytes * comps, offset = whole(acc, "byteOffset", 0),
-                        stride = whole(view, "byteStride", elem);
+      const std::size_t elem = bytes * comps, offset = GltfRefs::whole(acc, "byteOffset", 0),
+                        stride = GltfRefs::whole(view, "byteStride", elem);
       if (n > view_len[v] / std::max<std::size_t>(stride, 1) + 1 ||
           offset + stride * (n - 1) + elem > view_len[v])
         acc.fail(std::to_string(n) + " elements of " + std::to_string(elem) + " bytes from byte " +
@@ -593,8 +570,8 @@ std::vector<std::size_t> check_gltf_accessors(const GltfRefs& refs,
                  std::to_string(view_len[v]));
     }
     if (acc.has("sparse")) {
-      ref(acc["sparse"]["indices"]["bufferView"], "bufferViews");
-      ref(acc["sparse"]["values"]["bufferView"], "bufferViews");
+      refs.ref(acc["sparse"]["indices"]["bufferView"], "bufferViews");
+      refs.ref(acc["sparse"]["values"]["bufferView"], "bufferViews");
     }
     accessor_count.push_back(n);
   }
@@ -607,41 +584,36 @@ COART_FUNCTION
 void check_gltf_meshes(const GltfRefs& refs, const Glb& g,
                        const std::vector<std::size_t>& accessor_count) {
   const JsonAt& j = refs.j;
-  auto count = [&](const char* key) { return refs.count(key); };
-  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
-  auto whole = [](const JsonAt& o, const char* key, std::size_t otherwise) {
-    return GltfRefs::whole(o, key, otherwise);
-  };
-  auto component_bytes = [](std::size_t type) { return gltf_component_bytes(type); };
   // meshes: attributes, targets and indices
-  for (std::size_t m = 0; m < count("meshes"); ++m) {
+  for (std::size_t m = 0; m < refs.count("meshes"); ++m) {
     const auto mesh = j["meshes"][m];
     if (!mesh.has("primitives")) continue;
     for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
       const auto prim = mesh["primitives"][p];
       std::size_t vertices = 0;
       prim["attributes"].for_each_member([&](const std::string& name, const JsonAt& a) {
-        const std::size_t i = ref(a, "accessors");
+        const std::size_t i = refs.ref(a, "accessors");
         if (name == "POSITION") vertices = accessor_count[i];
       });
       if (prim.has("targets"))
         for (std::size_t t = 0; t < prim["targets"].size(); ++t)
           prim["targets"][t].for_each_member([&](const std::string&, const JsonAt& a) {
-            const std::size_t i = ref(a, "accessors");
+            const std::size_t i = refs.ref(a, "accessors");
             if (vertices > 0 && accessor_count[i] != vertices)
               a.fail("accessor " + std::to_string(i) + " has " + std::to_string(accessor_count[i]) +
                      " elements, POSITION has " + std::to_string(vertices));
           });
       if (!prim.has("indices")) continue;
-      const std::size_t i = ref(prim["indices"], "accessors");
+      const std::size_t i = refs.ref(prim["indices"], "accessors");
       const auto acc = j["accessors"][i];
-      const std::size_t type = acc["componentType"].index(), bytes = component_bytes(type);
+      const std::size_t type = acc["componentType"].index(), bytes = gltf_component_bytes(type);
       if (!acc.has("bufferView") || acc.has("sparse") || vertices == 0 || type == 5126) continue;
       const auto view = j["bufferViews"][acc["bufferView"].index()];
       const std::size_t b = view["buffer"].index();
       if (j["buffers"][b].has("uri")) continue;  // an external file: not at hand
-      const std::size_t stride = whole(view, "byteStride", bytes),
-                        at = whole(view, "byteOffset", 0) + whole(acc, "byteOffset", 0);
+      const std::size_t stride = GltfRefs::whole(view, "byteStride", bytes),
+                        at = GltfRefs::whole(view, "byteOffset", 0) +
+                             GltfRefs::whole(acc, "byteOffset", 0);
       for (std::size_t k = 0; k < accessor_count[i]; ++k) {
         std::uint32_t v = 0;
         std::memcpy(&v, g.bin.data() + at + k * stride, bytes);  // little-endian, as glTF
@@ -658,26 +630,25 @@ void check_gltf_meshes(const GltfRefs& refs, const Glb& g,
 COART_FUNCTION
 void check_gltf_nodes(const GltfRefs& refs) {
   const JsonAt& j = refs.j;
-  auto count = [&](const char* key) { return refs.count(key); };
-  auto ref = [&](const JsonAt& v, const char* key) { return refs.ref(v, key); };
   // nodes, scenes, animations
-  for (std::size_t n = 0; n < count("nodes"); ++n) {
+  for (std::size_t n = 0; n < refs.count("nodes"); ++n) {
     const auto node = j["nodes"][n];
-    if (node.has("mesh")) ref(node["mesh"], "meshes");
+    if (node.has("mesh")) refs.ref(node["mesh"], "meshes");
     if (node.has("children"))
-      for (std::size_t c = 0; c < node["children"].size(); ++c) ref(node["children"][c], "nodes");
+      for (std::size_t c = 0; c < node["children"].size(); ++c)
+        refs.ref(node["children"][c], "nodes");
   }
-  for (std::size_t s = 0; s < count("scenes"); ++s)
+  for (std::size_t s = 0; s < refs.count("scenes"); ++s)
     if (j["scenes"][s].has("nodes"))
       for (std::size_t k = 0; k < j["scenes"][s]["nodes"].size(); ++k)
-        ref(j["scenes"][s]["nodes"][k], "nodes");
-  if (j.has("scene")) ref(j["scene"], "scenes");
-  for (std::size_t a = 0; a < count("animations"); ++a) {
+        refs.ref(j["scenes"][s]["nodes"][k], "nodes");
+  if (j.has("scene")) refs.ref(j["scene"], "scenes");
+  for (std::size_t a = 0; a < refs.count("animations"); ++a) {
     const auto anim = j["animations"][a];
     const std::size_t samplers = anim["samplers"].size();
     for (std::size_t k = 0; k < samplers; ++k) {
-      ref(anim["samplers"][k]["input"], "accessors");
-      ref(anim["samplers"][k]["output"], "accessors");
+      refs.ref(anim["samplers"][k]["input"], "accessors");
+      refs.ref(anim["samplers"][k]["output"], "accessors");
     }
     for (std::size_t c = 0; c < anim["channels"].size(); ++c) {
       const auto ch = anim["channels"][c];
@@ -685,7 +656,7 @@ void check_gltf_nodes(const GltfRefs& refs) {
         ch["sampler"].fail(std::to_string(ch["sampler"].index()) +
                            " is out of range: the animation has " + std::to_string(samplers) +
                            " samplers");
-      if (ch["target"].has("node")) ref(ch["target"]["node"], "nodes");
+      if (ch["target"].has("node")) refs.ref(ch["target"]["node"], "nodes");
     }
   }
 }

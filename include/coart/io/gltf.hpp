@@ -65,6 +65,29 @@ struct Rig {
   std::vector<int> triangle_materials;  ///< #F indices into materials (empty when it is)
 };
 
+namespace detail {
+/// The connected parts of a rig's triangles: for each vertex, the root of its part (union-find
+/// over the triangles' vertices).
+template <class = void>
+std::vector<Eigen::Index> triangle_part_roots(const Rig& rig) {
+  std::vector<Eigen::Index> part(static_cast<std::size_t>(rig.neutral.rows()));
+  for (std::size_t v = 0; v < part.size(); ++v) part[v] = static_cast<Eigen::Index>(v);
+  auto root = [&](Eigen::Index v) {
+    while (part[static_cast<std::size_t>(v)] != v)
+      v = part[static_cast<std::size_t>(v)] =
+          part[static_cast<std::size_t>(part[static_cast<std::size_t>(v)])];
+    return v;
+  };
+  for (Eigen::Index f = 0; f < rig.triangles.rows(); ++f)
+    for (int k = 1; k < 3; ++k) {
+      const auto a = root(rig.triangles(f, 0)), b = root(rig.triangles(f, k));
+      if (a != b) part[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  for (std::size_t v = 0; v < part.size(); ++v) part[v] = root(static_cast<Eigen::Index>(v));
+  return part;
+}
+}  // namespace detail
+
 /// Weight curves for a rig's morph targets: #frames times, #frames by #names values.
 struct WeightAnimation {
   std::string name = "speech";
